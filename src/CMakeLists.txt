@@ -1,0 +1,48 @@
+# libpgl: one shared library holding GL 1.1, GLU and OSMesa entry points.
+# Every .c file under src/ except the viewer program belongs to it; the folders are the
+# pipeline stages (see DESIGN.md), so adding a file to a stage needs no edit here.
+file(GLOB_RECURSE PGL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+list(FILTER PGL_SOURCES EXCLUDE REGEX "/src/viewer/")
+
+# Compiled once; the shared library exports the API, and a static copy lets unit tests
+# call the hidden-visibility stage functions directly.
+add_library(pgl_objects OBJECT ${PGL_SOURCES})
+set_target_properties(pgl_objects PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
+target_include_directories(pgl_objects
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(pgl_objects PRIVATE PGL_BUILDING_LIBRARY)
+target_link_libraries(pgl_objects PRIVATE MPI::MPI_C PNG::PNG)
+
+add_library(pgl_core STATIC $<TARGET_OBJECTS:pgl_objects>)
+target_include_directories(pgl_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pgl_core PUBLIC MPI::MPI_C PNG::PNG m)
+
+add_library(pgl SHARED $<TARGET_OBJECTS:pgl_objects>)
+add_library(PGL::pgl ALIAS pgl)
+set_target_properties(pgl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(pgl INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pgl PRIVATE MPI::MPI_C PNG::PNG m)
+
+install(TARGETS pgl EXPORT PGLTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES
+  ${PROJECT_SOURCE_DIR}/include/GL/gl.h ${PROJECT_SOURCE_DIR}/include/GL/glu.h
+  ${PROJECT_SOURCE_DIR}/include/GL/osmesa.h ${PROJECT_SOURCE_DIR}/include/GL/pgl.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/GL)
+
+include(CMakePackageConfigHelpers)
+install(EXPORT PGLTargets NAMESPACE PGL:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/PGL)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/PGLConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/PGLConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/PGL)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/PGLConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/PGLConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/PGLConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/PGL)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/pgl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/pgl.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pgl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

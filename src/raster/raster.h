@@ -1,0 +1,29 @@
+/* Rasterization setup: window-space points, lines and triangles into spans.
+ *
+ * Pure functions: no GL state, no context, no MPI. Each call emits every span of one
+ * primitive, clipped to params->clip_*, through the sink, in increasing y and then x.
+ * The rules follow GL 1.1 section 3 and, where GL leaves a choice, the choice Mesa's
+ * llvmpipe makes, so that PGL's images agree with Mesa's (see raster/README.md). */
+#ifndef PGL_RASTER_H
+#define PGL_RASTER_H
+
+#include "raster/span.h"
+
+/* A filled triangle with GL's point-sampling rule: pixel centres inside it, and a tie
+ * rule for centres exactly on an edge such that two triangles sharing an edge cover each
+ * pixel along it exactly once. Either winding is accepted (culling is done before). */
+void pgl_raster_triangle(const pgl_raster_params *params, const pgl_wvertex *v0,
+                         const pgl_wvertex *v1, const pgl_wvertex *v2,
+                         pgl_span_sink sink, void *user);
+
+/* A line segment of width params->line_width (non-antialiased GL rules: diamond-exit
+ * for width 1, x- or y-major runs of pixels for wider ones). Colour is interpolated
+ * from v0 to v1 unless PGL_SPAN_FLAT is set. */
+void pgl_raster_line(const pgl_raster_params *params, const pgl_wvertex *v0,
+                     const pgl_wvertex *v1, pgl_span_sink sink, void *user);
+
+/* A non-antialiased point of size params->point_size. */
+void pgl_raster_point(const pgl_raster_params *params, const pgl_wvertex *v,
+                      pgl_span_sink sink, void *user);
+
+#endif

@@ -1,0 +1,67 @@
+/* Spans: the unit of work between rasterization setup and the fragment stage.
+ *
+ * A span is the part of one primitive that lies on one scanline: a run of n pixels
+ * starting at (x, y), with the values of the interpolated attributes at the first pixel's
+ * centre and their per-pixel steps along x. It is also PGL's wire format: the exchange
+ * sends spans, not pixels, to the rank that owns row y (DESIGN.md, stage 5), so the
+ * struct is plain old data with fixed-width fields and no pointers.
+ *
+ * Conventions: window coordinates, y up (row 0 is the bottom row), pixel (x, y) has its
+ * centre at (x + 0.5, y + 0.5). Depth is window z in [0, 1] before conversion to the
+ * depth buffer's fixed-point format. Colour is in [0, 1] per channel.
+ *
+ * Perspective: when PGL_SPAN_PERSPECTIVE is set, c[] and dc[] interpolate colour / w_clip
+ * and q, dq interpolate 1 / w_clip; the colour at pixel i is
+ *     (c + i * dc) / (q + i * dq).
+ * Without the flag, colour at pixel i is c + i * dc and q is unused. Values at pixel i are
+ * always evaluated as start + i * step (never by repeated addition) so that the result of
+ * a pixel does not depend on where its span happens to begin. Under PGL_SPAN_FLAT the
+ * colour is c[] for every pixel and dc[] is zero. */
+#ifndef PGL_RASTER_SPAN_H
+#define PGL_RASTER_SPAN_H
+
+#include <stdint.h>
+
+enum {
+    PGL_SPAN_PERSPECTIVE = 1u << 0,
+    PGL_SPAN_FLAT = 1u << 1,
+};
+
+typedef struct pgl_span {
+    int32_t y;          /* row */
+    int32_t x;          /* first pixel */
+    int32_t n;          /* pixel count, >= 1 */
+    uint32_t seq;       /* primitive order within the frame: applied in increasing seq */
+    uint16_t state;     /* index of the fragment state in the frame's state table */
+    uint16_t flags;     /* PGL_SPAN_* */
+    float z, dz;        /* window depth at the first pixel, step per pixel */
+    float q, dq;        /* 1 / w_clip (only with PGL_SPAN_PERSPECTIVE) */
+    float c[4], dc[4];  /* RGBA (divided by w_clip under PGL_SPAN_PERSPECTIVE) */
+} pgl_span;
+
+/* A vertex after geometry: window coordinates and the attributes the rasterizer
+ * interpolates. */
+typedef struct pgl_wvertex {
+    float x, y, z;      /* window coordinates; z already mapped through glDepthRange */
+    float inv_w;        /* 1 / w_clip, for perspective-correct interpolation */
+    float c[4];         /* RGBA, clamped to [0, 1] */
+} pgl_wvertex;
+
+/* Everything the rasterizer needs besides the vertices. No GL state here: the geometry
+ * stage fills this in from the primitive's recorded state. */
+typedef struct pgl_raster_params {
+    int32_t clip_x0, clip_y0;   /* inclusive lower-left pixel of the drawable area */
+    int32_t clip_x1, clip_y1;   /* exclusive upper-right pixel (framebuffer ∩ scissor) */
+    float point_size;           /* glPointSize as given (rounding is the rasterizer's) */
+    float line_width;           /* glLineWidth as given */
+    uint32_t seq;               /* copied into every span */
+    uint16_t state;             /* copied into every span */
+    uint16_t flags;             /* PGL_SPAN_PERSPECTIVE and/or PGL_SPAN_FLAT */
+    float flat_color[4];        /* the provoking vertex's colour, used under PGL_SPAN_FLAT */
+} pgl_raster_params;
+
+/* Where spans go. The one-rank frame applies them to the framebuffer at once; the
+ * parallel frame packs them into messages for the owning rank. */
+typedef void (*pgl_span_sink)(void *user, const pgl_span *span);
+
+#endif
