@@ -1,0 +1,28 @@
+/* A vertex between transformation and the viewport mapping (clip space).
+ *
+ * The geometry stage transforms each recorded vertex into one of these, clips the
+ * primitive in homogeneous clip space, then maps the survivors to window coordinates
+ * (pgl_wvertex, raster/span.h). Every field from `clip` to the end of `attr` is a float
+ * that clipping interpolates linearly, so new attributes (texture coordinates, fog,
+ * back-face colours) are added to `attr` without touching the clipper. */
+#ifndef PGL_GEOMETRY_VERTEX_H
+#define PGL_GEOMETRY_VERTEX_H
+
+#include <stdint.h>
+
+enum {
+    PGL_ATTR_COLOR = 0,     /* RGBA, 4 floats */
+    PGL_ATTR_COUNT = 4,
+};
+
+typedef struct pgl_cvertex {
+    float clip[4];              /* clip coordinates x, y, z, w */
+    float eye[4];               /* eye coordinates, for user clip planes */
+    float attr[PGL_ATTR_COUNT]; /* interpolated attributes, see PGL_ATTR_* */
+    uint8_t edge;               /* edge flag of the edge that starts at this vertex */
+} pgl_cvertex;
+
+/* Number of floats that clipping interpolates, starting at clip[0]. */
+#define PGL_CVERTEX_FLOATS (4 + 4 + PGL_ATTR_COUNT)
+
+#endif
