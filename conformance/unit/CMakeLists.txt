@@ -1,0 +1,7 @@
+# Unit tests of the pure stages: each subfolder is one stage's tests.
+file(GLOB PGL_UNIT_GROUPS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(group ${PGL_UNIT_GROUPS})
+  if(EXISTS ${group}/CMakeLists.txt)
+    add_subdirectory(${group})
+  endif()
+endforeach()
