@@ -1,0 +1,63 @@
+/* The OSMesa offscreen-context API, as PGL provides it.
+ *
+ * A program written for Mesa's OSMesa builds against PGL unchanged: it creates a context,
+ * binds a buffer it owns with OSMesaMakeCurrent, draws with GL, and finds the image in
+ * its buffer after glFinish. Under mpirun every rank makes the same calls; the image is
+ * assembled into the buffer of the root rank (and of every rank with replicated
+ * streams, see GL/pgl.h). */
+#ifndef OSMESA_H
+#define OSMESA_H
+
+#include <GL/gl.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define OSMESA_MAJOR_VERSION 11
+#define OSMESA_MINOR_VERSION 2
+#define OSMESA_PATCH_VERSION 0
+
+/* Pixel formats of the application's buffer (OSMesaCreateContext[Ext] format). */
+#define OSMESA_RGBA GL_RGBA
+#define OSMESA_BGRA 0x1
+#define OSMESA_ARGB 0x2
+#define OSMESA_RGB GL_RGB
+#define OSMESA_BGR 0x4
+
+/* OSMesaPixelStore parameters. */
+#define OSMESA_ROW_LENGTH 0x10
+#define OSMESA_Y_UP 0x11
+
+/* OSMesaGetIntegerv parameters. */
+#define OSMESA_WIDTH 0x20
+#define OSMESA_HEIGHT 0x21
+#define OSMESA_FORMAT 0x22
+#define OSMESA_TYPE 0x23
+#define OSMESA_MAX_WIDTH 0x24
+#define OSMESA_MAX_HEIGHT 0x25
+
+typedef struct osmesa_context *OSMesaContext;
+
+/* A context drawing into buffers of the given format, with a 16-bit... see README:
+ * OSMesaCreateContext gives the depth, stencil and accumulation sizes Mesa gives. */
+GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist);
+GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits,
+                                                      GLint stencilBits, GLint accumBits,
+                                                      OSMesaContext sharelist);
+GLAPI void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx);
+GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type,
+                                             GLsizei width, GLsizei height);
+GLAPI OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void);
+GLAPI void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value);
+GLAPI void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint *value);
+GLAPI GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *width, GLint *height,
+                                                GLint *bytesPerValue, void **buffer);
+GLAPI GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *width, GLint *height,
+                                                GLint *format, void **buffer);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
