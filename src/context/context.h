@@ -1,0 +1,113 @@
+/* The rendering context: everything one OSMesa context owns.
+ *
+ * Entry points fetch the current context once (PGL_GET_CONTEXT) and pass it down as the
+ * first parameter of everything below; no code under the API edge reads a global. */
+#ifndef PGL_CONTEXT_H
+#define PGL_CONTEXT_H
+
+#include <GL/gl.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "context/state.h"
+#include "fragment/fragment.h"
+#include "record/stream.h"
+
+/* glBegin has not been called (GL's "outside glBegin/glEnd"). */
+#define PGL_OUTSIDE_BEGIN_END 0xFFFFu
+
+typedef struct pgl_matrix_stack {
+    float (*m)[16];             /* m[0] is the bottom; m[depth - 1] the current matrix */
+    int depth, max_depth;
+} pgl_matrix_stack;
+
+struct osmesa_context {
+    pgl_gl_state gl;
+    pgl_matrix_stack modelview, projection, texture;
+    float modelview_store[PGL_MAX_MODELVIEW_DEPTH][16];
+    float projection_store[PGL_MAX_PROJECTION_DEPTH][16];
+    float texture_store[PGL_MAX_TEXTURE_DEPTH][16];
+    pgl_pixel_store pack, unpack;
+
+    GLenum error;               /* first unread error, GL_NO_ERROR when none */
+
+    /* glBegin/glEnd in progress: mode, or PGL_OUTSIDE_BEGIN_END. */
+    GLenum begin_mode;
+    pgl_rvertex *begin_vertices;
+    size_t begin_count, begin_capacity;
+
+    /* The frame being recorded. draw_state_dirty: GL state a primitive is drawn with
+     * changed since the last PGL_CMD_STATE. */
+    pgl_stream stream;
+    int draw_state_dirty;
+
+    /* The application's buffer (OSMesaMakeCurrent) and how to write into it. */
+    GLenum format;              /* OSMESA_RGBA, ... */
+    int depth_bits, stencil_bits, accum_bits;
+    void *buffer;
+    GLsizei width, height;
+    GLint user_row_length;      /* OSMESA_ROW_LENGTH, 0: the width */
+    GLboolean y_up;             /* OSMESA_Y_UP */
+    int bound_once;             /* the viewport and scissor took the first buffer's size */
+
+    /* The rows of the framebuffer this rank owns. */
+    pgl_band band;
+    /* The whole depth buffer in OSMesa's layout, made on demand by OSMesaGetDepthBuffer. */
+    void *depth_export;
+    size_t depth_export_bytes;
+};
+
+typedef struct osmesa_context pgl_context;
+
+/* The calling thread's current context, or NULL. */
+pgl_context *pgl_current_context(void);
+void pgl_set_current_context(pgl_context *ctx);
+
+/* Records error unless an earlier one is still unread (GL 1.1 section 2.5). */
+void pgl_error(pgl_context *ctx, GLenum error);
+
+/* The matrix stack glMatrixMode selects, and its current matrix. */
+pgl_matrix_stack *pgl_current_stack(pgl_context *ctx);
+static inline float *pgl_stack_top(pgl_matrix_stack *stack)
+{
+    return stack->m[stack->depth - 1];
+}
+
+/* Marks state that primitives are drawn with as changed. */
+static inline void pgl_draw_state_changed(pgl_context *ctx)
+{
+    ctx->draw_state_dirty = 1;
+}
+
+/* Ends the frame: replays the stream through every stage, then writes the image into
+ * the application's buffer. Collective over the context's ranks. */
+void pgl_frame_finish(pgl_context *ctx);
+
+/* Entry-point prologues. GL calls with no current context do nothing (return from the
+ * entry point); most calls are errors between glBegin and glEnd. */
+#define PGL_GET_CONTEXT(ctx)                      \
+    pgl_context *ctx = pgl_current_context();     \
+    if (!ctx)                                     \
+        return
+#define PGL_GET_CONTEXT_OR(ctx, value)            \
+    pgl_context *ctx = pgl_current_context();     \
+    if (!ctx)                                     \
+        return value
+#define PGL_OUTSIDE_BEGIN_END_OR(ctx, value)      \
+    do {                                          \
+        if ((ctx)->begin_mode != PGL_OUTSIDE_BEGIN_END) { \
+            pgl_error((ctx), GL_INVALID_OPERATION); \
+            return value;                         \
+        }                                         \
+    } while (0)
+#define PGL_OUTSIDE_BEGIN_END(ctx) PGL_OUTSIDE_BEGIN_END_OR(ctx, )
+
+
+
+/* After pgl_frame_finish: the whole framebuffer as RGBA8, row 0 at the bottom, width *
+ * height pixels, on every rank that receives the image; NULL elsewhere. */
+const uint8_t *pgl_frame_color_image(pgl_context *ctx);
+/* The whole depth buffer in buffer units (see pgl_band.depth_max), assembled on demand;
+ * NULL without a depth buffer or on ranks that do not receive the image. */
+const uint32_t *pgl_frame_depth_image(pgl_context *ctx);
+#endif

@@ -1,0 +1,106 @@
+/* GL state, grouped as the GL 1.1 attribute groups group it (specification, table 6.x),
+ * so that a snapshot or a future glPushAttrib is a plain struct copy.
+ *
+ * Conventions: matrices are column-major float[16] as GL stores them; colours are floats
+ * in [0, 1] (clamped where GL clamps); enums keep the GL token the application gave. */
+#ifndef PGL_CONTEXT_STATE_H
+#define PGL_CONTEXT_STATE_H
+
+#include <GL/gl.h>
+#include <stdint.h>
+
+#define PGL_MAX_MODELVIEW_DEPTH 32
+#define PGL_MAX_PROJECTION_DEPTH 32
+#define PGL_MAX_TEXTURE_DEPTH 10
+#define PGL_MAX_CLIP_PLANES 6
+#define PGL_MAX_VIEWPORT 16384
+#define PGL_SUBPIXEL_BITS 8
+
+/* GL_CURRENT_BIT: the attributes the next vertex takes. */
+typedef struct pgl_current_state {
+    float color[4];
+    float normal[3];
+    float texcoord[4];
+    GLboolean edge_flag;
+} pgl_current_state;
+
+/* GL_VIEWPORT_BIT. */
+typedef struct pgl_viewport_state {
+    GLint x, y;
+    GLsizei width, height;
+    double near_val, far_val;   /* glDepthRange, clamped to [0, 1] */
+} pgl_viewport_state;
+
+/* GL_TRANSFORM_BIT. */
+typedef struct pgl_transform_state {
+    GLenum matrix_mode;
+    double clip_plane[PGL_MAX_CLIP_PLANES][4];  /* eye space, as glGetClipPlane returns */
+    unsigned clip_enabled;                      /* bit i: GL_CLIP_PLANEi */
+} pgl_transform_state;
+
+/* GL_POINT_BIT, GL_LINE_BIT. */
+typedef struct pgl_point_state { float size; } pgl_point_state;
+typedef struct pgl_line_state { float width; } pgl_line_state;
+
+/* GL_POLYGON_BIT. */
+typedef struct pgl_polygon_state {
+    GLboolean cull_enabled;
+    GLenum cull_face;           /* GL_FRONT, GL_BACK, GL_FRONT_AND_BACK */
+    GLenum front_face;          /* GL_CCW, GL_CW */
+    GLenum mode_front, mode_back; /* GL_POINT, GL_LINE, GL_FILL */
+} pgl_polygon_state;
+
+/* The part of GL_LIGHTING_BIT that exists before lighting does. */
+typedef struct pgl_shading_state { GLenum shade_model; } pgl_shading_state;
+
+/* GL_SCISSOR_BIT. */
+typedef struct pgl_scissor_state {
+    GLboolean enabled;
+    GLint x, y;
+    GLsizei width, height;
+} pgl_scissor_state;
+
+/* GL_DEPTH_BUFFER_BIT. */
+typedef struct pgl_depth_state {
+    GLboolean test;
+    GLenum func;
+    GLboolean mask;
+    double clear;               /* clamped to [0, 1] */
+} pgl_depth_state;
+
+/* GL_COLOR_BUFFER_BIT. */
+typedef struct pgl_color_state {
+    float clear[4];             /* clamped to [0, 1] */
+    GLboolean mask[4];
+    GLboolean dither;           /* accepted and queryable; 8-bit output needs no dither */
+} pgl_color_state;
+
+/* GL_HINT_BIT. */
+typedef struct pgl_hint_state {
+    GLenum perspective_correction, point_smooth, line_smooth, polygon_smooth, fog;
+} pgl_hint_state;
+
+/* glPixelStore, one set for packing (glReadPixels) and one for unpacking. */
+typedef struct pgl_pixel_store {
+    GLboolean swap_bytes, lsb_first;
+    GLint row_length, skip_rows, skip_pixels, alignment;
+} pgl_pixel_store;
+
+/* All user-visible server state that a snapshot captures. */
+typedef struct pgl_gl_state {
+    pgl_current_state current;
+    pgl_viewport_state viewport;
+    pgl_transform_state transform;
+    pgl_point_state point;
+    pgl_line_state line;
+    pgl_polygon_state polygon;
+    pgl_shading_state shading;
+    pgl_scissor_state scissor;
+    pgl_depth_state depth;
+    pgl_color_state color;
+    pgl_hint_state hint;
+} pgl_gl_state;
+
+void pgl_state_init(pgl_gl_state *state, int width, int height);
+
+#endif

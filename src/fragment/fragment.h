@@ -1,0 +1,71 @@
+/* The fragment stage: spans into the rows of the framebuffer this rank owns.
+ *
+ * Pure functions of a band of rows, a fragment state and a span; no GL context, no MPI.
+ * Per-fragment operations run in the order of GL 1.1 chapter 4 for what PGL implements:
+ * (pixel ownership and scissor are settled by the rasterizer and the band) depth test,
+ * depth write, colour conversion to 8 bits, colour mask, write.
+ *
+ * Rows: the band stores rows y0, y0 + ystep, y0 + 2 * ystep, ... of a width x height
+ * framebuffer. One rank: y0 = 0, ystep = 1. Interleaved rows on p ranks: y0 = rank,
+ * ystep = p. Contiguous strips: y0 = strip start, ystep = 1, rows = strip height. */
+#ifndef PGL_FRAGMENT_H
+#define PGL_FRAGMENT_H
+
+#include <stdint.h>
+
+#include "raster/span.h"
+
+typedef struct pgl_band {
+    int32_t width, height;      /* the whole framebuffer */
+    int32_t y0, ystep, rows;    /* which rows are stored here */
+    uint8_t *color;             /* rows * width RGBA8 pixels, local row 0 first */
+    uint32_t *depth;            /* rows * width, or NULL when there is no depth buffer */
+    uint32_t depth_max;         /* largest depth value: 2^depth_bits - 1 */
+} pgl_band;
+
+/* Depth functions in the order of their GL tokens (GL_NEVER + i). */
+enum { PGL_DEPTH_NEVER, PGL_DEPTH_LESS, PGL_DEPTH_EQUAL, PGL_DEPTH_LEQUAL,
+       PGL_DEPTH_GREATER, PGL_DEPTH_NOTEQUAL, PGL_DEPTH_GEQUAL, PGL_DEPTH_ALWAYS };
+
+typedef struct pgl_frag_state {
+    uint8_t depth_test;         /* GL_DEPTH_TEST enabled and a depth buffer exists */
+    uint8_t depth_func;         /* PGL_DEPTH_* */
+    uint8_t depth_write;        /* glDepthMask, only honoured when depth_test is set */
+    uint8_t color_write[4];     /* glColorMask per channel */
+} pgl_frag_state;
+
+typedef struct pgl_frag_clear {
+    int32_t x0, y0, x1, y1;     /* half-open window rectangle: scissor ∩ framebuffer */
+    uint8_t clear_color, clear_depth;
+    uint8_t color[4];           /* clear colour already in 8 bits */
+    uint8_t color_write[4];     /* glColorMask */
+    uint32_t depth;             /* clear depth in buffer units */
+} pgl_frag_clear;
+
+/* Local row index of window row y, or -1 when this band does not own it. */
+static inline int32_t pgl_band_row(const pgl_band *band, int32_t y)
+{
+    if (y < band->y0 || y >= band->height)
+        return -1;
+    int32_t d = y - band->y0;
+    if (d % band->ystep != 0)
+        return -1;
+    d /= band->ystep;
+    return d < band->rows ? d : -1;
+}
+
+/* Window depth in [0, 1] to depth-buffer units, as the depth test compares them. */
+uint32_t pgl_frag_depth_to_fixed(double z, uint32_t depth_max);
+
+/* A colour channel in [0, 1] (clamped here) to 8 bits. */
+uint8_t pgl_frag_color_to_ubyte(float c);
+
+/* Applies one span. Spans for rows this band does not own, or reaching outside the
+ * framebuffer, are cut to what is valid (the exchange delivers spans from other ranks,
+ * and a bad span must not write out of bounds). */
+void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, const pgl_span *span);
+
+/* Clears the part of the rectangle this band owns. */
+void pgl_frag_clear(const pgl_band *band, const pgl_frag_clear *clear);
+
+#endif
