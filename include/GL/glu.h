@@ -1,0 +1,54 @@
+/* PGL's GLU: the subset of the OpenGL Utility Library 1.3 that PGL implements.
+ *
+ * Only the functions declared here exist (no tessellators, quadrics, NURBS or mipmap
+ * builders yet), so a program needing more fails at compile time rather than at run
+ * time. Semantics and numerics follow the SGI GLU that Mesa ships. */
+#ifndef __glu_h__
+#define __glu_h__
+
+#include <GL/gl.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifndef GLAPI
+#define GLAPI extern
+#endif
+#ifndef GLAPIENTRY
+#define GLAPIENTRY
+#endif
+
+/* gluGetString names (declared for source compatibility of token use) */
+#define GLU_VERSION                      100800
+#define GLU_EXTENSIONS                   100801
+
+/* Errors */
+#define GLU_INVALID_ENUM                 100900
+#define GLU_INVALID_VALUE                100901
+#define GLU_OUT_OF_MEMORY                100902
+#define GLU_INCOMPATIBLE_GL_VERSION      100903
+#define GLU_INVALID_OPERATION            100904
+
+GLAPI void GLAPIENTRY gluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom,
+                                 GLdouble top);
+GLAPI void GLAPIENTRY gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble zNear,
+                                     GLdouble zFar);
+GLAPI void GLAPIENTRY gluLookAt(GLdouble eyeX, GLdouble eyeY, GLdouble eyeZ,
+                                GLdouble centerX, GLdouble centerY, GLdouble centerZ,
+                                GLdouble upX, GLdouble upY, GLdouble upZ);
+GLAPI GLint GLAPIENTRY gluProject(GLdouble objX, GLdouble objY, GLdouble objZ,
+                                  const GLdouble *model, const GLdouble *proj,
+                                  const GLint *view, GLdouble *winX, GLdouble *winY,
+                                  GLdouble *winZ);
+GLAPI GLint GLAPIENTRY gluUnProject(GLdouble winX, GLdouble winY, GLdouble winZ,
+                                    const GLdouble *model, const GLdouble *proj,
+                                    const GLint *view, GLdouble *objX, GLdouble *objY,
+                                    GLdouble *objZ);
+GLAPI const GLubyte *GLAPIENTRY gluErrorString(GLenum error);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
