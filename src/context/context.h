@@ -14,7 +14,7 @@
 #include "record/stream.h"
 
 /* glBegin has not been called (GL's "outside glBegin/glEnd"). */
-#define PGL_OUTSIDE_BEGIN_END 0xFFFFu
+#define PGL_NO_PRIMITIVE 0xFFFFu
 
 typedef struct pgl_matrix_stack {
     float (*m)[16];             /* m[0] is the bottom; m[depth - 1] the current matrix */
@@ -31,7 +31,7 @@ struct osmesa_context {
 
     GLenum error;               /* first unread error, GL_NO_ERROR when none */
 
-    /* glBegin/glEnd in progress: mode, or PGL_OUTSIDE_BEGIN_END. */
+    /* glBegin/glEnd in progress: mode, or PGL_NO_PRIMITIVE. */
     GLenum begin_mode;
     pgl_rvertex *begin_vertices;
     size_t begin_count, begin_capacity;
@@ -58,6 +58,9 @@ struct osmesa_context {
 };
 
 typedef struct osmesa_context pgl_context;
+
+/* Sets a zeroed context to GL's initial state (no buffer bound yet). */
+void pgl_context_init(pgl_context *ctx);
 
 /* The calling thread's current context, or NULL. */
 pgl_context *pgl_current_context(void);
@@ -95,7 +98,7 @@ void pgl_frame_finish(pgl_context *ctx);
         return value
 #define PGL_OUTSIDE_BEGIN_END_OR(ctx, value)      \
     do {                                          \
-        if ((ctx)->begin_mode != PGL_OUTSIDE_BEGIN_END) { \
+        if ((ctx)->begin_mode != PGL_NO_PRIMITIVE) { \
             pgl_error((ctx), GL_INVALID_OPERATION); \
             return value;                         \
         }                                         \

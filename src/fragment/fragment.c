@@ -8,13 +8,17 @@
 #include <math.h>
 #include <string.h>
 
+/* Conversions round to nearest with ties to even, in the precision of their argument,
+ * as Mesa's llvmpipe does (measured: a clear or a fragment of 0.5/255 gives 0 and one of
+ * 1.5/255 gives 2). Adding and removing 1.5 * 2^23 rounds a float of magnitude below 2^22
+ * to an integer in the current (nearest-even) rounding mode. */
 uint32_t pgl_frag_depth_to_fixed(double z, uint32_t depth_max)
 {
     if (!(z > 0.0)) /* also NaN */
         return 0;
     if (z >= 1.0)
         return depth_max;
-    return (uint32_t)(z * (double)depth_max + 0.5);
+    return (uint32_t)nearbyint(z * (double)depth_max);
 }
 
 uint8_t pgl_frag_color_to_ubyte(float c)
@@ -23,7 +27,8 @@ uint8_t pgl_frag_color_to_ubyte(float c)
         return 0;
     if (c >= 1.0f)
         return 255;
-    return (uint8_t)(c * 255.0f + 0.5f);
+    float v = c * 255.0f + 0x1.8p23f; /* not folded away: C forbids it without fast-math */
+    return (uint8_t)(v - 0x1.8p23f);
 }
 
 static int depth_passes(uint8_t func, uint32_t incoming, uint32_t stored)
@@ -101,7 +106,7 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     }
 }
 
-void pgl_frag_clear(const pgl_band *band, const pgl_frag_clear *clear)
+void pgl_frag_apply_clear(const pgl_band *band, const pgl_frag_clear *clear)
 {
     int32_t x0 = clear->x0 < 0 ? 0 : clear->x0;
     int32_t x1 = clear->x1 > band->width ? band->width : clear->x1;

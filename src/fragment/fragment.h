@@ -66,6 +66,6 @@ uint8_t pgl_frag_color_to_ubyte(float c);
 void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, const pgl_span *span);
 
 /* Clears the part of the rectangle this band owns. */
-void pgl_frag_clear(const pgl_band *band, const pgl_frag_clear *clear);
+void pgl_frag_apply_clear(const pgl_band *band, const pgl_frag_clear *clear);
 
 #endif

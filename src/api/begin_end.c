@@ -1,0 +1,231 @@
+/* glBegin/glEnd and the current vertex attributes (GL 1.1 sections 2.6 and 2.7).
+ *
+ * glVertex appends a vertex carrying the current colour, normal, texture coordinates and
+ * edge flag to the primitive being specified; glEnd records the whole primitive in the
+ * command stream. Converting the many typed variants happens here, at the API edge:
+ * integer colours and normals map to floats by GL 1.1 table 2.6. */
+#include <GL/gl.h>
+
+#include <limits.h>
+#include <stdlib.h>
+
+#include "context/context.h"
+#include "pgl_visibility.h"
+#include "record/record.h"
+
+static int mode_valid(GLenum mode)
+{
+    return mode <= GL_POLYGON; /* GL_POINTS (0) through GL_POLYGON (9) */
+}
+
+PGL_API void glBegin(GLenum mode)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
+    if (!mode_valid(mode)) {
+        pgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->begin_mode = mode;
+    ctx->begin_count = 0;
+}
+
+PGL_API void glEnd(void)
+{
+    PGL_GET_CONTEXT(ctx);
+    if (ctx->begin_mode == PGL_NO_PRIMITIVE) {
+        pgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    GLenum mode = ctx->begin_mode;
+    ctx->begin_mode = PGL_NO_PRIMITIVE;
+    pgl_record_primitive(ctx, mode, ctx->begin_vertices, ctx->begin_count);
+    ctx->begin_count = 0;
+}
+
+static int grow(pgl_context *ctx)
+{
+    size_t cap = ctx->begin_capacity ? ctx->begin_capacity * 2 : 256;
+    if (cap > SIZE_MAX / sizeof(pgl_rvertex))
+        return -1;
+    pgl_rvertex *v = realloc(ctx->begin_vertices, cap * sizeof *v);
+    if (!v)
+        return -1;
+    ctx->begin_vertices = v;
+    ctx->begin_capacity = cap;
+    return 0;
+}
+
+/* The common path of every glVertex variant. Outside glBegin/glEnd a vertex has no
+ * effect (GL 1.1 leaves it undefined; PGL ignores it). */
+static void vertex4(float x, float y, float z, float w)
+{
+    PGL_GET_CONTEXT(ctx);
+    if (ctx->begin_mode == PGL_NO_PRIMITIVE)
+        return;
+    if (ctx->begin_count == ctx->begin_capacity && grow(ctx) != 0) {
+        pgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    pgl_rvertex *v = &ctx->begin_vertices[ctx->begin_count++];
+    const pgl_current_state *cur = &ctx->gl.current;
+    v->obj[0] = x;
+    v->obj[1] = y;
+    v->obj[2] = z;
+    v->obj[3] = w;
+    for (int i = 0; i < 4; i++) {
+        v->color[i] = cur->color[i];
+        v->texcoord[i] = cur->texcoord[i];
+    }
+    for (int i = 0; i < 3; i++)
+        v->normal[i] = cur->normal[i];
+    v->edge = cur->edge_flag;
+}
+
+/* Table 2.6: unsigned b-bit c -> c / (2^b - 1); signed -> (2c + 1) / (2^b - 1). */
+static float ub_to_float(GLubyte c) { return (float)c / 255.0f; }
+static float us_to_float(GLushort c) { return (float)c / 65535.0f; }
+static float ui_to_float(GLuint c) { return (float)((double)c / 4294967295.0); }
+static float b_to_float(GLbyte c) { return (2.0f * (float)c + 1.0f) / 255.0f; }
+static float s_to_float(GLshort c) { return (2.0f * (float)c + 1.0f) / 65535.0f; }
+static float i_to_float(GLint c) { return (float)((2.0 * (double)c + 1.0) / 4294967295.0); }
+
+static void color4(float r, float g, float b, float a)
+{
+    PGL_GET_CONTEXT(ctx);
+    float *c = ctx->gl.current.color;
+    c[0] = r;
+    c[1] = g;
+    c[2] = b;
+    c[3] = a;
+}
+
+static void normal3(float x, float y, float z)
+{
+    PGL_GET_CONTEXT(ctx);
+    float *n = ctx->gl.current.normal;
+    n[0] = x;
+    n[1] = y;
+    n[2] = z;
+}
+
+static void texcoord4(float s, float t, float r, float q)
+{
+    PGL_GET_CONTEXT(ctx);
+    float *tc = ctx->gl.current.texcoord;
+    tc[0] = s;
+    tc[1] = t;
+    tc[2] = r;
+    tc[3] = q;
+}
+
+/* glVertex{234}{sifd}[v] */
+#define VERTEX_VARIANTS(suffix, type)                                                     \
+    PGL_API void glVertex2##suffix(type x, type y) { vertex4((float)x, (float)y, 0.0f, 1.0f); } \
+    PGL_API void glVertex3##suffix(type x, type y, type z)                                \
+    { vertex4((float)x, (float)y, (float)z, 1.0f); }                                      \
+    PGL_API void glVertex4##suffix(type x, type y, type z, type w)                        \
+    { vertex4((float)x, (float)y, (float)z, (float)w); }                                  \
+    PGL_API void glVertex2##suffix##v(const type *v) { vertex4((float)v[0], (float)v[1], 0.0f, 1.0f); } \
+    PGL_API void glVertex3##suffix##v(const type *v)                                      \
+    { vertex4((float)v[0], (float)v[1], (float)v[2], 1.0f); }                             \
+    PGL_API void glVertex4##suffix##v(const type *v)                                      \
+    { vertex4((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
+VERTEX_VARIANTS(s, GLshort)
+VERTEX_VARIANTS(i, GLint)
+VERTEX_VARIANTS(f, GLfloat)
+VERTEX_VARIANTS(d, GLdouble)
+
+/* glColor{34}{b,s,i,f,d,ub,us,ui}[v]; alpha defaults to 1 for glColor3. */
+#define COLOR_VARIANTS(suffix, type, conv)                                                \
+    PGL_API void glColor3##suffix(type r, type g, type b) { color4(conv(r), conv(g), conv(b), 1.0f); } \
+    PGL_API void glColor4##suffix(type r, type g, type b, type a)                         \
+    { color4(conv(r), conv(g), conv(b), conv(a)); }                                       \
+    PGL_API void glColor3##suffix##v(const type *v) { color4(conv(v[0]), conv(v[1]), conv(v[2]), 1.0f); } \
+    PGL_API void glColor4##suffix##v(const type *v)                                       \
+    { color4(conv(v[0]), conv(v[1]), conv(v[2]), conv(v[3])); }
+#define AS_FLOAT(c) ((float)(c))
+COLOR_VARIANTS(b, GLbyte, b_to_float)
+COLOR_VARIANTS(s, GLshort, s_to_float)
+COLOR_VARIANTS(i, GLint, i_to_float)
+COLOR_VARIANTS(f, GLfloat, AS_FLOAT)
+COLOR_VARIANTS(d, GLdouble, AS_FLOAT)
+COLOR_VARIANTS(ub, GLubyte, ub_to_float)
+COLOR_VARIANTS(us, GLushort, us_to_float)
+COLOR_VARIANTS(ui, GLuint, ui_to_float)
+
+/* glNormal3{b,s,i,f,d}[v]: integer normals are signed, table 2.6. */
+#define NORMAL_VARIANTS(suffix, type, conv)                                               \
+    PGL_API void glNormal3##suffix(type x, type y, type z) { normal3(conv(x), conv(y), conv(z)); } \
+    PGL_API void glNormal3##suffix##v(const type *v) { normal3(conv(v[0]), conv(v[1]), conv(v[2])); }
+NORMAL_VARIANTS(b, GLbyte, b_to_float)
+NORMAL_VARIANTS(s, GLshort, s_to_float)
+NORMAL_VARIANTS(i, GLint, i_to_float)
+NORMAL_VARIANTS(f, GLfloat, AS_FLOAT)
+NORMAL_VARIANTS(d, GLdouble, AS_FLOAT)
+
+/* glTexCoord{1234}{s,i,f,d}[v]: missing t, r default to 0 and q to 1; integers are taken
+ * as they are (texture coordinates are not normalised). */
+#define TEXCOORD_VARIANTS(suffix, type)                                                   \
+    PGL_API void glTexCoord1##suffix(type s) { texcoord4((float)s, 0.0f, 0.0f, 1.0f); }   \
+    PGL_API void glTexCoord2##suffix(type s, type t) { texcoord4((float)s, (float)t, 0.0f, 1.0f); } \
+    PGL_API void glTexCoord3##suffix(type s, type t, type r)                              \
+    { texcoord4((float)s, (float)t, (float)r, 1.0f); }                                    \
+    PGL_API void glTexCoord4##suffix(type s, type t, type r, type q)                      \
+    { texcoord4((float)s, (float)t, (float)r, (float)q); }                                \
+    PGL_API void glTexCoord1##suffix##v(const type *v) { texcoord4((float)v[0], 0.0f, 0.0f, 1.0f); } \
+    PGL_API void glTexCoord2##suffix##v(const type *v) { texcoord4((float)v[0], (float)v[1], 0.0f, 1.0f); } \
+    PGL_API void glTexCoord3##suffix##v(const type *v)                                    \
+    { texcoord4((float)v[0], (float)v[1], (float)v[2], 1.0f); }                           \
+    PGL_API void glTexCoord4##suffix##v(const type *v)                                    \
+    { texcoord4((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
+TEXCOORD_VARIANTS(s, GLshort)
+TEXCOORD_VARIANTS(i, GLint)
+TEXCOORD_VARIANTS(f, GLfloat)
+TEXCOORD_VARIANTS(d, GLdouble)
+
+PGL_API void glEdgeFlag(GLboolean flag)
+{
+    PGL_GET_CONTEXT(ctx);
+    ctx->gl.current.edge_flag = flag ? GL_TRUE : GL_FALSE;
+}
+
+PGL_API void glEdgeFlagv(const GLboolean *flag)
+{
+    glEdgeFlag(*flag);
+}
+
+/* glRect (section 2.8): exactly glBegin(GL_POLYGON) with the four corners in
+ * counter-clockwise order from (x1, y1), z = 0. */
+static void rect(float x1, float y1, float x2, float y2)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
+    glBegin(GL_POLYGON);
+    vertex4(x1, y1, 0.0f, 1.0f);
+    vertex4(x2, y1, 0.0f, 1.0f);
+    vertex4(x2, y2, 0.0f, 1.0f);
+    vertex4(x1, y2, 0.0f, 1.0f);
+    glEnd();
+}
+
+PGL_API void glRects(GLshort x1, GLshort y1, GLshort x2, GLshort y2) { rect(x1, y1, x2, y2); }
+PGL_API void glRecti(GLint x1, GLint y1, GLint x2, GLint y2)
+{
+    rect((float)x1, (float)y1, (float)x2, (float)y2);
+}
+PGL_API void glRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) { rect(x1, y1, x2, y2); }
+PGL_API void glRectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2)
+{
+    rect((float)x1, (float)y1, (float)x2, (float)y2);
+}
+PGL_API void glRectsv(const GLshort *a, const GLshort *b) { rect(a[0], a[1], b[0], b[1]); }
+PGL_API void glRectiv(const GLint *a, const GLint *b)
+{
+    rect((float)a[0], (float)a[1], (float)b[0], (float)b[1]);
+}
+PGL_API void glRectfv(const GLfloat *a, const GLfloat *b) { rect(a[0], a[1], b[0], b[1]); }
+PGL_API void glRectdv(const GLdouble *a, const GLdouble *b)
+{
+    rect((float)a[0], (float)a[1], (float)b[0], (float)b[1]);
+}

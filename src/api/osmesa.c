@@ -1,0 +1,170 @@
+/* The OSMesa entry points: contexts and the application's buffer.
+ *
+ * Behaviour follows Mesa's OSMesa where its documentation or its observed behaviour
+ * defines it: a bad format or size makes creation or binding fail and return
+ * NULL/GL_FALSE; only GL_UNSIGNED_BYTE buffers exist; OSMESA_Y_UP defaults to true (row 0
+ * of the buffer is the bottom of the image). The frame rendered between two frame ends
+ * is written into the buffer at glFinish/glFlush/glReadPixels. */
+#include <GL/osmesa.h>
+
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "comm/comm.h"
+#include "context/context.h"
+#include "frame/frame.h"
+#include "pgl_visibility.h"
+
+static int format_supported(GLenum format)
+{
+    switch (format) {
+    case OSMESA_RGBA: case OSMESA_BGRA: case OSMESA_ARGB: case OSMESA_RGB: case OSMESA_BGR:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+PGL_API OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
+                                             GLint accumBits, OSMesaContext sharelist)
+{
+    (void)sharelist; /* nothing is shared between contexts: PGL has no objects yet */
+    if (!format_supported(format) || depthBits < 0 || stencilBits < 0 || accumBits < 0)
+        return NULL;
+    if (pgl_comm_init() != 0)
+        return NULL;
+    pgl_context *ctx = calloc(1, sizeof *ctx);
+    if (!ctx)
+        return NULL;
+    pgl_context_init(ctx);
+    ctx->format = format;
+    /* Mesa gives 16 bits for requests up to 16 and 24 bits above. */
+    ctx->depth_bits = depthBits == 0 ? 0 : depthBits <= 16 ? 16 : 24;
+    ctx->stencil_bits = 0; /* no stencil test yet: report the truth, not Mesa's 8 */
+    ctx->accum_bits = 0;
+    return ctx;
+}
+
+PGL_API OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext sharelist)
+{
+    /* Mesa's defaults for the short form: 24 depth bits and 8 stencil bits. */
+    return OSMesaCreateContextExt(format, 24, 8, 0, sharelist);
+}
+
+PGL_API void OSMesaDestroyContext(OSMesaContext ctx)
+{
+    if (!ctx)
+        return;
+    if (pgl_current_context() == ctx)
+        pgl_set_current_context(NULL);
+    pgl_frame_release(ctx);
+    pgl_stream_free(&ctx->stream);
+    free(ctx->begin_vertices);
+    free(ctx->depth_export);
+    free(ctx);
+}
+
+PGL_API GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type,
+                                    GLsizei width, GLsizei height)
+{
+    if (!ctx || !buffer || type != GL_UNSIGNED_BYTE || width < 1 || height < 1 ||
+        width > PGL_MAX_VIEWPORT || height > PGL_MAX_VIEWPORT)
+        return GL_FALSE;
+    /* What was drawn for the old buffer goes into the old buffer. */
+    if (ctx->buffer && ctx->stream.commands > 0)
+        pgl_frame_finish(ctx);
+    if (pgl_frame_bind(ctx, width, height) != 0)
+        return GL_FALSE;
+    ctx->buffer = buffer;
+    ctx->width = width;
+    ctx->height = height;
+    if (!ctx->bound_once) {
+        /* GL: the viewport and scissor box start as the window's size when the context
+         * is first bound to one. */
+        ctx->gl.viewport.width = ctx->gl.scissor.width = width;
+        ctx->gl.viewport.height = ctx->gl.scissor.height = height;
+        ctx->bound_once = 1;
+        pgl_draw_state_changed(ctx);
+    }
+    pgl_set_current_context(ctx);
+    return GL_TRUE;
+}
+
+PGL_API OSMesaContext OSMesaGetCurrentContext(void)
+{
+    return pgl_current_context();
+}
+
+PGL_API void OSMesaPixelStore(GLint pname, GLint value)
+{
+    pgl_context *ctx = pgl_current_context();
+    if (!ctx)
+        return;
+    switch (pname) {
+    case OSMESA_ROW_LENGTH:
+        if (value >= 0)
+            ctx->user_row_length = value;
+        break;
+    case OSMESA_Y_UP:
+        ctx->y_up = value ? GL_TRUE : GL_FALSE;
+        break;
+    default:
+        break;
+    }
+}
+
+PGL_API void OSMesaGetIntegerv(GLint pname, GLint *value)
+{
+    pgl_context *ctx = pgl_current_context();
+    if (!ctx || !value)
+        return;
+    switch (pname) {
+    case OSMESA_WIDTH: *value = ctx->width; break;
+    case OSMESA_HEIGHT: *value = ctx->height; break;
+    case OSMESA_FORMAT: *value = (GLint)ctx->format; break;
+    case OSMESA_TYPE: *value = GL_UNSIGNED_BYTE; break;
+    case OSMESA_ROW_LENGTH: *value = ctx->user_row_length; break;
+    case OSMESA_Y_UP: *value = ctx->y_up; break;
+    case OSMESA_MAX_WIDTH: *value = PGL_MAX_VIEWPORT; break;
+    case OSMESA_MAX_HEIGHT: *value = PGL_MAX_VIEWPORT; break;
+    default: break;
+    }
+}
+
+PGL_API GLboolean OSMesaGetDepthBuffer(OSMesaContext ctx, GLint *width, GLint *height,
+                                       GLint *bytesPerValue, void **buffer)
+{
+    if (!ctx || !ctx->buffer || ctx->depth_bits == 0) {
+        if (width) *width = 0;
+        if (height) *height = 0;
+        if (bytesPerValue) *bytesPerValue = 0;
+        if (buffer) *buffer = NULL;
+        return GL_FALSE;
+    }
+    void *depth = pgl_frame_export_depth(ctx);
+    if (!depth)
+        return GL_FALSE;
+    if (width) *width = ctx->width;
+    if (height) *height = ctx->height;
+    if (bytesPerValue) *bytesPerValue = ctx->depth_bits <= 16 ? 2 : 4;
+    if (buffer) *buffer = depth;
+    return GL_TRUE;
+}
+
+PGL_API GLboolean OSMesaGetColorBuffer(OSMesaContext ctx, GLint *width, GLint *height,
+                                       GLint *format, void **buffer)
+{
+    if (!ctx || !ctx->buffer) {
+        if (width) *width = 0;
+        if (height) *height = 0;
+        if (format) *format = 0;
+        if (buffer) *buffer = NULL;
+        return GL_FALSE;
+    }
+    if (width) *width = ctx->width;
+    if (height) *height = ctx->height;
+    if (format) *format = (GLint)ctx->format;
+    if (buffer) *buffer = ctx->buffer;
+    return GL_TRUE;
+}

@@ -1,0 +1,90 @@
+/* Context bookkeeping: the current context, error recording, initial state.
+ *
+ * The current context is per thread, as OSMesa's is. */
+#include "context/context.h"
+
+#include <string.h>
+
+static _Thread_local pgl_context *current_context;
+
+pgl_context *pgl_current_context(void)
+{
+    return current_context;
+}
+
+void pgl_set_current_context(pgl_context *ctx)
+{
+    current_context = ctx;
+}
+
+void pgl_error(pgl_context *ctx, GLenum error)
+{
+    if (ctx->error == GL_NO_ERROR)
+        ctx->error = error;
+}
+
+pgl_matrix_stack *pgl_current_stack(pgl_context *ctx)
+{
+    switch (ctx->gl.transform.matrix_mode) {
+    case GL_PROJECTION: return &ctx->projection;
+    case GL_TEXTURE: return &ctx->texture;
+    default: return &ctx->modelview;
+    }
+}
+
+static void identity(float m[16])
+{
+    memset(m, 0, 16 * sizeof *m);
+    m[0] = m[5] = m[10] = m[15] = 1.0f;
+}
+
+/* Initial values from the state tables of GL 1.1 chapter 6. */
+void pgl_state_init(pgl_gl_state *s, int width, int height)
+{
+    memset(s, 0, sizeof *s);
+    s->current.color[0] = s->current.color[1] = s->current.color[2] = s->current.color[3] = 1.0f;
+    s->current.normal[2] = 1.0f;
+    s->current.texcoord[3] = 1.0f;
+    s->current.edge_flag = GL_TRUE;
+    s->viewport.width = width;
+    s->viewport.height = height;
+    s->viewport.far_val = 1.0;
+    s->transform.matrix_mode = GL_MODELVIEW;
+    s->point.size = 1.0f;
+    s->line.width = 1.0f;
+    s->polygon.cull_face = GL_BACK;
+    s->polygon.front_face = GL_CCW;
+    s->polygon.mode_front = s->polygon.mode_back = GL_FILL;
+    s->shading.shade_model = GL_SMOOTH;
+    s->scissor.width = width;
+    s->scissor.height = height;
+    s->depth.func = GL_LESS;
+    s->depth.mask = GL_TRUE;
+    s->depth.clear = 1.0;
+    s->color.mask[0] = s->color.mask[1] = s->color.mask[2] = s->color.mask[3] = GL_TRUE;
+    s->color.dither = GL_TRUE;
+    s->hint.perspective_correction = s->hint.point_smooth = s->hint.line_smooth =
+        s->hint.polygon_smooth = s->hint.fog = GL_DONT_CARE;
+}
+
+static void stack_init(pgl_matrix_stack *stack, float (*store)[16], int max_depth)
+{
+    stack->m = store;
+    stack->depth = 1;
+    stack->max_depth = max_depth;
+    identity(store[0]);
+}
+
+void pgl_context_init(pgl_context *ctx)
+{
+    pgl_state_init(&ctx->gl, 0, 0);
+    stack_init(&ctx->modelview, ctx->modelview_store, PGL_MAX_MODELVIEW_DEPTH);
+    stack_init(&ctx->projection, ctx->projection_store, PGL_MAX_PROJECTION_DEPTH);
+    stack_init(&ctx->texture, ctx->texture_store, PGL_MAX_TEXTURE_DEPTH);
+    ctx->pack.alignment = ctx->unpack.alignment = 4;
+    ctx->error = GL_NO_ERROR;
+    ctx->begin_mode = PGL_NO_PRIMITIVE;
+    pgl_stream_init(&ctx->stream);
+    ctx->draw_state_dirty = 1;
+    ctx->y_up = GL_TRUE;
+}

@@ -1,0 +1,22 @@
+/* The frame: from the recorded command stream to pixels in the application's buffer.
+ *
+ * At the frame's end every command is replayed through geometry, rasterization and
+ * fragments (DESIGN.md stages 3-6), then the image is assembled into the application's
+ * buffer (stage 7). This is the only layer that knows how rows are divided among ranks. */
+#ifndef PGL_FRAME_H
+#define PGL_FRAME_H
+
+#include "context/context.h"
+
+/* (Re)allocates this rank's rows of a width x height framebuffer. Keeps the contents
+ * when the size is unchanged. Returns 0 on success. */
+int pgl_frame_bind(pgl_context *ctx, int width, int height);
+
+/* Frees the framebuffer share. */
+void pgl_frame_release(pgl_context *ctx);
+
+/* Ends the frame and returns the whole depth buffer in OSMesa's layout (2 bytes per
+ * value for 16 bits, 4 otherwise, row 0 at the bottom), or NULL. */
+void *pgl_frame_export_depth(pgl_context *ctx);
+
+#endif

@@ -1,0 +1,38 @@
+/* The geometry stage: recorded primitives to window-space points, lines and triangles
+ * handed to the rasterizer (DESIGN.md stage 3, object parallelism).
+ *
+ * Pure: it reads a draw state and recorded vertices, and emits spans through a sink. Per
+ * primitive it transforms vertices to clip space, decomposes the GL primitive into
+ * triangles / segments / points in the order Mesa's draw module uses (so that
+ * interpolation and provoking vertices agree with Mesa), clips in homogeneous space,
+ * maps to the viewport, culls, applies the polygon mode, and rasterizes. */
+#ifndef PGL_GEOMETRY_H
+#define PGL_GEOMETRY_H
+
+#include "geometry/clip.h"
+#include "raster/raster.h"
+#include "record/stream.h"
+
+/* What one draw state means for the geometry stage, derived once per state change. */
+typedef struct pgl_geometry_setup {
+    const pgl_draw_state *state;
+    float mvp[16];              /* projection * modelview */
+    int need_eye;               /* user clip planes need eye coordinates */
+    float vp_scale[3], vp_offset[3]; /* viewport mapping of normalized device coordinates */
+    pgl_clip_config clip;
+    pgl_raster_params raster;   /* clip rectangle, sizes, flags; seq set per primitive */
+    int flat;                   /* GL_FLAT */
+    int cull_front, cull_back;  /* which facings are discarded */
+} pgl_geometry_setup;
+
+/* Derives the setup for drawing with state into a width x height framebuffer. */
+void pgl_geometry_setup_init(pgl_geometry_setup *setup, const pgl_draw_state *state,
+                             int width, int height, uint16_t state_index);
+
+/* Draws one recorded primitive. seq counts primitives: each triangle, segment or point
+ * takes the next value, so that span order follows GL's primitive order. */
+void pgl_geometry_primitive(const pgl_geometry_setup *setup, GLenum mode,
+                            const pgl_rvertex *vertices, uint32_t count, uint32_t *seq,
+                            pgl_span_sink sink, void *user);
+
+#endif

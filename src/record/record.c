@@ -1,0 +1,80 @@
+/* Capturing draw state and appending commands (see record.h, stream.h). */
+#include "record/record.h"
+
+#include <string.h>
+
+static void capture(const pgl_context *ctx, pgl_draw_state *d)
+{
+    const pgl_gl_state *gl = &ctx->gl;
+    memcpy(d->modelview, ctx->modelview.m[ctx->modelview.depth - 1], sizeof d->modelview);
+    memcpy(d->projection, ctx->projection.m[ctx->projection.depth - 1], sizeof d->projection);
+    d->viewport = gl->viewport;
+    for (int i = 0; i < PGL_MAX_CLIP_PLANES; i++)
+        for (int k = 0; k < 4; k++)
+            d->clip_plane[i][k] = (float)gl->transform.clip_plane[i][k];
+    d->clip_enabled = gl->transform.clip_enabled;
+    d->point = gl->point;
+    d->line = gl->line;
+    d->polygon = gl->polygon;
+    d->shading = gl->shading;
+    d->scissor = gl->scissor;
+    d->depth = gl->depth;
+    memcpy(d->color_mask, gl->color.mask, sizeof d->color_mask);
+    d->perspective_hint = gl->hint.perspective_correction;
+}
+
+static void out_of_memory(pgl_context *ctx)
+{
+    ctx->stream.out_of_memory = 1;
+    pgl_error(ctx, GL_OUT_OF_MEMORY);
+}
+
+int pgl_record_draw_state(pgl_context *ctx)
+{
+    if (!ctx->draw_state_dirty)
+        return 0;
+    pgl_cmd_state *cmd = pgl_stream_alloc(&ctx->stream, sizeof *cmd);
+    if (!cmd) {
+        out_of_memory(ctx);
+        return -1;
+    }
+    capture(ctx, &cmd->state);
+    pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_STATE);
+    ctx->draw_state_dirty = 0;
+    return 0;
+}
+
+void pgl_record_primitive(pgl_context *ctx, GLenum mode, const pgl_rvertex *vertices,
+                          size_t count)
+{
+    if (count == 0 || count > UINT32_MAX)
+        return;
+    if (pgl_record_draw_state(ctx) != 0)
+        return;
+    pgl_cmd_primitive *cmd = pgl_stream_alloc(&ctx->stream, sizeof *cmd);
+    pgl_rvertex *copy = cmd ? pgl_stream_alloc(&ctx->stream, count * sizeof *copy) : NULL;
+    if (!copy) {
+        out_of_memory(ctx);
+        return;
+    }
+    memcpy(copy, vertices, count * sizeof *copy);
+    cmd->mode = mode;
+    cmd->count = (uint32_t)count;
+    cmd->vertices = copy;
+    pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_PRIMITIVE);
+}
+
+void pgl_record_clear(pgl_context *ctx, GLbitfield mask)
+{
+    if (pgl_record_draw_state(ctx) != 0)
+        return;
+    pgl_cmd_clear *cmd = pgl_stream_alloc(&ctx->stream, sizeof *cmd);
+    if (!cmd) {
+        out_of_memory(ctx);
+        return;
+    }
+    cmd->mask = mask;
+    memcpy(cmd->color, ctx->gl.color.clear, sizeof cmd->color);
+    cmd->depth = ctx->gl.depth.clear;
+    pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_CLEAR);
+}

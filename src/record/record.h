@@ -1,0 +1,18 @@
+/* Recording: turning GL calls into commands of the context's stream. */
+#ifndef PGL_RECORD_H
+#define PGL_RECORD_H
+
+#include "context/context.h"
+
+/* Appends a PGL_CMD_STATE when draw state changed since the last one. Returns 0, or -1
+ * when out of memory (GL_OUT_OF_MEMORY recorded, the command is dropped). */
+int pgl_record_draw_state(pgl_context *ctx);
+
+/* Appends a primitive made of count vertices. */
+void pgl_record_primitive(pgl_context *ctx, GLenum mode, const pgl_rvertex *vertices,
+                          size_t count);
+
+/* Appends a glClear. */
+void pgl_record_clear(pgl_context *ctx, GLbitfield mask);
+
+#endif
