@@ -10,6 +10,11 @@
 # default, every pixel identical; a scene that loosens it cites in a comment the GL 1.1
 # rule that gives implementations the freedom.
 #
+# The PGL-side programs are not part of 'all': a GL 1.1 call that PGL does not declare yet
+# would otherwise break everyone's build. The test fixture conformance.build_candidates
+# builds them (keep-going) before the first scene runs, and a scene whose program did
+# not build fails on its own, pointing at the build log.
+#
 # Running the PGL side under MPI, at test time:
 #   PGL_SCENE_LAUNCH="mpirun --oversubscribe --allow-run-as-root -np N" \
 #   PGL_SCENE_RANKS="1 2 3 4" ctest -L scene
@@ -49,6 +54,9 @@ else()
   message(STATUS "scenes: PGL side not built (PGL_SCENES_AGAINST_PGL=${PGL_SCENES_AGAINST_PGL}, headers and target ready=${_pgl_ready}); Mesa side only")
 endif()
 
+# Where the fixture that builds the PGL side leaves its compiler output.
+set(PGL_CANDIDATE_BUILD_LOG ${PROJECT_BINARY_DIR}/conformance/candidates-build.log CACHE INTERNAL "")
+
 # The PNG writer uses no GL header, so one copy serves both sides.
 add_library(scene_png STATIC scene_png.c)
 target_link_libraries(scene_png PUBLIC PNG::PNG)
@@ -76,10 +84,13 @@ function(pgl_add_scene name)
     add_executable(scene_${stem}_mesa ${S_SOURCE})
     target_link_libraries(scene_${stem}_mesa PRIVATE scene_png)
     pgl_scene_link(scene_${stem}_mesa mesa)
+    set_property(GLOBAL APPEND PROPERTY PGL_CONFORMANCE_REFERENCES scene_${stem}_mesa)
     if(PGL_SCENE_CANDIDATE)
-      add_executable(scene_${stem}_cand ${S_SOURCE})
+      # Built by the test fixture, not by 'all' (see tools/CMakeLists.txt).
+      add_executable(scene_${stem}_cand EXCLUDE_FROM_ALL ${S_SOURCE})
       target_link_libraries(scene_${stem}_cand PRIVATE scene_png)
       pgl_scene_link(scene_${stem}_cand ${PGL_SCENE_CANDIDATE})
+      set_property(GLOBAL APPEND PROPERTY PGL_CONFORMANCE_CANDIDATES scene_${stem}_cand)
     endif()
   endif()
   set(cand "")
@@ -93,10 +104,13 @@ function(pgl_add_scene name)
   add_test(NAME scene.${name}
     COMMAND ${CMAKE_COMMAND} -DNAME=${name} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/${name}
             -DREF_EXE=$<TARGET_FILE:scene_${stem}_mesa> -DCAND_EXE=${cand}
-            -DIMGCMP=$<TARGET_FILE:imgcmp> "-DSCENE_ARGS=${args}" "-DCOMPARE=${compare}"
+            -DIMGCMP=$<TARGET_FILE:imgcmp> -DBUILD_LOG=${PGL_CANDIDATE_BUILD_LOG} "-DSCENE_ARGS=${args}" "-DCOMPARE=${compare}"
             "-DLAUNCH=${PGL_SCENE_LAUNCH}" "-DRANKS=${ranks}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_scene.cmake)
   set_tests_properties(scene.${name} PROPERTIES LABELS scene TIMEOUT 300)
+  if(PGL_SCENE_CANDIDATE)
+    set_tests_properties(scene.${name} PROPERTIES FIXTURES_REQUIRED pgl_candidates)
+  endif()
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)

@@ -41,6 +41,10 @@ if(NOT CAND_EXE)
   return()
 endif()
 
+if(NOT EXISTS ${CAND_EXE})
+  message(FATAL_ERROR "${NAME}: the PGL-side program did not build; see ${BUILD_LOG}")
+endif()
+
 set(first "")
 foreach(n ${RANKS})
   if(LAUNCH STREQUAL "")

@@ -1,3 +1,24 @@
 # The list of image scenes. Thresholds are strict unless a comment cites the GL 1.1
 # rule that lets two conforming implementations differ.
 pgl_add_scene(primitives)
+pgl_add_scene(shading_flat SOURCE shading.c ARGS flat)
+# Smooth colours: GL 1.1 section 3.5.1 (and 3.4.1 for lines) defines the interpolated
+# value, but section 2.1.1 asks floating-point arithmetic only to be accurate to "about
+# 1 part in 10^5" and section 2.13.9 leaves open how the result is rounded to the
+# framebuffer's fixed point: colour channels may differ by a little. Coverage may not,
+# so every pixel must still be within +-2.
+set(SMOOTH_COLOURS --min-identical 0 --tolerance 2 --min-within 100)
+pgl_add_scene(shading_smooth SOURCE shading.c ARGS smooth COMPARE ${SMOOTH_COLOURS})
+pgl_add_scene(quad_split COMPARE ${SMOOTH_COLOURS})
+pgl_add_scene(points_lines)
+pgl_add_scene(polygon_mode)
+pgl_add_scene(culling)
+pgl_add_scene(scissor_clear)
+pgl_add_scene(depth_funcs)
+pgl_add_scene(color_mask)
+pgl_add_scene(matrix_stack SOURCE transforms.c ARGS stack)
+pgl_add_scene(perspective SOURCE transforms.c ARGS perspective)
+pgl_add_scene(ortho SOURCE transforms.c ARGS ortho)
+pgl_add_scene(viewport_depthrange SOURCE viewport_clip.c ARGS viewport)
+pgl_add_scene(clip_planes SOURCE viewport_clip.c ARGS planes)
+pgl_add_scene(clip_near SOURCE viewport_clip.c ARGS near)
