@@ -1,14 +1,13 @@
 /* The geometry stage (see geometry.h).
  *
- * Decomposition follows Mesa's draw module with the GL-default "last vertex" provoking
- * convention, because the vertex order inside a triangle decides which float rounding
- * the plane equations see:
+ * Decomposition follows what Mesa does (measured against its images: the split of a
+ * quad decides how colour is interpolated across it):
  *   strip triangle i: (i, i+1, i+2), odd i: (i+1, i, i+2)
- *   fan triangle i:   (0, i+1, i+2)
- *   quad (a,b,c,d):   (a, b, d), (b, c, d)         quad strip: quad (i+2, i, i+1, i+3)
- *   polygon:          (i+1, i+2, 0) for i = 0.., so that vertex 0 provokes
- * Provoking vertices (GL 1.1 table 2.7): the last vertex of each triangle, segment or
- * quad, except the first vertex of a polygon, which the order above makes last too.
+ *   fan triangle i:   (0, i+1, i+2)           polygon: the same fan
+ *   quad (a,b,c,d):   (a, b, c), (a, c, d)     quad strip: quad (i, i+1, i+3, i+2)
+ * Provoking vertices for flat shading (GL 1.1 table 2.7) are taken from the GL
+ * primitive, not from the triangles: the last vertex of a triangle, segment or quad,
+ * the first of a polygon.
  *
  * Clipping: x and y against a guard band (the rasterizer cuts to the window exactly, so
  * triangles that only cross the window's sides keep their original vertices, as in
@@ -310,10 +309,10 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         for (uint32_t i = 0; i + 3 < count; i += 4) {
             for (int k = 0; k < 4; k++)
                 transform(g, &rv[i + k], &v[k]);
-            /* (a, b, d) keeps edges a-b and d-a of the quad; (b, c, d) keeps b-c, c-d. */
+            /* (a, b, c) keeps edges a-b and b-c of the quad; (a, c, d) keeps c-d, d-a. */
             begin_primitive(&d, &v[3]);
-            draw_triangle(&d, &v[0], &v[1], &v[3], EDGE0 | EDGE2, 1);
-            draw_triangle(&d, &v[1], &v[2], &v[3], EDGE0 | EDGE1, 1);
+            draw_triangle(&d, &v[0], &v[1], &v[2], EDGE0 | EDGE1, 1);
+            draw_triangle(&d, &v[0], &v[2], &v[3], EDGE1 | EDGE2, 1);
         }
         break;
     case GL_QUAD_STRIP:
@@ -324,11 +323,11 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         for (uint32_t i = 0; i + 3 < count; i += 2) {
             transform(g, &rv[i + 2], &v[2]);
             transform(g, &rv[i + 3], &v[3]);
-            /* Quad (i+2, i, i+1, i+3): triangles (i+2, i, i+3) and (i, i+1, i+3); the
-             * diagonal i -> i+3 is the only inner edge. */
+            /* Quad (i, i+1, i+3, i+2) in boundary order, split like a separate quad:
+             * (i, i+1, i+3) and (i, i+3, i+2); the diagonal i -> i+3 is inner. */
             begin_primitive(&d, &v[3]);
-            draw_triangle(&d, &v[2], &v[0], &v[3], EDGE0 | EDGE2, 0);
             draw_triangle(&d, &v[0], &v[1], &v[3], EDGE0 | EDGE1, 0);
+            draw_triangle(&d, &v[0], &v[3], &v[2], EDGE1 | EDGE2, 0);
             v[0] = v[2];
             v[1] = v[3];
         }
@@ -341,15 +340,15 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         begin_primitive(&d, &first);
         for (uint32_t i = 0; i + 2 < count; i++) {
             transform(g, &rv[i + 2], &v[2]);
-            /* Triangle (i+1, i+2, 0): edge i+1 -> i+2 is always the polygon's, the
-             * closing edge i+2 -> 0 only in the last triangle, 0 -> 1 only in the first.
-             * Each edge's flag is that of the vertex it starts from, as GL says. */
-            unsigned edges = EDGE0;
-            if (i + 3 == count)
-                edges |= EDGE1;
+            /* Fan triangle (0, i+1, i+2): edge i+1 -> i+2 is always the polygon's, 0 -> 1
+             * only in the first triangle, the closing i+2 -> 0 only in the last. Each
+             * edge's flag is that of the vertex it starts from, as GL says. */
+            unsigned edges = EDGE1;
             if (i == 0)
+                edges |= EDGE0;
+            if (i + 3 == count)
                 edges |= EDGE2;
-            draw_triangle(&d, &v[1], &v[2], &first, edges, 1);
+            draw_triangle(&d, &first, &v[1], &v[2], edges, 1);
             v[1] = v[2];
         }
         break;
