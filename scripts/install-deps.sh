@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs what building and testing PGL needs on Debian 12, as root, when it is missing.
+set -euo pipefail
+packages=(build-essential cmake pkg-config libopenmpi-dev openmpi-bin libpng-dev
+          libosmesa6-dev libglu1-mesa-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
