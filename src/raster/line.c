@@ -1,0 +1,223 @@
+/* Non-antialiased lines, as llvmpipe draws them for GL.
+ *
+ * llvmpipe turns every line into a parallelogram and fills it with the triangle
+ * machinery: for an x-major line the parallelogram spans width pixels vertically around
+ * the segment (y-major: horizontally), with the integer-rounded width, and its two ends
+ * are moved to pixel boundaries so that the GL 1.1 "diamond exit" rule decides whether
+ * the first and last pixels are drawn. We compute the same four corners and hand them to
+ * the exact fill in fill.c, so width 1 and wide lines share one path.
+ *
+ * llvmpipe does this in its own window space, whose y axis points down (the GL
+ * framebuffer is flipped for it), and the diamond tests look at floor() and the signs of
+ * coordinates there; the results differ from a y-up evaluation exactly when a coordinate
+ * is integral. So the end-point decisions below run on (x, -y) and the corners are mapped
+ * back to y-up lattice coordinates afterwards (y_lattice = -y_flipped_lattice - 256).
+ *
+ * Attributes vary along the major axis only (GL's "wide line" formula): for x-major
+ * lines a(x) = a0 + (x - x0) (a1 - a0) / (x1 - x0), independent of y. */
+#include "raster/raster.h"
+
+#include <math.h>
+
+#include "raster/fill.h"
+
+static inline int sgn(float v)
+{
+    return v >= 0.0f;
+}
+
+static inline float fracf(float v)
+{
+    return v - floorf(v);
+}
+
+/* llvmpipe snaps with util_iround (half away from zero). x is the same in both spaces;
+ * llvmpipe's y is H - y, positive on screen, where that means half up: in our flipped
+ * space (-y, off by the integer H) that is still half up. */
+static inline int64_t snap_x(float v)
+{
+    return pgl_raster_iround(v * (float)PGL_FIX_ONE);
+}
+
+static inline int64_t snap_y(float v)
+{
+    return (int64_t)floorf(v * (float)PGL_FIX_ONE + 0.5f);
+}
+
+void pgl_raster_line(const pgl_raster_params *params, const pgl_wvertex *v0,
+                     const pgl_wvertex *v1, pgl_span_sink sink, void *user)
+{
+    /* Flipped-space end points: a = first vertex, b = second. */
+    float ax = v0->x, ay = -v0->y;
+    float bx = v1->x, by = -v1->y;
+    float dx = ax - bx, dy = ay - by;
+    if (dx == 0.0f && dy == 0.0f)
+        return;
+
+    float width = params->line_width > 1.0f ? params->line_width : 1.0f;
+    int64_t iw = pgl_raster_iround(width);
+    if (iw < 1)
+        iw = 1;
+    int64_t half = iw * PGL_FIX_ONE / 2;
+
+    float adx = ax - floorf(ax) - 0.5f, ady = ay - floorf(ay) - 0.5f;
+    float bdx = bx - floorf(bx) - 0.5f, bdy = by - floorf(by) - 0.5f;
+    float xo = 0.0f, yo = 0.0f, xo_end = 0.0f, yo_end = 0.0f;
+    int draw_start, draw_end, will_start, will_end;
+    float sx, sy, ex, ey;   /* corners' anchor points after the swap */
+    int64_t X[4], Y[4];
+
+    if (fabsf(dx) >= fabsf(dy)) {
+        float dydx = dy / dx;
+        if (bdy == -0.5f && dy < 0.0f)
+            bdy = 0.5f;
+        /* Does the segment leave the diamond of the first pixel? */
+        if (fabsf(adx) + fabsf(ady) < 0.5f)
+            draw_start = 1;
+        else if (sgn(adx) == sgn(-dx))
+            draw_start = 0;
+        else if (sgn(-ady) != sgn(dy))
+            draw_start = 1;
+        else {
+            float t = fracf(ay) + adx * dydx;
+            draw_start = t < 1.0f && t > 0.0f;
+        }
+        /* Does it leave the diamond of the last pixel (which then is not drawn)? */
+        if (fabsf(bdx) + fabsf(bdy) < 0.5f)
+            draw_end = 0;
+        else if (sgn(bdx) != sgn(-dx))
+            draw_end = 0;
+        else if (sgn(-bdy) == sgn(dy))
+            draw_end = 1;
+        else {
+            float t = fracf(by) + bdx * dydx;
+            draw_end = t < 1.0f && t > 0.0f;
+        }
+        /* Would the parallelogram, left as it is, already include the end pixels? These
+         * are Mesa 22's tests (later versions changed them; the comparison test pins
+         * the ones the reference OSMesa uses). */
+        will_start = sgn(-adx) != sgn(dx);
+        will_end = sgn(bdx) == sgn(-dx) || bdx == 0.0f;
+        if (dx < 0.0f) {
+            /* a lies left of b: llvmpipe anchors the corners at the right-hand end
+             * first; the end offsets follow their own end point. */
+            sx = bx; sy = by; ex = ax; ey = ay;
+            if (will_start != draw_start) {
+                xo_end = -adx - 0.5f;
+                yo_end = xo_end * dydx;
+            }
+            if (will_end != draw_end) {
+                xo = -bdx - 0.5f;
+                yo = xo * dydx;
+            }
+        } else {
+            sx = ax; sy = ay; ex = bx; ey = by;
+            if (will_start != draw_start) {
+                xo = -adx + 0.5f;
+                yo = xo * dydx;
+            }
+            if (will_end != draw_end) {
+                xo_end = -bdx + 0.5f;
+                yo_end = xo_end * dydx;
+            }
+        }
+        X[0] = X[3] = snap_x(sx + xo - 0.5f);
+        X[1] = X[2] = snap_x(ex + xo_end - 0.5f);
+        int64_t ys = snap_y(sy + yo - 0.5f), ye = snap_y(ey + yo_end - 0.5f);
+        Y[0] = ys - half;
+        Y[1] = ye - half;
+        Y[2] = ye + half;
+        Y[3] = ys + half;
+    } else {
+        float dxdy = dx / dy;
+        if (bdx == -0.5f && dx < 0.0f)
+            bdx = 0.5f;
+        if (fabsf(adx) + fabsf(ady) < 0.5f)
+            draw_start = 1;
+        else if (sgn(-ady) == sgn(dy))
+            draw_start = 0;
+        else if (sgn(adx) != sgn(-dx))
+            draw_start = 1;
+        else {
+            float t = fracf(ax) + ady * dxdy;
+            draw_start = t < 1.0f && t > 0.0f;
+        }
+        if (fabsf(bdx) + fabsf(bdy) < 0.5f)
+            draw_end = 0;
+        else if (sgn(-bdy) != sgn(dy))
+            draw_end = 0;
+        else if (sgn(bdx) == sgn(-dx))
+            draw_end = 1;
+        else {
+            float t = fracf(bx) + bdy * dxdy;
+            draw_end = t < 1.0f && t >= 0.0f;
+        }
+        will_start = sgn(ady) == sgn(dy);
+        will_end = sgn(-bdy) == sgn(dy) || bdy == 0.0f;
+        if (dy > 0.0f) {
+            sx = bx; sy = by; ex = ax; ey = ay;
+            if (will_start != draw_start) {
+                yo_end = -ady + 0.5f;
+                xo_end = yo_end * dxdy;
+            }
+            if (will_end != draw_end) {
+                yo = -bdy + 0.5f;
+                xo = yo * dxdy;
+            }
+        } else {
+            sx = ax; sy = ay; ex = bx; ey = by;
+            if (will_start != draw_start) {
+                yo = -ady - 0.5f;
+                xo = yo * dxdy;
+            }
+            if (will_end != draw_end) {
+                yo_end = -bdy - 0.5f;
+                xo_end = yo_end * dxdy;
+            }
+        }
+        int64_t xs = snap_x(sx + xo - 0.5f), xe = snap_x(ex + xo_end - 0.5f);
+        X[0] = xs - half;
+        X[1] = xe - half;
+        X[2] = xe + half;
+        X[3] = xs + half;
+        Y[0] = Y[3] = snap_y(sy + yo - 0.5f);
+        Y[1] = Y[2] = snap_y(ey + yo_end - 0.5f);
+    }
+    /* Back to y-up lattice coordinates: flipped lattice y = -y_up - 256. */
+    for (int i = 0; i < 4; i++)
+        Y[i] = -Y[i] - PGL_FIX_ONE;
+
+    /* Attributes along the major axis, in y-up window space. */
+    pgl_raster_planes pl;
+    pl.ox = v0->x;
+    pl.oy = v0->y;
+    float gx = 0.0f, gy = 0.0f;   /* d(param)/dx, d(param)/dy of a 0..1 parameter */
+    if (fabsf(dx) >= fabsf(dy))
+        gx = 1.0f / (v1->x - v0->x);
+    else
+        gy = 1.0f / (v1->y - v0->y);
+    pl.z0 = v0->z;
+    pl.zx = (v1->z - v0->z) * gx;
+    pl.zy = (v1->z - v0->z) * gy;
+    pl.q0 = 1.0f;
+    pl.qx = pl.qy = 0.0f;
+    if (params->flags & PGL_SPAN_PERSPECTIVE) {
+        pl.q0 = v0->inv_w;
+        pl.qx = (v1->inv_w - v0->inv_w) * gx;
+        pl.qy = (v1->inv_w - v0->inv_w) * gy;
+        for (int i = 0; i < 4; i++) {
+            float c0 = v0->c[i] * v0->inv_w, c1 = v1->c[i] * v1->inv_w;
+            pl.c0[i] = c0;
+            pl.cx[i] = (c1 - c0) * gx;
+            pl.cy[i] = (c1 - c0) * gy;
+        }
+    } else {
+        for (int i = 0; i < 4; i++) {
+            pl.c0[i] = v0->c[i];
+            pl.cx[i] = (v1->c[i] - v0->c[i]) * gx;
+            pl.cy[i] = (v1->c[i] - v0->c[i]) * gy;
+        }
+    }
+
+    pgl_raster_fill(params, X, Y, 4, &pl, sink, user);
+}
