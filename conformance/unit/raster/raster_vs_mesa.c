@@ -41,7 +41,7 @@ typedef struct prim {
 
 static prim prims[MAXP];
 static int nprims;
-static int flat_mode;
+static int flat_mode, persp_mode;
 static unsigned char mesa_buf[W * H * 4], pgl_buf[W * H * 4];
 static int verbose, dump;
 
@@ -127,7 +127,10 @@ static void draw_mesa(void)
         glBegin(p->kind == TRI ? GL_TRIANGLES : p->kind == LINE ? GL_LINES : GL_POINTS);
         for (int k = 0; k < nv; k++) {
             glColor4fv(p->v[k].c);
-            glVertex3f(p->v[k].x, p->v[k].y, 0.0f);
+            /* (x w, y w, 0, w) lands on the same window position; with w a power of two
+             * the mapping stays exact, and colour becomes perspective-correct. */
+            float w = 1.0f / p->v[k].inv_w;
+            glVertex4f(p->v[k].x * w, p->v[k].y * w, 0.0f, w);
         }
         glEnd();
     }
@@ -170,7 +173,7 @@ static void draw_pgl(void)
     par.clip_y0 = 0;
     par.clip_x1 = W;
     par.clip_y1 = H;
-    par.flags = flat_mode ? PGL_SPAN_FLAT : 0;
+    par.flags = flat_mode ? PGL_SPAN_FLAT : persp_mode ? PGL_SPAN_PERSPECTIVE : 0;
     for (int i = 0; i < nprims; i++) {
         const prim *p = &prims[i];
         par.seq = (uint32_t)i;
@@ -451,6 +454,27 @@ static void line_cases(void)
     run("line connected");
 }
 
+/* Random 1/w per vertex, powers of two from 1/8 to 8. */
+static void perspective_cases(void)
+{
+    char name[64];
+    persp_mode = 1;
+    for (int r = 0; r < 10; r++) {
+        for (int i = 0; i < 12; i++)
+            tri(frand(0, 64, 1024), frand(0, 64, 1024), frand(0, 64, 1024),
+                frand(0, 64, 1024), frand(0, 64, 1024), frand(0, 64, 1024));
+        for (int i = 0; i < 12; i++)
+            line((float)(1 + i % 3), frand(0, 64, 256), frand(0, 64, 256), frand(0, 64, 256),
+                 frand(0, 64, 256));
+        for (int i = 0; i < nprims; i++)
+            for (int k = 0; k < 3; k++)
+                prims[i].v[k].inv_w = ldexpf(1.0f, (int)(rnd() % 7u) - 3);
+        snprintf(name, sizeof name, "perspective %d", r);
+        run(name);
+    }
+    persp_mode = 0;
+}
+
 static void point_cases(void)
 {
     char name[64];
@@ -505,6 +529,8 @@ int main(int argc, char **argv)
         triangle_cases();
         line_cases();
         point_cases();
+        if (!flat_mode)
+            perspective_cases();
     }
     printf("%d cases, %d failed; %ld covered pixels, %ld coverage mismatches, %ld colour "
            "differences > 1; colour diff histogram 0:%ld 1:%ld 2:%ld >=3:%ld; %ld spans, %ld "
