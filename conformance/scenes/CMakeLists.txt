@@ -3,10 +3,13 @@
 # per scene runs both and compares the pictures with imgcmp (conformance/tools).
 #
 #   pgl_add_scene(<name> [SOURCE <file.c>] [ARGS <scene arguments>...]
+#                 [REF_ARGS <arguments for the Mesa side only>...]
 #                 [COMPARE <imgcmp thresholds>...])
 #
 # SOURCE defaults to <name>.c; one source may serve several tests with different ARGS
-# (the scene gets the PNG path as argv[1], then ARGS). COMPARE is empty for the strict
+# (the scene gets the PNG path as argv[1], then ARGS). REF_ARGS, where given, replace
+# ARGS on the Mesa side: for a feature Mesa lacks whose picture must equal that of one
+# it has (OSMESA_BGR against OSMESA_RGB). COMPARE is empty for the strict
 # default, every pixel identical; a scene that loosens it cites in a comment the GL 1.1
 # rule that gives implementations the freedom.
 #
@@ -75,7 +78,10 @@ function(pgl_scene_link target side)
 endfunction()
 
 function(pgl_add_scene name)
-  cmake_parse_arguments(S "" "SOURCE" "ARGS;COMPARE" ${ARGN})
+  cmake_parse_arguments(S "" "SOURCE" "ARGS;REF_ARGS;COMPARE" ${ARGN})
+  if(NOT DEFINED S_REF_ARGS)
+    set(S_REF_ARGS ${S_ARGS})
+  endif()
   if(NOT S_SOURCE)
     set(S_SOURCE ${name}.c)
   endif()
@@ -99,12 +105,14 @@ function(pgl_add_scene name)
   endif()
   # Lists travel to the driver joined with '|', since ';' would split the argument.
   string(REPLACE ";" "|" args "${S_ARGS}")
+  string(REPLACE ";" "|" ref_args "${S_REF_ARGS}")
   string(REPLACE ";" "|" compare "${S_COMPARE}")
   string(REPLACE ";" "|" ranks "${PGL_SCENE_RANKS}")
   add_test(NAME scene.${name}
     COMMAND ${CMAKE_COMMAND} -DNAME=${name} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/${name}
             -DREF_EXE=$<TARGET_FILE:scene_${stem}_mesa> -DCAND_EXE=${cand}
-            -DIMGCMP=$<TARGET_FILE:imgcmp> -DBUILD_LOG=${PGL_CANDIDATE_BUILD_LOG} "-DSCENE_ARGS=${args}" "-DCOMPARE=${compare}"
+            -DIMGCMP=$<TARGET_FILE:imgcmp> -DBUILD_LOG=${PGL_CANDIDATE_BUILD_LOG} "-DSCENE_ARGS=${args}" "-DREF_ARGS=${ref_args}"
+            "-DCOMPARE=${compare}"
             "-DLAUNCH=${PGL_SCENE_LAUNCH}" "-DRANKS=${ranks}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_scene.cmake)
   set_tests_properties(scene.${name} PROPERTIES LABELS scene TIMEOUT 300)

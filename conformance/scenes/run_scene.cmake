@@ -6,6 +6,7 @@
 # the first with the reference through imgcmp. The environment variables
 # PGL_SCENE_LAUNCH and PGL_SCENE_RANKS override LAUNCH and RANKS.
 string(REPLACE "|" ";" SCENE_ARGS "${SCENE_ARGS}")
+string(REPLACE "|" ";" REF_ARGS "${REF_ARGS}")
 string(REPLACE "|" ";" COMPARE "${COMPARE}")
 if(DEFINED ENV{PGL_SCENE_LAUNCH})
   set(LAUNCH "$ENV{PGL_SCENE_LAUNCH}")
@@ -22,9 +23,11 @@ endif()
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR})
 
-# render(<label> <png> <command...>): runs one side, which must exit 0 and leave the PNG.
-function(render label png)
-  execute_process(COMMAND ${ARGN} ${png} ${SCENE_ARGS}
+# render(<label> <png> <args> <command...>): runs one side, which must exit 0 and leave
+# the PNG; args is a '|'-separated list of the scene's arguments after the PNG path.
+function(render label png args)
+  string(REPLACE "|" ";" args "${args}")
+  execute_process(COMMAND ${ARGN} ${png} ${args}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
   file(WRITE ${png}.log "${out}${err}")
   if(NOT rc STREQUAL "0")
@@ -35,7 +38,9 @@ function(render label png)
   endif()
 endfunction()
 
-render("Mesa reference" ${OUT_DIR}/mesa.png ${REF_EXE})
+string(REPLACE ";" "|" ref_args "${REF_ARGS}")
+string(REPLACE ";" "|" cand_args "${SCENE_ARGS}")
+render("Mesa reference" ${OUT_DIR}/mesa.png "${ref_args}" ${REF_EXE})
 if(NOT CAND_EXE)
   message(STATUS "${NAME}: reference rendered; no candidate built, nothing compared")
   return()
@@ -64,7 +69,7 @@ foreach(n ${RANKS})
     list(APPEND cmd ${CAND_EXE})
   endif()
   set(png ${OUT_DIR}/pgl-np${n}.png)
-  render("PGL at ${n} rank(s)" ${png} ${cmd})
+  render("PGL at ${n} rank(s)" ${png} "${cand_args}" ${cmd})
 
   # Every rank ran the whole program and saved its own buffer. The picture that counts is
   # rank 0's; say so when another rank's buffer holds something else.
