@@ -21,6 +21,14 @@ if(PGL_RASTER_OSMESA)
   target_include_directories(raster_vs_mesa PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(raster_vs_mesa PRIVATE ${PGL_RASTER_OSMESA} m)
   add_test(NAME raster_vs_mesa COMMAND raster_vs_mesa)
+  # Under ASan, LeakSanitizer would blame libOSMesa's own allocations on this test.
+  set_tests_properties(raster_vs_mesa PROPERTIES
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 else()
   message(STATUS "OSMesa not found: raster_vs_mesa is not built")
 endif()
+
+# Setup throughput on the benchmark's triangle mix; built, not run as a test.
+add_executable(raster_bench raster_bench.c ${PGL_RASTER_SOURCES})
+target_include_directories(raster_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(raster_bench PRIVATE m)
