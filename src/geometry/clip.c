@@ -58,7 +58,6 @@ static double plane_dist(const plane_env *e, int plane, const pgl_cvertex *v)
     case 3: return e->g * w + y;
     case 4: return w - z;
     case 5: return w + z;
-    case PGL_CLIP_PLANES - 1: return w - (double)PGL_CLIP_W_MIN;
     default: {
         const float *p = e->cfg->user_plane[plane - 6];
         return (double)p[0] * v->eye[0] + (double)p[1] * v->eye[1] +
@@ -75,6 +74,8 @@ unsigned pgl_clip_outcode(const pgl_clip_config *cfg, const pgl_cvertex *v)
     for (int p = 0; p < PGL_CLIP_PLANES; p++)
         if (plane_enabled(&e, p) && !(plane_dist(&e, p, v) >= 0.0))
             code |= 1u << p;
+    if (!(v->clip[3] > 0.0f))
+        code |= PGL_CLIP_W;
     return code;
 }
 
@@ -212,6 +213,10 @@ int pgl_clip_polygon(const pgl_clip_config *cfg, const pgl_cvertex *in, int n,
         next = t;
         n = m;
     }
+    /* Inside every view plane, w > 0 except at the clip-space origin (see clip.h). */
+    for (int i = 0; i < n; i++)
+        if (!(cur[i].clip[3] > 0.0f))
+            return 0;
     if (cur != out)
         memcpy(out, cur, (size_t)n * sizeof *out);
     return n;
@@ -256,5 +261,5 @@ int pgl_clip_line(const pgl_clip_config *cfg, pgl_cvertex *a, pgl_cvertex *b)
             b->edge = flag;
         }
     }
-    return 1;
+    return a->clip[3] > 0.0f && b->clip[3] > 0.0f;
 }

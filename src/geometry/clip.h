@@ -7,8 +7,9 @@
  * when the viewport covers the rasterizer's clip rectangle; otherwise use g = 1. z is
  * always clipped exactly. User clip planes are in eye space: inside when
  * a xe + b ye + c ze + d we >= 0. The view-volume planes imply w >= 0, with w = 0 only at
- * the clip-space origin; one more plane, w >= PGL_CLIP_W_MIN, cuts that point away so
- * that every survivor can be divided by its w.
+ * the clip-space origin, which only a degenerate projection or a (0, 0, 0, 0) vertex can
+ * produce: a primitive that would keep that point is dropped, so every survivor has
+ * w > 0 and can be divided by it.
  *
  * Every float of a pgl_cvertex from clip[0] on (PGL_CVERTEX_FLOATS of them) is
  * interpolated linearly. New points are always computed from the inside endpoint of an
@@ -26,8 +27,8 @@
 
 enum {
     PGL_CLIP_MAX_USER_PLANES = 6,
-    /* x <= gw, x >= -gw, y <= gw, y >= -gw, z <= w, z >= -w, the user planes, w */
-    PGL_CLIP_PLANES = 6 + PGL_CLIP_MAX_USER_PLANES + 1,
+    /* x <= gw, x >= -gw, y <= gw, y >= -gw, z <= w, z >= -w, then the user planes */
+    PGL_CLIP_PLANES = 6 + PGL_CLIP_MAX_USER_PLANES,
     /* Largest polygon pgl_clip_polygon accepts (quads are clipped whole). */
     PGL_CLIP_MAX_INPUT = 4,
     /* Each plane adds at most one vertex to a convex polygon. */
@@ -43,11 +44,8 @@ enum {
     PGL_CLIP_FAR = 1u << 4,         /* z > w */
     PGL_CLIP_NEAR = 1u << 5,        /* z < -w */
     PGL_CLIP_USER0 = 1u << 6,       /* user plane i is bit 6 + i */
-    PGL_CLIP_W = 1u << 12,          /* w < PGL_CLIP_W_MIN */
+    PGL_CLIP_W = 1u << 12,          /* w <= 0 (not a plane: see above) */
 };
-
-/* Smallest w a clipped vertex may have. */
-#define PGL_CLIP_W_MIN 1e-30f
 
 typedef struct pgl_clip_config {
     unsigned user_enabled;      /* bit i: user plane i enabled (GL_CLIP_PLANE0 + i) */
@@ -55,14 +53,15 @@ typedef struct pgl_clip_config {
     float guard_band;           /* g; values below 1 (a zeroed config) mean 1 */
 } pgl_clip_config;
 
-/* Bitmask of the planes v violates (PGL_CLIP_*). A NaN coordinate violates every plane
- * that reads it. Disabled user planes are never reported. */
+/* Bitmask of the planes v violates (PGL_CLIP_*), plus PGL_CLIP_W when w <= 0. A NaN
+ * coordinate violates every plane that reads it. Disabled user planes are never
+ * reported. */
 unsigned pgl_clip_outcode(const pgl_clip_config *cfg, const pgl_cvertex *v);
 
 /* Clips the convex polygon in[0..n-1] (3 <= n <= PGL_CLIP_MAX_INPUT, in GL vertex
  * order) and writes the result to out, which has room for PGL_CLIP_MAX_VERTS vertices.
  * Returns the number of output vertices: 0 when nothing is visible, the primitive had a
- * non-finite coordinate, or n is out of range; otherwise >= 3. Vertex order, and so
+ * non-finite coordinate, would keep a w = 0 point, or n is out of range; otherwise >= 3. Vertex order, and so
  * the facing, is preserved; out[0] is a copy of in[0] when in[0] is inside. in and out
  * must not overlap. */
 int pgl_clip_polygon(const pgl_clip_config *cfg, const pgl_cvertex *in, int n,
