@@ -9,9 +9,10 @@
  * primitive, not from the triangles: the last vertex of a triangle, segment or quad,
  * the first of a polygon.
  *
- * Clipping: x and y against a guard band (the rasterizer cuts to the window exactly, so
- * triangles that only cross the window's sides keep their original vertices, as in
- * Mesa); z and the user planes exactly. Points are kept or dropped whole by GL's rule. */
+ * Clipping: against the exact view volume and the user planes, as Mesa does (measured:
+ * a guard band would let primitives spill past a viewport smaller than the window, and
+ * moves the pixels of the clipped edges away from Mesa's). Points are kept or dropped
+ * whole by GL's rule. */
 #include "geometry/geometry.h"
 
 #include <math.h>
@@ -19,10 +20,8 @@
 
 #include "math/matrix.h"
 
-/* Half-size of the guard band in multiples of w: vertices up to this far outside the
- * view volume are rasterized unclipped. Small enough that window coordinates stay far
- * inside the rasterizer's fixed-point range at the largest viewport. */
-#define GUARD_BAND 8.0f
+/* Clipping in x and y is against |x|, |y| <= GUARD_BAND * w: exactly the view volume. */
+#define GUARD_BAND 1.0f
 
 enum { EDGE0 = 1, EDGE1 = 2, EDGE2 = 4 }; /* edges v0-v1, v1-v2, v2-v0 */
 
