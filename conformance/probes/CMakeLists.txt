@@ -1,0 +1,37 @@
+# Error-semantics probes: GL 1.1 + OSMesa programs that print one line per check (the
+# call and the error or queried value). Each is built against Mesa and against PGL,
+# like the image scenes (same options, see ../scenes/CMakeLists.txt); its test requires
+# the two outputs to be the same text, and on a mismatch leaves both and a diff in
+# <build>/conformance/probes/out/<name>/.
+#
+#   pgl_add_probe(<name>)      source <name>.c, plus the shared probe.c
+# The Mesa/PGL link rules and options are shared with the scenes.
+include(${CMAKE_CURRENT_SOURCE_DIR}/../scenes/sides.cmake)
+if(NOT PGL_MESA_OSMESA_LIBRARY OR NOT PGL_MESA_GLU_LIBRARY)
+  return()
+endif()
+
+function(pgl_add_probe name)
+  add_executable(probe_${name}_mesa ${name}.c probe.c)
+  pgl_scene_link(probe_${name}_mesa mesa)
+  set_property(GLOBAL APPEND PROPERTY PGL_CONFORMANCE_REFERENCES probe_${name}_mesa)
+  set(cand "")
+  if(PGL_SCENE_CANDIDATE)
+    add_executable(probe_${name}_cand EXCLUDE_FROM_ALL ${name}.c probe.c)
+    pgl_scene_link(probe_${name}_cand ${PGL_SCENE_CANDIDATE})
+    set_property(GLOBAL APPEND PROPERTY PGL_CONFORMANCE_CANDIDATES probe_${name}_cand)
+    set(cand $<TARGET_FILE:probe_${name}_cand>)
+  endif()
+  add_test(NAME probe.${name}
+    COMMAND ${CMAKE_COMMAND} -DNAME=${name} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/${name}
+            -DREF_EXE=$<TARGET_FILE:probe_${name}_mesa> -DCAND_EXE=${cand}
+            -DBUILD_LOG=${PGL_CANDIDATE_BUILD_LOG} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_probe.cmake)
+  set_tests_properties(probe.${name} PROPERTIES LABELS probe TIMEOUT 120)
+  if(PGL_SCENE_CANDIDATE)
+    set_tests_properties(probe.${name} PROPERTIES FIXTURES_REQUIRED pgl_candidates)
+  endif()
+endfunction()
+
+pgl_add_probe(enum_value)
+pgl_add_probe(begin_end_stack)
+pgl_add_probe(context_osmesa)

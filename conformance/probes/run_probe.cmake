@@ -1,0 +1,36 @@
+# Test driver of one error probe: cmake -DNAME= -DOUT_DIR= -DREF_EXE= [-DCAND_EXE=]
+# -DBUILD_LOG= -P run_probe.cmake. Runs both sides and requires the same stdout.
+file(REMOVE_RECURSE ${OUT_DIR})
+file(MAKE_DIRECTORY ${OUT_DIR})
+
+function(run_side label exe txt)
+  execute_process(COMMAND ${exe} RESULT_VARIABLE rc OUTPUT_FILE ${txt}
+                  ERROR_VARIABLE err TIMEOUT 60)
+  if(NOT rc STREQUAL "0")
+    message(FATAL_ERROR "${NAME}: ${label} failed (${rc}):\n${err}")
+  endif()
+endfunction()
+
+run_side("Mesa" ${REF_EXE} ${OUT_DIR}/mesa.txt)
+if(NOT CAND_EXE)
+  message(STATUS "${NAME}: Mesa side ran; no candidate built, nothing compared")
+  return()
+endif()
+if(NOT EXISTS ${CAND_EXE})
+  message(FATAL_ERROR "${NAME}: the PGL-side program did not build; see ${BUILD_LOG}")
+endif()
+run_side("PGL" ${CAND_EXE} ${OUT_DIR}/pgl.txt)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT_DIR}/mesa.txt ${OUT_DIR}/pgl.txt
+                RESULT_VARIABLE same)
+if(NOT same EQUAL 0)
+  find_program(DIFF diff)
+  if(DIFF)
+    execute_process(COMMAND ${DIFF} -u ${OUT_DIR}/mesa.txt ${OUT_DIR}/pgl.txt
+                    OUTPUT_FILE ${OUT_DIR}/${NAME}.diff)
+    file(READ ${OUT_DIR}/${NAME}.diff d)
+  else()
+    set(d "(no diff program; compare mesa.txt and pgl.txt)")
+  endif()
+  message(FATAL_ERROR "${NAME}: PGL's answers differ from Mesa's:\n${d}")
+endif()
+message(STATUS "${NAME}: outputs identical")
