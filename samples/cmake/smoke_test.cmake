@@ -1,0 +1,18 @@
+# Runs one sample for its smoke test (see samples.cmake): CMD ('|'-separated) in DIR,
+# then requires exit status 0 and a non-empty OUTPUT file there.
+file(REMOVE_RECURSE ${DIR})
+file(MAKE_DIRECTORY ${DIR})
+string(REPLACE "|" ";" cmd "${CMD}")
+execute_process(COMMAND ${cmd} WORKING_DIRECTORY ${DIR} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "sample exited with '${rc}': ${cmd}")
+endif()
+set(out ${DIR}/${OUTPUT})
+if(NOT EXISTS ${out})
+  message(FATAL_ERROR "sample wrote no ${OUTPUT}")
+endif()
+file(SIZE ${out} size)
+if(size EQUAL 0)
+  message(FATAL_ERROR "sample wrote an empty ${OUTPUT}")
+endif()
+message(STATUS "${OUTPUT}: ${size} bytes")

@@ -1,0 +1,277 @@
+/* triangles: the random-triangle benchmark of the PGL paper (Crockett, figure 7).
+ *
+ * A cube filled with small isosceles right triangles, each placed and oriented at
+ * random, Gouraud-shaded from random vertex colours and z-buffered: statistically a
+ * uniform scene, the one the paper uses to check its performance models. The scene is
+ * drawn in immediate mode (glBegin(GL_TRIANGLES), glColor, glVertex), once to warm up
+ * and then for a number of timed frames, each ended by glFinish; the median time per
+ * frame is printed, and the last frame is written as a PNG.
+ *
+ *   triangles [--size N | --width W --height H] [--count T] [--frames F]
+ *             [--seed S] [--out file.png]
+ *   defaults: 1024x1024, 100000 triangles, 5 frames, seed 1, no picture
+ *
+ * One source, built against Mesa's OSMesa and against PGL (samples/triangles/bench.sh
+ * runs both). The scene comes from a PRNG of its own with a fixed seed, so both builds
+ * and every rank draw exactly the same triangles. Under mpirun every rank runs this
+ * program; rank 0 prints and writes. */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime */
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <GL/gl.h>
+#include <GL/glu.h>
+#include <GL/osmesa.h>
+#include <png.h>
+
+/* Only PGL's gl.h defines PGL_GL_H, so a build against Mesa never looks for pgl.h. */
+#ifdef PGL_GL_H
+#include <GL/pgl.h>
+#endif
+
+/* The cube is [-1, 1]^3 (edge 2). The legs are 1/50 of the edge: seen from the chosen
+ * view a triangle then covers some 60 pixels on average at 1024x1024 (the legs project
+ * to ~16 pixels, the random orientation halves the area on average), small beside the
+ * image, while 100,000 of them cover every pixel of the cube's silhouette about ten
+ * times over, so the whole picture is textured noise with no gaps. */
+#define CUBE_HALF 1.0
+#define LEG (2.0 * CUBE_HALF / 50.0)
+
+typedef struct {
+    float pos[3][3];
+    GLubyte rgb[3][3];
+} triangle;
+
+/* splitmix64: tiny, fast, and the same sequence on every platform. */
+static uint64_t rng_state;
+
+static uint64_t rng_next(void)
+{
+    uint64_t z = (rng_state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+/* Uniform in [0, 1), from the top 53 bits. */
+static double rng_unit(void)
+{
+    return (double)(rng_next() >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/* Uniform in [lo, hi). */
+static double rng_range(double lo, double hi)
+{
+    return lo + (hi - lo) * rng_unit();
+}
+
+/* Each triangle: its right-angle corner uniform in the cube (kept one leg from the
+ * faces so the whole triangle stays inside), the first leg along a direction uniform on
+ * the sphere, the second leg perpendicular to it at a uniform angle around it. */
+static void make_scene(triangle *tris, long count, uint64_t seed)
+{
+    const double pi = 3.14159265358979323846;
+    rng_state = seed;
+    for (long i = 0; i < count; i++) {
+        double p[3], u[3], a[3], b[3];
+        for (int k = 0; k < 3; k++)
+            p[k] = rng_range(-CUBE_HALF + LEG, CUBE_HALF - LEG);
+
+        /* Archimedes: z uniform in [-1, 1] and a uniform azimuth give a uniform
+         * direction. */
+        double z = rng_range(-1.0, 1.0), phi = rng_range(0.0, 2.0 * pi);
+        double s = sqrt(1.0 - z * z);
+        u[0] = s * cos(phi);
+        u[1] = s * sin(phi);
+        u[2] = z;
+
+        /* a, b: an orthonormal pair perpendicular to u, from whichever axis is least
+         * aligned with u (so the cross product is never near zero). */
+        double axis[3] = {0, 0, 0};
+        int least = fabs(u[0]) < fabs(u[1]) ? (fabs(u[0]) < fabs(u[2]) ? 0 : 2)
+                                            : (fabs(u[1]) < fabs(u[2]) ? 1 : 2);
+        axis[least] = 1.0;
+        a[0] = u[1] * axis[2] - u[2] * axis[1];
+        a[1] = u[2] * axis[0] - u[0] * axis[2];
+        a[2] = u[0] * axis[1] - u[1] * axis[0];
+        double la = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+        for (int k = 0; k < 3; k++)
+            a[k] /= la;
+        b[0] = u[1] * a[2] - u[2] * a[1];
+        b[1] = u[2] * a[0] - u[0] * a[2];
+        b[2] = u[0] * a[1] - u[1] * a[0];
+        double theta = rng_range(0.0, 2.0 * pi);
+        double c = cos(theta), sn = sin(theta);
+
+        triangle *t = &tris[i];
+        for (int k = 0; k < 3; k++) {
+            double v = c * a[k] + sn * b[k];
+            t->pos[0][k] = (float)p[k];
+            t->pos[1][k] = (float)(p[k] + LEG * u[k]);
+            t->pos[2][k] = (float)(p[k] + LEG * v);
+        }
+        for (int j = 0; j < 3; j++)
+            for (int k = 0; k < 3; k++)
+                t->rgb[j][k] = (GLubyte)(rng_next() >> 56);
+    }
+}
+
+static void draw_frame(const triangle *tris, long count)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    for (long i = 0; i < count; i++)
+        for (int j = 0; j < 3; j++) {
+            glColor3ubv(tris[i].rgb[j]);
+            glVertex3fv(tris[i].pos[j]);
+        }
+    glEnd();
+    glFinish();
+}
+
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static int write_png(const char *path, const GLubyte *rgba, int width, int height)
+{
+    FILE *f = fopen(path, "wb");
+    if (!f) {
+        perror(path);
+        return -1;
+    }
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        fclose(f);
+        fprintf(stderr, "%s: PNG encoding failed\n", path);
+        return -1;
+    }
+    png_init_io(png, f);
+    png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8, PNG_COLOR_TYPE_RGBA,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    /* OSMesa's row 0 is the bottom of the picture (OSMESA_Y_UP); PNG starts at the top. */
+    for (int y = height - 1; y >= 0; y--)
+        png_write_row(png, (png_const_bytep)(rgba + (size_t)y * (size_t)width * 4));
+    png_write_end(png, NULL);
+    png_destroy_write_struct(&png, &info);
+    return fclose(f) == 0 ? 0 : -1;
+}
+
+static int usage(const char *prog)
+{
+    fprintf(stderr,
+            "usage: %s [--size N | --width W --height H] [--count T] [--frames F]\n"
+            "          [--seed S] [--out file.png]\n", prog);
+    return 2;
+}
+
+int main(int argc, char **argv)
+{
+    long width = 1024, height = 1024, count = 100000, frames = 5;
+    unsigned long long seed = 1;
+    const char *out = NULL;
+    for (int i = 1; i < argc; i++) {
+        const char *opt = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!val)
+            return usage(argv[0]);
+        char *end = NULL;
+        long n = strtol(val, &end, 10);
+        int numeric = *val && *end == '\0';
+        if (!strcmp(opt, "--size") && numeric) width = height = n;
+        else if (!strcmp(opt, "--width") && numeric) width = n;
+        else if (!strcmp(opt, "--height") && numeric) height = n;
+        else if (!strcmp(opt, "--count") && numeric) count = n;
+        else if (!strcmp(opt, "--frames") && numeric) frames = n;
+        else if (!strcmp(opt, "--seed") && numeric) seed = strtoull(val, NULL, 10);
+        else if (!strcmp(opt, "--out")) out = val;
+        else return usage(argv[0]);
+        i++;
+    }
+    if (width <= 0 || height <= 0 || width > 16384 || height > 16384 || count < 0 ||
+        frames < 1)
+        return usage(argv[0]);
+
+    triangle *tris = malloc((size_t)(count ? count : 1) * sizeof *tris);
+    double *times = malloc((size_t)frames * sizeof *times);
+    GLubyte *pixels = malloc((size_t)width * (size_t)height * 4);
+    if (!tris || !times || !pixels) {
+        fprintf(stderr, "triangles: out of memory\n");
+        return 1;
+    }
+    make_scene(tris, count, seed);
+
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    if (!ctx || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, (GLsizei)width,
+                                   (GLsizei)height)) {
+        fprintf(stderr, "triangles: cannot create an OSMesa context of %ldx%ld\n", width,
+                height);
+        return 1;
+    }
+    int rank0 = 1;
+#ifdef PGL_H
+    rank0 = pglRank() == 0;
+#endif
+
+    glViewport(0, 0, (GLsizei)width, (GLsizei)height);
+    glClearColor(0, 0, 0, 1);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glShadeModel(GL_SMOOTH);
+    /* Looking at a corner region from above and to the side: three faces show, and the
+     * silhouette (a hexagon) spans most of the window. */
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(42.0, (double)width / (double)height, 1.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    gluLookAt(2.6, 2.0, 3.4, 0, 0, 0, 0, 1, 0);
+
+    draw_frame(tris, count); /* warm-up: first-touch of buffers, JIT in llvmpipe */
+    for (long f = 0; f < frames; f++) {
+        double t0 = now_ms();
+        draw_frame(tris, count);
+        times[f] = now_ms() - t0;
+    }
+    qsort(times, (size_t)frames, sizeof *times, cmp_double);
+    double median = frames % 2 ? times[frames / 2]
+                               : 0.5 * (times[frames / 2 - 1] + times[frames / 2]);
+
+    GLenum err = glGetError();
+    int status = 0;
+    if (err != GL_NO_ERROR) {
+        fprintf(stderr, "triangles: GL error 0x%04x\n", (unsigned)err);
+        status = 1;
+    }
+    if (rank0) {
+        /* One line, key=value, for bench.sh to pick apart. */
+        printf("renderer=%s size=%ldx%ld triangles=%ld frames=%ld median_ms=%.3f "
+               "min_ms=%.3f max_ms=%.3f\n",
+               (const char *)glGetString(GL_RENDERER), width, height, count, frames, median,
+               times[0], times[frames - 1]);
+        if (out && write_png(out, pixels, (int)width, (int)height) != 0)
+            status = 1;
+    }
+
+    OSMesaDestroyContext(ctx);
+    free(pixels);
+    free(times);
+    free(tris);
+    return status;
+}
