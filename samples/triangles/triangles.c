@@ -244,6 +244,7 @@ int main(int argc, char **argv)
     gluLookAt(2.6, 2.0, 3.4, 0, 0, 0, 0, 1, 0);
 
     draw_frame(tris, count); /* warm-up: first-touch of buffers, JIT in llvmpipe */
+    /* Under PGL glFinish is collective, so rank 0's clock measures the whole frame. */
     for (long f = 0; f < frames; f++) {
         double t0 = now_ms();
         draw_frame(tris, count);
