@@ -6,6 +6,8 @@
  *                 0: it is the top (OSMesaPixelStore(OSMESA_Y_UP, 0))
  *     ROW_LENGTH  0 for rows of exactly the width, else the row length in pixels set
  *                 with OSMesaPixelStore(OSMESA_ROW_LENGTH)
+ *     opaque      optional: write alpha as 255 (as the 3-byte formats always do), so
+ *                 that a 4-byte picture can stand for a 3-byte one
  *
  * The program reads its own buffer back the way the format says and writes all of it,
  * including the padding at the end of each row (pre-filled with a pattern the library
@@ -28,7 +30,7 @@ int main(int argc, char **argv)
         { "ARGB", OSMESA_ARGB, 4, 1, 2, 3, 0 }, { "RGB", OSMESA_RGB, 3, 0, 1, 2, -1 },
         { "BGR", OSMESA_BGR, 3, 2, 1, 0, -1 },
     };
-    int which = -1;
+    int which = -1, opaque = argc >= 6 && !strcmp(argv[5], "opaque");
     for (int i = 0; argc >= 5 && i < 5; i++)
         if (!strcmp(argv[2], layouts[i].name))
             which = i;
@@ -47,8 +49,9 @@ int main(int argc, char **argv)
         fprintf(stderr, "could not create an OSMesa context\n");
         return 1;
     }
+    /* The padding pattern goes by pixel, not byte, so it reads the same in any layout. */
     for (size_t i = 0; i < size; i++)
-        buffer[i] = (unsigned char)(0x40 + (i % 7) * 0x10); /* padding pattern */
+        buffer[i] = (unsigned char)(0x40 + (i / bpp % 7) * 0x10);
     if (!OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H)) {
         fprintf(stderr, "OSMesaMakeCurrent failed\n");
         return 1;
@@ -87,7 +90,7 @@ int main(int argc, char **argv)
         rgba[4 * p + 0] = src[layouts[which].r];
         rgba[4 * p + 1] = src[layouts[which].g];
         rgba[4 * p + 2] = src[layouts[which].b];
-        rgba[4 * p + 3] = layouts[which].a >= 0 ? src[layouts[which].a] : 255;
+        rgba[4 * p + 3] = layouts[which].a >= 0 && !opaque ? src[layouts[which].a] : 255;
     }
     int status = scene_png_write_rgba(argv[1], stride_px, H, rgba, (size_t)stride_px * 4, y_up);
     OSMesaDestroyContext(ctx);

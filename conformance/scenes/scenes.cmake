@@ -27,15 +27,18 @@ pgl_add_scene(rect_1x1 SOURCE rect_sizes.c ARGS 1x1)
 pgl_add_scene(rect_1x300 SOURCE rect_sizes.c ARGS 1x300)
 pgl_add_scene(rect_300x1 SOURCE rect_sizes.c ARGS 300x1)
 pgl_add_scene(rect_97x89 SOURCE rect_sizes.c ARGS 97x89)
-foreach(format RGBA BGRA ARGB RGB)
+foreach(format RGBA BGRA ARGB)
   pgl_add_scene(osmesa_${format} SOURCE osmesa_format.c ARGS ${format} 1 0)
 endforeach()
-# Mesa 22's OSMesa (gallium) refuses OSMESA_BGR in OSMesaMakeCurrent ("unsupported
-# format/type") though osmesa.h lists it. The program's picture does not depend on the
-# channel order, so PGL's BGR picture is held to Mesa's RGB one.
-pgl_add_scene(osmesa_BGR SOURCE osmesa_format.c ARGS BGR 1 0 REF_ARGS RGB 1 0)
 pgl_add_scene(osmesa_RGBA_yup0 SOURCE osmesa_format.c ARGS RGBA 0 0)
-pgl_add_scene(osmesa_BGR_yup0 SOURCE osmesa_format.c ARGS BGR 0 0 REF_ARGS RGB 0 0)
 pgl_add_scene(osmesa_RGBA_rowlength SOURCE osmesa_format.c ARGS RGBA 1 70)
-pgl_add_scene(osmesa_RGB_rowlength_yup0 SOURCE osmesa_format.c ARGS RGB 0 67)
+# The 3-byte formats cannot be held to Mesa 22's own: its OSMesa (gallium) refuses
+# OSMESA_BGR in OSMesaMakeCurrent ("unsupported format/type"), though osmesa.h lists it,
+# and fills an OSMESA_RGB buffer with 4-byte pixels (the picture comes out sheared and
+# repeated). The program's picture does not depend on the layout, so PGL's 3-byte
+# pictures are held to Mesa's OSMESA_RGBA one with alpha written as 255.
+pgl_add_scene(osmesa_RGB SOURCE osmesa_format.c ARGS RGB 1 0 REF_ARGS RGBA 1 0 opaque)
+pgl_add_scene(osmesa_BGR SOURCE osmesa_format.c ARGS BGR 1 0 REF_ARGS RGBA 1 0 opaque)
+pgl_add_scene(osmesa_BGR_yup0 SOURCE osmesa_format.c ARGS BGR 0 0 REF_ARGS RGBA 0 0 opaque)
+pgl_add_scene(osmesa_RGB_rowlength_yup0 SOURCE osmesa_format.c ARGS RGB 0 67 REF_ARGS RGBA 0 67 opaque)
 pgl_add_scene(readpixels)
