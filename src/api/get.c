@@ -1,0 +1,385 @@
+/* State queries (GL 1.1 section 6.1): glGetBooleanv/Integerv/Floatv/Doublev, glGetError,
+ * glGetString, and glHint, whose state they report.
+ *
+ * One table says, for every pname PGL knows, how many values it has, where they live in
+ * the context and what kind they are; the four getters share one lookup that reads them
+ * as doubles and one set of conversions (section 6.1.2):
+ *   - to boolean: nonzero is GL_TRUE;
+ *   - floats to integer round to the nearest, halves away from zero (Mesa's rounding);
+ *   - except colours, normals and depth values (the NORM entries), which glGetIntegerv
+ *     maps linearly so that 1.0 is the most positive integer and -1.0 the most negative.
+ *     Between the two ends the product with 2^31 - 1 is truncated, as Mesa does; out of
+ *     [-1, 1] the result saturates.
+ * Every int, enum and float of the state is exact in a double, so reading through one
+ * loses nothing.
+ *
+ * Workload: a few queries per frame at most; the lookup is a linear scan of ~90 rows. */
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "api/enable.h"
+#include "context/context.h"
+#include "pgl_visibility.h"
+
+/* gl.h does not declare GL_VERSION (0x1F02) yet; glGetString answers it all the same. */
+#ifndef GL_VERSION
+#define GL_VERSION 0x1F02
+#endif
+
+/* What the values of an entry are stored as. */
+enum get_store {
+    ST_FLOAT,   /* float fields */
+    ST_DOUBLE,  /* double fields */
+    ST_INT,     /* GLint / GLsizei / int fields */
+    ST_ENUM,    /* GLenum fields */
+    ST_BOOL,    /* GLboolean fields */
+    ST_CONST,   /* the entry's own constants, integer-valued */
+    ST_CONSTF,  /* the entry's own constants, floating-point */
+    ST_ENABLE,  /* the enable flag of the cap equal to pname (enable.h) */
+    ST_FUNC,    /* computed by the entry's function */
+};
+
+/* Which conversions apply. KIND_FLOAT values round to integers; KIND_NORM values are
+ * colours, normals or depths for glGetIntegerv; the others are integers already. */
+enum get_kind { KIND_INT, KIND_FLOAT, KIND_NORM };
+
+typedef struct get_values {
+    int count;
+    enum get_kind kind;
+    double v[16];
+} get_values;
+
+typedef struct get_entry {
+    GLenum pname;
+    uint8_t store, count, norm;
+    size_t offset[4];           /* ST_FLOAT ... ST_BOOL: each value's place in the context */
+    double constant[2];         /* ST_CONST, ST_CONSTF */
+    void (*compute)(pgl_context *ctx, GLenum pname, get_values *out); /* ST_FUNC */
+} get_entry;
+
+#define OFF(field) offsetof(pgl_context, field)
+#define ONE(store, field) store, 1, 0, { OFF(field) }, { 0, 0 }, NULL
+#define TWO(store, f0, f1) store, 2, 0, { OFF(f0), OFF(f1) }, { 0, 0 }, NULL
+#define FOUR(store, f0, f1, f2, f3) store, 4, 0, { OFF(f0), OFF(f1), OFF(f2), OFF(f3) }, { 0, 0 }, NULL
+#define ARRAY3(store, norm, a) store, 3, norm, { OFF(a[0]), OFF(a[1]), OFF(a[2]) }, { 0, 0 }, NULL
+#define ARRAY4(store, norm, a) store, 4, norm, { OFF(a[0]), OFF(a[1]), OFF(a[2]), OFF(a[3]) }, { 0, 0 }, NULL
+#define CONST1(c) ST_CONST, 1, 0, { 0 }, { (c), 0 }, NULL
+#define CONST2(c0, c1) ST_CONST, 2, 0, { 0 }, { (c0), (c1) }, NULL
+/* Float constants are given as floats: glGetDoublev of 0.1 is the float's value, as the
+ * state is float in Mesa and in PGL. */
+#define CONSTF1(c) ST_CONSTF, 1, 0, { 0 }, { (double)(float)(c), 0 }, NULL
+#define CONSTF2(c0, c1) ST_CONSTF, 2, 0, { 0 }, { (double)(float)(c0), (double)(float)(c1) }, NULL
+#define ENABLE ST_ENABLE, 1, 0, { 0 }, { 0, 0 }, NULL
+#define FUNC(n, fn) ST_FUNC, n, 0, { 0 }, { 0, 0 }, fn
+
+static void get_matrix(pgl_context *ctx, GLenum pname, get_values *out)
+{
+    pgl_matrix_stack *stack = pname == GL_PROJECTION_MATRIX ? &ctx->projection
+                              : pname == GL_TEXTURE_MATRIX  ? &ctx->texture
+                                                            : &ctx->modelview;
+    const float *m = pgl_stack_top(stack);
+    out->kind = KIND_FLOAT;
+    for (int i = 0; i < 16; i++)
+        out->v[i] = m[i];
+}
+
+static void get_buffer_bits(pgl_context *ctx, GLenum pname, get_values *out)
+{
+    out->kind = KIND_INT;
+    switch (pname) {
+    case GL_ALPHA_BITS:
+        /* The 3-byte formats have no alpha, as in Mesa. */
+        out->v[0] = (ctx->format == OSMESA_RGB || ctx->format == OSMESA_BGR) ? 0 : 8;
+        break;
+    case GL_DEPTH_BITS: out->v[0] = ctx->depth_bits; break;
+    default: out->v[0] = ctx->stencil_bits; break;
+    }
+}
+
+/* Sorted by attribute group as state.h is; the order does not matter to the lookup. */
+static const get_entry get_table[] = {
+    /* GL_CURRENT_BIT */
+    { GL_CURRENT_COLOR, ARRAY4(ST_FLOAT, 1, gl.current.color) },
+    { GL_CURRENT_NORMAL, ARRAY3(ST_FLOAT, 1, gl.current.normal) },
+    { GL_CURRENT_TEXTURE_COORDS, ARRAY4(ST_FLOAT, 0, gl.current.texcoord) },
+    { GL_EDGE_FLAG, ONE(ST_BOOL, gl.current.edge_flag) },
+    /* GL_VIEWPORT_BIT */
+    { GL_VIEWPORT, FOUR(ST_INT, gl.viewport.x, gl.viewport.y, gl.viewport.width, gl.viewport.height) },
+    { GL_DEPTH_RANGE, ST_DOUBLE, 2, 1, { OFF(gl.viewport.near_val), OFF(gl.viewport.far_val) }, { 0, 0 }, NULL },
+    /* GL_TRANSFORM_BIT and the matrix stacks */
+    { GL_MATRIX_MODE, ONE(ST_ENUM, gl.transform.matrix_mode) },
+    { GL_MODELVIEW_MATRIX, FUNC(16, get_matrix) },
+    { GL_PROJECTION_MATRIX, FUNC(16, get_matrix) },
+    { GL_TEXTURE_MATRIX, FUNC(16, get_matrix) },
+    { GL_MODELVIEW_STACK_DEPTH, ONE(ST_INT, modelview.depth) },
+    { GL_PROJECTION_STACK_DEPTH, ONE(ST_INT, projection.depth) },
+    { GL_TEXTURE_STACK_DEPTH, ONE(ST_INT, texture.depth) },
+    { GL_CLIP_PLANE0, ENABLE }, { GL_CLIP_PLANE1, ENABLE }, { GL_CLIP_PLANE2, ENABLE },
+    { GL_CLIP_PLANE3, ENABLE }, { GL_CLIP_PLANE4, ENABLE }, { GL_CLIP_PLANE5, ENABLE },
+    /* GL_POINT_BIT, GL_LINE_BIT */
+    { GL_POINT_SIZE, ONE(ST_FLOAT, gl.point.size) },
+    { GL_LINE_WIDTH, ONE(ST_FLOAT, gl.line.width) },
+    /* GL_POLYGON_BIT */
+    { GL_CULL_FACE, ENABLE },
+    { GL_CULL_FACE_MODE, ONE(ST_ENUM, gl.polygon.cull_face) },
+    { GL_FRONT_FACE, ONE(ST_ENUM, gl.polygon.front_face) },
+    { GL_POLYGON_MODE, TWO(ST_ENUM, gl.polygon.mode_front, gl.polygon.mode_back) },
+    /* GL_LIGHTING_BIT (its shading part) */
+    { GL_SHADE_MODEL, ONE(ST_ENUM, gl.shading.shade_model) },
+    /* GL_SCISSOR_BIT */
+    { GL_SCISSOR_TEST, ENABLE },
+    { GL_SCISSOR_BOX, FOUR(ST_INT, gl.scissor.x, gl.scissor.y, gl.scissor.width, gl.scissor.height) },
+    /* GL_DEPTH_BUFFER_BIT */
+    { GL_DEPTH_TEST, ENABLE },
+    { GL_DEPTH_FUNC, ONE(ST_ENUM, gl.depth.func) },
+    { GL_DEPTH_WRITEMASK, ONE(ST_BOOL, gl.depth.mask) },
+    { GL_DEPTH_CLEAR_VALUE, ST_DOUBLE, 1, 1, { OFF(gl.depth.clear) }, { 0, 0 }, NULL },
+    /* GL_COLOR_BUFFER_BIT */
+    { GL_COLOR_CLEAR_VALUE, ARRAY4(ST_FLOAT, 1, gl.color.clear) },
+    { GL_COLOR_WRITEMASK, ARRAY4(ST_BOOL, 0, gl.color.mask) },
+    { GL_DITHER, ENABLE },
+    /* GL_HINT_BIT */
+    { GL_PERSPECTIVE_CORRECTION_HINT, ONE(ST_ENUM, gl.hint.perspective_correction) },
+    { GL_POINT_SMOOTH_HINT, ONE(ST_ENUM, gl.hint.point_smooth) },
+    { GL_LINE_SMOOTH_HINT, ONE(ST_ENUM, gl.hint.line_smooth) },
+    { GL_POLYGON_SMOOTH_HINT, ONE(ST_ENUM, gl.hint.polygon_smooth) },
+    { GL_FOG_HINT, ONE(ST_ENUM, gl.hint.fog) },
+    /* Pixel store (client state) */
+    { GL_PACK_SWAP_BYTES, ONE(ST_BOOL, pack.swap_bytes) },
+    { GL_PACK_LSB_FIRST, ONE(ST_BOOL, pack.lsb_first) },
+    { GL_PACK_ROW_LENGTH, ONE(ST_INT, pack.row_length) },
+    { GL_PACK_SKIP_ROWS, ONE(ST_INT, pack.skip_rows) },
+    { GL_PACK_SKIP_PIXELS, ONE(ST_INT, pack.skip_pixels) },
+    { GL_PACK_ALIGNMENT, ONE(ST_INT, pack.alignment) },
+    { GL_UNPACK_SWAP_BYTES, ONE(ST_BOOL, unpack.swap_bytes) },
+    { GL_UNPACK_LSB_FIRST, ONE(ST_BOOL, unpack.lsb_first) },
+    { GL_UNPACK_ROW_LENGTH, ONE(ST_INT, unpack.row_length) },
+    { GL_UNPACK_SKIP_ROWS, ONE(ST_INT, unpack.skip_rows) },
+    { GL_UNPACK_SKIP_PIXELS, ONE(ST_INT, unpack.skip_pixels) },
+    { GL_UNPACK_ALIGNMENT, ONE(ST_INT, unpack.alignment) },
+    /* Implementation limits, Mesa 22's values where PGL's machinery allows them */
+    { GL_MAX_VIEWPORT_DIMS, CONST2(PGL_MAX_VIEWPORT, PGL_MAX_VIEWPORT) },
+    { GL_MAX_MODELVIEW_STACK_DEPTH, CONST1(PGL_MAX_MODELVIEW_DEPTH) },
+    { GL_MAX_PROJECTION_STACK_DEPTH, CONST1(PGL_MAX_PROJECTION_DEPTH) },
+    { GL_MAX_TEXTURE_STACK_DEPTH, CONST1(PGL_MAX_TEXTURE_DEPTH) },
+    { GL_MAX_CLIP_PLANES, CONST1(PGL_MAX_CLIP_PLANES) },
+    { GL_SUBPIXEL_BITS, CONST1(PGL_SUBPIXEL_BITS) },
+    { GL_POINT_SIZE_RANGE, CONSTF2(1.0f, 255.0f) },
+    { GL_POINT_SIZE_GRANULARITY, CONSTF1(0.1f) },
+    { GL_LINE_WIDTH_RANGE, CONSTF2(1.0f, 255.0f) },
+    { GL_LINE_WIDTH_GRANULARITY, CONSTF1(0.1f) },
+    /* The framebuffer */
+    { GL_RED_BITS, CONST1(8) },
+    { GL_GREEN_BITS, CONST1(8) },
+    { GL_BLUE_BITS, CONST1(8) },
+    { GL_ALPHA_BITS, FUNC(1, get_buffer_bits) },
+    { GL_DEPTH_BITS, FUNC(1, get_buffer_bits) },
+    { GL_STENCIL_BITS, FUNC(1, get_buffer_bits) },
+    { GL_INDEX_BITS, CONST1(0) },
+    { GL_ACCUM_RED_BITS, CONST1(0) },
+    { GL_ACCUM_GREEN_BITS, CONST1(0) },
+    { GL_ACCUM_BLUE_BITS, CONST1(0) },
+    { GL_ACCUM_ALPHA_BITS, CONST1(0) },
+    { GL_AUX_BUFFERS, CONST1(0) },
+    { GL_RGBA_MODE, CONST1(GL_TRUE) },
+    { GL_INDEX_MODE, CONST1(GL_FALSE) },
+    { GL_DOUBLEBUFFER, CONST1(GL_FALSE) },
+    { GL_STEREO, CONST1(GL_FALSE) },
+};
+
+/* Reads pname's values into out. Returns 0 for a pname PGL does not know. */
+static int lookup(pgl_context *ctx, GLenum pname, get_values *out)
+{
+    const get_entry *e = NULL;
+    for (size_t i = 0; i < sizeof get_table / sizeof get_table[0]; i++)
+        if (get_table[i].pname == pname) {
+            e = &get_table[i];
+            break;
+        }
+    if (!e)
+        return 0;
+    out->count = e->count;
+    out->kind = KIND_INT;
+    const char *base = (const char *)ctx;
+    switch (e->store) {
+    case ST_FLOAT:
+        out->kind = e->norm ? KIND_NORM : KIND_FLOAT;
+        for (int i = 0; i < e->count; i++)
+            out->v[i] = *(const float *)(base + e->offset[i]);
+        break;
+    case ST_DOUBLE:
+        out->kind = e->norm ? KIND_NORM : KIND_FLOAT;
+        for (int i = 0; i < e->count; i++)
+            out->v[i] = *(const double *)(base + e->offset[i]);
+        break;
+    case ST_INT:
+        for (int i = 0; i < e->count; i++)
+            out->v[i] = *(const GLint *)(base + e->offset[i]);
+        break;
+    case ST_ENUM:
+        for (int i = 0; i < e->count; i++)
+            out->v[i] = *(const GLenum *)(base + e->offset[i]);
+        break;
+    case ST_BOOL:
+        for (int i = 0; i < e->count; i++)
+            out->v[i] = *(const GLboolean *)(base + e->offset[i]) ? GL_TRUE : GL_FALSE;
+        break;
+    case ST_CONSTF:
+        out->kind = KIND_FLOAT;
+        /* fall through */
+    case ST_CONST:
+        for (int i = 0; i < e->count; i++)
+            out->v[i] = e->constant[i];
+        break;
+    case ST_ENABLE: {
+        GLboolean enabled = GL_FALSE;
+        pgl_enable_get(ctx, pname, &enabled);
+        out->v[0] = enabled;
+        break;
+    }
+    default:
+        e->compute(ctx, pname, out);
+        break;
+    }
+    return 1;
+}
+
+/* The common prologue of the four getters: the values, or 0 after recording the error. */
+static int query(pgl_context *ctx, GLenum pname, void *params, get_values *out)
+{
+    PGL_OUTSIDE_BEGIN_END_OR(ctx, 0);
+    if (!lookup(ctx, pname, out)) {
+        pgl_error(ctx, GL_INVALID_ENUM);
+        return 0;
+    }
+    return params != NULL;
+}
+
+/* Round to nearest, halves away from zero, saturating; NaN gives 0. */
+static GLint round_to_int(double d)
+{
+    if (!(d == d))
+        return 0;
+    if (d >= 2147483647.0)
+        return 2147483647;
+    if (d <= -2147483648.0)
+        return INT32_MIN;
+    return (GLint)lround(d);
+}
+
+/* A colour, normal or depth value as glGetIntegerv returns it (see the file comment). */
+static GLint norm_to_int(double d)
+{
+    if (!(d == d))
+        return 0;
+    if (d >= 1.0)
+        return 2147483647;
+    if (d <= -1.0)
+        return INT32_MIN;
+    return (GLint)(d * 2147483647.0);
+}
+
+PGL_API void glGetBooleanv(GLenum pname, GLboolean *params)
+{
+    PGL_GET_CONTEXT(ctx);
+    get_values values;
+    if (!query(ctx, pname, params, &values))
+        return;
+    for (int i = 0; i < values.count; i++)
+        params[i] = values.v[i] != 0.0 ? GL_TRUE : GL_FALSE;
+}
+
+PGL_API void glGetIntegerv(GLenum pname, GLint *params)
+{
+    PGL_GET_CONTEXT(ctx);
+    get_values values;
+    if (!query(ctx, pname, params, &values))
+        return;
+    for (int i = 0; i < values.count; i++) {
+        double d = values.v[i];
+        switch (values.kind) {
+        case KIND_NORM: params[i] = norm_to_int(d); break;
+        case KIND_FLOAT: params[i] = round_to_int(d); break;
+        /* Enums above INT_MAX do not exist in GL 1.1; the cast keeps the bits anyway. */
+        default: params[i] = d > 2147483647.0 ? (GLint)(GLuint)d : (GLint)d; break;
+        }
+    }
+}
+
+PGL_API void glGetFloatv(GLenum pname, GLfloat *params)
+{
+    PGL_GET_CONTEXT(ctx);
+    get_values values;
+    if (!query(ctx, pname, params, &values))
+        return;
+    for (int i = 0; i < values.count; i++)
+        params[i] = (GLfloat)values.v[i];
+}
+
+PGL_API void glGetDoublev(GLenum pname, GLdouble *params)
+{
+    PGL_GET_CONTEXT(ctx);
+    get_values values;
+    if (!query(ctx, pname, params, &values))
+        return;
+    for (int i = 0; i < values.count; i++)
+        params[i] = values.v[i];
+}
+
+PGL_API GLenum glGetError(void)
+{
+    PGL_GET_CONTEXT_OR(ctx, GL_NO_ERROR);
+    /* GL 1.1 section 2.6.3: an error between glBegin and glEnd, answered with 0; the
+     * error it records is read after glEnd. */
+    PGL_OUTSIDE_BEGIN_END_OR(ctx, GL_NO_ERROR);
+    GLenum error = ctx->error;
+    ctx->error = GL_NO_ERROR;
+    return error;
+}
+
+PGL_API const GLubyte *glGetString(GLenum name)
+{
+    PGL_GET_CONTEXT_OR(ctx, NULL);
+    PGL_OUTSIDE_BEGIN_END_OR(ctx, NULL);
+    switch (name) {
+    case GL_VENDOR: return (const GLubyte *)"PGL";
+    case GL_RENDERER: return (const GLubyte *)"PGL software span renderer";
+    case GL_VERSION: return (const GLubyte *)"1.1 PGL 0.1.0";
+    case GL_EXTENSIONS: return (const GLubyte *)"";
+    default:
+        pgl_error(ctx, GL_INVALID_ENUM);
+        return NULL;
+    }
+}
+
+PGL_API void glHint(GLenum target, GLenum mode)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
+    GLenum *hint;
+    switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: hint = &ctx->gl.hint.perspective_correction; break;
+    case GL_POINT_SMOOTH_HINT: hint = &ctx->gl.hint.point_smooth; break;
+    case GL_LINE_SMOOTH_HINT: hint = &ctx->gl.hint.line_smooth; break;
+    case GL_POLYGON_SMOOTH_HINT: hint = &ctx->gl.hint.polygon_smooth; break;
+    case GL_FOG_HINT: hint = &ctx->gl.hint.fog; break;
+    default:
+        pgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    switch (mode) {
+    case GL_FASTEST: case GL_NICEST: case GL_DONT_CARE: break;
+    default:
+        pgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (*hint == mode)
+        return;
+    *hint = mode;
+    /* Primitives carry the perspective hint; the others change no pixel in PGL. */
+    if (target == GL_PERSPECTIVE_CORRECTION_HINT)
+        pgl_draw_state_changed(ctx);
+}

@@ -1,0 +1,50 @@
+/* Packing framebuffer pixels into client memory, as glReadPixels returns them (GL 1.1
+ * section 4.3.2, with the client layout of section 3.6.3 and the pack parameters).
+ *
+ * Pure functions of a whole-framebuffer image, a region, a format/type and the pack
+ * parameters; no GL context, no MPI, so they are unit-tested on their own.
+ *
+ * Conventions: the source image has row 0 at the bottom (window y up), colour as RGBA8,
+ * depth as integers in units of depth_max (2^depth_bits - 1). Pixels of the region that
+ * lie outside the framebuffer are not written at all: their client memory keeps what it
+ * held, as Mesa leaves it. */
+#ifndef PGL_API_PIXEL_PACK_H
+#define PGL_API_PIXEL_PACK_H
+
+#include <GL/gl.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "context/state.h"
+
+/* The framebuffer being read. */
+typedef struct pgl_pack_source {
+    int32_t width, height;
+    const uint8_t *color;       /* width * height RGBA8 pixels, or NULL */
+    int color_has_alpha;        /* 0: the buffer has no alpha, which reads as 1.0 */
+    const uint32_t *depth;      /* width * height depth values, or NULL */
+    uint32_t depth_max;         /* 2^depth_bits - 1, depth_bits in 16..32 */
+} pgl_pack_source;
+
+/* Components per pixel of a colour or depth format (GL_RED ... GL_LUMINANCE_ALPHA,
+ * GL_DEPTH_COMPONENT), or 0 for any other format. */
+int pgl_pack_format_components(GLenum format);
+
+/* Bytes per component of GL_UNSIGNED_BYTE ... GL_FLOAT, or 0 for any other type. */
+int pgl_pack_type_size(GLenum type);
+
+/* Bytes from the start of one packed row to the next for a region width pixels wide:
+ * the row length (pack->row_length, or width when 0) padded to pack->alignment as GL
+ * pads it. Components and type size as above. */
+size_t pgl_pack_row_stride(const pgl_pixel_store *pack, GLsizei width, int components,
+                           int type_size);
+
+/* Writes the part of the width x height region at window (x, y) that lies inside the
+ * framebuffer into dst, laid out by pack. format is a colour or depth format and type
+ * one of GL_UNSIGNED_BYTE ... GL_FLOAT (the caller has validated both, and that the
+ * source has the buffer the format reads). */
+void pgl_pack_pixels(const pgl_pack_source *src, GLint x, GLint y, GLsizei width,
+                     GLsizei height, GLenum format, GLenum type,
+                     const pgl_pixel_store *pack, void *dst);
+
+#endif

@@ -1,0 +1,176 @@
+/* Pixel store and glReadPixels (GL 1.1 sections 3.6.1 and 4.3.2).
+ *
+ * glReadPixels observes pixels, so it ends the frame (collectively: every rank of the
+ * context must make the same call, as DESIGN.md's flush rule says) and then packs from
+ * the whole-framebuffer images the frame stage assembles; the conversion itself is in
+ * pixel_pack.c. A call that raises an error has no effect, so it does not end the frame.
+ *
+ * Formats PGL cannot read answer as Mesa does where the reason is the same (no index
+ * mode, no depth buffer, no stencil buffer: GL_INVALID_OPERATION). Stencil storage does
+ * not exist yet, so with stencil bits GL_STENCIL_INDEX is an unsupported token
+ * (GL_INVALID_ENUM, gl.h's rule) rather than made-up values. */
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <math.h>
+
+#include "api/pixel_pack.h"
+#include "context/context.h"
+#include "pgl_visibility.h"
+
+/* The parameter pname names in ctx's pack or unpack set, with what kind it is. */
+enum store_kind { STORE_BOOL, STORE_COUNT, STORE_ALIGNMENT };
+
+static int store_param(pgl_context *ctx, GLenum pname, enum store_kind *kind,
+                       GLboolean **flag, GLint **value)
+{
+    pgl_pixel_store *s = pname >= GL_PACK_SWAP_BYTES ? &ctx->pack : &ctx->unpack;
+    *flag = NULL;
+    *value = NULL;
+    switch (pname) {
+    case GL_PACK_SWAP_BYTES: case GL_UNPACK_SWAP_BYTES:
+        *kind = STORE_BOOL; *flag = &s->swap_bytes; return 1;
+    case GL_PACK_LSB_FIRST: case GL_UNPACK_LSB_FIRST:
+        *kind = STORE_BOOL; *flag = &s->lsb_first; return 1;
+    case GL_PACK_ROW_LENGTH: case GL_UNPACK_ROW_LENGTH:
+        *kind = STORE_COUNT; *value = &s->row_length; return 1;
+    case GL_PACK_SKIP_ROWS: case GL_UNPACK_SKIP_ROWS:
+        *kind = STORE_COUNT; *value = &s->skip_rows; return 1;
+    case GL_PACK_SKIP_PIXELS: case GL_UNPACK_SKIP_PIXELS:
+        *kind = STORE_COUNT; *value = &s->skip_pixels; return 1;
+    case GL_PACK_ALIGNMENT: case GL_UNPACK_ALIGNMENT:
+        *kind = STORE_ALIGNMENT; *value = &s->alignment; return 1;
+    default:
+        return 0;
+    }
+}
+
+PGL_API void glPixelStorei(GLenum pname, GLint param)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
+    enum store_kind kind;
+    GLboolean *flag;
+    GLint *value;
+    if (!store_param(ctx, pname, &kind, &flag, &value)) {
+        pgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    switch (kind) {
+    case STORE_BOOL:
+        *flag = param != 0 ? GL_TRUE : GL_FALSE;
+        break;
+    case STORE_COUNT:
+        if (param < 0) {
+            pgl_error(ctx, GL_INVALID_VALUE);
+            return;
+        }
+        *value = param;
+        break;
+    case STORE_ALIGNMENT:
+        if (param != 1 && param != 2 && param != 4 && param != 8) {
+            pgl_error(ctx, GL_INVALID_VALUE);
+            return;
+        }
+        *value = param;
+        break;
+    }
+    /* Client state: read at the call that uses it, never recorded, so no draw state
+     * changes. */
+}
+
+PGL_API void glPixelStoref(GLenum pname, GLfloat param)
+{
+    /* GL 1.1 section 3.6.1: a float becomes an integer by rounding, for the boolean
+     * parameters too (Mesa: 0.25 sets GL_FALSE); out of range saturates. */
+    GLint rounded;
+    if (!(param == param))
+        rounded = 0;
+    else if (param >= 2147483647.0f)
+        rounded = 2147483647;
+    else if (param <= -2147483648.0f)
+        rounded = -2147483647 - 1;
+    else
+        rounded = (GLint)lroundf(param);
+    glPixelStorei(pname, rounded);
+}
+
+/* GL_INVALID_ENUM for a token glReadPixels does not take, else GL_NO_ERROR. */
+static GLenum check_format_type(GLenum format, GLenum type)
+{
+    int index = 0;
+    switch (format) {
+    case GL_COLOR_INDEX: case GL_STENCIL_INDEX:
+        index = 1;
+        break;
+    case GL_DEPTH_COMPONENT: case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA:
+    case GL_RGB: case GL_RGBA: case GL_LUMINANCE: case GL_LUMINANCE_ALPHA:
+        break;
+    default:
+        return GL_INVALID_ENUM;
+    }
+    switch (type) {
+    case GL_UNSIGNED_BYTE: case GL_BYTE: case GL_UNSIGNED_SHORT: case GL_SHORT:
+    case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT:
+        return GL_NO_ERROR;
+    case GL_BITMAP:
+        return index ? GL_NO_ERROR : GL_INVALID_ENUM;
+    default:
+        return GL_INVALID_ENUM;
+    }
+}
+
+PGL_API void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
+                          GLenum type, GLvoid *pixels)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
+    /* Mesa's order: sizes, then tokens, then what the framebuffer lacks. */
+    if (width < 0 || height < 0) {
+        pgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    GLenum error = check_format_type(format, type);
+    if (error != GL_NO_ERROR) {
+        pgl_error(ctx, error);
+        return;
+    }
+    switch (format) {
+    case GL_COLOR_INDEX:
+        error = GL_INVALID_OPERATION; /* an RGBA context */
+        break;
+    case GL_STENCIL_INDEX:
+        error = ctx->stencil_bits == 0 ? GL_INVALID_OPERATION : GL_INVALID_ENUM;
+        break;
+    case GL_DEPTH_COMPONENT:
+        if (ctx->depth_bits == 0)
+            error = GL_INVALID_OPERATION;
+        break;
+    default:
+        break;
+    }
+    if (error != GL_NO_ERROR) {
+        pgl_error(ctx, error);
+        return;
+    }
+
+    pgl_frame_finish(ctx);
+    if (!pixels || width == 0 || height == 0)
+        return;
+    pgl_pack_source src = {
+        .width = ctx->band.width,
+        .height = ctx->band.height,
+        .color_has_alpha = !(ctx->format == OSMESA_RGB || ctx->format == OSMESA_BGR),
+        .depth_max = ctx->band.depth_max,
+    };
+    /* Ranks that do not receive the image have nothing to read. */
+    if (format == GL_DEPTH_COMPONENT) {
+        src.depth = pgl_frame_depth_image(ctx);
+        if (!src.depth)
+            return;
+    } else {
+        src.color = pgl_frame_color_image(ctx);
+        if (!src.color)
+            return;
+    }
+    pgl_pack_pixels(&src, x, y, width, height, format, type, &ctx->pack, pixels);
+}
