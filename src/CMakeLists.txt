@@ -12,6 +12,9 @@ target_include_directories(pgl_objects
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pgl_objects PRIVATE PGL_BUILDING_LIBRARY)
+# PGL never reads errno after maths calls; this lets lrint and sqrtf become single
+# instructions in the per-pixel paths.
+target_compile_options(pgl_objects PRIVATE -fno-math-errno)
 target_link_libraries(pgl_objects PRIVATE MPI::MPI_C PNG::PNG)
 
 add_library(pgl_core STATIC $<TARGET_OBJECTS:pgl_objects>)
@@ -44,5 +47,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/PGLConfigVersion.cm
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/PGLConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/PGLConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/PGL)
+# The .pc file sits in <libdir>/pkgconfig: climb that many folders to the prefix.
+string(REGEX REPLACE "[^/]+" ".." PGL_PC_UP "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/pgl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/pgl.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pgl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

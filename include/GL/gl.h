@@ -402,6 +402,7 @@ typedef double GLclampd;
 #define GL_DECR                                  0x1E03
 #define GL_VENDOR                                0x1F00
 #define GL_RENDERER                              0x1F01
+#define GL_VERSION                               0x1F02
 #define GL_EXTENSIONS                            0x1F03
 #define GL_S                                     0x2000
 #define GL_T                                     0x2001

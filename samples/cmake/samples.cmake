@@ -41,7 +41,7 @@ endfunction()
 # (glEnable, glDisable, glGetError, glGetString at the time of writing), the PGL-side
 # programs stay out of 'all' so that everyone's build still links; build them by name
 # (cmake --build <dir> --target hello_pgl). Turn this on once they link.
-set(PGL_SAMPLES_PGL_IN_ALL OFF)
+set(PGL_SAMPLES_PGL_IN_ALL ON)
 
 function(pgl_sample_pgl_executable target)
   if(PGL_SAMPLES_PGL_IN_ALL)

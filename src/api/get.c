@@ -24,11 +24,6 @@
 #include "context/context.h"
 #include "pgl_visibility.h"
 
-/* gl.h does not declare GL_VERSION (0x1F02) yet; glGetString answers it all the same. */
-#ifndef GL_VERSION
-#define GL_VERSION 0x1F02
-#endif
-
 /* What the values of an entry are stored as. */
 enum get_store {
     ST_FLOAT,   /* float fields */

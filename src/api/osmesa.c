@@ -68,6 +68,14 @@ PGL_API void OSMesaDestroyContext(OSMesaContext ctx)
 PGL_API GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type,
                                     GLsizei width, GLsizei height)
 {
+    /* OSMesa: a NULL context releases the current one. */
+    if (!ctx && !buffer) {
+        pgl_context *old = pgl_current_context();
+        if (old && old->stream.commands > 0)
+            pgl_frame_finish(old);
+        pgl_set_current_context(NULL);
+        return GL_TRUE;
+    }
     if (!ctx || !buffer || type != GL_UNSIGNED_BYTE || width < 1 || height < 1 ||
         width > PGL_MAX_VIEWPORT || height > PGL_MAX_VIEWPORT)
         return GL_FALSE;

@@ -195,9 +195,11 @@ PGL_API void glViewport(GLint x, GLint y, GLsizei width, GLsizei height)
     pgl_draw_state_changed(ctx);
 }
 
+/* Clamped to [0, 1] and kept in float precision, as Mesa keeps the depth range (so
+ * glGetDoublev answers what Mesa answers). */
 static double clamp01(double v)
 {
-    return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+    return (double)(float)(v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0);
 }
 
 PGL_API void glDepthRange(GLclampd near_val, GLclampd far_val)

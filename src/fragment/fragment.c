@@ -11,15 +11,15 @@
 /* Colour rounds to nearest with ties to even, in float, as Mesa's llvmpipe does
  * (measured: a clear or a fragment of 0.5/255 gives 0 and one of 1.5/255 gives 2).
  * Adding and removing 1.5 * 2^23 rounds a float of magnitude below 2^22 to an integer in
- * the current (nearest-even) rounding mode. Depth rounds half up in double: the only
- * exact ties are clear values such as 0.5, where half up and half even agree. */
+ * the current (nearest-even) rounding mode. Depth also rounds half to even, in double
+ * (measured: glClearDepth(0.3) at 24 bits is a tie that Mesa stores as 5033164). */
 uint32_t pgl_frag_depth_to_fixed(double z, uint32_t depth_max)
 {
     if (!(z > 0.0)) /* also NaN */
         return 0;
     if (z >= 1.0)
         return depth_max;
-    return (uint32_t)(z * (double)depth_max + 0.5);
+    return (uint32_t)lrint(z * (double)depth_max);
 }
 
 uint8_t pgl_frag_color_to_ubyte(float c)

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.20)
+project(pgl_consumer C)
+find_package(PGL REQUIRED)
+add_executable(app app.c)
+target_link_libraries(app PRIVATE PGL::pgl)
