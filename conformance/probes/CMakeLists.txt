@@ -17,7 +17,7 @@ function(pgl_add_probe name)
   set_property(GLOBAL APPEND PROPERTY PGL_CONFORMANCE_REFERENCES probe_${name}_mesa)
   set(cand "")
   if(PGL_SCENE_CANDIDATE)
-    add_executable(probe_${name}_cand EXCLUDE_FROM_ALL ${name}.c probe.c)
+    add_executable(probe_${name}_cand ${name}.c probe.c)
     pgl_scene_link(probe_${name}_cand ${PGL_SCENE_CANDIDATE})
     set_property(GLOBAL APPEND PROPERTY PGL_CONFORMANCE_CANDIDATES probe_${name}_cand)
     set(cand $<TARGET_FILE:probe_${name}_cand>)
@@ -25,11 +25,8 @@ function(pgl_add_probe name)
   add_test(NAME probe.${name}
     COMMAND ${CMAKE_COMMAND} -DNAME=${name} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/${name}
             -DREF_EXE=$<TARGET_FILE:probe_${name}_mesa> -DCAND_EXE=${cand}
-            -DBUILD_LOG=${PGL_CANDIDATE_BUILD_LOG} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_probe.cmake)
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_probe.cmake)
   set_tests_properties(probe.${name} PROPERTIES LABELS probe TIMEOUT 120)
-  if(PGL_SCENE_CANDIDATE)
-    set_tests_properties(probe.${name} PROPERTIES FIXTURES_REQUIRED pgl_candidates)
-  endif()
 endfunction()
 
 pgl_add_probe(enum_value)

@@ -1,5 +1,5 @@
 # Test driver of one error probe: cmake -DNAME= -DOUT_DIR= -DREF_EXE= [-DCAND_EXE=]
-# -DBUILD_LOG= -P run_probe.cmake. Runs both sides and requires the same stdout.
+# -P run_probe.cmake. Runs both sides and requires the same stdout.
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR})
 
@@ -17,7 +17,7 @@ if(NOT CAND_EXE)
   return()
 endif()
 if(NOT EXISTS ${CAND_EXE})
-  message(FATAL_ERROR "${NAME}: the PGL-side program did not build; see ${BUILD_LOG}")
+  message(FATAL_ERROR "${NAME}: the PGL-side program is missing")
 endif()
 run_side("PGL" ${CAND_EXE} ${OUT_DIR}/pgl.txt)
 execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT_DIR}/mesa.txt ${OUT_DIR}/pgl.txt

@@ -13,10 +13,8 @@
 # default, every pixel identical; a scene that loosens it cites in a comment the GL 1.1
 # rule that gives implementations the freedom.
 #
-# The PGL-side programs are not part of 'all': a GL 1.1 call that PGL does not declare yet
-# would otherwise break everyone's build. The test fixture conformance.build_candidates
-# builds them (keep-going) before the first scene runs, and a scene whose program did
-# not build fails on its own, pointing at the build log.
+# Both sides are ordinary targets of 'all': a scene that does not build against PGL is a
+# build failure, like any other.
 #
 # Running the PGL side under MPI, at test time:
 #   PGL_SCENE_LAUNCH="mpirun --oversubscribe --allow-run-as-root -np N" \
@@ -51,8 +49,7 @@ function(pgl_add_scene name)
     pgl_scene_link(scene_${stem}_mesa mesa)
     set_property(GLOBAL APPEND PROPERTY PGL_CONFORMANCE_REFERENCES scene_${stem}_mesa)
     if(PGL_SCENE_CANDIDATE)
-      # Built by the test fixture, not by 'all' (see tools/CMakeLists.txt).
-      add_executable(scene_${stem}_cand EXCLUDE_FROM_ALL ${S_SOURCE})
+      add_executable(scene_${stem}_cand ${S_SOURCE})
       target_link_libraries(scene_${stem}_cand PRIVATE scene_png)
       pgl_scene_link(scene_${stem}_cand ${PGL_SCENE_CANDIDATE})
       set_property(GLOBAL APPEND PROPERTY PGL_CONFORMANCE_CANDIDATES scene_${stem}_cand)
@@ -70,14 +67,11 @@ function(pgl_add_scene name)
   add_test(NAME scene.${name}
     COMMAND ${CMAKE_COMMAND} -DNAME=${name} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/${name}
             -DREF_EXE=$<TARGET_FILE:scene_${stem}_mesa> -DCAND_EXE=${cand}
-            -DIMGCMP=$<TARGET_FILE:imgcmp> -DBUILD_LOG=${PGL_CANDIDATE_BUILD_LOG} "-DSCENE_ARGS=${args}" "-DREF_ARGS=${ref_args}"
+            -DIMGCMP=$<TARGET_FILE:imgcmp> "-DSCENE_ARGS=${args}" "-DREF_ARGS=${ref_args}"
             "-DCOMPARE=${compare}"
             "-DLAUNCH=${PGL_SCENE_LAUNCH}" "-DRANKS=${ranks}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_scene.cmake)
   set_tests_properties(scene.${name} PROPERTIES LABELS scene TIMEOUT 300)
-  if(PGL_SCENE_CANDIDATE)
-    set_tests_properties(scene.${name} PROPERTIES FIXTURES_REQUIRED pgl_candidates)
-  endif()
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)

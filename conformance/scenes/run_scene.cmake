@@ -47,7 +47,7 @@ if(NOT CAND_EXE)
 endif()
 
 if(NOT EXISTS ${CAND_EXE})
-  message(FATAL_ERROR "${NAME}: the PGL-side program did not build; see ${BUILD_LOG}")
+  message(FATAL_ERROR "${NAME}: the PGL-side program is missing")
 endif()
 
 set(first "")

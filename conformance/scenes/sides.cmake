@@ -44,7 +44,3 @@ else()
   set(PGL_SCENE_CANDIDATE "" CACHE INTERNAL "")
   message(STATUS "scenes: PGL side not built (PGL_SCENES_AGAINST_PGL=${PGL_SCENES_AGAINST_PGL}, headers and target ready=${_pgl_ready}); Mesa side only")
 endif()
-
-# Where the fixture that builds the PGL side leaves its compiler output.
-set(PGL_CANDIDATE_BUILD_LOG ${PROJECT_BINARY_DIR}/conformance/candidates-build.log CACHE INTERNAL "")
-
