@@ -52,8 +52,9 @@ int main(void)
     probe_error("glPolygonMode(GL_FRONT, GL_POINTS)");
     glPolygonMode(BAD_ENUM, GL_LINE);
     probe_error("glPolygonMode(bad, GL_LINE)");
-    glGetIntegerv(GL_POLYGON_MODE, &v);
-    printf("GL_POLYGON_MODE front still GL_FILL: %s\n", v == GL_FILL ? "yes" : "no");
+    GLint modes[2]; /* GL_POLYGON_MODE answers front and back */
+    glGetIntegerv(GL_POLYGON_MODE, modes);
+    printf("GL_POLYGON_MODE front still GL_FILL: %s\n", modes[0] == GL_FILL ? "yes" : "no");
     glHint(BAD_ENUM, GL_NICEST);
     probe_error("glHint(bad, GL_NICEST)");
     glHint(GL_PERSPECTIVE_CORRECTION_HINT, BAD_ENUM);

@@ -32,6 +32,10 @@ endif()
 # The PNG writer uses no GL header, so one copy serves both sides.
 add_library(scene_png STATIC scene_png.c)
 target_link_libraries(scene_png PUBLIC PNG::PNG)
+if(PGL_SANITIZE)
+  # Linked into the unsanitized Mesa side too (see sides.cmake).
+  target_compile_options(scene_png PRIVATE -fno-sanitize=all)
+endif()
 target_include_directories(scene_png PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 function(pgl_add_scene name)

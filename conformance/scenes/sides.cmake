@@ -9,6 +9,12 @@ include_guard(GLOBAL)
 function(pgl_scene_link target side)
   if(side STREQUAL "mesa")
     target_link_libraries(${target} PRIVATE ${PGL_MESA_OSMESA_LIBRARY} ${PGL_MESA_GLU_LIBRARY} m)
+    # The reference is Mesa as installed, not the sanitized build under test: its own
+    # leaks and llvmpipe's JIT under ASan (minutes per frame) say nothing about PGL.
+    if(PGL_SANITIZE)
+      target_compile_options(${target} PRIVATE -fno-sanitize=all)
+      target_link_options(${target} PRIVATE -fno-sanitize=all)
+    endif()
   else()
     target_link_libraries(${target} PRIVATE pgl m)
   endif()
