@@ -42,3 +42,16 @@ pgl_add_scene(osmesa_BGR SOURCE osmesa_format.c ARGS BGR 1 0 REF_ARGS RGBA 1 0 o
 pgl_add_scene(osmesa_BGR_yup0 SOURCE osmesa_format.c ARGS BGR 0 0 REF_ARGS RGBA 0 0 opaque)
 pgl_add_scene(osmesa_RGB_rowlength_yup0 SOURCE osmesa_format.c ARGS RGB 0 67 REF_ARGS RGBA 0 67 opaque)
 pgl_add_scene(readpixels)
+# Lighting (GL 1.1 section 2.13) and fog (3.9). Lit colours are computed in floating
+# point from the same equations; section 2.1.1 asks only "about 1 part in 10^5" of that
+# arithmetic and section 2.13.9 leaves the rounding to the framebuffer open, so channels
+# may differ by a little, as for smooth shading; coverage may not (every pixel within
+# +-2). Fog factors likewise (section 3.9 computes f in floating point).
+foreach(v directional positional spot multi shininess local_viewer two_side one_side
+          cm_ambient cm_diffuse cm_specular cm_emission cm_ambient_and_diffuse cm_back
+          normalize flat material_begin_end)
+  pgl_add_scene(light_${v} SOURCE lighting.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
+endforeach()
+foreach(v linear exp exp2 linear_lit)
+  pgl_add_scene(fog_${v} SOURCE fog.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
+endforeach()

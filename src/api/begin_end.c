@@ -9,6 +9,7 @@
 #include <limits.h>
 #include <stdlib.h>
 
+#include "api/lighting.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
 #include "record/record.h"
@@ -28,6 +29,7 @@ PGL_API void glBegin(GLenum mode)
     }
     ctx->begin_mode = mode;
     ctx->begin_count = 0;
+    pgl_lighting_begin(ctx);
 }
 
 PGL_API void glEnd(void)
@@ -41,6 +43,7 @@ PGL_API void glEnd(void)
     ctx->begin_mode = PGL_NO_PRIMITIVE;
     pgl_record_primitive(ctx, mode, ctx->begin_vertices, ctx->begin_count);
     ctx->begin_count = 0;
+    pgl_lighting_end(ctx);
 }
 
 static int grow(pgl_context *ctx)
@@ -80,6 +83,7 @@ static void vertex4(float x, float y, float z, float w)
     for (int i = 0; i < 3; i++)
         v->normal[i] = cur->normal[i];
     v->edge = cur->edge_flag;
+    v->material = (uint16_t)ctx->begin_material_count;
 }
 
 /* Table 2.6: unsigned b-bit c -> c / (2^b - 1); signed -> (2c + 1) / (2^b - 1). */
@@ -98,6 +102,8 @@ static void color4(float r, float g, float b, float a)
     c[1] = g;
     c[2] = b;
     c[3] = a;
+    if (ctx->gl.lighting.color_material)
+        pgl_lighting_track_color(ctx);
 }
 
 static void normal3(float x, float y, float z)

@@ -5,6 +5,7 @@
  * that redundant glEnable calls, common in real programs, cost no state capture. */
 #include "api/enable.h"
 
+#include "api/lighting.h"
 #include "pgl_visibility.h"
 
 GLboolean *pgl_enable_flag(pgl_context *ctx, GLenum cap, unsigned *clip_bit)
@@ -15,6 +16,13 @@ GLboolean *pgl_enable_flag(pgl_context *ctx, GLenum cap, unsigned *clip_bit)
     case GL_CULL_FACE: return &ctx->gl.polygon.cull_enabled;
     case GL_SCISSOR_TEST: return &ctx->gl.scissor.enabled;
     case GL_DITHER: return &ctx->gl.color.dither;
+    case GL_LIGHTING: return &ctx->gl.lighting.enabled;
+    case GL_LIGHT0: case GL_LIGHT1: case GL_LIGHT2: case GL_LIGHT3:
+    case GL_LIGHT4: case GL_LIGHT5: case GL_LIGHT6: case GL_LIGHT7:
+        return &ctx->gl.lighting.light[cap - GL_LIGHT0].enabled;
+    case GL_NORMALIZE: return &ctx->gl.transform.normalize;
+    case GL_COLOR_MATERIAL: return &ctx->gl.lighting.color_material;
+    case GL_FOG: return &ctx->gl.fog.enabled;
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
     case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
         *clip_bit = 1u << (cap - GL_CLIP_PLANE0);
@@ -45,6 +53,9 @@ GLenum pgl_enable_set(pgl_context *ctx, GLenum cap, GLboolean enabled)
         if (*flag == enabled)
             return GL_NO_ERROR;
         *flag = enabled;
+        /* Enabling colour material makes the tracked parameters the current colour. */
+        if (cap == GL_COLOR_MATERIAL && enabled)
+            pgl_lighting_track_color(ctx);
     } else if (clip_bit) {
         unsigned mask = ctx->gl.transform.clip_enabled;
         unsigned updated = enabled ? mask | clip_bit : mask & ~clip_bit;

@@ -13,7 +13,7 @@
  * Every int, enum and float of the state is exact in a double, so reading through one
  * loses nothing.
  *
- * Workload: a few queries per frame at most; the lookup is a linear scan of ~90 rows. */
+ * Workload: a few queries per frame at most; the lookup is a linear scan of ~120 rows. */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <math.h>
@@ -122,8 +122,26 @@ static const get_entry get_table[] = {
     { GL_CULL_FACE_MODE, ONE(ST_ENUM, gl.polygon.cull_face) },
     { GL_FRONT_FACE, ONE(ST_ENUM, gl.polygon.front_face) },
     { GL_POLYGON_MODE, TWO(ST_ENUM, gl.polygon.mode_front, gl.polygon.mode_back) },
-    /* GL_LIGHTING_BIT (its shading part) */
+    { GL_NORMALIZE, ENABLE },
+    /* GL_LIGHTING_BIT (glGetLight and glGetMaterial read lights and materials) */
     { GL_SHADE_MODEL, ONE(ST_ENUM, gl.shading.shade_model) },
+    { GL_LIGHTING, ENABLE },
+    { GL_LIGHT0, ENABLE }, { GL_LIGHT1, ENABLE }, { GL_LIGHT2, ENABLE }, { GL_LIGHT3, ENABLE },
+    { GL_LIGHT4, ENABLE }, { GL_LIGHT5, ENABLE }, { GL_LIGHT6, ENABLE }, { GL_LIGHT7, ENABLE },
+    { GL_LIGHT_MODEL_AMBIENT, ARRAY4(ST_FLOAT, 1, gl.lighting.model_ambient) },
+    { GL_LIGHT_MODEL_LOCAL_VIEWER, ONE(ST_BOOL, gl.lighting.local_viewer) },
+    { GL_LIGHT_MODEL_TWO_SIDE, ONE(ST_BOOL, gl.lighting.two_side) },
+    { GL_COLOR_MATERIAL, ENABLE },
+    { GL_COLOR_MATERIAL_FACE, ONE(ST_ENUM, gl.lighting.color_material_face) },
+    { GL_COLOR_MATERIAL_PARAMETER, ONE(ST_ENUM, gl.lighting.color_material_mode) },
+    /* GL_FOG_BIT */
+    { GL_FOG, ENABLE },
+    { GL_FOG_MODE, ONE(ST_ENUM, gl.fog.mode) },
+    { GL_FOG_DENSITY, ONE(ST_FLOAT, gl.fog.density) },
+    { GL_FOG_START, ONE(ST_FLOAT, gl.fog.start) },
+    { GL_FOG_END, ONE(ST_FLOAT, gl.fog.end) },
+    { GL_FOG_INDEX, ONE(ST_FLOAT, gl.fog.index) },
+    { GL_FOG_COLOR, ARRAY4(ST_FLOAT, 1, gl.fog.color) },
     /* GL_SCISSOR_BIT */
     { GL_SCISSOR_TEST, ENABLE },
     { GL_SCISSOR_BOX, FOUR(ST_INT, gl.scissor.x, gl.scissor.y, gl.scissor.width, gl.scissor.height) },
@@ -161,6 +179,7 @@ static const get_entry get_table[] = {
     { GL_MAX_PROJECTION_STACK_DEPTH, CONST1(PGL_MAX_PROJECTION_DEPTH) },
     { GL_MAX_TEXTURE_STACK_DEPTH, CONST1(PGL_MAX_TEXTURE_DEPTH) },
     { GL_MAX_CLIP_PLANES, CONST1(PGL_MAX_CLIP_PLANES) },
+    { GL_MAX_LIGHTS, CONST1(PGL_MAX_LIGHTS) },
     { GL_SUBPIXEL_BITS, CONST1(PGL_SUBPIXEL_BITS) },
     { GL_POINT_SIZE_RANGE, CONSTF2(1.0f, 255.0f) },
     { GL_POINT_SIZE_GRANULARITY, CONSTF1(0.1f) },

@@ -61,6 +61,7 @@ PGL_API void OSMesaDestroyContext(OSMesaContext ctx)
     pgl_frame_release(ctx);
     pgl_stream_free(&ctx->stream);
     free(ctx->begin_vertices);
+    free(ctx->begin_materials);
     free(ctx->depth_export);
     free(ctx);
 }

@@ -56,6 +56,8 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
     s->polygon.front_face = GL_CCW;
     s->polygon.mode_front = s->polygon.mode_back = GL_FILL;
     s->shading.shade_model = GL_SMOOTH;
+    pgl_lighting_state_init(&s->lighting);
+    pgl_fog_state_init(&s->fog);
     s->scissor.width = width;
     s->scissor.height = height;
     s->depth.func = GL_LESS;

@@ -35,6 +35,11 @@ struct osmesa_context {
     GLenum begin_mode;
     pgl_rvertex *begin_vertices;
     size_t begin_count, begin_capacity;
+    /* glMaterial between glBegin and glEnd (api/lighting.c): the materials after each
+     * such call, front and back; a vertex records how many had been made before it. */
+    pgl_material (*begin_materials)[2];
+    size_t begin_material_count, begin_material_capacity;
+    struct pgl_cmd_state *begin_state; /* the state command the primitive is drawn with */
 
     /* The frame being recorded. draw_state_dirty: GL state a primitive is drawn with
      * changed since the last PGL_CMD_STATE. */

@@ -15,6 +15,7 @@
 #define PGL_MAX_CLIP_PLANES 6
 #define PGL_MAX_VIEWPORT 16384
 #define PGL_SUBPIXEL_BITS 8
+#define PGL_MAX_LIGHTS 8
 
 /* GL_CURRENT_BIT: the attributes the next vertex takes. */
 typedef struct pgl_current_state {
@@ -36,6 +37,7 @@ typedef struct pgl_transform_state {
     GLenum matrix_mode;
     double clip_plane[PGL_MAX_CLIP_PLANES][4];  /* eye space, as glGetClipPlane returns */
     unsigned clip_enabled;                      /* bit i: GL_CLIP_PLANEi */
+    GLboolean normalize;                        /* GL_NORMALIZE */
 } pgl_transform_state;
 
 /* GL_POINT_BIT, GL_LINE_BIT. */
@@ -50,8 +52,47 @@ typedef struct pgl_polygon_state {
     GLenum mode_front, mode_back; /* GL_POINT, GL_LINE, GL_FILL */
 } pgl_polygon_state;
 
-/* The part of GL_LIGHTING_BIT that exists before lighting does. */
+/* GL_LIGHTING_BIT: the shade model, kept apart because unlit primitives need it too. */
 typedef struct pgl_shading_state { GLenum shade_model; } pgl_shading_state;
+
+/* One light source (GL 1.1 table 6.10). position and spot_direction are in eye
+ * coordinates: glLight transforms them by the modelview matrix current at the call. */
+typedef struct pgl_light {
+    float ambient[4], diffuse[4], specular[4];
+    float position[4];
+    float spot_direction[3];
+    float spot_exponent;        /* [0, 128] */
+    float spot_cutoff;          /* [0, 90] or 180 */
+    float attenuation[3];       /* constant, linear, quadratic; each >= 0 */
+    GLboolean enabled;          /* GL_LIGHTi */
+} pgl_light;
+
+/* One face's material (GL 1.1 table 6.9). Index 0 is the front face, 1 the back. */
+typedef struct pgl_material {
+    float ambient[4], diffuse[4], specular[4], emission[4];
+    float shininess;            /* [0, 128] */
+    float color_indexes[3];     /* accepted and queryable; PGL has no colour-index mode */
+} pgl_material;
+
+/* The rest of GL_LIGHTING_BIT. */
+typedef struct pgl_lighting_state {
+    GLboolean enabled;          /* GL_LIGHTING */
+    pgl_light light[PGL_MAX_LIGHTS];
+    float model_ambient[4];
+    GLboolean local_viewer, two_side;
+    pgl_material material[2];
+    GLboolean color_material;   /* GL_COLOR_MATERIAL */
+    GLenum color_material_face; /* GL_FRONT, GL_BACK, GL_FRONT_AND_BACK */
+    GLenum color_material_mode; /* GL_EMISSION, GL_AMBIENT, ... GL_AMBIENT_AND_DIFFUSE */
+} pgl_lighting_state;
+
+/* GL_FOG_BIT. color is clamped to [0, 1] as given. */
+typedef struct pgl_fog_state {
+    GLboolean enabled;          /* GL_FOG */
+    GLenum mode;                /* GL_LINEAR, GL_EXP, GL_EXP2 */
+    float density, start, end, index;
+    float color[4];
+} pgl_fog_state;
 
 /* GL_SCISSOR_BIT. */
 typedef struct pgl_scissor_state {
@@ -95,6 +136,8 @@ typedef struct pgl_gl_state {
     pgl_line_state line;
     pgl_polygon_state polygon;
     pgl_shading_state shading;
+    pgl_lighting_state lighting;
+    pgl_fog_state fog;
     pgl_scissor_state scissor;
     pgl_depth_state depth;
     pgl_color_state color;
@@ -102,5 +145,8 @@ typedef struct pgl_gl_state {
 } pgl_gl_state;
 
 void pgl_state_init(pgl_gl_state *state, int width, int height);
+/* Initial lighting and fog state (context/lighting_state.c), called by pgl_state_init. */
+void pgl_lighting_state_init(pgl_lighting_state *lighting);
+void pgl_fog_state_init(pgl_fog_state *fog);
 
 #endif

@@ -5,6 +5,10 @@
  * (perspective or not, depth test or not), never decided per pixel. */
 #include "fragment/fragment.h"
 
+#include "fragment/fog.h"
+
+#include "fragment/fog.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -88,6 +92,7 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     const int write_depth = test && state->depth_write;
     const int any_color = state->color_write[0] | state->color_write[1] |
                           state->color_write[2] | state->color_write[3];
+    const int fog = state->fog != PGL_FOG_OFF && (span->flags & PGL_SPAN_FOG);
 
     for (int64_t i = first; i < end; i++) {
         int32_t x = span->x + (int32_t)i;
@@ -102,6 +107,8 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
         if (any_color) {
             float rgba[4];
             span_color(span, (int32_t)i, rgba);
+            if (fog)
+                pgl_frag_fog(state, pgl_frag_fog_coord(span, (int32_t)i), rgba);
             write_color(color + (size_t)x * 4, rgba, state->color_write);
         }
     }

@@ -3,7 +3,9 @@
  * Pure functions of a band of rows, a fragment state and a span; no GL context, no MPI.
  * Per-fragment operations run in the order of GL 1.1 chapter 4 for what PGL implements:
  * (pixel ownership and scissor are settled by the rasterizer and the band) depth test,
- * depth write, colour conversion to 8 bits, colour mask, write.
+ * depth write, fog (section 3.9, applied to the fragment's colour as it enters the
+ * per-fragment operations, fragment/fog.h), colour conversion to 8 bits, colour mask,
+ * write.
  *
  * Rows: the band stores rows y0, y0 + ystep, y0 + 2 * ystep, ... of a width x height
  * framebuffer. One rank: y0 = 0, ystep = 1. Interleaved rows on p ranks: y0 = rank,
@@ -32,6 +34,9 @@ typedef struct pgl_frag_state {
     uint8_t depth_func;         /* PGL_DEPTH_* */
     uint8_t depth_write;        /* glDepthMask, only honoured when depth_test is set */
     uint8_t color_write[4];     /* glColorMask per channel */
+    uint8_t fog;                /* PGL_FOG_* (fragment/fog.h), PGL_FOG_OFF without GL_FOG */
+    float fog_param[2];         /* see fragment/fog.h */
+    float fog_color[3];
 } pgl_frag_state;
 
 typedef struct pgl_frag_clear {

@@ -14,6 +14,7 @@
 
 #include <GL/osmesa.h>
 
+#include "fragment/fog.h"
 #include "geometry/geometry.h"
 
 static uint32_t depth_max_for_bits(int bits)
@@ -64,6 +65,8 @@ static void fragment_state_from(const pgl_draw_state *s, const pgl_band *band,
     f->depth_write = s->depth.mask;
     for (int i = 0; i < 4; i++)
         f->color_write[i] = s->color_mask[i];
+    pgl_frag_fog_setup(f, s->fog.enabled, s->fog.mode, s->fog.density, s->fog.start,
+                       s->fog.end, s->fog.color);
 }
 
 /* The sink of the one-rank frame: spans go straight to the fragment stage. */

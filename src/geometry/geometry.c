@@ -47,7 +47,13 @@ void pgl_geometry_setup_init(pgl_geometry_setup *g, const pgl_draw_state *s, int
     g->clip.user_enabled = s->clip_enabled;
     memcpy(g->clip.user_plane, s->clip_plane, sizeof g->clip.user_plane);
     g->clip.guard_band = GUARD_BAND;
-    g->need_eye = s->clip_enabled != 0;
+    g->lighting = s->lighting.enabled;
+    g->fog = s->fog.enabled;
+    if (g->lighting) {
+        pgl_light_setup_init(&g->light, &s->lighting, s->modelview, s->normalize);
+        g->two_side = g->light.faces == 2;
+    }
+    g->need_eye = s->clip_enabled != 0 || g->lighting || g->fog;
 
     pgl_raster_params *r = &g->raster;
     r->clip_x0 = 0;
@@ -73,8 +79,10 @@ void pgl_geometry_setup_init(pgl_geometry_setup *g, const pgl_draw_state *s, int
     }
 }
 
-/* Recorded vertex to clip space; attributes clamped as GL 1.1 section 2.13.9 says for
- * colours reaching rasterization with lighting disabled. */
+/* Recorded vertex to clip space; lit (front and back colour), or its colour clamped as
+ * GL 1.1 section 2.13.9 says for colours reaching rasterization with lighting disabled;
+ * the fog coordinate is |z_eye|, as Mesa's default fog distance (measured). A vertex
+ * whose material was set between glBegin and glEnd is lit with that material. */
 static void transform(const pgl_geometry_setup *g, const pgl_rvertex *in, pgl_cvertex *out)
 {
     const float *m = g->mvp;
@@ -89,8 +97,21 @@ static void transform(const pgl_geometry_setup *g, const pgl_rvertex *in, pgl_cv
         out->eye[0] = out->eye[1] = out->eye[2] = 0.0f;
         out->eye[3] = 1.0f;
     }
-    for (int i = 0; i < 4; i++)
-        out->attr[PGL_ATTR_COLOR + i] = clampf01(in->color[i]);
+    for (int i = 4; i < PGL_ATTR_COUNT; i++)
+        out->attr[i] = 0.0f;
+    if (g->lighting) {
+        const pgl_draw_state *s = g->state;
+        const pgl_material *mat =
+            in->material && in->material <= s->material_count ? s->materials[in->material - 1]
+                                                              : NULL;
+        pgl_light_vertex(&g->light, out->eye, in->normal, in->color, mat,
+                         &out->attr[PGL_ATTR_COLOR], &out->attr[PGL_ATTR_BACK]);
+    } else {
+        for (int i = 0; i < 4; i++)
+            out->attr[PGL_ATTR_COLOR + i] = clampf01(in->color[i]);
+    }
+    if (g->fog)
+        out->attr[PGL_ATTR_FOG] = fabsf(out->eye[2]);
     out->edge = in->edge;
 }
 
@@ -103,6 +124,7 @@ static void to_window(const pgl_geometry_setup *g, const pgl_cvertex *in, pgl_wv
     out->inv_w = inv_w;
     for (int i = 0; i < 4; i++)
         out->c[i] = in->attr[PGL_ATTR_COLOR + i];
+    out->fog = in->attr[PGL_ATTR_FOG];
 }
 
 /* Per-primitive context while a recorded primitive is drawn. */
@@ -112,15 +134,22 @@ typedef struct draw {
     uint32_t *seq;
     pgl_span_sink sink;
     void *user;
+    float flat_front[4], flat_back[4]; /* the provoking vertex's colours, two-sided flat */
 } draw;
 
 static void begin_primitive(draw *d, const pgl_cvertex *provoking)
 {
     d->raster.seq = (*d->seq)++;
     d->raster.flags = PGL_SPAN_PERSPECTIVE;
+    if (d->g->fog)
+        d->raster.flags |= PGL_SPAN_FOG;
     if (d->g->flat) {
         d->raster.flags |= PGL_SPAN_FLAT;
         memcpy(d->raster.flat_color, &provoking->attr[PGL_ATTR_COLOR], 4 * sizeof(float));
+        if (d->g->two_side) {
+            memcpy(d->flat_front, &provoking->attr[PGL_ATTR_COLOR], 4 * sizeof(float));
+            memcpy(d->flat_back, &provoking->attr[PGL_ATTR_BACK], 4 * sizeof(float));
+        }
     }
 }
 
@@ -227,6 +256,15 @@ static void draw_triangle(draw *d, const pgl_cvertex *v0, const pgl_cvertex *v1,
     int front = ccw == (g->state->polygon.front_face == GL_CCW);
     if (front ? g->cull_front : g->cull_back)
         return;
+    if (g->two_side) {
+        /* Two-sided lighting: the facing chooses the colour (GL 1.1 section 2.13.1). */
+        if (!front)
+            for (int i = 0; i < n; i++)
+                memcpy(w[i].c, &poly[i].attr[PGL_ATTR_BACK], 4 * sizeof(float));
+        if (g->flat)
+            memcpy(d->raster.flat_color, front ? d->flat_front : d->flat_back,
+                   4 * sizeof(float));
+    }
     GLenum mode = front ? g->state->polygon.mode_front : g->state->polygon.mode_back;
     draw_window_polygon(d, w, edge, n, mode);
 }
@@ -308,10 +346,19 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         for (uint32_t i = 0; i + 3 < count; i += 4) {
             for (int k = 0; k < 4; k++)
                 transform(g, &rv[i + k], &v[k]);
-            /* (a, b, c) keeps edges a-b and b-c of the quad; (a, c, d) keeps c-d, d-a. */
             begin_primitive(&d, &v[3]);
-            draw_triangle(&d, &v[0], &v[1], &v[2], EDGE0 | EDGE1, 1);
-            draw_triangle(&d, &v[0], &v[2], &v[3], EDGE1 | EDGE2, 1);
+            if (g->lighting) {
+                /* Lit quads are cut along the other diagonal, (a, b, d) and (b, c, d):
+                 * measured, Mesa decomposes them so once lighting is on (its draw module
+                 * takes over the split), which shows wherever lit colour varies
+                 * non-linearly, e.g. across a spot light's cone. */
+                draw_triangle(&d, &v[0], &v[1], &v[3], EDGE0 | EDGE2, 1);
+                draw_triangle(&d, &v[1], &v[2], &v[3], EDGE0 | EDGE1, 1);
+            } else {
+                /* (a, b, c) keeps edges a-b and b-c of the quad; (a, c, d) keeps c-d, d-a. */
+                draw_triangle(&d, &v[0], &v[1], &v[2], EDGE0 | EDGE1, 1);
+                draw_triangle(&d, &v[0], &v[2], &v[3], EDGE1 | EDGE2, 1);
+            }
         }
         break;
     case GL_QUAD_STRIP:

@@ -4,12 +4,14 @@
  * Pure: it reads a draw state and recorded vertices, and emits spans through a sink. Per
  * primitive it transforms vertices to clip space, decomposes the GL primitive into
  * triangles / segments / points in the order Mesa's draw module uses (so that
- * interpolation and provoking vertices agree with Mesa), clips in homogeneous space,
- * maps to the viewport, culls, applies the polygon mode, and rasterizes. */
+ * interpolation and provoking vertices agree with Mesa), lights them (geometry/lighting.h),
+ * clips in homogeneous space, maps to the viewport, culls, chooses the lit colour of the
+ * facing, applies the polygon mode, and rasterizes. */
 #ifndef PGL_GEOMETRY_H
 #define PGL_GEOMETRY_H
 
 #include "geometry/clip.h"
+#include "geometry/lighting.h"
 #include "raster/raster.h"
 #include "record/stream.h"
 
@@ -17,12 +19,16 @@
 typedef struct pgl_geometry_setup {
     const pgl_draw_state *state;
     float mvp[16];              /* projection * modelview */
-    int need_eye;               /* user clip planes need eye coordinates */
+    int need_eye;               /* clip planes, lighting or fog need eye coordinates */
     float vp_scale[3], vp_offset[3]; /* viewport mapping of normalized device coordinates */
     pgl_clip_config clip;
     pgl_raster_params raster;   /* clip rectangle, sizes, flags; seq set per primitive */
     int flat;                   /* GL_FLAT */
     int cull_front, cull_back;  /* which facings are discarded */
+    int lighting;               /* GL_LIGHTING: colours from pgl_light_vertex */
+    int two_side;               /* back-facing polygons take the back colour */
+    int fog;                    /* GL_FOG: vertices carry the fog coordinate */
+    pgl_light_setup light;      /* with lighting */
 } pgl_geometry_setup;
 
 /* Derives the setup for drawing with state into a width x height framebuffer. */

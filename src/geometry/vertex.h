@@ -11,8 +11,10 @@
 #include <stdint.h>
 
 enum {
-    PGL_ATTR_COLOR = 0,     /* RGBA, 4 floats */
-    PGL_ATTR_COUNT = 4,
+    PGL_ATTR_COLOR = 0,     /* RGBA, 4 floats: the front colour when lit */
+    PGL_ATTR_BACK = 4,      /* RGBA, 4 floats: the back colour under two-sided lighting */
+    PGL_ATTR_FOG = 8,       /* the fog coordinate: |z_eye|, 1 float */
+    PGL_ATTR_COUNT = 9,
 };
 
 typedef struct pgl_cvertex {

@@ -68,6 +68,11 @@ void pgl_raster_eval(const pgl_raster_params *params, const pgl_raster_planes *p
     s->flags = params->flags;
     s->z = pl->z0 + pl->zx * fx + pl->zy * fy;
     s->dz = pl->zx;
+    s->f = s->df = 0.0f;
+    if (params->flags & PGL_SPAN_FOG) {
+        s->f = pl->f0 + pl->fx * fx + pl->fy * fy;
+        s->df = pl->fx;
+    }
     if (params->flags & PGL_SPAN_FLAT) {
         for (int i = 0; i < 4; i++) {
             s->c[i] = params->flat_color[i];
@@ -75,6 +80,12 @@ void pgl_raster_eval(const pgl_raster_params *params, const pgl_raster_planes *p
         }
         s->q = 1.0f;
         s->dq = 0.0f;
+        /* Fog is interpolated even when colour is flat. */
+        if ((params->flags & (PGL_SPAN_FOG | PGL_SPAN_PERSPECTIVE)) ==
+            (PGL_SPAN_FOG | PGL_SPAN_PERSPECTIVE)) {
+            s->q = pl->q0 + pl->qx * fx + pl->qy * fy;
+            s->dq = pl->qx;
+        }
         return;
     }
     for (int i = 0; i < 4; i++) {

@@ -39,6 +39,7 @@ typedef struct pgl_raster_planes {
     float z0, zx, zy;
     float q0, qx, qy;
     float c0[4], cx[4], cy[4];
+    float f0, fx, fy;           /* fog coordinate, under PGL_SPAN_FOG */
 } pgl_raster_planes;
 
 /* Emit the spans of the convex polygon x[0..n), y[0..n) (lattice fixed point, either

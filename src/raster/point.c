@@ -5,8 +5,8 @@
  * centre is snapped to 1/256 pixel first; an odd size w covers the w x w square centred
  * on pixel floor(x), floor(y); an even size the square whose lower-left pixel is
  * floor(x + 0.5) - w / 2 (GL 1.1 section 3.3). The snap rounds exact halves the way
- * llvmpipe does in its y-down space, which shows at 1/512 offsets. Colour and depth are
- * the vertex's, constant over the point. */
+ * llvmpipe does in its y-down space, which shows at 1/512 offsets. Colour, depth and
+ * the fog coordinate are the vertex's, constant over the point. */
 #include "raster/raster.h"
 
 #include <math.h>
@@ -62,6 +62,8 @@ void pgl_raster_point(const pgl_raster_params *params, const pgl_wvertex *v,
     s.dz = 0.0f;
     s.q = 1.0f;
     s.dq = 0.0f;
+    s.f = v->fog;
+    s.df = 0.0f;
     for (int i = 0; i < 4; i++) {
         s.c[i] = (params->flags & PGL_SPAN_FLAT) ? params->flat_color[i] : v->c[i];
         s.dc[i] = 0.0f;

@@ -25,6 +25,7 @@
 enum {
     PGL_SPAN_PERSPECTIVE = 1u << 0,
     PGL_SPAN_FLAT = 1u << 1,
+    PGL_SPAN_FOG = 1u << 2,     /* f, df carry the fog coordinate (see below) */
 };
 
 typedef struct pgl_span {
@@ -37,6 +38,8 @@ typedef struct pgl_span {
     float z, dz;        /* window depth at the first pixel, step per pixel */
     float q, dq;        /* 1 / w_clip (only with PGL_SPAN_PERSPECTIVE) */
     float c[4], dc[4];  /* RGBA (divided by w_clip under PGL_SPAN_PERSPECTIVE) */
+    float f, df;        /* fog coordinate under PGL_SPAN_FOG, interpolated like colour but
+                         * also under PGL_SPAN_FLAT (then q, dq are set for it) */
 } pgl_span;
 
 /* A vertex after geometry: window coordinates and the attributes the rasterizer
@@ -45,6 +48,7 @@ typedef struct pgl_wvertex {
     float x, y, z;      /* window coordinates; z already mapped through glDepthRange */
     float inv_w;        /* 1 / w_clip, for perspective-correct interpolation */
     float c[4];         /* RGBA, clamped to [0, 1] */
+    float fog;          /* fog coordinate (used under PGL_SPAN_FOG) */
 } pgl_wvertex;
 
 /* Everything the rasterizer needs besides the vertices. No GL state here: the geometry
@@ -56,7 +60,7 @@ typedef struct pgl_raster_params {
     float line_width;           /* glLineWidth as given */
     uint32_t seq;               /* copied into every span */
     uint16_t state;             /* copied into every span */
-    uint16_t flags;             /* PGL_SPAN_PERSPECTIVE and/or PGL_SPAN_FLAT */
+    uint16_t flags;             /* PGL_SPAN_PERSPECTIVE, PGL_SPAN_FLAT, PGL_SPAN_FOG */
     float flat_color[4];        /* the provoking vertex's colour, used under PGL_SPAN_FLAT */
 } pgl_raster_params;
 

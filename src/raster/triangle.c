@@ -4,8 +4,8 @@
  * in fill.c, so coverage is a function of the snapped vertices only and two triangles
  * sharing an edge never both cover, nor both miss, a centre on it. Attributes are planes
  * through the unsnapped float vertices, as llvmpipe's setup computes them: z linearly
- * in window space; colour linearly, or as colour / w and 1 / w under
- * PGL_SPAN_PERSPECTIVE for the fragment stage to divide.
+ * in window space; colour (and the fog coordinate) linearly, or as colour / w and 1 / w
+ * under PGL_SPAN_PERSPECTIVE for the fragment stage to divide.
  *
  * Workload: the benchmark draws 100,000 triangles of a few pixels each per frame, so
  * this is setup-bound: no allocation, one pass over the vertices. */
@@ -79,6 +79,50 @@ void pgl_raster_triangle(const pgl_raster_params *params, const pgl_wvertex *v0,
             pl.c0[i] = v0->c[i];
             pl.cx[i] = d1 * ex + d2 * fx;
             pl.cy[i] = d1 * ey + d2 * fy;
+        }
+    }
+
+    pl.f0 = pl.fx = pl.fy = 0.0f;
+    if (params->flags & PGL_SPAN_FOG) {
+        if (params->flags & PGL_SPAN_PERSPECTIVE) {
+            float w0 = v0->inv_w, w1 = v1->inv_w, w2 = v2->inv_w;
+            if (params->flags & PGL_SPAN_FLAT) { /* the q plane was left constant */
+                pl.q0 = w0;
+                pl.qx = (w1 - w0) * ex + (w2 - w0) * fx;
+                pl.qy = (w1 - w0) * ey + (w2 - w0) * fy;
+            }
+            float a0 = v0->fog * w0;
+            float d1 = v1->fog * w1 - a0, d2 = v2->fog * w2 - a0;
+            pl.f0 = a0;
+            pl.fx = d1 * ex + d2 * fx;
+            pl.fy = d1 * ey + d2 * fy;
+        } else {
+            float d1 = v1->fog - v0->fog, d2 = v2->fog - v0->fog;
+            pl.f0 = v0->fog;
+            pl.fx = d1 * ex + d2 * fx;
+            pl.fy = d1 * ey + d2 * fy;
+        }
+    }
+
+    pl.f0 = pl.fx = pl.fy = 0.0f;
+    if (params->flags & PGL_SPAN_FOG) {
+        if (params->flags & PGL_SPAN_PERSPECTIVE) {
+            float w0 = v0->inv_w, w1 = v1->inv_w, w2 = v2->inv_w;
+            if (params->flags & PGL_SPAN_FLAT) { /* the q plane was left constant */
+                pl.q0 = w0;
+                pl.qx = (w1 - w0) * ex + (w2 - w0) * fx;
+                pl.qy = (w1 - w0) * ey + (w2 - w0) * fy;
+            }
+            float a0 = v0->fog * w0;
+            float d1 = v1->fog * w1 - a0, d2 = v2->fog * w2 - a0;
+            pl.f0 = a0;
+            pl.fx = d1 * ex + d2 * fx;
+            pl.fy = d1 * ey + d2 * fy;
+        } else {
+            float d1 = v1->fog - v0->fog, d2 = v2->fog - v0->fog;
+            pl.f0 = v0->fog;
+            pl.fx = d1 * ex + d2 * fx;
+            pl.fy = d1 * ey + d2 * fy;
         }
     }
 

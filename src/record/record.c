@@ -21,6 +21,11 @@ static void capture(const pgl_context *ctx, pgl_draw_state *d)
     d->depth = gl->depth;
     memcpy(d->color_mask, gl->color.mask, sizeof d->color_mask);
     d->perspective_hint = gl->hint.perspective_correction;
+    d->lighting = gl->lighting;
+    d->normalize = gl->transform.normalize;
+    d->fog = gl->fog;
+    d->materials = NULL;
+    d->material_count = 0;
 }
 
 static void out_of_memory(pgl_context *ctx)

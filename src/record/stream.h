@@ -20,6 +20,7 @@ typedef struct pgl_rvertex {
     float normal[3];
     float texcoord[4];
     uint8_t edge;
+    uint16_t material;  /* 0, or k: the k-th material set between glBegin and glEnd */
 } pgl_rvertex;
 
 /* What a primitive is drawn with: the transform, raster and fragment state of the
@@ -38,6 +39,13 @@ typedef struct pgl_draw_state {
     pgl_depth_state depth;
     GLboolean color_mask[4];
     GLenum perspective_hint;
+    /* Lighting and fog. materials[k - 1] is the front and back material of vertices
+     * whose material is k (glMaterial between glBegin and glEnd); NULL when none. */
+    pgl_lighting_state lighting;
+    GLboolean normalize;
+    pgl_fog_state fog;
+    const pgl_material (*materials)[2];
+    uint32_t material_count;
 } pgl_draw_state;
 
 typedef enum pgl_cmd_kind {

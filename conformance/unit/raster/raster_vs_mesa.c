@@ -63,7 +63,7 @@ static float frand(float lo, float hi, int grid)  /* on a 1/grid lattice */
 
 static pgl_wvertex vtx(float x, float y)
 {
-    pgl_wvertex v;
+    pgl_wvertex v = {0};
     v.x = x;
     v.y = y;
     v.z = 0.5f;

@@ -1,0 +1,88 @@
+/* Fog entry points (GL 1.1 section 3.9): glFog{f,i}[v].
+ *
+ * The fog colour is clamped to [0, 1] when given; integer colours map by table 2.6.
+ * GL_FOG_MODE takes GL_LINEAR, GL_EXP or GL_EXP2, the density must not be negative;
+ * start, end and the fog index take any value. glHint(GL_FOG_HINT) lives with the other
+ * hints in api/get.c: PGL evaluates fog per fragment whatever the hint says. */
+#include <GL/gl.h>
+
+#include "context/context.h"
+#include "pgl_visibility.h"
+
+static float clampf01(float v)
+{
+    return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+}
+
+static void set_float(pgl_context *ctx, float *dst, float value)
+{
+    if (*dst == value)
+        return;
+    *dst = value;
+    pgl_draw_state_changed(ctx);
+}
+
+/* params: the float values; mode: the GL_FOG_MODE value as the caller's type gave it. */
+static void fog(GLenum pname, const GLfloat *params)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
+    pgl_fog_state *f = &ctx->gl.fog;
+    switch (pname) {
+    case GL_FOG_MODE: {
+        GLenum mode = (GLenum)(GLint)params[0];
+        if ((GLfloat)mode != params[0] ||
+            (mode != GL_LINEAR && mode != GL_EXP && mode != GL_EXP2)) {
+            pgl_error(ctx, GL_INVALID_ENUM);
+            return;
+        }
+        if (f->mode != mode) {
+            f->mode = mode;
+            pgl_draw_state_changed(ctx);
+        }
+        break;
+    }
+    case GL_FOG_DENSITY:
+        if (!(params[0] >= 0.0f)) {
+            pgl_error(ctx, GL_INVALID_VALUE);
+            return;
+        }
+        set_float(ctx, &f->density, params[0]);
+        break;
+    case GL_FOG_START: set_float(ctx, &f->start, params[0]); break;
+    case GL_FOG_END: set_float(ctx, &f->end, params[0]); break;
+    case GL_FOG_INDEX: set_float(ctx, &f->index, params[0]); break;
+    case GL_FOG_COLOR:
+        for (int i = 0; i < 4; i++)
+            set_float(ctx, &f->color[i], clampf01(params[i]));
+        break;
+    default:
+        pgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+}
+
+PGL_API void glFogfv(GLenum pname, const GLfloat *params)
+{
+    fog(pname, params);
+}
+
+PGL_API void glFogf(GLenum pname, GLfloat param)
+{
+    const GLfloat v[4] = {param, 0.0f, 0.0f, 0.0f};
+    fog(pname, v);
+}
+
+PGL_API void glFogi(GLenum pname, GLint param)
+{
+    glFogf(pname, (GLfloat)param);
+}
+
+PGL_API void glFogiv(GLenum pname, const GLint *params)
+{
+    GLfloat v[4] = {(GLfloat)params[0], 0.0f, 0.0f, 0.0f};
+    if (pname == GL_FOG_COLOR)
+        for (int i = 0; i < 4; i++)
+            v[i] = (float)((2.0 * (double)params[i] + 1.0) / 4294967295.0);
+    fog(pname, v);
+}
