@@ -775,6 +775,36 @@ GLAPI void GLAPIENTRY glGetDoublev(GLenum pname, GLdouble *params);
 GLAPI GLenum GLAPIENTRY glGetError(void);
 GLAPI const GLubyte *GLAPIENTRY glGetString(GLenum name);
 
+/* 2.8 Vertex arrays (client state). */
+GLAPI void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr);
+GLAPI void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GLvoid *ptr);
+GLAPI void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr);
+GLAPI void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr);
+GLAPI void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr);
+GLAPI void GLAPIENTRY glEnableClientState(GLenum cap);
+GLAPI void GLAPIENTRY glDisableClientState(GLenum cap);
+GLAPI void GLAPIENTRY glArrayElement(GLint i);
+GLAPI void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count);
+GLAPI void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices);
+GLAPI void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid **params);
+
+/* 5.4 Display lists. */
+GLAPI void GLAPIENTRY glNewList(GLuint list, GLenum mode);
+GLAPI void GLAPIENTRY glEndList(void);
+GLAPI void GLAPIENTRY glCallList(GLuint list);
+GLAPI void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const GLvoid *lists);
+GLAPI void GLAPIENTRY glListBase(GLuint base);
+GLAPI GLuint GLAPIENTRY glGenLists(GLsizei range);
+GLAPI void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range);
+GLAPI GLboolean GLAPIENTRY glIsList(GLuint list);
+
+/* 6.1.12 Attribute stacks. */
+GLAPI void GLAPIENTRY glPushAttrib(GLbitfield mask);
+GLAPI void GLAPIENTRY glPopAttrib(void);
+GLAPI void GLAPIENTRY glPushClientAttrib(GLbitfield mask);
+GLAPI void GLAPIENTRY glPopClientAttrib(void);
+
 #ifdef __cplusplus
 }
 #endif

@@ -22,6 +22,15 @@ extern "C" {
 GLAPI int GLAPIENTRY pglRank(void);
 GLAPI int GLAPIENTRY pglSize(void);
 
+/* No-copy vertex arrays. By GL's rule glDrawArrays and glDrawElements capture the
+ * array contents at the call, so PGL copies the elements drawn into the frame's
+ * command stream. pglArraysStable(GL_TRUE) is the application's promise that the arrays
+ * (and glDrawElements' indices) drawn from stay unchanged and allocated until the frame
+ * ends (glFinish, glFlush, glReadPixels): the stream then keeps references to them and
+ * copies nothing. Default GL_FALSE; applies to the current context, to draw calls made
+ * after it. Display lists are not affected (they always own their vertices). */
+GLAPI void GLAPIENTRY pglArraysStable(GLboolean stable);
+
 #ifdef __cplusplus
 }
 #endif

@@ -3,13 +3,19 @@
  * A cube filled with small isosceles right triangles, each placed and oriented at
  * random, Gouraud-shaded from random vertex colours and z-buffered: statistically a
  * uniform scene, the one the paper uses to check its performance models. The scene is
- * drawn in immediate mode (glBegin(GL_TRIANGLES), glColor, glVertex), once to warm up
- * and then for a number of timed frames, each ended by glFinish; the median time per
- * frame is printed, and the last frame is written as a PNG.
+ * drawn once to warm up and then for a number of timed frames, each ended by glFinish;
+ * the median time per frame and the peak resident memory are printed, and the last
+ * frame is written as a PNG. How the triangles are given (--mode):
+ *   immediate  glBegin(GL_TRIANGLES), glColor3ubv, glVertex3fv (the default)
+ *   arrays     one glDrawArrays(GL_TRIANGLES) over a float position array and an
+ *              unsigned-byte colour array, every frame
+ *   list       one display list compiled before the first frame, called every frame
+ * --nocopy (PGL only) calls pglArraysStable(GL_TRUE): the arrays mode's stream then
+ * references the arrays instead of copying them.
  *
  *   triangles [--size N | --width W --height H] [--count T] [--frames F]
- *             [--seed S] [--out file.png]
- *   defaults: 1024x1024, 100000 triangles, 5 frames, seed 1, no picture
+ *             [--seed S] [--mode immediate|arrays|list] [--nocopy] [--out file.png]
+ *   defaults: 1024x1024, 100000 triangles, 5 frames, seed 1, immediate, no picture
  *
  * One source, built against Mesa's OSMesa and against PGL (samples/triangles/bench.sh
  * runs both). The scene comes from a PRNG of its own with a fixed seed, so both builds
@@ -22,6 +28,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include <GL/gl.h>
@@ -121,9 +128,10 @@ static void make_scene(triangle *tris, long count, uint64_t seed)
     }
 }
 
-static void draw_frame(const triangle *tris, long count)
+enum mode { IMMEDIATE, ARRAYS, LIST };
+
+static void draw_immediate(const triangle *tris, long count)
 {
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glBegin(GL_TRIANGLES);
     for (long i = 0; i < count; i++)
         for (int j = 0; j < 3; j++) {
@@ -131,7 +139,34 @@ static void draw_frame(const triangle *tris, long count)
             glVertex3fv(tris[i].pos[j]);
         }
     glEnd();
+}
+
+static void draw_frame(const triangle *tris, long count, enum mode mode, GLuint list)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (mode == IMMEDIATE)
+        draw_immediate(tris, count);
+    else if (mode == ARRAYS)
+        glDrawArrays(GL_TRIANGLES, 0, (GLsizei)(3 * count));
+    else
+        glCallList(list);
     glFinish();
+}
+
+/* The vertex arrays of the arrays mode: positions and colours, one per vertex. */
+static int make_arrays(const triangle *tris, long count, float **pos, GLubyte **rgb)
+{
+    *pos = malloc((size_t)(count ? count : 1) * 9 * sizeof **pos);
+    *rgb = malloc((size_t)(count ? count : 1) * 9);
+    if (!*pos || !*rgb)
+        return -1;
+    for (long i = 0; i < count; i++)
+        for (int j = 0; j < 3; j++)
+            for (int k = 0; k < 3; k++) {
+                (*pos)[(i * 3 + j) * 3 + k] = tris[i].pos[j][k];
+                (*rgb)[(i * 3 + j) * 3 + k] = tris[i].rgb[j][k];
+            }
+    return 0;
 }
 
 static double now_ms(void)
@@ -178,7 +213,8 @@ static int usage(const char *prog)
 {
     fprintf(stderr,
             "usage: %s [--size N | --width W --height H] [--count T] [--frames F]\n"
-            "          [--seed S] [--out file.png]\n", prog);
+            "          [--seed S] [--mode immediate|arrays|list] [--nocopy] [--out file.png]\n",
+            prog);
     return 2;
 }
 
@@ -187,8 +223,14 @@ int main(int argc, char **argv)
     long width = 1024, height = 1024, count = 100000, frames = 5;
     unsigned long long seed = 1;
     const char *out = NULL;
+    enum mode mode = IMMEDIATE;
+    int nocopy = 0;
     for (int i = 1; i < argc; i++) {
         const char *opt = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(opt, "--nocopy")) {
+            nocopy = 1;
+            continue;
+        }
         if (!val)
             return usage(argv[0]);
         char *end = NULL;
@@ -201,6 +243,9 @@ int main(int argc, char **argv)
         else if (!strcmp(opt, "--frames") && numeric) frames = n;
         else if (!strcmp(opt, "--seed") && numeric) seed = strtoull(val, NULL, 10);
         else if (!strcmp(opt, "--out")) out = val;
+        else if (!strcmp(opt, "--mode") && !strcmp(val, "immediate")) mode = IMMEDIATE;
+        else if (!strcmp(opt, "--mode") && !strcmp(val, "arrays")) mode = ARRAYS;
+        else if (!strcmp(opt, "--mode") && !strcmp(val, "list")) mode = LIST;
         else return usage(argv[0]);
         i++;
     }
@@ -243,11 +288,37 @@ int main(int argc, char **argv)
     glLoadIdentity();
     gluLookAt(2.6, 2.0, 3.4, 0, 0, 0, 0, 1, 0);
 
-    draw_frame(tris, count); /* warm-up: first-touch of buffers, JIT in llvmpipe */
+    float *pos = NULL;
+    GLubyte *rgb = NULL;
+    GLuint list = 0;
+    if (mode == ARRAYS) {
+        if (make_arrays(tris, count, &pos, &rgb) != 0) {
+            fprintf(stderr, "triangles: out of memory\n");
+            return 1;
+        }
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, pos);
+        glColorPointer(3, GL_UNSIGNED_BYTE, 0, rgb);
+    } else if (mode == LIST) {
+        list = glGenLists(1);
+        glNewList(list, GL_COMPILE);
+        draw_immediate(tris, count);
+        glEndList();
+    }
+#ifdef PGL_H
+    if (nocopy)
+        pglArraysStable(GL_TRUE);
+#else
+    if (nocopy)
+        fprintf(stderr, "triangles: --nocopy needs PGL; ignored\n");
+#endif
+
+    draw_frame(tris, count, mode, list); /* warm-up: first-touch of buffers, JIT */
     /* Under PGL glFinish is collective, so rank 0's clock measures the whole frame. */
     for (long f = 0; f < frames; f++) {
         double t0 = now_ms();
-        draw_frame(tris, count);
+        draw_frame(tris, count, mode, list);
         times[f] = now_ms() - t0;
     }
     qsort(times, (size_t)frames, sizeof *times, cmp_double);
@@ -262,15 +333,22 @@ int main(int argc, char **argv)
     }
     if (rank0) {
         /* One line, key=value, for bench.sh to pick apart. */
-        printf("renderer=%s size=%ldx%ld triangles=%ld frames=%ld median_ms=%.3f "
-               "min_ms=%.3f max_ms=%.3f\n",
-               (const char *)glGetString(GL_RENDERER), width, height, count, frames, median,
-               times[0], times[frames - 1]);
+        struct rusage ru;
+        getrusage(RUSAGE_SELF, &ru);
+        static const char *const names[] = {"immediate", "arrays", "list"};
+        printf("renderer=%s size=%ldx%ld triangles=%ld frames=%ld mode=%s nocopy=%d "
+               "median_ms=%.3f min_ms=%.3f max_ms=%.3f maxrss_kb=%ld\n",
+               (const char *)glGetString(GL_RENDERER), width, height, count, frames,
+               names[mode], nocopy, median, times[0], times[frames - 1], ru.ru_maxrss);
         if (out && write_png(out, pixels, (int)width, (int)height) != 0)
             status = 1;
     }
 
+    if (list)
+        glDeleteLists(list, 1);
     OSMesaDestroyContext(ctx);
+    free(pos);
+    free(rgb);
     free(pixels);
     free(times);
     free(tris);

@@ -12,6 +12,7 @@
 #include "api/lighting.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
+#include "record/list.h"
 #include "record/record.h"
 
 static int mode_valid(GLenum mode)
@@ -22,6 +23,8 @@ static int mode_valid(GLenum mode)
 PGL_API void glBegin(GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building && !pgl_list_save_begin(ctx, mode))
+        return;
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (!mode_valid(mode)) {
         pgl_error(ctx, GL_INVALID_ENUM);
@@ -35,6 +38,8 @@ PGL_API void glBegin(GLenum mode)
 PGL_API void glEnd(void)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building && !pgl_list_save_end(ctx))
+        return;
     if (ctx->begin_mode == PGL_NO_PRIMITIVE) {
         pgl_error(ctx, GL_INVALID_OPERATION);
         return;
@@ -64,6 +69,8 @@ static int grow(pgl_context *ctx)
 static void vertex4(float x, float y, float z, float w)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building && !pgl_list_save_vertex(ctx, (const float[4]){x, y, z, w}))
+        return;
     if (ctx->begin_mode == PGL_NO_PRIMITIVE)
         return;
     if (ctx->begin_count == ctx->begin_capacity && grow(ctx) != 0) {
@@ -97,6 +104,9 @@ static float i_to_float(GLint c) { return (float)((2.0 * (double)c + 1.0) / 4294
 static void color4(float r, float g, float b, float a)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building &&
+        !pgl_list_save_attr(ctx, PGL_VATTR_COLOR, (const float[4]){r, g, b, a}))
+        return;
     float *c = ctx->gl.current.color;
     c[0] = r;
     c[1] = g;
@@ -109,6 +119,9 @@ static void color4(float r, float g, float b, float a)
 static void normal3(float x, float y, float z)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building &&
+        !pgl_list_save_attr(ctx, PGL_VATTR_NORMAL, (const float[3]){x, y, z}))
+        return;
     float *n = ctx->gl.current.normal;
     n[0] = x;
     n[1] = y;
@@ -118,6 +131,9 @@ static void normal3(float x, float y, float z)
 static void texcoord4(float s, float t, float r, float q)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building &&
+        !pgl_list_save_attr(ctx, PGL_VATTR_TEXCOORD, (const float[4]){s, t, r, q}))
+        return;
     float *tc = ctx->gl.current.texcoord;
     tc[0] = s;
     tc[1] = t;
@@ -193,6 +209,9 @@ TEXCOORD_VARIANTS(d, GLdouble)
 PGL_API void glEdgeFlag(GLboolean flag)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building &&
+        !pgl_list_save_attr(ctx, PGL_VATTR_EDGE, (const float[1]){flag ? 1.0f : 0.0f}))
+        return;
     ctx->gl.current.edge_flag = flag ? GL_TRUE : GL_FALSE;
 }
 

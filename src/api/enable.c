@@ -5,8 +5,11 @@
  * that redundant glEnable calls, common in real programs, cost no state capture. */
 #include "api/enable.h"
 
+#include "api/arrays.h"
+
 #include "api/lighting.h"
 #include "pgl_visibility.h"
+#include "record/list.h"
 
 GLboolean *pgl_enable_flag(pgl_context *ctx, GLenum cap, unsigned *clip_bit)
 {
@@ -72,6 +75,7 @@ GLenum pgl_enable_set(pgl_context *ctx, GLenum cap, GLboolean enabled)
 static void enable(GLenum cap, GLboolean value)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, value ? PGL_LOP_ENABLE : PGL_LOP_DISABLE, PGL_LU(cap));
     PGL_OUTSIDE_BEGIN_END(ctx);
     GLenum error = pgl_enable_set(ctx, cap, value);
     if (error != GL_NO_ERROR)
@@ -92,6 +96,10 @@ PGL_API GLboolean glIsEnabled(GLenum cap)
 {
     PGL_GET_CONTEXT_OR(ctx, GL_FALSE);
     PGL_OUTSIDE_BEGIN_END_OR(ctx, GL_FALSE);
+    /* GL 1.1 section 6.1.1: glIsEnabled answers for the client arrays too. */
+    const int *client = pgl_client_state_flag(ctx, cap);
+    if (client)
+        return *client ? GL_TRUE : GL_FALSE;
     GLboolean enabled;
     if (!pgl_enable_get(ctx, cap, &enabled)) {
         pgl_error(ctx, GL_INVALID_ENUM);

@@ -4,6 +4,7 @@
 
 #include "context/context.h"
 #include "pgl_visibility.h"
+#include "record/list.h"
 #include "record/record.h"
 
 static float clampf01(float v)
@@ -14,6 +15,7 @@ static float clampf01(float v)
 PGL_API void glScissor(GLint x, GLint y, GLsizei width, GLsizei height)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_SCISSOR, PGL_LI(x), PGL_LI(y), PGL_LI(width), PGL_LI(height));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (width < 0 || height < 0) {
         pgl_error(ctx, GL_INVALID_VALUE);
@@ -30,6 +32,7 @@ PGL_API void glScissor(GLint x, GLint y, GLsizei width, GLsizei height)
 PGL_API void glDepthFunc(GLenum func)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_DEPTH_FUNC, PGL_LU(func));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (func < GL_NEVER || func > GL_ALWAYS) {
         pgl_error(ctx, GL_INVALID_ENUM);
@@ -42,6 +45,7 @@ PGL_API void glDepthFunc(GLenum func)
 PGL_API void glDepthMask(GLboolean flag)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_DEPTH_MASK, PGL_LU(flag));
     PGL_OUTSIDE_BEGIN_END(ctx);
     ctx->gl.depth.mask = flag ? GL_TRUE : GL_FALSE;
     pgl_draw_state_changed(ctx);
@@ -50,6 +54,7 @@ PGL_API void glDepthMask(GLboolean flag)
 PGL_API void glColorMask(GLboolean red, GLboolean green, GLboolean blue, GLboolean alpha)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_COLOR_MASK, PGL_LU(red), PGL_LU(green), PGL_LU(blue), PGL_LU(alpha));
     PGL_OUTSIDE_BEGIN_END(ctx);
     GLboolean *m = ctx->gl.color.mask;
     m[0] = red ? GL_TRUE : GL_FALSE;
@@ -62,6 +67,7 @@ PGL_API void glColorMask(GLboolean red, GLboolean green, GLboolean blue, GLboole
 PGL_API void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_CLEAR_COLOR, PGL_LF(red), PGL_LF(green), PGL_LF(blue), PGL_LF(alpha));
     PGL_OUTSIDE_BEGIN_END(ctx);
     float *c = ctx->gl.color.clear;
     c[0] = clampf01(red);
@@ -73,6 +79,7 @@ PGL_API void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf 
 PGL_API void glClearDepth(GLclampd depth)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_CLEAR_DEPTH, PGL_LD(depth));
     PGL_OUTSIDE_BEGIN_END(ctx);
     ctx->gl.depth.clear = depth > 0.0 ? (depth < 1.0 ? depth : 1.0) : 0.0;
 }
@@ -80,6 +87,7 @@ PGL_API void glClearDepth(GLclampd depth)
 PGL_API void glClear(GLbitfield mask)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_CLEAR, PGL_LU(mask));
     PGL_OUTSIDE_BEGIN_END(ctx);
     const GLbitfield known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT |
                              GL_ACCUM_BUFFER_BIT;

@@ -23,6 +23,7 @@
 #include "api/enable.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
+#include "record/list.h"
 
 /* What the values of an entry are stored as. */
 enum get_store {
@@ -92,6 +93,17 @@ static void get_buffer_bits(pgl_context *ctx, GLenum pname, get_values *out)
     case GL_DEPTH_BITS: out->v[0] = ctx->depth_bits; break;
     default: out->v[0] = ctx->stencil_bits; break;
     }
+}
+
+/* GL_LIST_INDEX, GL_LIST_MODE: the list being compiled, 0 when none. */
+static void get_list(pgl_context *ctx, GLenum pname, get_values *out)
+{
+    const pgl_list_compile *c = &ctx->lists.compile;
+    out->kind = KIND_INT;
+    if (pname == GL_LIST_INDEX)
+        out->v[0] = c->list ? c->list->name : 0;
+    else
+        out->v[0] = c->list ? c->mode : 0;
 }
 
 /* Sorted by attribute group as state.h is; the order does not matter to the lookup. */
@@ -202,6 +214,34 @@ static const get_entry get_table[] = {
     { GL_INDEX_MODE, CONST1(GL_FALSE) },
     { GL_DOUBLEBUFFER, CONST1(GL_FALSE) },
     { GL_STEREO, CONST1(GL_FALSE) },
+    /* GL_LIST_BIT and the display lists */
+    { GL_LIST_BASE, ONE(ST_INT, gl.list.base) },
+    { GL_LIST_INDEX, FUNC(1, get_list) },
+    { GL_LIST_MODE, FUNC(1, get_list) },
+    { GL_MAX_LIST_NESTING, CONST1(PGL_MAX_LIST_NESTING) },
+    /* The attribute stacks */
+    { GL_ATTRIB_STACK_DEPTH, ONE(ST_INT, attrib_depth) },
+    { GL_MAX_ATTRIB_STACK_DEPTH, CONST1(PGL_MAX_ATTRIB_DEPTH) },
+    { GL_CLIENT_ATTRIB_STACK_DEPTH, ONE(ST_INT, client_depth) },
+    { GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, CONST1(PGL_MAX_CLIENT_ATTRIB_DEPTH) },
+    /* Vertex arrays (client state; strides as the application gave them) */
+    { GL_VERTEX_ARRAY, ONE(ST_INT, arrays.arrays[PGL_VATTR_VERTEX].enabled) },
+    { GL_VERTEX_ARRAY_SIZE, ONE(ST_INT, arrays.arrays[PGL_VATTR_VERTEX].size) },
+    { GL_VERTEX_ARRAY_TYPE, ONE(ST_ENUM, arrays.arrays[PGL_VATTR_VERTEX].type) },
+    { GL_VERTEX_ARRAY_STRIDE, ONE(ST_INT, arrays.user_stride[PGL_VATTR_VERTEX]) },
+    { GL_NORMAL_ARRAY, ONE(ST_INT, arrays.arrays[PGL_VATTR_NORMAL].enabled) },
+    { GL_NORMAL_ARRAY_TYPE, ONE(ST_ENUM, arrays.arrays[PGL_VATTR_NORMAL].type) },
+    { GL_NORMAL_ARRAY_STRIDE, ONE(ST_INT, arrays.user_stride[PGL_VATTR_NORMAL]) },
+    { GL_COLOR_ARRAY, ONE(ST_INT, arrays.arrays[PGL_VATTR_COLOR].enabled) },
+    { GL_COLOR_ARRAY_SIZE, ONE(ST_INT, arrays.arrays[PGL_VATTR_COLOR].size) },
+    { GL_COLOR_ARRAY_TYPE, ONE(ST_ENUM, arrays.arrays[PGL_VATTR_COLOR].type) },
+    { GL_COLOR_ARRAY_STRIDE, ONE(ST_INT, arrays.user_stride[PGL_VATTR_COLOR]) },
+    { GL_TEXTURE_COORD_ARRAY, ONE(ST_INT, arrays.arrays[PGL_VATTR_TEXCOORD].enabled) },
+    { GL_TEXTURE_COORD_ARRAY_SIZE, ONE(ST_INT, arrays.arrays[PGL_VATTR_TEXCOORD].size) },
+    { GL_TEXTURE_COORD_ARRAY_TYPE, ONE(ST_ENUM, arrays.arrays[PGL_VATTR_TEXCOORD].type) },
+    { GL_TEXTURE_COORD_ARRAY_STRIDE, ONE(ST_INT, arrays.user_stride[PGL_VATTR_TEXCOORD]) },
+    { GL_EDGE_FLAG_ARRAY, ONE(ST_INT, arrays.arrays[PGL_VATTR_EDGE].enabled) },
+    { GL_EDGE_FLAG_ARRAY_STRIDE, ONE(ST_INT, arrays.user_stride[PGL_VATTR_EDGE]) },
 };
 
 /* Reads pname's values into out. Returns 0 for a pname PGL does not know. */
@@ -372,6 +412,7 @@ PGL_API const GLubyte *glGetString(GLenum name)
 PGL_API void glHint(GLenum target, GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_HINT, PGL_LU(target), PGL_LU(mode));
     PGL_OUTSIDE_BEGIN_END(ctx);
     GLenum *hint;
     switch (target) {

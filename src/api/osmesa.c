@@ -59,7 +59,9 @@ PGL_API void OSMesaDestroyContext(OSMesaContext ctx)
     if (pgl_current_context() == ctx)
         pgl_set_current_context(NULL);
     pgl_frame_release(ctx);
+    pgl_lists_free(ctx);
     pgl_stream_free(&ctx->stream);
+    pgl_vscratch_free(&ctx->vscratch);
     free(ctx->begin_vertices);
     free(ctx->begin_materials);
     free(ctx->depth_export);

@@ -5,10 +5,12 @@
 
 #include "context/context.h"
 #include "pgl_visibility.h"
+#include "record/list.h"
 
 PGL_API void glPointSize(GLfloat size)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_POINT_SIZE, PGL_LF(size));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (!(size > 0.0f)) {
         pgl_error(ctx, GL_INVALID_VALUE);
@@ -23,6 +25,7 @@ PGL_API void glPointSize(GLfloat size)
 PGL_API void glLineWidth(GLfloat width)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_LINE_WIDTH, PGL_LF(width));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (!(width > 0.0f)) {
         pgl_error(ctx, GL_INVALID_VALUE);
@@ -37,6 +40,7 @@ PGL_API void glLineWidth(GLfloat width)
 PGL_API void glCullFace(GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_CULL_FACE, PGL_LU(mode));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) {
         pgl_error(ctx, GL_INVALID_ENUM);
@@ -49,6 +53,7 @@ PGL_API void glCullFace(GLenum mode)
 PGL_API void glFrontFace(GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_FRONT_FACE, PGL_LU(mode));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_CW && mode != GL_CCW) {
         pgl_error(ctx, GL_INVALID_ENUM);
@@ -61,6 +66,7 @@ PGL_API void glFrontFace(GLenum mode)
 PGL_API void glPolygonMode(GLenum face, GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_POLYGON_MODE, PGL_LU(face), PGL_LU(mode));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
         (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL)) {

@@ -10,6 +10,7 @@
 #include "context/context.h"
 #include "math/matrix.h"
 #include "pgl_visibility.h"
+#include "record/list.h"
 
 static void changed(pgl_context *ctx)
 {
@@ -21,6 +22,7 @@ static void changed(pgl_context *ctx)
 PGL_API void glMatrixMode(GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_MATRIX_MODE, PGL_LU(mode));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
         pgl_error(ctx, GL_INVALID_ENUM);
@@ -32,14 +34,26 @@ PGL_API void glMatrixMode(GLenum mode)
 PGL_API void glLoadIdentity(void)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE0(ctx, PGL_LOP_LOAD_IDENTITY);
     PGL_OUTSIDE_BEGIN_END(ctx);
     pgl_mat4_identity(pgl_stack_top(pgl_current_stack(ctx)));
     changed(ctx);
 }
 
+/* A matrix argument into a list: its 16 values. Returns pgl_list_save's answer. */
+static int save_matrix(pgl_context *ctx, pgl_list_opcode code, const GLfloat *m)
+{
+    pgl_list_arg a[16];
+    for (int i = 0; i < 16; i++)
+        a[i].f = m[i];
+    return pgl_list_save(ctx, code, a, 16);
+}
+
 PGL_API void glLoadMatrixf(const GLfloat *m)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building && m && !save_matrix(ctx, PGL_LOP_LOAD_MATRIX, m))
+        return;
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (!m)
         return;
@@ -60,6 +74,8 @@ PGL_API void glLoadMatrixd(const GLdouble *m)
 PGL_API void glMultMatrixf(const GLfloat *m)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building && m && !save_matrix(ctx, PGL_LOP_MULT_MATRIX, m))
+        return;
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (!m)
         return;
@@ -81,6 +97,7 @@ PGL_API void glMultMatrixd(const GLdouble *m)
 PGL_API void glPushMatrix(void)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE0(ctx, PGL_LOP_PUSH_MATRIX);
     PGL_OUTSIDE_BEGIN_END(ctx);
     pgl_matrix_stack *s = pgl_current_stack(ctx);
     if (s->depth >= s->max_depth) {
@@ -94,6 +111,7 @@ PGL_API void glPushMatrix(void)
 PGL_API void glPopMatrix(void)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE0(ctx, PGL_LOP_POP_MATRIX);
     PGL_OUTSIDE_BEGIN_END(ctx);
     pgl_matrix_stack *s = pgl_current_stack(ctx);
     if (s->depth <= 1) {
@@ -107,6 +125,7 @@ PGL_API void glPopMatrix(void)
 PGL_API void glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_ROTATE, PGL_LF(angle), PGL_LF(x), PGL_LF(y), PGL_LF(z));
     PGL_OUTSIDE_BEGIN_END(ctx);
     pgl_mat4_rotate(pgl_stack_top(pgl_current_stack(ctx)), angle, x, y, z);
     changed(ctx);
@@ -120,6 +139,7 @@ PGL_API void glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z)
 PGL_API void glScalef(GLfloat x, GLfloat y, GLfloat z)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_SCALE, PGL_LF(x), PGL_LF(y), PGL_LF(z));
     PGL_OUTSIDE_BEGIN_END(ctx);
     pgl_mat4_scale(pgl_stack_top(pgl_current_stack(ctx)), x, y, z);
     changed(ctx);
@@ -133,6 +153,7 @@ PGL_API void glScaled(GLdouble x, GLdouble y, GLdouble z)
 PGL_API void glTranslatef(GLfloat x, GLfloat y, GLfloat z)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_TRANSLATE, PGL_LF(x), PGL_LF(y), PGL_LF(z));
     PGL_OUTSIDE_BEGIN_END(ctx);
     pgl_mat4_translate(pgl_stack_top(pgl_current_stack(ctx)), x, y, z);
     changed(ctx);
@@ -147,6 +168,8 @@ PGL_API void glFrustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble 
                        GLdouble near_val, GLdouble far_val)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_FRUSTUM, PGL_LD(left), PGL_LD(right), PGL_LD(bottom), PGL_LD(top),
+                  PGL_LD(near_val), PGL_LD(far_val));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (near_val <= 0.0 || far_val <= 0.0 || left == right || bottom == top ||
         near_val == far_val) {
@@ -165,6 +188,8 @@ PGL_API void glOrtho(GLdouble left, GLdouble right, GLdouble bottom, GLdouble to
                      GLdouble near_val, GLdouble far_val)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_ORTHO, PGL_LD(left), PGL_LD(right), PGL_LD(bottom), PGL_LD(top),
+                  PGL_LD(near_val), PGL_LD(far_val));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (left == right || bottom == top || near_val == far_val) {
         pgl_error(ctx, GL_INVALID_VALUE);
@@ -181,6 +206,7 @@ PGL_API void glOrtho(GLdouble left, GLdouble right, GLdouble bottom, GLdouble to
 PGL_API void glViewport(GLint x, GLint y, GLsizei width, GLsizei height)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_VIEWPORT, PGL_LI(x), PGL_LI(y), PGL_LI(width), PGL_LI(height));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (width < 0 || height < 0) {
         pgl_error(ctx, GL_INVALID_VALUE);
@@ -205,6 +231,7 @@ static double clamp01(double v)
 PGL_API void glDepthRange(GLclampd near_val, GLclampd far_val)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_DEPTH_RANGE, PGL_LD(near_val), PGL_LD(far_val));
     PGL_OUTSIDE_BEGIN_END(ctx);
     ctx->gl.viewport.near_val = clamp01(near_val);
     ctx->gl.viewport.far_val = clamp01(far_val);
@@ -214,6 +241,9 @@ PGL_API void glDepthRange(GLclampd near_val, GLclampd far_val)
 PGL_API void glClipPlane(GLenum plane, const GLdouble *equation)
 {
     PGL_GET_CONTEXT(ctx);
+    if (equation)
+        PGL_LIST_SAVE(ctx, PGL_LOP_CLIP_PLANE, PGL_LU(plane), PGL_LD(equation[0]),
+                      PGL_LD(equation[1]), PGL_LD(equation[2]), PGL_LD(equation[3]));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + PGL_MAX_CLIP_PLANES) {
         pgl_error(ctx, GL_INVALID_ENUM);
@@ -249,6 +279,7 @@ PGL_API void glGetClipPlane(GLenum plane, GLdouble *equation)
 PGL_API void glShadeModel(GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_SHADE_MODEL, PGL_LU(mode));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_FLAT && mode != GL_SMOOTH) {
         pgl_error(ctx, GL_INVALID_ENUM);

@@ -89,4 +89,5 @@ void pgl_context_init(pgl_context *ctx)
     pgl_stream_init(&ctx->stream);
     ctx->draw_state_dirty = 1;
     ctx->y_up = GL_TRUE;
+    pgl_array_state_init(&ctx->arrays);
 }

@@ -9,9 +9,12 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "context/client.h"
 #include "context/state.h"
 #include "fragment/fragment.h"
+#include "record/list.h"
 #include "record/stream.h"
+#include "record/vsource.h"
 
 /* glBegin has not been called (GL's "outside glBegin/glEnd"). */
 #define PGL_NO_PRIMITIVE 0xFFFFu
@@ -30,6 +33,18 @@ struct osmesa_context {
     pgl_pixel_store pack, unpack;
 
     GLenum error;               /* first unread error, GL_NO_ERROR when none */
+
+    /* Vertex arrays and the attribute stacks (context/client.h); display lists
+     * (record/list.h); arrays_stable: pglArraysStable, draw calls reference the
+     * application's arrays instead of copying them. */
+    pgl_array_state arrays;
+    GLboolean arrays_stable;
+    pgl_attrib_level attrib_stack[PGL_MAX_ATTRIB_DEPTH];
+    int attrib_depth;
+    pgl_client_level client_stack[PGL_MAX_CLIENT_ATTRIB_DEPTH];
+    int client_depth;
+    pgl_lists lists;
+    pgl_vscratch vscratch;      /* replay-time conversion of vertex sources */
 
     /* glBegin/glEnd in progress: mode, or PGL_NO_PRIMITIVE. */
     GLenum begin_mode;

@@ -121,6 +121,9 @@ typedef struct pgl_hint_state {
     GLenum perspective_correction, point_smooth, line_smooth, polygon_smooth, fog;
 } pgl_hint_state;
 
+/* GL_LIST_BIT. */
+typedef struct pgl_list_state { GLuint base; } pgl_list_state;
+
 /* glPixelStore, one set for packing (glReadPixels) and one for unpacking. */
 typedef struct pgl_pixel_store {
     GLboolean swap_bytes, lsb_first;
@@ -142,6 +145,7 @@ typedef struct pgl_gl_state {
     pgl_depth_state depth;
     pgl_color_state color;
     pgl_hint_state hint;
+    pgl_list_state list;
 } pgl_gl_state;
 
 void pgl_state_init(pgl_gl_state *state, int width, int height);

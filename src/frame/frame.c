@@ -16,6 +16,7 @@
 
 #include "fragment/fog.h"
 #include "geometry/geometry.h"
+#include "record/vsource.h"
 
 static uint32_t depth_max_for_bits(int bits)
 {
@@ -125,8 +126,7 @@ static void replay(pgl_context *ctx)
         case PGL_CMD_PRIMITIVE: {
             const pgl_cmd_primitive *p = (const pgl_cmd_primitive *)cmd;
             if (state)
-                pgl_geometry_primitive(&setup, p->mode, p->vertices, p->count, &seq,
-                                       apply_local, &sink);
+                pgl_vsource_draw(&ctx->vscratch, &setup, p, &seq, apply_local, &sink);
             break;
         }
         case PGL_CMD_CLEAR:

@@ -66,6 +66,7 @@ void pgl_record_primitive(pgl_context *ctx, GLenum mode, const pgl_rvertex *vert
     cmd->mode = mode;
     cmd->count = (uint32_t)count;
     cmd->vertices = copy;
+    cmd->source = NULL;
     pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_PRIMITIVE);
 }
 

@@ -12,6 +12,12 @@ int pgl_record_draw_state(pgl_context *ctx);
 void pgl_record_primitive(pgl_context *ctx, GLenum mode, const pgl_rvertex *vertices,
                           size_t count);
 
+/* Appends a primitive without copying: vertices (which must stay valid until the
+ * frame ends, e.g. a display list's) or, when src is not NULL, a copy of *src (which
+ * may point at memory that must stay valid likewise). */
+void pgl_record_primitive_ref(pgl_context *ctx, GLenum mode, const pgl_rvertex *vertices,
+                              size_t count, const pgl_vsource *src);
+
 /* Appends a glClear. */
 void pgl_record_clear(pgl_context *ctx, GLbitfield mask);
 

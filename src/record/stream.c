@@ -21,8 +21,29 @@ void pgl_stream_init(pgl_stream *stream)
     *stream = (pgl_stream){0};
 }
 
+/* The deferred releases live in the arena, so they run before it is rewound or freed. */
+static void run_deferred(pgl_stream *stream)
+{
+    for (pgl_stream_deferred *d = stream->deferred; d; d = d->next)
+        d->release(d->object);
+    stream->deferred = NULL;
+}
+
+int pgl_stream_defer(pgl_stream *stream, void (*release)(void *object), void *object)
+{
+    pgl_stream_deferred *d = pgl_stream_alloc(stream, sizeof *d);
+    if (!d)
+        return -1;
+    d->release = release;
+    d->object = object;
+    d->next = stream->deferred;
+    stream->deferred = d;
+    return 0;
+}
+
 void pgl_stream_free(pgl_stream *stream)
 {
+    run_deferred(stream);
     pgl_stream_chunk *c = stream->chunks;
     while (c) {
         pgl_stream_chunk *next = c->next;
@@ -34,6 +55,8 @@ void pgl_stream_free(pgl_stream *stream)
 
 void pgl_stream_reset(pgl_stream *stream)
 {
+    run_deferred(stream);
+    stream->frame++;
     for (pgl_stream_chunk *c = stream->chunks; c; c = c->next)
         c->used = 0;
     stream->current = stream->chunks;

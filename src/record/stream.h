@@ -64,11 +64,16 @@ typedef struct pgl_cmd_state {
     pgl_draw_state state;
 } pgl_cmd_state;
 
+/* vertices: count recorded vertices (the stream's copy, or a display list's array that
+ * outlives the frame); or, when source is not NULL, the vertices come from there
+ * (record/vsource.h: list vertices with inherited attributes, vertex arrays). */
+struct pgl_vsource;
 typedef struct pgl_cmd_primitive {
     pgl_cmd hdr;
     GLenum mode;
     uint32_t count;
-    pgl_rvertex *vertices;
+    const pgl_rvertex *vertices;
+    const struct pgl_vsource *source;
 } pgl_cmd_primitive;
 
 typedef struct pgl_cmd_clear {
@@ -80,6 +85,14 @@ typedef struct pgl_cmd_clear {
 
 typedef struct pgl_stream_chunk pgl_stream_chunk;
 
+/* Something the frame's commands refer to, released when the frame is over (a display
+ * list deleted or redefined while this frame still draws its vertices). */
+typedef struct pgl_stream_deferred {
+    struct pgl_stream_deferred *next;
+    void (*release)(void *object);
+    void *object;
+} pgl_stream_deferred;
+
 typedef struct pgl_stream {
     pgl_stream_chunk *chunks;   /* all chunks, the one in use first */
     pgl_stream_chunk *current;
@@ -87,6 +100,8 @@ typedef struct pgl_stream {
     size_t commands;
     size_t bytes;               /* bytes handed out this frame */
     int out_of_memory;          /* an allocation failed this frame: GL_OUT_OF_MEMORY given */
+    uint64_t frame;             /* frames reset so far: tells whether an object is in use */
+    pgl_stream_deferred *deferred;
 } pgl_stream;
 
 void pgl_stream_init(pgl_stream *stream);
@@ -95,6 +110,9 @@ void pgl_stream_free(pgl_stream *stream);
 void pgl_stream_reset(pgl_stream *stream);
 /* Memory for a command's payload (aligned for any member), or NULL when out of memory. */
 void *pgl_stream_alloc(pgl_stream *stream, size_t bytes);
+/* Calls release(object) when the frame ends (reset or free). Returns -1 when out of
+ * memory, and then releases nothing: the caller must keep the object. */
+int pgl_stream_defer(pgl_stream *stream, void (*release)(void *object), void *object);
 /* Appends a command allocated with pgl_stream_alloc. */
 void pgl_stream_append(pgl_stream *stream, pgl_cmd *cmd, pgl_cmd_kind kind);
 

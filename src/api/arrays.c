@@ -1,0 +1,367 @@
+/* Vertex arrays (GL 1.1 section 2.8): the pointer calls, client states, glArrayElement,
+ * glDrawArrays, glDrawElements, glInterleavedArrays, glGetPointerv; and pglArraysStable.
+ *
+ * The pointer calls and client states are client state: executed at once even while a
+ * list is compiled. The draw calls are compiled as the glBegin, attribute, glVertex and
+ * glEnd calls they stand for (the arrays are read at compile time, as GL says).
+ *
+ * Executed, a draw call becomes one primitive whose vertices are a vertex source
+ * (record/vsource.h): by GL's rule the array contents are captured at the call, so the
+ * elements drawn are copied into the stream as they are (their own types, packed, in
+ * drawing order); with pglArraysStable(GL_TRUE) the stream references the
+ * application's arrays and indices instead, and nothing is copied. Either way the
+ * conversion to floats happens once, at the frame's end, block by block.
+ *
+ * Errors follow Mesa's order: stride, then type, then size for the pointers; count,
+ * then mode, then index type for the draws. */
+#include "api/arrays.h"
+
+#include <GL/gl.h>
+#include <GL/pgl.h>
+#include <string.h>
+
+#include "pgl_visibility.h"
+#include "record/list.h"
+#include "record/record.h"
+#include "record/vsource.h"
+
+void pgl_array_state_init(pgl_array_state *s)
+{
+    memset(s, 0, sizeof *s);
+    /* Table 6.6: sizes 4 for vertices, colours and texture coordinates. */
+    static const int sizes[PGL_VATTR_COUNT] = {4, 4, 3, 4, 1};
+    for (int a = 0; a < PGL_VATTR_COUNT; a++) {
+        s->arrays[a].size = sizes[a];
+        s->arrays[a].type = a == PGL_VATTR_EDGE ? GL_UNSIGNED_BYTE : GL_FLOAT;
+        s->arrays[a].stride = pgl_varray_element_bytes(s->arrays[a].type, sizes[a]);
+    }
+}
+
+/* Which types each array takes (GL 1.1 section 2.8, table 2.4). */
+static int type_ok(int attr, GLenum type)
+{
+    switch (type) {
+    case GL_SHORT: case GL_INT: case GL_FLOAT: case GL_DOUBLE:
+        return 1;
+    case GL_BYTE:
+        return attr == PGL_VATTR_NORMAL || attr == PGL_VATTR_COLOR;
+    case GL_UNSIGNED_BYTE: case GL_UNSIGNED_SHORT: case GL_UNSIGNED_INT:
+        return attr == PGL_VATTR_COLOR;
+    default:
+        return 0;
+    }
+}
+
+static int size_ok(int attr, GLint size)
+{
+    switch (attr) {
+    case PGL_VATTR_VERTEX: return size >= 2 && size <= 4;
+    case PGL_VATTR_COLOR: return size == 3 || size == 4;
+    case PGL_VATTR_TEXCOORD: return size >= 1 && size <= 4;
+    default: return size == 3;
+    }
+}
+
+static void set_pointer(int attr, GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    PGL_GET_CONTEXT(ctx);
+    if (stride < 0) {
+        pgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (attr != PGL_VATTR_EDGE && !type_ok(attr, type)) {
+        pgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (!size_ok(attr, size) && attr != PGL_VATTR_EDGE) {
+        pgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    pgl_varray *a = &ctx->arrays.arrays[attr];
+    a->ptr = ptr;
+    a->size = size;
+    a->type = type;
+    a->stride = stride ? (size_t)stride : pgl_varray_element_bytes(type, size);
+    ctx->arrays.user_stride[attr] = stride;
+}
+
+PGL_API void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    set_pointer(PGL_VATTR_VERTEX, size, type, stride, ptr);
+}
+
+PGL_API void glNormalPointer(GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    set_pointer(PGL_VATTR_NORMAL, 3, type, stride, ptr);
+}
+
+PGL_API void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    set_pointer(PGL_VATTR_COLOR, size, type, stride, ptr);
+}
+
+PGL_API void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    set_pointer(PGL_VATTR_TEXCOORD, size, type, stride, ptr);
+}
+
+PGL_API void glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr)
+{
+    set_pointer(PGL_VATTR_EDGE, 1, GL_UNSIGNED_BYTE, stride, ptr);
+}
+
+int *pgl_client_state_flag(pgl_context *ctx, GLenum cap)
+{
+    switch (cap) {
+    case GL_VERTEX_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_VERTEX].enabled;
+    case GL_COLOR_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_COLOR].enabled;
+    case GL_NORMAL_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_NORMAL].enabled;
+    case GL_TEXTURE_COORD_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_TEXCOORD].enabled;
+    case GL_EDGE_FLAG_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_EDGE].enabled;
+    default: return NULL; /* GL_INDEX_ARRAY: no colour-index mode */
+    }
+}
+
+static void client_state(GLenum cap, int enabled)
+{
+    PGL_GET_CONTEXT(ctx);
+    int *flag = pgl_client_state_flag(ctx, cap);
+    if (!flag) {
+        pgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    *flag = enabled;
+}
+
+PGL_API void glEnableClientState(GLenum cap) { client_state(cap, 1); }
+PGL_API void glDisableClientState(GLenum cap) { client_state(cap, 0); }
+
+/* The arrays as a source, with the current values for the disabled ones. */
+static void source_of(const pgl_context *ctx, pgl_vsource *src)
+{
+    memset(src, 0, sizeof *src);
+    src->kind = PGL_VSRC_ARRAYS;
+    src->current = ctx->gl.current;
+    memcpy(src->arrays, ctx->arrays.arrays, sizeof src->arrays);
+}
+
+/* Element i through the attribute and vertex entry points, as glArrayElement is
+ * defined: so that compiling and glBegin/glEnd see ordinary calls. */
+static void element(const pgl_vsource *src, GLint i)
+{
+    pgl_rvertex v;
+    pgl_vsource one = *src;
+    one.first = (uint32_t)i;
+    pgl_vsource_gather(&one, 0, 1, &v);
+    const pgl_varray *a = src->arrays;
+    if (a[PGL_VATTR_EDGE].enabled)
+        glEdgeFlag(v.edge);
+    if (a[PGL_VATTR_TEXCOORD].enabled)
+        glTexCoord4fv(v.texcoord);
+    if (a[PGL_VATTR_COLOR].enabled)
+        glColor4fv(v.color);
+    if (a[PGL_VATTR_NORMAL].enabled)
+        glNormal3fv(v.normal);
+    if (a[PGL_VATTR_VERTEX].enabled)
+        glVertex4fv(v.obj);
+}
+
+PGL_API void glArrayElement(GLint i)
+{
+    PGL_GET_CONTEXT(ctx);
+    pgl_vsource src;
+    source_of(ctx, &src);
+    element(&src, i);
+}
+
+/* Element numbers of a draw call: first + k, or indices[k]. */
+static GLuint element_at(GLint first, const void *indices, GLenum type, GLsizei k)
+{
+    if (!indices)
+        return (GLuint)first + (GLuint)k;
+    switch (type) {
+    case GL_UNSIGNED_BYTE: return ((const GLubyte *)indices)[k];
+    case GL_UNSIGNED_SHORT: return ((const GLushort *)indices)[k];
+    default: return ((const GLuint *)indices)[k];
+    }
+}
+
+/* A draw call compiled into a list: the calls it stands for. */
+static void compile_draw(pgl_context *ctx, GLenum mode, GLint first, GLsizei count,
+                         const void *indices, GLenum type)
+{
+    pgl_vsource src;
+    source_of(ctx, &src);
+    glBegin(mode);
+    for (GLsizei k = 0; k < count; k++)
+        element(&src, (GLint)element_at(first, indices, type, k));
+    glEnd();
+}
+
+/* An executed draw call: one primitive over the arrays (see the file comment). */
+static void draw(pgl_context *ctx, GLenum mode, GLint first, GLsizei count,
+                 const void *indices, GLenum type)
+{
+    if (!ctx->arrays.arrays[PGL_VATTR_VERTEX].enabled || count == 0)
+        return;
+    pgl_vsource src;
+    source_of(ctx, &src);
+    if (ctx->arrays_stable) {
+        src.indices = indices;
+        src.index_type = type;
+        src.first = (uint32_t)first;
+        pgl_record_primitive_ref(ctx, mode, NULL, (size_t)count, &src);
+        return;
+    }
+    for (int a = 0; a < PGL_VATTR_COUNT; a++) {
+        pgl_varray *va = &src.arrays[a];
+        if (!va->enabled)
+            continue;
+        size_t bytes = pgl_varray_element_bytes(va->type, va->size);
+        unsigned char *copy = pgl_stream_alloc(&ctx->stream, bytes * (size_t)count);
+        if (!copy) {
+            ctx->stream.out_of_memory = 1;
+            pgl_error(ctx, GL_OUT_OF_MEMORY);
+            return;
+        }
+        if (!indices && va->stride == bytes) {
+            memcpy(copy, va->ptr + (size_t)first * bytes, bytes * (size_t)count);
+        } else {
+            for (GLsizei k = 0; k < count; k++)
+                memcpy(copy + (size_t)k * bytes,
+                       va->ptr + (size_t)element_at(first, indices, type, k) * va->stride,
+                       bytes);
+        }
+        va->ptr = copy;
+        va->stride = bytes;
+    }
+    pgl_record_primitive_ref(ctx, mode, NULL, (size_t)count, &src);
+}
+
+/* The common part of glDrawArrays and glDrawElements; type 0 for glDrawArrays. */
+static void draw_call(GLenum mode, GLint first, GLsizei count, GLenum type, const void *indices)
+{
+    PGL_GET_CONTEXT(ctx);
+    GLenum error = GL_NO_ERROR;
+    if (ctx->begin_mode != PGL_NO_PRIMITIVE && !ctx->lists.building)
+        error = GL_INVALID_OPERATION;
+    else if (count < 0)
+        error = GL_INVALID_VALUE;
+    else if (mode > GL_POLYGON)
+        error = GL_INVALID_ENUM;
+    else if (type && type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT &&
+             type != GL_UNSIGNED_INT)
+        error = GL_INVALID_ENUM;
+    if (type && !indices && error == GL_NO_ERROR)
+        return;
+    if (ctx->lists.building) {
+        if (error != GL_NO_ERROR) {
+            if (!pgl_list_save_error(ctx, error))
+                return;
+        } else {
+            /* Under GL_COMPILE_AND_EXECUTE these calls also execute. */
+            compile_draw(ctx, mode, first, count, indices, type);
+            return;
+        }
+    }
+    if (error != GL_NO_ERROR) {
+        pgl_error(ctx, error);
+        return;
+    }
+    draw(ctx, mode, first, count, indices, type);
+}
+
+PGL_API void glDrawArrays(GLenum mode, GLint first, GLsizei count)
+{
+    draw_call(mode, first, count, 0, NULL);
+}
+
+PGL_API void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices)
+{
+    draw_call(mode, 0, count, type, indices);
+}
+
+/* GL 1.1 table 2.5: which arrays each interleaved format enables, their sizes, the
+ * colour type and the offsets, in bytes with f = sizeof(GLfloat) and c = 4 bytes of
+ * GLubyte colour. */
+typedef struct interleaved {
+    GLenum format;
+    uint8_t tsize, csize, vsize, normal;
+    GLenum ctype;
+    uint8_t pc, pn, pv, stride;
+} interleaved;
+
+#define F 4
+static const interleaved formats[] = {
+    { GL_V2F, 0, 0, 2, 0, 0, 0, 0, 0, 2 * F },
+    { GL_V3F, 0, 0, 3, 0, 0, 0, 0, 0, 3 * F },
+    { GL_C4UB_V2F, 0, 4, 2, 0, GL_UNSIGNED_BYTE, 0, 0, 4, 4 + 2 * F },
+    { GL_C4UB_V3F, 0, 4, 3, 0, GL_UNSIGNED_BYTE, 0, 0, 4, 4 + 3 * F },
+    { GL_C3F_V3F, 0, 3, 3, 0, GL_FLOAT, 0, 0, 3 * F, 6 * F },
+    { GL_N3F_V3F, 0, 0, 3, 1, 0, 0, 0, 3 * F, 6 * F },
+    { GL_C4F_N3F_V3F, 0, 4, 3, 1, GL_FLOAT, 0, 4 * F, 7 * F, 10 * F },
+    { GL_T2F_V3F, 2, 0, 3, 0, 0, 0, 0, 2 * F, 5 * F },
+    { GL_T4F_V4F, 4, 0, 4, 0, 0, 0, 0, 4 * F, 8 * F },
+    { GL_T2F_C4UB_V3F, 2, 4, 3, 0, GL_UNSIGNED_BYTE, 2 * F, 0, 4 + 2 * F, 4 + 5 * F },
+    { GL_T2F_C3F_V3F, 2, 3, 3, 0, GL_FLOAT, 2 * F, 0, 5 * F, 8 * F },
+    { GL_T2F_N3F_V3F, 2, 0, 3, 1, 0, 0, 2 * F, 5 * F, 8 * F },
+    { GL_T2F_C4F_N3F_V3F, 2, 4, 3, 1, GL_FLOAT, 2 * F, 6 * F, 9 * F, 12 * F },
+    { GL_T4F_C4F_N3F_V4F, 4, 4, 4, 1, GL_FLOAT, 4 * F, 8 * F, 11 * F, 15 * F },
+};
+#undef F
+
+PGL_API void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer)
+{
+    PGL_GET_CONTEXT(ctx);
+    if (stride < 0) {
+        pgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    const interleaved *f = NULL;
+    for (size_t i = 0; i < sizeof formats / sizeof formats[0]; i++)
+        if (formats[i].format == format)
+            f = &formats[i];
+    if (!f) {
+        pgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    const unsigned char *p = pointer;
+    GLsizei s = stride ? stride : f->stride;
+    pgl_array_state *st = &ctx->arrays;
+    st->arrays[PGL_VATTR_EDGE].enabled = 0;
+    st->arrays[PGL_VATTR_TEXCOORD].enabled = f->tsize != 0;
+    if (f->tsize)
+        glTexCoordPointer(f->tsize, GL_FLOAT, s, p);
+    st->arrays[PGL_VATTR_COLOR].enabled = f->csize != 0;
+    if (f->csize)
+        glColorPointer(f->csize, f->ctype, s, p + f->pc);
+    st->arrays[PGL_VATTR_NORMAL].enabled = f->normal;
+    if (f->normal)
+        glNormalPointer(GL_FLOAT, s, p + f->pn);
+    st->arrays[PGL_VATTR_VERTEX].enabled = 1;
+    glVertexPointer(f->vsize, GL_FLOAT, s, p + f->pv);
+}
+
+PGL_API void glGetPointerv(GLenum pname, GLvoid **params)
+{
+    PGL_GET_CONTEXT(ctx);
+    int attr;
+    switch (pname) {
+    case GL_VERTEX_ARRAY_POINTER: attr = PGL_VATTR_VERTEX; break;
+    case GL_NORMAL_ARRAY_POINTER: attr = PGL_VATTR_NORMAL; break;
+    case GL_COLOR_ARRAY_POINTER: attr = PGL_VATTR_COLOR; break;
+    case GL_TEXTURE_COORD_ARRAY_POINTER: attr = PGL_VATTR_TEXCOORD; break;
+    case GL_EDGE_FLAG_ARRAY_POINTER: attr = PGL_VATTR_EDGE; break;
+    default:
+        pgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (params)
+        *params = (GLvoid *)(uintptr_t)ctx->arrays.arrays[attr].ptr;
+}
+
+PGL_API void pglArraysStable(GLboolean stable)
+{
+    PGL_GET_CONTEXT(ctx);
+    ctx->arrays_stable = stable ? GL_TRUE : GL_FALSE;
+}

@@ -1,0 +1,141 @@
+/* The attribute stacks (GL 1.1 section 6.1.12): glPushAttrib, glPopAttrib,
+ * glPushClientAttrib, glPopClientAttrib.
+ *
+ * A push saves the whole pgl_gl_state with its mask; a pop copies back the groups the
+ * mask names, from the table below (state.h keeps each group in a struct of its own).
+ * GL_ENABLE_BIT restores every capability glEnable knows (api/enable.h), wherever its
+ * flag lives in pgl_gl_state, so a capability added there is covered without an edit
+ * here. A group whose feature PGL lacks (accumulation, stencil, pixel modes,
+ * evaluators, texture, fog until it exists) is accepted and has nothing to restore.
+ *
+ * glPushAttrib and glPopAttrib are compiled into display lists; the client calls are
+ * executed at once. */
+#include <GL/gl.h>
+
+#include <stddef.h>
+#include <string.h>
+
+#include "api/enable.h"
+#include "context/context.h"
+#include "pgl_visibility.h"
+#include "record/list.h"
+
+typedef struct attrib_group {
+    GLbitfield bit;
+    size_t offset, size;
+} attrib_group;
+
+#define GROUP(bit, field) { bit, offsetof(pgl_gl_state, field), sizeof(((pgl_gl_state *)0)->field) }
+static const attrib_group groups[] = {
+    GROUP(GL_CURRENT_BIT, current),
+    GROUP(GL_VIEWPORT_BIT, viewport),
+    GROUP(GL_TRANSFORM_BIT, transform),
+    GROUP(GL_POINT_BIT, point),
+    GROUP(GL_LINE_BIT, line),
+    GROUP(GL_POLYGON_BIT, polygon),
+    GROUP(GL_LIGHTING_BIT, shading),
+    GROUP(GL_SCISSOR_BIT, scissor),
+    GROUP(GL_DEPTH_BUFFER_BIT, depth),
+    GROUP(GL_COLOR_BUFFER_BIT, color),
+    GROUP(GL_HINT_BIT, hint),
+    GROUP(GL_LIST_BIT, list),
+};
+#undef GROUP
+
+/* Every capability of GL 1.1's glEnable; the ones PGL lacks are skipped at run time. */
+static const GLenum caps[] = {
+    GL_ALPHA_TEST, GL_AUTO_NORMAL, GL_BLEND, GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2,
+    GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5, GL_COLOR_MATERIAL, GL_CULL_FACE,
+    GL_DEPTH_TEST, GL_DITHER, GL_FOG, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4,
+    GL_LIGHT5, GL_LIGHT6, GL_LIGHT7, GL_LIGHTING, GL_LINE_SMOOTH, GL_LINE_STIPPLE,
+    GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP, GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL,
+    GL_MAP1_TEXTURE_COORD_1, GL_MAP1_TEXTURE_COORD_2, GL_MAP1_TEXTURE_COORD_3,
+    GL_MAP1_TEXTURE_COORD_4, GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP2_COLOR_4,
+    GL_MAP2_INDEX, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2,
+    GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4,
+    GL_NORMALIZE, GL_POINT_SMOOTH, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,
+    GL_POLYGON_OFFSET_POINT, GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE, GL_SCISSOR_TEST,
+    GL_STENCIL_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_GEN_Q, GL_TEXTURE_GEN_R,
+    GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T,
+};
+
+static void restore_enables(pgl_context *ctx, const pgl_gl_state *saved)
+{
+    const unsigned char *base = (const unsigned char *)&ctx->gl;
+    for (size_t i = 0; i < sizeof caps / sizeof caps[0]; i++) {
+        unsigned clip_bit;
+        GLboolean *flag = pgl_enable_flag(ctx, caps[i], &clip_bit);
+        if (clip_bit) {
+            unsigned *mask = &ctx->gl.transform.clip_enabled;
+            *mask = (*mask & ~clip_bit) | (saved->transform.clip_enabled & clip_bit);
+        } else if (flag && (const unsigned char *)flag >= base &&
+                   (const unsigned char *)flag < base + sizeof ctx->gl) {
+            size_t offset = (size_t)((const unsigned char *)flag - base);
+            *flag = *((const unsigned char *)saved + offset);
+        }
+    }
+}
+
+PGL_API void glPushAttrib(GLbitfield mask)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_PUSH_ATTRIB, PGL_LU(mask));
+    PGL_OUTSIDE_BEGIN_END(ctx);
+    if (ctx->attrib_depth >= PGL_MAX_ATTRIB_DEPTH) {
+        pgl_error(ctx, GL_STACK_OVERFLOW);
+        return;
+    }
+    pgl_attrib_level *level = &ctx->attrib_stack[ctx->attrib_depth++];
+    level->mask = mask;
+    level->saved = ctx->gl;
+}
+
+PGL_API void glPopAttrib(void)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE0(ctx, PGL_LOP_POP_ATTRIB);
+    PGL_OUTSIDE_BEGIN_END(ctx);
+    if (ctx->attrib_depth <= 0) {
+        pgl_error(ctx, GL_STACK_UNDERFLOW);
+        return;
+    }
+    const pgl_attrib_level *level = &ctx->attrib_stack[--ctx->attrib_depth];
+    unsigned char *to = (unsigned char *)&ctx->gl;
+    const unsigned char *from = (const unsigned char *)&level->saved;
+    for (size_t i = 0; i < sizeof groups / sizeof groups[0]; i++)
+        if (level->mask & groups[i].bit)
+            memcpy(to + groups[i].offset, from + groups[i].offset, groups[i].size);
+    if (level->mask & GL_ENABLE_BIT)
+        restore_enables(ctx, &level->saved);
+    pgl_draw_state_changed(ctx);
+}
+
+PGL_API void glPushClientAttrib(GLbitfield mask)
+{
+    PGL_GET_CONTEXT(ctx);
+    if (ctx->client_depth >= PGL_MAX_CLIENT_ATTRIB_DEPTH) {
+        pgl_error(ctx, GL_STACK_OVERFLOW);
+        return;
+    }
+    pgl_client_level *level = &ctx->client_stack[ctx->client_depth++];
+    level->mask = mask;
+    level->pack = ctx->pack;
+    level->unpack = ctx->unpack;
+    level->arrays = ctx->arrays;
+}
+
+PGL_API void glPopClientAttrib(void)
+{
+    PGL_GET_CONTEXT(ctx);
+    if (ctx->client_depth <= 0) {
+        pgl_error(ctx, GL_STACK_UNDERFLOW);
+        return;
+    }
+    const pgl_client_level *level = &ctx->client_stack[--ctx->client_depth];
+    if (level->mask & GL_CLIENT_PIXEL_STORE_BIT) {
+        ctx->pack = level->pack;
+        ctx->unpack = level->unpack;
+    }
+    if (level->mask & GL_CLIENT_VERTEX_ARRAY_BIT)
+        ctx->arrays = level->arrays;
+}

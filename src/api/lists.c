@@ -1,0 +1,205 @@
+/* Display-list entry points (GL 1.1 section 5.4): glNewList, glEndList, glCallList,
+ * glCallLists, glListBase, glGenLists, glDeleteLists, glIsList.
+ *
+ * glGenLists, glDeleteLists and glIsList are executed at once even while a list is
+ * being compiled, as the specification lists them; glCallList, glCallLists and
+ * glListBase are compiled like any other command. A list replaces the one of the same
+ * name only at glEndList. */
+#include <GL/gl.h>
+
+#include <limits.h>
+#include <stdlib.h>
+
+#include "context/context.h"
+#include "pgl_visibility.h"
+#include "record/list.h"
+
+PGL_API void glNewList(GLuint list, GLenum mode)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
+    /* Mesa's order of checks. */
+    if (list == 0) {
+        pgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) {
+        pgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (ctx->lists.compile.list) {
+        pgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    pgl_list *l = pgl_list_new(list);
+    if (!l) {
+        pgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    pgl_list_compile *c = &ctx->lists.compile;
+    *c = (pgl_list_compile){.list = l, .mode = mode};
+    ctx->lists.building = l;
+}
+
+PGL_API void glEndList(void)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
+    pgl_list *l = ctx->lists.compile.list;
+    if (!l) {
+        pgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    pgl_list_finish(ctx);
+    ctx->lists.compile.list = NULL;
+    ctx->lists.building = NULL;
+    if (pgl_list_insert(ctx, l) != 0) {
+        pgl_error(ctx, GL_OUT_OF_MEMORY);
+        pgl_list_release(ctx, l);
+    }
+}
+
+PGL_API void glCallList(GLuint list)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_CALL_LIST, PGL_LU(list));
+    pgl_list_execute(ctx, list);
+}
+
+/* The i-th name of glCallLists' array, before the base is added (GL 1.1 table 5.1);
+ * signed types wrap, as base + a negative offset does in GLuint arithmetic. */
+static GLuint list_offset(GLenum type, const void *lists, GLsizei i)
+{
+    const GLubyte *b = lists;
+    switch (type) {
+    case GL_BYTE: return (GLuint)(GLint)((const GLbyte *)lists)[i];
+    case GL_UNSIGNED_BYTE: return b[i];
+    case GL_SHORT: return (GLuint)(GLint)((const GLshort *)lists)[i];
+    case GL_UNSIGNED_SHORT: return ((const GLushort *)lists)[i];
+    case GL_INT: return (GLuint)((const GLint *)lists)[i];
+    case GL_UNSIGNED_INT: return ((const GLuint *)lists)[i];
+    case GL_FLOAT: return (GLuint)(GLint)((const GLfloat *)lists)[i];
+    case GL_2_BYTES: b += 2 * (size_t)i; return (GLuint)b[0] << 8 | b[1];
+    case GL_3_BYTES: b += 3 * (size_t)i; return (GLuint)b[0] << 16 | (GLuint)b[1] << 8 | b[2];
+    default: b += 4 * (size_t)i;
+        return (GLuint)b[0] << 24 | (GLuint)b[1] << 16 | (GLuint)b[2] << 8 | b[3];
+    }
+}
+
+static int call_lists_type(GLenum type)
+{
+    switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: case GL_SHORT: case GL_UNSIGNED_SHORT:
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT:
+    case GL_2_BYTES: case GL_3_BYTES: case GL_4_BYTES:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+PGL_API void glCallLists(GLsizei n, GLenum type, const GLvoid *lists)
+{
+    PGL_GET_CONTEXT(ctx);
+    GLenum error = n < 0 ? GL_INVALID_VALUE : !call_lists_type(type) ? GL_INVALID_ENUM
+                                                                      : GL_NO_ERROR;
+    if (ctx->lists.building) {
+        int go_on;
+        if (error != GL_NO_ERROR || !lists || n == 0) {
+            go_on = error != GL_NO_ERROR ? pgl_list_save_error(ctx, error)
+                                         : pgl_list_save(ctx, PGL_LOP_CALL_LISTS, NULL, 0);
+        } else {
+            /* The names are taken now; the base is added at execution. */
+            pgl_list_arg *args = malloc((size_t)n * sizeof *args);
+            if (!args) {
+                pgl_error(ctx, GL_OUT_OF_MEMORY);
+                return;
+            }
+            for (GLsizei i = 0; i < n; i++)
+                args[i].u = list_offset(type, lists, i);
+            go_on = pgl_list_save(ctx, PGL_LOP_CALL_LISTS, args, (uint32_t)n);
+            free(args);
+        }
+        if (!go_on)
+            return;
+    }
+    if (error != GL_NO_ERROR) {
+        pgl_error(ctx, error);
+        return;
+    }
+    if (!lists)
+        return;
+    for (GLsizei i = 0; i < n; i++)
+        pgl_list_execute(ctx, ctx->gl.list.base + list_offset(type, lists, i));
+}
+
+PGL_API void glListBase(GLuint base)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_LIST_BASE, PGL_LU(base));
+    PGL_OUTSIDE_BEGIN_END(ctx);
+    ctx->gl.list.base = base;
+}
+
+/* The first of range consecutive unused names: after the largest name in use when
+ * there is room, as Mesa answers; else the first gap big enough. */
+static GLuint free_block(const pgl_list_table *t, GLuint range)
+{
+    if (t->max_name <= UINT_MAX - range)
+        return t->max_name + 1;
+    GLuint run = 0;
+    for (GLuint name = 1; name != 0; name++) {
+        run = pgl_list_lookup(t, name) ? 0 : run + 1;
+        if (run == range)
+            return name - range + 1;
+    }
+    return 0;
+}
+
+PGL_API GLuint glGenLists(GLsizei range)
+{
+    PGL_GET_CONTEXT_OR(ctx, 0);
+    PGL_OUTSIDE_BEGIN_END_OR(ctx, 0);
+    if (range < 0) {
+        pgl_error(ctx, GL_INVALID_VALUE);
+        return 0;
+    }
+    if (range == 0)
+        return 0;
+    GLuint first = free_block(&ctx->lists.table, (GLuint)range);
+    if (first == 0)
+        return 0;
+    /* Each name becomes an empty list, so that the names are used. */
+    for (GLuint i = 0; i < (GLuint)range; i++) {
+        pgl_list *l = pgl_list_new(first + i);
+        if (!l || pgl_list_insert(ctx, l) != 0) {
+            free(l);
+            for (GLuint k = 0; k < i; k++)
+                pgl_list_remove(ctx, first + k);
+            pgl_error(ctx, GL_OUT_OF_MEMORY);
+            return 0;
+        }
+    }
+    return first;
+}
+
+PGL_API void glDeleteLists(GLuint list, GLsizei range)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
+    if (range < 0) {
+        pgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (range == 0)
+        return;
+    GLuint last = (GLuint)range - 1 > UINT_MAX - list ? UINT_MAX : list + (GLuint)range - 1;
+    pgl_list_remove_range(ctx, list, last);
+}
+
+PGL_API GLboolean glIsList(GLuint list)
+{
+    PGL_GET_CONTEXT_OR(ctx, GL_FALSE);
+    PGL_OUTSIDE_BEGIN_END_OR(ctx, GL_FALSE);
+    return pgl_list_lookup(&ctx->lists.table, list) ? GL_TRUE : GL_FALSE;
+}

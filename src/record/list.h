@@ -1,0 +1,168 @@
+/* Display lists (GL 1.1 section 5.4): what a list stores and how it is replayed.
+ *
+ * A list is a compact sequence of operations, each an opcode with its arguments as the
+ * application gave them, plus one vertex array that the list owns. Calling the list
+ * runs the operations in order with the state current at the call: state-setting
+ * operations go through the GL entry points themselves (so their errors are generated
+ * at execution, as Mesa does for a GL_COMPILE list, and COMPILE_AND_EXECUTE shares one
+ * code path); a glBegin/glEnd compiled whole becomes one PRIMITIVE operation whose
+ * stream command points at the list's vertices, so a list called a thousand times
+ * under a thousand transforms holds its geometry once.
+ *
+ * Current attributes: a vertex of a list carries the colour (normal, ...) that the list
+ * set before it; a vertex before the list's first glColor takes the colour current at
+ * the call. Such vertices are always a leading run of a primitive (the list can only
+ * learn an attribute, except through a called list or glPopAttrib, which end the run),
+ * so a primitive records, per attribute, how many of its first vertices inherit it.
+ * Attribute calls are recorded once, at the end of their run, as one SET_CURRENT, so
+ * that the current state after the list is what the last calls left.
+ *
+ * Lifetime: a stream command may point at a list's vertices until the frame ends, so a
+ * list deleted or redefined during a frame that drew it is released at the frame's end
+ * (pgl_stream_defer). */
+#ifndef PGL_RECORD_LIST_H
+#define PGL_RECORD_LIST_H
+
+#include <GL/gl.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "context/state.h"
+#include "record/stream.h"
+
+#define PGL_MAX_LIST_NESTING 64
+
+typedef struct osmesa_context pgl_list_context;
+
+/* One argument of a recorded call. */
+typedef union pgl_list_arg {
+    GLfloat f;
+    GLdouble d;
+    GLint i;
+    GLuint u;
+} pgl_list_arg;
+
+/* Opcodes; list_ops.c holds the replay function of each. */
+typedef enum pgl_list_opcode {
+    PGL_LOP_ERROR,          /* u: an error generated at execution */
+    PGL_LOP_SET_CURRENT,    /* u mask (bits 1 << PGL_VATTR_*), then the values */
+    PGL_LOP_PRIMITIVE,      /* mode, first vertex, count, inherit[4] */
+    PGL_LOP_BEGIN,          /* mode (a glBegin whose glEnd is not in the same run) */
+    PGL_LOP_VERTICES,       /* first, count, inherit[4]: appended to the open primitive */
+    PGL_LOP_END,
+    PGL_LOP_CALL_LIST,      /* u */
+    PGL_LOP_CALL_LISTS,     /* n, then n offsets to which the list base is added */
+    PGL_LOP_LIST_BASE,
+    PGL_LOP_MATRIX_MODE, PGL_LOP_LOAD_IDENTITY, PGL_LOP_LOAD_MATRIX, PGL_LOP_MULT_MATRIX,
+    PGL_LOP_PUSH_MATRIX, PGL_LOP_POP_MATRIX, PGL_LOP_ROTATE, PGL_LOP_SCALE,
+    PGL_LOP_TRANSLATE, PGL_LOP_FRUSTUM, PGL_LOP_ORTHO, PGL_LOP_VIEWPORT,
+    PGL_LOP_DEPTH_RANGE, PGL_LOP_CLIP_PLANE, PGL_LOP_SHADE_MODEL,
+    PGL_LOP_POINT_SIZE, PGL_LOP_LINE_WIDTH, PGL_LOP_CULL_FACE, PGL_LOP_FRONT_FACE,
+    PGL_LOP_POLYGON_MODE,
+    PGL_LOP_SCISSOR, PGL_LOP_DEPTH_FUNC, PGL_LOP_DEPTH_MASK, PGL_LOP_COLOR_MASK,
+    PGL_LOP_CLEAR, PGL_LOP_CLEAR_COLOR, PGL_LOP_CLEAR_DEPTH,
+    PGL_LOP_HINT, PGL_LOP_ENABLE, PGL_LOP_DISABLE,
+    PGL_LOP_PUSH_ATTRIB, PGL_LOP_POP_ATTRIB,
+    PGL_LOP_COUNT
+} pgl_list_opcode;
+
+/* An operation: this header, then n arguments. */
+typedef struct pgl_list_op {
+    uint16_t code;
+    uint16_t reserved;
+    uint32_t n;
+} pgl_list_op;
+
+typedef struct pgl_list {
+    GLuint name;
+    pgl_list_arg *ops;          /* headers and arguments, each one 8-byte slot */
+    size_t used, capacity;      /* in slots */
+    pgl_rvertex *vertices;
+    size_t vertex_count, vertex_capacity;
+    uint64_t drawn_in;          /* stream frame + 1 in which its vertices were referenced */
+} pgl_list;
+
+/* The attributes a list knows, as bits 1 << PGL_VATTR_* (record/vsource.h). */
+typedef struct pgl_list_compile {
+    pgl_list *list;             /* the list being built, NULL when none */
+    GLenum mode;                /* GL_COMPILE or GL_COMPILE_AND_EXECUTE */
+    unsigned known;             /* attributes the list has set so far */
+    unsigned dirty;             /* set since the last SET_CURRENT */
+    pgl_current_state current;  /* their values */
+    int open;                   /* 1: a compiled glBegin awaits its glEnd; 2: loose vertices */
+    GLenum prim_mode;
+    size_t begin_op;            /* slot of the BEGIN/PRIMITIVE op of the open primitive */
+    int run_only;               /* nothing but vertices since that glBegin */
+    size_t run_first;           /* first vertex of the run not yet recorded */
+    uint32_t run_inherit[4];
+} pgl_list_compile;
+
+/* Names to lists: open addressing, linear probing, power-of-two capacity. */
+typedef struct pgl_list_table {
+    pgl_list **slots;           /* NULL: empty; PGL_LIST_TOMBSTONE: deleted */
+    size_t capacity, count, tombstones;
+    GLuint max_name;            /* the largest name ever used */
+} pgl_list_table;
+
+typedef struct pgl_lists {
+    pgl_list_table table;
+    pgl_list_compile compile;
+    /* The list being built while compiling; NULL while one is executed (so that a
+     * list called under GL_COMPILE_AND_EXECUTE is run, not recorded again). */
+    pgl_list *building;
+    int depth;                  /* execution nesting */
+} pgl_lists;
+
+/* Name table. */
+pgl_list *pgl_list_lookup(const pgl_list_table *t, GLuint name);
+/* Puts list under its name, releasing (or deferring the release of) the one there.
+ * Returns -1 when out of memory. */
+int pgl_list_insert(pgl_list_context *ctx, pgl_list *list);
+void pgl_list_remove(pgl_list_context *ctx, GLuint name);
+/* Removes every list named first ... last. */
+void pgl_list_remove_range(pgl_list_context *ctx, GLuint first, GLuint last);
+pgl_list *pgl_list_new(GLuint name);
+/* Releases a list now, or at the end of the frame when the frame drew from it. */
+void pgl_list_release(pgl_list_context *ctx, pgl_list *list);
+void pgl_lists_free(pgl_list_context *ctx);
+
+/* Recording (list.c). Each returns whether the entry point should go on and execute
+ * the call now (GL_COMPILE_AND_EXECUTE), after recording it. */
+int pgl_list_save(pgl_list_context *ctx, pgl_list_opcode code, const pgl_list_arg *args,
+                  uint32_t n);
+int pgl_list_save_attr(pgl_list_context *ctx, int attr, const float *value);
+int pgl_list_save_vertex(pgl_list_context *ctx, const float obj[4]);
+int pgl_list_save_begin(pgl_list_context *ctx, GLenum mode);
+int pgl_list_save_end(pgl_list_context *ctx);
+/* Records a call that generates error at execution. */
+int pgl_list_save_error(pgl_list_context *ctx, GLenum error);
+/* Ends the list being built: flushes what is pending. */
+void pgl_list_finish(pgl_list_context *ctx);
+
+/* Executes list name (list_ops.c), ignoring unknown names and calls beyond the nesting
+ * limit, as GL 1.1 section 5.4 says. */
+void pgl_list_execute(pgl_list_context *ctx, GLuint name);
+
+/* In an entry point, right after PGL_GET_CONTEXT: while a list is built, records the
+ * call and returns unless the list is GL_COMPILE_AND_EXECUTE. Arguments are
+ * pgl_list_arg initialisers: PGL_LF(x), PGL_LD(x), PGL_LI(x), PGL_LU(x). */
+#define PGL_LF(x) { .f = (GLfloat)(x) }
+#define PGL_LD(x) { .d = (GLdouble)(x) }
+#define PGL_LI(x) { .i = (GLint)(x) }
+#define PGL_LU(x) { .u = (GLuint)(x) }
+#define PGL_LIST_SAVE(ctx, code, ...)                                                \
+    do {                                                                             \
+        if ((ctx)->lists.building) {                                                 \
+            const pgl_list_arg list_args_[] = {__VA_ARGS__};                         \
+            if (!pgl_list_save((ctx), (code), list_args_,                            \
+                               (uint32_t)(sizeof list_args_ / sizeof list_args_[0]))) \
+                return;                                                              \
+        }                                                                            \
+    } while (0)
+#define PGL_LIST_SAVE0(ctx, code)                                                    \
+    do {                                                                             \
+        if ((ctx)->lists.building && !pgl_list_save((ctx), (code), NULL, 0))         \
+            return;                                                                  \
+    } while (0)
+
+#endif

@@ -1,0 +1,28 @@
+/* Recording primitives whose vertices the stream does not copy (see record.h): display
+ * list vertices, and vertex sources (record/vsource.h). */
+#include "record/record.h"
+
+#include <string.h>
+
+void pgl_record_primitive_ref(pgl_context *ctx, GLenum mode, const pgl_rvertex *vertices,
+                              size_t count, const pgl_vsource *src)
+{
+    if (count == 0 || count > UINT32_MAX)
+        return;
+    if (pgl_record_draw_state(ctx) != 0)
+        return;
+    pgl_cmd_primitive *cmd = pgl_stream_alloc(&ctx->stream, sizeof *cmd);
+    pgl_vsource *copy = cmd && src ? pgl_stream_alloc(&ctx->stream, sizeof *copy) : NULL;
+    if (!cmd || (src && !copy)) {
+        ctx->stream.out_of_memory = 1;
+        pgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    if (src)
+        memcpy(copy, src, sizeof *copy);
+    cmd->mode = mode;
+    cmd->count = (uint32_t)count;
+    cmd->vertices = vertices;
+    cmd->source = copy;
+    pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_PRIMITIVE);
+}

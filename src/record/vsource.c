@@ -1,0 +1,259 @@
+/* Converting vertex sources into pgl_rvertex blocks, and drawing them (see vsource.h).
+ *
+ * Conversions follow GL 1.1: colours of integer types are normalised by table 2.6
+ * (unsigned c / (2^b - 1), signed (2c + 1) / (2^b - 1)), as are normals; vertex and
+ * texture coordinates are taken as they are. Missing components default to z = 0,
+ * w = 1, alpha = 1, t = r = 0, q = 1 (section 2.8). Edge flags are nonzero or zero.
+ *
+ * Workload: every vertex of every array-drawn primitive passes through here once per
+ * frame, so each attribute is converted in a loop specialised by type (the switch is
+ * outside the loop). */
+#include "record/vsource.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* Vertices per block for the independent primitives: a multiple of 1, 2, 3 and 4, and
+ * some 90 KB of pgl_rvertex, which stays in L2. */
+#define BLOCK 1200
+
+size_t pgl_varray_element_bytes(GLenum type, int size)
+{
+    size_t s;
+    switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: s = 1; break;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: s = 2; break;
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: s = 4; break;
+    case GL_DOUBLE: s = 8; break;
+    default: return 0;
+    }
+    return s * (size_t)size;
+}
+
+void pgl_vscratch_free(pgl_vscratch *scratch)
+{
+    free(scratch->v);
+    scratch->v = NULL;
+    scratch->capacity = 0;
+}
+
+/* Element numbers of vertices [start, start + n). */
+static void elements(const pgl_vsource *src, uint32_t start, uint32_t n, uint32_t *e)
+{
+    if (!src->indices) {
+        for (uint32_t k = 0; k < n; k++)
+            e[k] = src->first + start + k;
+        return;
+    }
+    switch (src->index_type) {
+    case GL_UNSIGNED_BYTE: {
+        const GLubyte *ix = (const GLubyte *)src->indices + start;
+        for (uint32_t k = 0; k < n; k++)
+            e[k] = ix[k];
+        break;
+    }
+    case GL_UNSIGNED_SHORT: {
+        const GLushort *ix = (const GLushort *)src->indices + start;
+        for (uint32_t k = 0; k < n; k++)
+            e[k] = ix[k];
+        break;
+    }
+    default: {
+        const GLuint *ix = (const GLuint *)src->indices + start;
+        for (uint32_t k = 0; k < n; k++)
+            e[k] = ix[k];
+        break;
+    }
+    }
+}
+
+/* Writes comps floats per vertex at out (advancing by one pgl_rvertex) from array a,
+ * for the elements e[0..n): components beyond a->size take defaults. norm: integer
+ * types are normalised (signed ones as table 2.6's (2c + 1) / (2^b - 1)). */
+#define CONVERT(ctype, expr)                                                          \
+    for (uint32_t k = 0; k < n; k++) {                                                \
+        const ctype *p = (const ctype *)(const void *)(a->ptr + (size_t)e[k] * a->stride); \
+        float *o = (float *)(void *)((unsigned char *)out + k * sizeof(pgl_rvertex)); \
+        for (int c = 0; c < size; c++) {                                              \
+            const ctype v = p[c];                                                     \
+            o[c] = (expr);                                                            \
+        }                                                                             \
+        for (int c = size; c < comps; c++)                                            \
+            o[c] = defaults[c];                                                       \
+    }
+
+static void convert(const pgl_varray *a, const uint32_t *e, uint32_t n, float *out,
+                    int comps, const float *defaults, int norm)
+{
+    const int size = a->size < comps ? a->size : comps;
+    switch (a->type) {
+    case GL_BYTE:
+        if (norm) { CONVERT(GLbyte, (2.0f * (float)v + 1.0f) / 255.0f) }
+        else { CONVERT(GLbyte, (float)v) }
+        break;
+    case GL_UNSIGNED_BYTE:
+        if (norm) { CONVERT(GLubyte, (float)v / 255.0f) }
+        else { CONVERT(GLubyte, (float)v) }
+        break;
+    case GL_SHORT:
+        if (norm) { CONVERT(GLshort, (2.0f * (float)v + 1.0f) / 65535.0f) }
+        else { CONVERT(GLshort, (float)v) }
+        break;
+    case GL_UNSIGNED_SHORT:
+        if (norm) { CONVERT(GLushort, (float)v / 65535.0f) }
+        else { CONVERT(GLushort, (float)v) }
+        break;
+    case GL_INT:
+        if (norm) { CONVERT(GLint, (float)((2.0 * (double)v + 1.0) / 4294967295.0)) }
+        else { CONVERT(GLint, (float)v) }
+        break;
+    case GL_UNSIGNED_INT:
+        if (norm) { CONVERT(GLuint, (float)((double)v / 4294967295.0)) }
+        else { CONVERT(GLuint, (float)v) }
+        break;
+    case GL_DOUBLE:
+        CONVERT(GLdouble, (float)v)
+        break;
+    default:
+        CONVERT(GLfloat, v)
+        break;
+    }
+}
+#undef CONVERT
+
+/* Fills comps floats per vertex with the constant value c. */
+static void fill(float *out, uint32_t n, int comps, const float *c)
+{
+    for (uint32_t k = 0; k < n; k++) {
+        float *o = (float *)(void *)((unsigned char *)out + k * sizeof(pgl_rvertex));
+        for (int i = 0; i < comps; i++)
+            o[i] = c[i];
+    }
+}
+
+static void gather_patch(const pgl_vsource *src, uint32_t start, uint32_t n, pgl_rvertex *out)
+{
+    memcpy(out, src->vertices + start, n * sizeof *out);
+    const pgl_current_state *cur = &src->current;
+    for (int a = PGL_VATTR_COLOR; a < PGL_VATTR_COUNT; a++) {
+        uint32_t until = src->inherit[a - 1];
+        if (until <= start)
+            continue;
+        uint32_t m = until - start < n ? until - start : n;
+        switch (a) {
+        case PGL_VATTR_COLOR: fill(out->color, m, 4, cur->color); break;
+        case PGL_VATTR_NORMAL: fill(out->normal, m, 3, cur->normal); break;
+        case PGL_VATTR_TEXCOORD: fill(out->texcoord, m, 4, cur->texcoord); break;
+        default:
+            for (uint32_t k = 0; k < m; k++)
+                out[k].edge = cur->edge_flag;
+            break;
+        }
+    }
+}
+
+static void gather_arrays(const pgl_vsource *src, uint32_t start, uint32_t n, pgl_rvertex *out)
+{
+    static const float obj_default[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    const pgl_current_state *cur = &src->current;
+    uint32_t e[BLOCK];
+    /* In runs of BLOCK so that the element numbers fit on the stack. */
+    for (uint32_t done = 0; done < n; done += BLOCK) {
+        uint32_t m = n - done < BLOCK ? n - done : BLOCK;
+        pgl_rvertex *o = out + done;
+        elements(src, start + done, m, e);
+        const pgl_varray *a = src->arrays;
+        convert(&a[PGL_VATTR_VERTEX], e, m, o->obj, 4, obj_default, 0);
+        if (a[PGL_VATTR_COLOR].enabled)
+            convert(&a[PGL_VATTR_COLOR], e, m, o->color, 4, obj_default, 1);
+        else
+            fill(o->color, m, 4, cur->color);
+        if (a[PGL_VATTR_NORMAL].enabled)
+            convert(&a[PGL_VATTR_NORMAL], e, m, o->normal, 3, obj_default, 1);
+        else
+            fill(o->normal, m, 3, cur->normal);
+        if (a[PGL_VATTR_TEXCOORD].enabled)
+            convert(&a[PGL_VATTR_TEXCOORD], e, m, o->texcoord, 4, obj_default, 0);
+        else
+            fill(o->texcoord, m, 4, cur->texcoord);
+        if (a[PGL_VATTR_EDGE].enabled) {
+            const pgl_varray *ea = &a[PGL_VATTR_EDGE];
+            for (uint32_t k = 0; k < m; k++)
+                o[k].edge = ea->ptr[(size_t)e[k] * ea->stride] != 0;
+        } else {
+            for (uint32_t k = 0; k < m; k++)
+                o[k].edge = cur->edge_flag;
+        }
+    }
+}
+
+void pgl_vsource_gather(const pgl_vsource *src, uint32_t start, uint32_t n, pgl_rvertex *out)
+{
+    if (src->kind == PGL_VSRC_PATCH)
+        gather_patch(src, start, n, out);
+    else
+        gather_arrays(src, start, n, out);
+}
+
+static pgl_rvertex *scratch_for(pgl_vscratch *s, size_t n)
+{
+    if (s->capacity >= n)
+        return s->v;
+    size_t cap = s->capacity ? s->capacity : BLOCK;
+    while (cap < n)
+        cap *= 2;
+    pgl_rvertex *v = realloc(s->v, cap * sizeof *v);
+    if (!v)
+        return NULL;
+    /* Fields the conversion does not write (added by other stages) stay zero. */
+    memset(v + s->capacity, 0, (cap - s->capacity) * sizeof *v);
+    s->v = v;
+    s->capacity = cap;
+    return v;
+}
+
+/* Vertices per unit of an independent primitive type (points, lines, triangles,
+ * quads), 0 for connected ones (strips, fans, loops, polygons). */
+static uint32_t unit_vertices(GLenum mode)
+{
+    switch (mode) {
+    case GL_POINTS: return 1;
+    case GL_LINES: return 2;
+    case GL_TRIANGLES: return 3;
+    case GL_QUADS: return 4;
+    default: return 0;
+    }
+}
+
+void pgl_vsource_draw(pgl_vscratch *scratch, const pgl_geometry_setup *setup,
+                      const pgl_cmd_primitive *prim, uint32_t *seq, pgl_span_sink sink,
+                      void *user)
+{
+    const pgl_vsource *src = prim->source;
+    if (!src) {
+        pgl_geometry_primitive(setup, prim->mode, prim->vertices, prim->count, seq, sink, user);
+        return;
+    }
+    const uint32_t k = unit_vertices(prim->mode);
+    if (k == 0) {
+        /* Connected: the units need their neighbours; convert the whole primitive. */
+        pgl_rvertex *v = scratch_for(scratch, prim->count);
+        if (!v)
+            return; /* out of memory at replay: the primitive is lost, nothing else is */
+        pgl_vsource_gather(src, 0, prim->count, v);
+        pgl_geometry_primitive(setup, prim->mode, v, prim->count, seq, sink, user);
+        return;
+    }
+    /* Whole units per conversion; seq carries on from block to block, so the spans
+     * come out as from one call. */
+    const uint32_t block = (BLOCK / k) * k;
+    const uint32_t usable = prim->count - prim->count % k;
+    pgl_rvertex *v = scratch_for(scratch, block);
+    if (!v)
+        return;
+    for (uint32_t start = 0; start < usable; start += block) {
+        uint32_t n = usable - start < block ? usable - start : block;
+        pgl_vsource_gather(src, start, n, v);
+        pgl_geometry_primitive(setup, prim->mode, v, n, seq, sink, user);
+    }
+}
