@@ -39,7 +39,7 @@ endif()
 target_include_directories(scene_png PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 function(pgl_add_scene name)
-  cmake_parse_arguments(S "" "SOURCE" "ARGS;REF_ARGS;COMPARE" ${ARGN})
+  cmake_parse_arguments(S "" "SOURCE" "ARGS;REF_ARGS;COMPARE;VARIANTS" ${ARGN})
   if(NOT DEFINED S_REF_ARGS)
     set(S_REF_ARGS ${S_ARGS})
   endif()
@@ -68,12 +68,13 @@ function(pgl_add_scene name)
   string(REPLACE ";" "|" ref_args "${S_REF_ARGS}")
   string(REPLACE ";" "|" compare "${S_COMPARE}")
   string(REPLACE ";" "|" ranks "${PGL_SCENE_RANKS}")
+  string(REPLACE ";" "#" variants "${S_VARIANTS}")
   add_test(NAME scene.${name}
     COMMAND ${CMAKE_COMMAND} -DNAME=${name} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/${name}
             -DREF_EXE=$<TARGET_FILE:scene_${stem}_mesa> -DCAND_EXE=${cand}
             -DIMGCMP=$<TARGET_FILE:imgcmp> "-DSCENE_ARGS=${args}" "-DREF_ARGS=${ref_args}"
             "-DCOMPARE=${compare}"
-            "-DLAUNCH=${PGL_SCENE_LAUNCH}" "-DRANKS=${ranks}"
+            "-DLAUNCH=${PGL_SCENE_LAUNCH}" "-DRANKS=${ranks}" "-DCAND_ENVS=${variants}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_scene.cmake)
   set_tests_properties(scene.${name} PROPERTIES LABELS scene TIMEOUT 300)
 endfunction()

@@ -1,6 +1,7 @@
 # Test driver of one image scene (see CMakeLists.txt here). Run as
 #   cmake -DNAME= -DOUT_DIR= -DREF_EXE= [-DCAND_EXE=] -DIMGCMP= [-DSCENE_ARGS=a|b]
-#         [-DCOMPARE=opt|value] [-DLAUNCH=...] [-DRANKS=1|2] -P run_scene.cmake
+#         [-DCOMPARE=opt|value] [-DLAUNCH=...] [-DRANKS=1|2] [-DCAND_ENVS=V=x,W=y#U=z]
+#         -P run_scene.cmake
 # Renders the reference (Mesa) picture, then the candidate (PGL) picture at every rank
 # count, requires the candidate pictures to be byte-identical to each other, and compares
 # the first with the reference through imgcmp. The environment variables
@@ -50,8 +51,23 @@ if(NOT EXISTS ${CAND_EXE})
   message(FATAL_ERROR "${NAME}: the PGL-side program is missing")
 endif()
 
+# Variants: '#'-separated sets of environment settings (',' between variables), each
+# run at every rank count; "default" is none.
+if(NOT CAND_ENVS)
+  set(CAND_ENVS default)
+endif()
+string(REPLACE "#" ";" CAND_ENVS "${CAND_ENVS}")
+set(runs "")
+foreach(variant ${CAND_ENVS})
+  foreach(n ${RANKS})
+    list(APPEND runs "${n}@${variant}")
+  endforeach()
+endforeach()
+
 set(first "")
-foreach(n ${RANKS})
+foreach(run ${runs})
+  string(REGEX REPLACE "@.*" "" n "${run}")
+  string(REGEX REPLACE "^[0-9]+@" "" variant "${run}")
   if("${LAUNCH}" STREQUAL "")
     if(NOT n EQUAL 1)
       message(FATAL_ERROR "${NAME}: ${n} ranks asked for but PGL_SCENE_LAUNCH is empty")
@@ -68,16 +84,24 @@ foreach(n ${RANKS})
     endif()
     list(APPEND cmd ${CAND_EXE})
   endif()
-  set(png ${OUT_DIR}/pgl-np${n}.png)
-  render("PGL at ${n} rank(s)" ${png} "${cand_args}" ${cmd})
+  if(NOT variant STREQUAL "default")
+    # Settings of PGL's own (message length, row ownership...): the picture must not
+    # depend on them, which the byte-identity check across runs below verifies.
+    string(REPLACE "," ";" env "${variant}")
+    set(cmd ${CMAKE_COMMAND} -E env ${env} ${cmd})
+  endif()
+  string(MAKE_C_IDENTIFIER "${variant}" tag)
+  set(png ${OUT_DIR}/pgl-np${n}-${tag}.png)
+  render("PGL at ${n} rank(s), ${variant}" ${png} "${cand_args}" ${cmd})
 
-  # Every rank ran the whole program and saved its own buffer. The picture that counts is
-  # rank 0's; say so when another rank's buffer holds something else.
+  # Every rank ran the whole program and saved its own buffer. A scene is a serial
+  # program, so PGL runs it with replicated streams, and then every rank's buffer holds
+  # the image (DESIGN.md): any other rank's picture must be rank 0's, byte for byte.
   file(GLOB others ${png}.rank*)
   foreach(o ${others})
     execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${png} ${o} RESULT_VARIABLE same)
     if(NOT same EQUAL 0)
-      message(STATUS "${NAME}: note: ${o} differs from rank 0's buffer")
+      message(FATAL_ERROR "${NAME}: ${o} differs from rank 0's buffer")
     endif()
   endforeach()
 
@@ -87,7 +111,7 @@ foreach(n ${RANKS})
     execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${first} ${png} RESULT_VARIABLE same)
     if(NOT same EQUAL 0)
       execute_process(COMMAND ${IMGCMP} --name ${NAME}.np${n}-vs-first --out-dir ${OUT_DIR} ${first} ${png})
-      message(FATAL_ERROR "${NAME}: PGL picture at ${n} ranks is not byte-identical to ${first}")
+      message(FATAL_ERROR "${NAME}: PGL picture at ${n} ranks (${variant}) is not byte-identical to ${first}")
     endif()
   endif()
 endforeach()

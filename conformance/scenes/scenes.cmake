@@ -42,6 +42,24 @@ pgl_add_scene(osmesa_BGR SOURCE osmesa_format.c ARGS BGR 1 0 REF_ARGS RGBA 1 0 o
 pgl_add_scene(osmesa_BGR_yup0 SOURCE osmesa_format.c ARGS BGR 0 0 REF_ARGS RGBA 0 0 opaque)
 pgl_add_scene(osmesa_RGB_rowlength_yup0 SOURCE osmesa_format.c ARGS RGB 0 67 REF_ARGS RGBA 0 67 opaque)
 pgl_add_scene(readpixels)
+
+# The exchange's settings must not show in the picture: the same scene with one-span
+# messages, the largest messages, contiguous strips instead of interleaved rows, and
+# one-primitive shares, each at 1 to 4 ranks, byte for byte the same.
+set(PGL_EXCHANGE_VARIANTS default PGL_MESSAGE_SPANS=1 PGL_MESSAGE_SPANS=16777216
+    PGL_ROWS=strips PGL_BATCH=1,PGL_ROWS=strips,PGL_MESSAGE_SPANS=3
+    PGL_EXCHANGE_BYTES=4096)
+pgl_add_scene(exchange_settings_depth SOURCE depth_funcs.c VARIANTS ${PGL_EXCHANGE_VARIANTS})
+pgl_add_scene(exchange_settings_smooth SOURCE shading.c ARGS smooth COMPARE ${SMOOTH_COLOURS}
+              VARIANTS ${PGL_EXCHANGE_VARIANTS})
+# Display lists, vertex arrays, attribute stacks (flat shading: strict).
+foreach(variant nested execute regen types)
+  pgl_add_scene(lists_${variant} SOURCE lists.c ARGS ${variant})
+endforeach()
+foreach(variant types interleaved elements lists nocopy)
+  pgl_add_scene(arrays_${variant} SOURCE arrays.c ARGS ${variant})
+endforeach()
+pgl_add_scene(attrib)
 # Lighting (GL 1.1 section 2.13) and fog (3.9). Lit colours are computed in floating
 # point from the same equations; section 2.1.1 asks only "about 1 part in 10^5" of that
 # arithmetic and section 2.13.9 leaves the rounding to the framebuffer open, so channels
@@ -55,11 +73,3 @@ endforeach()
 foreach(v linear exp exp2 linear_lit)
   pgl_add_scene(fog_${v} SOURCE fog.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
 endforeach()
-# Display lists, vertex arrays, attribute stacks (flat shading: strict).
-foreach(variant nested execute regen types)
-  pgl_add_scene(lists_${variant} SOURCE lists.c ARGS ${variant})
-endforeach()
-foreach(variant types interleaved elements lists nocopy)
-  pgl_add_scene(arrays_${variant} SOURCE arrays.c ARGS ${variant})
-endforeach()
-pgl_add_scene(attrib)

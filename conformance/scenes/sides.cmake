@@ -38,8 +38,11 @@ endif()
 option(PGL_SCENES_AGAINST_PGL "Build the image scenes and probes against PGL too and compare with Mesa" ${_pgl_ready})
 option(PGL_SCENES_MESA_SELFCHECK
   "Test the harness itself: build the candidate side against Mesa too (takes precedence over PGL)" OFF)
-set(PGL_SCENE_LAUNCH "" CACHE STRING "Launcher prefix for the PGL side, e.g. 'mpirun -np N'")
-set(PGL_SCENE_RANKS "1" CACHE STRING "Rank counts to run the PGL side at, e.g. '1 2 3 4'")
+# Every scene runs on 1 to 4 ranks (oversubscribed on two cores) and must give the same
+# bytes each time (DESIGN.md invariant 2).
+set(PGL_SCENE_LAUNCH "${MPIEXEC_EXECUTABLE} --oversubscribe -np N" CACHE STRING
+    "Launcher prefix for the PGL side; N is replaced by the rank count")
+set(PGL_SCENE_RANKS "1 2 3 4" CACHE STRING "Rank counts to run the PGL side at")
 
 if(PGL_SCENES_MESA_SELFCHECK)
   set(PGL_SCENE_CANDIDATE mesa CACHE INTERNAL "")

@@ -7,6 +7,7 @@
 #define PGL_H
 
 #include <GL/gl.h>
+#include <stddef.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -30,6 +31,68 @@ GLAPI int GLAPIENTRY pglSize(void);
  * copies nothing. Default GL_FALSE; applies to the current context, to draw calls made
  * after it. Display lists are not affected (they always own their vertices). */
 GLAPI void GLAPIENTRY pglArraysStable(GLboolean stable);
+
+/* The communicator PGL renders with, when it is not MPI_COMM_WORLD. Call it before the
+ * first OSMesaCreateContext, with MPI initialised; PGL duplicates the communicator.
+ * Declared when <mpi.h> is included before this header. Returns 0 on success. */
+#ifdef MPI_VERSION
+GLAPI int GLAPIENTRY pglSetCommunicator(MPI_Comm comm);
+#endif
+
+/* Stream modes (DESIGN.md): with replicated streams every rank issues the same GL
+ * calls and each processes a share of the primitives; the image is the same on every
+ * rank and equals one rank's. With partitioned streams each rank draws its own part of
+ * the data; framebuffer and fragment state must be set alike on every rank. Default:
+ * replicated when PGL initialised MPI (the program never called it), else partitioned.
+ * Environment: PGL_STREAMS=replicated|partitioned. */
+#define PGL_REPLICATED 0x9A01
+#define PGL_PARTITIONED 0x9A02
+GLAPI void GLAPIENTRY pglStreams(GLenum mode);
+
+/* Which rank owns window row y: PGL_INTERLEAVED (y mod p, the default) or PGL_STRIPS
+ * (contiguous bands of ceil(H / p) rows). Environment: PGL_ROWS=interleaved|strips. */
+#define PGL_INTERLEAVED 0x9A03
+#define PGL_STRIPS 0x9A04
+GLAPI void GLAPIENTRY pglRowOwnership(GLenum mode);
+
+/* Spans per exchange message (default 512; PGL_MESSAGE_SPANS), and the memory cap of
+ * all exchange buffers of a rank, in bytes (default 8 MiB; PGL_EXCHANGE_BYTES). The cap
+ * wins: with p ranks a message holds at most cap / (4 p) bytes of spans. */
+GLAPI void GLAPIENTRY pglMessageSpans(GLint spans);
+GLAPI void GLAPIENTRY pglExchangeBytes(size_t bytes);
+
+/* Replicated streams: how many primitives (triangles, segments, points, quads) make one
+ * share; shares go to the ranks in turn (default 256; PGL_BATCH). */
+GLAPI void GLAPIENTRY pglBatchSize(GLint primitives);
+
+/* Per-frame statistics of this rank (times in seconds). */
+typedef struct PGLframestats {
+    unsigned long frame;            /* frames ended so far, this one included */
+    double record;                  /* from the previous frame's end to this one's start */
+    double render;                  /* geometry and rasterization (wall time) */
+    double exchange_wait;           /* blocked on the exchange */
+    double fragment;                /* applying spans and clears */
+    double assembly;                /* gathering the image into the buffer */
+    double total;                   /* the frame end, start to finish */
+    unsigned long long spans_sent, spans_local, messages_sent, bytes_sent;
+    unsigned long long primitives;  /* processed by this rank */
+    size_t exchange_bytes;          /* the exchange's memory, fixed */
+    size_t framebuffer_bytes;       /* this rank's share of the framebuffer */
+    size_t stream_bytes;            /* this frame's recorded commands */
+    int message_spans;              /* message length in use */
+} PGLframestats;
+
+/* The statistics of the last frame ended on this rank. */
+GLAPI void GLAPIENTRY pglGetFrameStats(PGLframestats *stats);
+
+/* PGL_STATS=1, or pglStatistics(GL_TRUE): rank 0 prints every frame's figures, each
+ * the largest over the ranks, and a summary of the run at exit, like the paper's
+ * table 1. */
+GLAPI void GLAPIENTRY pglStatistics(GLboolean print);
+
+/* The last diagnostic PGL gave with a GL error (for instance which cooperative state
+ * disagreed between which ranks), or an empty string. */
+GLAPI const char *GLAPIENTRY pglLastMessage(void);
 
 #ifdef __cplusplus
 }

@@ -1,14 +1,72 @@
 /* PGL's view of its communicator. Only src/comm/ includes <mpi.h> (DESIGN.md invariant
- * 4); the rest of the library sees ranks as plain integers. */
+ * 4); the rest of the library sees ranks as plain integers and messages as bytes.
+ *
+ * Point-to-point messages are tagged by module (PGL_TAG_*), so that a module's traffic
+ * never matches another's receive. Collective calls must be made by every rank in the
+ * same order, as in MPI. */
 #ifndef PGL_COMM_H
 #define PGL_COMM_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+/* Message tags, one range per module. */
+enum {
+    PGL_TAG_SPANS = 100,    /* exchange: spans and watermarks, owner-bound */
+    PGL_TAG_CREDIT = 101,   /* exchange: credits returned to a source */
+};
 
 /* Initialises MPI when the application has not (PGL then finalises it at exit) and
  * selects the communicator. Safe to call more than once. Returns 0 on success. */
 int pgl_comm_init(void);
 
+/* Whether PGL called MPI_Init itself (the application never did). */
+int pgl_comm_initialised_by_pgl(void);
+
 /* This process's rank and the number of ranks; 0 and 1 before pgl_comm_init. */
 int pgl_comm_rank(void);
 int pgl_comm_size(void);
+
+/* Seconds on a monotonic clock. */
+double pgl_comm_time(void);
+
+/* A pending non-blocking send. */
+typedef struct pgl_comm_request {
+    uint64_t opaque[2];
+    int active;
+} pgl_comm_request;
+
+/* Starts sending bytes to dest; the buffer must stay untouched until the request
+ * completes. Returns 0 on success. */
+int pgl_comm_isend(const void *buf, size_t bytes, int dest, int tag, pgl_comm_request *req);
+
+/* 1 when the request has completed (or was never started), 0 while pending. */
+int pgl_comm_test(pgl_comm_request *req);
+
+/* Blocks until the request completes. */
+void pgl_comm_wait(pgl_comm_request *req);
+
+/* Whether a message with tag is waiting; if so its source and size. */
+int pgl_comm_probe(int tag, int *source, size_t *bytes);
+
+/* Receives the message found by pgl_comm_probe (bytes at most). Returns the number of
+ * bytes received, or -1. */
+long pgl_comm_recv(void *buf, size_t bytes, int source, int tag);
+
+/* Collectives over PGL's communicator. */
+void pgl_comm_barrier(void);
+/* recv gets every rank's bytes, rank order. */
+void pgl_comm_allgather(const void *send, size_t bytes, void *recv);
+/* Every rank contributes count[rank] bytes; root (or every rank when root < 0) receives
+ * them concatenated in rank order at recv + displ[r]. */
+void pgl_comm_gatherv(const void *send, size_t bytes, void *recv, const int *counts,
+                      const int *displs, int root);
+/* Logical OR of flag over all ranks. */
+int pgl_comm_any(int flag);
+/* Root's bytes to every rank. */
+void pgl_comm_bcast(void *buf, size_t bytes, int root);
+/* Element-wise maximum, or sum, of n doubles over all ranks, in place. */
+void pgl_comm_max(double *values, int n);
+void pgl_comm_sum(double *values, int n);
 
 #endif

@@ -70,8 +70,10 @@ struct osmesa_context {
     GLboolean y_up;             /* OSMESA_Y_UP */
     int bound_once;             /* the viewport and scissor took the first buffer's size */
 
-    /* The rows of the framebuffer this rank owns. */
+    /* The rows of the framebuffer this rank owns, and what the frame stage keeps
+     * between frames (exchange, assembled image, statistics: frame/frame.c). */
     pgl_band band;
+    struct pgl_frame_data *frame;
     /* The whole depth buffer in OSMesa's layout, made on demand by OSMesaGetDepthBuffer. */
     void *depth_export;
     size_t depth_export_bytes;

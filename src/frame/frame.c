@@ -1,21 +1,32 @@
-/* Ending a frame: replay, then assembly into the application's buffer.
+/* Ending a frame: replay of the command stream, the exchange, and assembly.
  *
  * This rank's rows of the framebuffer (ctx->band) persist from frame to frame, as GL's
  * framebuffer does. At the frame's end the command stream is replayed in order: a state
- * command derives the geometry setup and fragment state once; primitives go through
- * geometry and rasterization, and their spans to the fragment stage; clears go straight
- * to the fragment stage. Today every rank renders its whole stream into all rows (which
- * is the replicated-stream result on any number of ranks); the span exchange between
- * ranks replaces the local sink below without changing any stage. */
+ * command derives the geometry setup once; primitives go through geometry and
+ * rasterization, and their spans to the fragment stage; clears and changes of
+ * cooperative state open segments (frame/segments.h).
+ *
+ * One rank: spans are applied as they are made, in stream order.
+ * Several ranks: spans go through the exchange to the owners of their rows, which apply
+ * them in (segment, order) order (exchange/exchange.h). The order key says which share of
+ * the frame a primitive belongs to:
+ *   replicated streams: every rank holds the same stream; its primitives are cut into
+ *     batches of a fixed number of units (triangles, segments, points...), numbered in
+ *     stream order, and batch b is drawn by rank b mod p with order b + 1. The order of
+ *     application is then exactly the one-rank order: the image does not depend on p.
+ *   partitioned streams: each rank draws all of its own primitives; command c of rank r
+ *     has order c * p + r + 1. The image does not depend on timing, only on the data. */
 #include "frame/frame.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <GL/osmesa.h>
-
-#include "fragment/fog.h"
+#include "comm/comm.h"
+#include "frame/config.h"
+#include "frame/frame_data.h"
 #include "geometry/geometry.h"
+#include "pgl_visibility.h"
 #include "record/vsource.h"
 
 static uint32_t depth_max_for_bits(int bits)
@@ -23,28 +34,82 @@ static uint32_t depth_max_for_bits(int bits)
     return bits >= 32 ? 0xFFFFFFFFu : (uint32_t)((1ull << bits) - 1);
 }
 
+pgl_frame_data *pgl_frame_data_get(pgl_context *ctx)
+{
+    if (!ctx->frame)
+        ctx->frame = calloc(1, sizeof *ctx->frame);
+    return ctx->frame;
+}
+
+/* Makes (or remakes, when the height or the settings changed) the exchange, and gives
+ * the band its rows. */
+static int setup_rows(pgl_context *ctx, pgl_frame_data *fd, int height, int32_t *y0,
+                      int32_t *ystep, int32_t *rows)
+{
+    const pgl_config *cfg = pgl_config_get();
+    const int p = pgl_comm_size();
+    if (p == 1) {
+        *y0 = 0;
+        *ystep = 1;
+        *rows = height;
+        return 0;
+    }
+    if (!fd->exchange || fd->exchange_height != height || fd->exchange_rows != cfg->rows ||
+        fd->exchange_message_spans != cfg->message_spans ||
+        fd->exchange_bytes != cfg->exchange_bytes) {
+        pgl_exchange_destroy(fd->exchange);
+        pgl_exchange_config xc = {
+            .rank = pgl_comm_rank(),
+            .size = p,
+            .height = height,
+            .ownership = cfg->rows == PGL_STRIPS ? PGL_ROWS_STRIPS : PGL_ROWS_INTERLEAVED,
+            .message_spans = cfg->message_spans,
+            .memory_bytes = cfg->exchange_bytes,
+        };
+        fd->exchange = pgl_exchange_create(&xc);
+        if (!fd->exchange)
+            return -1;
+        fd->exchange_height = height;
+        fd->exchange_rows = cfg->rows;
+        fd->exchange_message_spans = cfg->message_spans;
+        fd->exchange_bytes = cfg->exchange_bytes;
+    }
+    (void)ctx;
+    pgl_exchange_rows(fd->exchange, y0, ystep, rows);
+    return 0;
+}
+
 int pgl_frame_bind(pgl_context *ctx, int width, int height)
 {
+    pgl_frame_data *fd = pgl_frame_data_get(ctx);
+    if (!fd)
+        return -1;
     pgl_band *b = &ctx->band;
-    if (b->color && b->width == width && b->height == height)
+    int32_t y0, ystep, rows;
+    if (setup_rows(ctx, fd, height, &y0, &ystep, &rows) != 0)
+        return -1;
+    if (b->color && b->width == width && b->height == height && b->y0 == y0 &&
+        b->ystep == ystep && b->rows == rows)
         return 0;
-    size_t pixels = (size_t)width * (size_t)height;
-    uint8_t *color = calloc(pixels, 4);
-    uint32_t *depth = ctx->depth_bits ? calloc(pixels, sizeof *depth) : NULL;
+    size_t pixels = (size_t)width * (size_t)(rows > 0 ? rows : 0);
+    uint8_t *color = calloc(pixels ? pixels : 1, 4);
+    uint32_t *depth = ctx->depth_bits ? calloc(pixels ? pixels : 1, sizeof *depth) : NULL;
     if (!color || (ctx->depth_bits && !depth)) {
         free(color);
         free(depth);
         return -1;
     }
-    pgl_frame_release(ctx);
+    free(b->color);
+    free(b->depth);
     b->width = width;
     b->height = height;
-    b->y0 = 0;
-    b->ystep = 1;
-    b->rows = height;
+    b->y0 = y0;
+    b->ystep = ystep;
+    b->rows = rows;
     b->color = color;
     b->depth = depth;
     b->depth_max = depth_max_for_bits(ctx->depth_bits);
+    fd->image_valid = fd->depth_valid = 0;
     return 0;
 }
 
@@ -56,83 +121,72 @@ void pgl_frame_release(pgl_context *ctx)
     free(ctx->depth_export);
     ctx->depth_export = NULL;
     ctx->depth_export_bytes = 0;
+    pgl_frame_data *fd = ctx->frame;
+    if (fd) {
+        pgl_exchange_destroy(fd->exchange);
+        pgl_segments_free(&fd->segments);
+        free(fd->image);
+        free(fd->depth_image);
+        free(fd->gather);
+        free(fd);
+        ctx->frame = NULL;
+    }
 }
 
-static void fragment_state_from(const pgl_draw_state *s, const pgl_band *band,
-                                pgl_frag_state *f)
+/* Draws units [first, first + n) of a primitive, from its vertex source if it has one. */
+static void draw_units(pgl_context *ctx, const pgl_geometry_setup *setup,
+                       const pgl_cmd_primitive *p, uint32_t first, uint32_t n,
+                       uint32_t segment, uint32_t order, pgl_span_sink sink, void *user)
 {
-    f->depth_test = s->depth.test && band->depth != NULL;
-    f->depth_func = (uint8_t)(s->depth.func - GL_NEVER);
-    f->depth_write = s->depth.mask;
-    for (int i = 0; i < 4; i++)
-        f->color_write[i] = s->color_mask[i];
-    pgl_frag_fog_setup(f, s->fog.enabled, s->fog.mode, s->fog.density, s->fog.start,
-                       s->fog.end, s->fog.color);
+    if (p->source)
+        pgl_vsource_draw(&ctx->vscratch, setup, p, first, n, segment, order, sink, user);
+    else
+        pgl_geometry_primitive(setup, p->mode, p->vertices, p->count, first, n, segment,
+                               order, sink, user);
 }
 
-/* The sink of the one-rank frame: spans go straight to the fragment stage. */
+/* One rank: spans and clears are applied as they come, in stream order. */
 typedef struct local_sink {
     const pgl_band *band;
-    const pgl_frag_state *state;
+    pgl_frag_state frag;
 } local_sink;
 
 static void apply_local(void *user, const pgl_span *span)
 {
     const local_sink *l = user;
-    pgl_frag_apply_span(l->band, l->state, span);
+    pgl_frag_apply_span(l->band, &l->frag, span);
 }
 
-static void clear_from(const pgl_cmd_clear *cmd, const pgl_draw_state *s, const pgl_band *band,
-                       pgl_frag_clear *c)
-{
-    c->x0 = 0;
-    c->y0 = 0;
-    c->x1 = band->width;
-    c->y1 = band->height;
-    if (s->scissor.enabled) {
-        int64_t x0 = s->scissor.x, y0 = s->scissor.y;
-        int64_t x1 = x0 + s->scissor.width, y1 = y0 + s->scissor.height;
-        c->x0 = (int32_t)(x0 > 0 ? (x0 < band->width ? x0 : band->width) : 0);
-        c->y0 = (int32_t)(y0 > 0 ? (y0 < band->height ? y0 : band->height) : 0);
-        c->x1 = (int32_t)(x1 < band->width ? (x1 > 0 ? x1 : 0) : band->width);
-        c->y1 = (int32_t)(y1 < band->height ? (y1 > 0 ? y1 : 0) : band->height);
-    }
-    c->clear_color = (cmd->mask & GL_COLOR_BUFFER_BIT) != 0;
-    /* The depth mask governs depth clears (GL 1.1 section 4.2.3). */
-    c->clear_depth = (cmd->mask & GL_DEPTH_BUFFER_BIT) && s->depth.mask;
-    for (int i = 0; i < 4; i++) {
-        c->color[i] = pgl_frag_color_to_ubyte(cmd->color[i]);
-        c->color_write[i] = s->color_mask[i];
-    }
-    c->depth = pgl_frag_depth_to_fixed(cmd->depth, band->depth_max);
-}
-
-static void replay(pgl_context *ctx)
+static void replay_local(pgl_context *ctx, PGLframestats *st)
 {
     const pgl_band *band = &ctx->band;
     pgl_geometry_setup setup;
-    pgl_frag_state frag = {0};
-    local_sink sink = {.band = band, .state = &frag};
+    local_sink sink = {.band = band};
     const pgl_draw_state *state = NULL;
-    uint32_t seq = 0;
 
     for (const pgl_cmd *cmd = ctx->stream.head; cmd; cmd = cmd->next) {
         switch (cmd->kind) {
-        case PGL_CMD_STATE:
+        case PGL_CMD_STATE: {
             state = &((const pgl_cmd_state *)cmd)->state;
-            pgl_geometry_setup_init(&setup, state, band->width, band->height, 0);
-            fragment_state_from(state, band, &frag);
+            pgl_geometry_setup_init(&setup, state, band->width, band->height);
+            pgl_coop_state coop;
+            pgl_coop_from_state(state, band, &coop);
+            sink.frag = coop.frag;
             break;
+        }
         case PGL_CMD_PRIMITIVE: {
             const pgl_cmd_primitive *p = (const pgl_cmd_primitive *)cmd;
-            if (state)
-                pgl_vsource_draw(&ctx->vscratch, &setup, p, &seq, apply_local, &sink);
+            if (!state)
+                break;
+            uint32_t units = pgl_geometry_units(p->mode, p->count);
+            draw_units(ctx, &setup, p, 0, units, 0, 0, apply_local, &sink);
+            st->primitives += units;
             break;
         }
         case PGL_CMD_CLEAR:
             if (state) {
                 pgl_frag_clear c;
-                clear_from((const pgl_cmd_clear *)cmd, state, band, &c);
+                pgl_clear_from_command((const pgl_cmd_clear *)cmd, state, band, &c);
                 pgl_frag_apply_clear(band, &c);
             }
             break;
@@ -140,58 +194,177 @@ static void replay(pgl_context *ctx)
     }
 }
 
-/* Writes the framebuffer into the application's buffer in its format and layout. */
-static void assemble(pgl_context *ctx)
+/* Several ranks: this rank's share goes to the exchange; the owner side applies spans
+ * with the fragment state of their segment, and segment events in order. */
+typedef struct owner_ctx {
+    const pgl_band *band;
+    const pgl_segment_table *segments;
+} owner_ctx;
+
+static void owner_apply(void *user, const pgl_span *span)
 {
+    const owner_ctx *o = user;
+    if (span->segment >= o->segments->count)
+        return; /* not a segment of this frame: a malformed span */
+    pgl_frag_apply_span(o->band, &o->segments->items[span->segment].coop.frag, span);
+}
+
+static void owner_event(void *user, uint32_t segment)
+{
+    const owner_ctx *o = user;
+    if (segment >= o->segments->count)
+        return;
+    const pgl_segment *s = &o->segments->items[segment];
+    if (s->kind == PGL_SEGMENT_CLEAR)
+        pgl_frag_apply_clear(o->band, &s->clear);
+}
+
+static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, PGLframestats *st)
+{
+    const pgl_config *cfg = pgl_config_get();
     const pgl_band *band = &ctx->band;
-    int bpp = (ctx->format == OSMESA_RGB || ctx->format == OSMESA_BGR) ? 3 : 4;
-    size_t row_pixels = ctx->user_row_length > 0 ? (size_t)ctx->user_row_length
-                                                 : (size_t)ctx->width;
-    int order[4];
-    switch (ctx->format) {
-    case OSMESA_BGRA: order[0] = 2; order[1] = 1; order[2] = 0; order[3] = 3; break;
-    case OSMESA_ARGB: order[0] = 3; order[1] = 0; order[2] = 1; order[3] = 2; break;
-    case OSMESA_BGR: order[0] = 2; order[1] = 1; order[2] = 0; order[3] = -1; break;
-    default: order[0] = 0; order[1] = 1; order[2] = 2; order[3] = bpp == 4 ? 3 : -1; break;
-    }
-    uint8_t *out = ctx->buffer;
-    int width = ctx->width < band->width ? ctx->width : band->width;
-    for (int32_t row = 0; row < band->rows; row++) {
-        int32_t y = band->y0 + row * band->ystep;
-        int32_t out_row = ctx->y_up ? y : ctx->height - 1 - y;
-        if (out_row < 0 || out_row >= ctx->height)
-            continue;
-        const uint8_t *src = band->color + (size_t)row * (size_t)band->width * 4;
-        uint8_t *dst = out + (size_t)out_row * row_pixels * (size_t)bpp;
-        if (bpp == 4 && order[0] == 0 && order[3] == 3) {
-            memcpy(dst, src, (size_t)width * 4);
+    const int p = pgl_comm_size(), rank = pgl_comm_rank();
+    const int replicated = cfg->streams == PGL_REPLICATED;
+    const uint32_t batch = (uint32_t)cfg->batch_units;
+    pgl_exchange *x = fd->exchange;
+    owner_ctx owner = {.band = band, .segments = &fd->segments};
+    pgl_exchange_begin_frame(x, owner_apply, owner_event, &owner);
+
+    pgl_geometry_setup setup;
+    const pgl_draw_state *state = NULL;
+    pgl_segment_cursor cursor = {0};
+    uint32_t segment = 0;
+    uint64_t next_batch = 0; /* replicated: batches numbered over the whole frame */
+    uint64_t command = 0;    /* partitioned: this rank's primitive commands */
+
+    for (const pgl_cmd *cmd = ctx->stream.head; cmd; cmd = cmd->next) {
+        uint32_t k = pgl_segment_cursor_step(&cursor, cmd, band);
+        if (k != segment) {
+            segment = k;
+            pgl_exchange_segment(x, segment);
+        }
+        if (cmd->kind == PGL_CMD_STATE) {
+            state = &((const pgl_cmd_state *)cmd)->state;
+            pgl_geometry_setup_init(&setup, state, band->width, band->height);
             continue;
         }
-        for (int x = 0; x < width; x++, src += 4, dst += bpp)
-            for (int k = 0; k < bpp; k++)
-                dst[k] = src[order[k]];
+        if (cmd->kind != PGL_CMD_PRIMITIVE || !state)
+            continue;
+        const pgl_cmd_primitive *prim = (const pgl_cmd_primitive *)cmd;
+        uint32_t units = pgl_geometry_units(prim->mode, prim->count);
+        if (replicated) {
+            for (uint32_t first = 0; first < units; first += batch, next_batch++) {
+                uint32_t order = (uint32_t)(next_batch + 1);
+                pgl_exchange_progress(x, segment, order);
+                if (next_batch % (uint64_t)p != (uint64_t)rank)
+                    continue;
+                uint32_t n = units - first < batch ? units - first : batch;
+                draw_units(ctx, &setup, prim, first, n, segment, order, pgl_exchange_send, x);
+                st->primitives += n;
+            }
+        } else {
+            uint32_t order = (uint32_t)(command * (uint64_t)p + (uint64_t)rank + 1);
+            command++;
+            pgl_exchange_progress(x, segment, order);
+            draw_units(ctx, &setup, prim, 0, units, segment, order, pgl_exchange_send, x);
+            st->primitives += units;
+        }
     }
+    pgl_exchange_end_frame(x);
+    const pgl_exchange_stats *xs = pgl_exchange_frame_stats(x);
+    st->spans_sent = xs->spans_sent;
+    st->spans_local = xs->spans_local;
+    st->messages_sent = xs->messages_sent;
+    st->bytes_sent = xs->bytes_sent;
+    st->exchange_wait = xs->wait_seconds;
+    st->fragment = xs->apply_seconds;
+    st->message_spans = pgl_exchange_message_spans(x);
+}
+
+static int receives_image(void)
+{
+    return pgl_config_get()->streams == PGL_REPLICATED || pgl_comm_rank() == 0;
 }
 
 void pgl_frame_finish(pgl_context *ctx)
 {
-    if (ctx->buffer && ctx->band.color)
-        replay(ctx);
+    pgl_frame_data *fd = pgl_frame_data_get(ctx);
+    const int ready = ctx->buffer && ctx->band.color && fd;
+    const int p = pgl_comm_size();
+    const double t0 = pgl_comm_time();
+    PGLframestats st;
+    memset(&st, 0, sizeof st);
+    if (fd) {
+        st.frame = fd->stats.frame + 1;
+        st.record = fd->last_frame_end > 0.0 ? t0 - fd->last_frame_end : 0.0;
+    }
+    st.stream_bytes = ctx->stream.bytes;
+
+    if (ready && p == 1) {
+        replay_local(ctx, &st);
+        st.render = pgl_comm_time() - t0;
+    } else if (ready) {
+        if (pgl_segments_build(&fd->segments, &ctx->stream, &ctx->band) != 0) {
+            pgl_error(ctx, GL_OUT_OF_MEMORY);
+            fd->segments.count = 0;
+        }
+        if (pgl_segments_agree(&fd->segments, ctx->band.width, ctx->band.height,
+                               fd->message, sizeof fd->message) != 0) {
+            /* Every rank learns the same and skips the frame together. */
+            if (pgl_comm_rank() == 0)
+                fprintf(stderr, "%s\n", fd->message);
+            pgl_error(ctx, GL_INVALID_OPERATION);
+        } else {
+            replay_parallel(ctx, fd, &st);
+            st.render = pgl_comm_time() - t0 - st.exchange_wait - st.fragment;
+        }
+    }
     pgl_stream_reset(&ctx->stream);
     /* The stream no longer holds a state command for the next primitive to refer to. */
     ctx->draw_state_dirty = 1;
-    if (ctx->buffer && ctx->band.color)
-        assemble(ctx);
+
+    if (ready) {
+        const double ta = pgl_comm_time();
+        fd->depth_valid = 0;
+        if (p == 1) {
+            pgl_write_app_buffer(ctx, ctx->band.color);
+        } else {
+            pgl_assemble_color(ctx, fd, pgl_config_get()->streams == PGL_REPLICATED);
+            if (receives_image())
+                pgl_write_app_buffer(ctx, fd->image);
+        }
+        st.assembly = pgl_comm_time() - ta;
+    }
+    if (fd) {
+        st.total = pgl_comm_time() - t0;
+        st.exchange_bytes = fd->exchange ? pgl_config_get()->exchange_bytes : 0;
+        st.framebuffer_bytes = (size_t)ctx->band.width * (size_t)ctx->band.rows *
+                               (4 + (ctx->band.depth ? 4 : 0));
+        fd->stats = st;
+        fd->last_frame_end = pgl_comm_time();
+        if (ready)
+            pgl_stats_frame_end(fd);
+    }
 }
 
 const uint8_t *pgl_frame_color_image(pgl_context *ctx)
 {
-    return ctx->band.color;
+    if (pgl_comm_size() == 1)
+        return ctx->band.color;
+    pgl_frame_data *fd = ctx->frame;
+    return fd && fd->image_valid && receives_image() ? fd->image : NULL;
 }
 
 const uint32_t *pgl_frame_depth_image(pgl_context *ctx)
 {
-    return ctx->band.depth;
+    if (pgl_comm_size() == 1)
+        return ctx->band.depth;
+    pgl_frame_data *fd = ctx->frame;
+    if (!fd || !ctx->band.depth)
+        return NULL;
+    if (!fd->depth_valid)
+        pgl_assemble_depth(ctx, fd, pgl_config_get()->streams == PGL_REPLICATED);
+    return fd->depth_valid && receives_image() ? fd->depth_image : NULL;
 }
 
 void *pgl_frame_export_depth(pgl_context *ctx)
@@ -217,4 +390,20 @@ void *pgl_frame_export_depth(pgl_context *ctx)
         memcpy(ctx->depth_export, depth, bytes);
     }
     return ctx->depth_export;
+}
+
+PGL_API void pglGetFrameStats(PGLframestats *stats)
+{
+    pgl_context *ctx = pgl_current_context();
+    if (!stats)
+        return;
+    memset(stats, 0, sizeof *stats);
+    if (ctx && ctx->frame)
+        *stats = ctx->frame->stats;
+}
+
+PGL_API const char *pglLastMessage(void)
+{
+    pgl_context *ctx = pgl_current_context();
+    return ctx && ctx->frame ? ctx->frame->message : "";
 }

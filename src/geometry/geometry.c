@@ -12,7 +12,14 @@
  * Clipping: against the exact view volume and the user planes, as Mesa does (measured:
  * a guard band would let primitives spill past a viewport smaller than the window, and
  * moves the pixels of the clipped edges away from Mesa's). Points are kept or dropped
- * whole by GL's rule. */
+ * whole by GL's rule.
+ *
+ * Viewport mapping, to the bit (see to_window): Mesa's draw module maps vertex shader
+ * outputs with one fused multiply-add per coordinate into llvmpipe's y-down window
+ * (the framebuffer is flipped for it: y scale -h/2, translation H - (y + h/2)), and the
+ * vertices the clipper makes with plain C, unfused. The few ulps this changes decide the
+ * end pixels of lines whose ends lie on pixel centres, so lines get those y-down values
+ * themselves (pgl_raster_line_ydown) and everything else y_up = H - y_down. */
 #include "geometry/geometry.h"
 
 #include <math.h>
@@ -31,7 +38,7 @@ static float clampf01(float v)
 }
 
 void pgl_geometry_setup_init(pgl_geometry_setup *g, const pgl_draw_state *s, int width,
-                             int height, uint16_t state_index)
+                             int height)
 {
     memset(g, 0, sizeof *g);
     g->state = s;
@@ -39,8 +46,11 @@ void pgl_geometry_setup_init(pgl_geometry_setup *g, const pgl_draw_state *s, int
     const pgl_viewport_state *vp = &s->viewport;
     g->vp_scale[0] = (float)vp->width * 0.5f;
     g->vp_offset[0] = (float)vp->x + g->vp_scale[0];
-    g->vp_scale[1] = (float)vp->height * 0.5f;
-    g->vp_offset[1] = (float)vp->y + g->vp_scale[1];
+    /* y is kept as llvmpipe sees it, y-down in a framebuffer of height rows: this is
+     * Mesa's viewport state after its flip for a y-0-top framebuffer. */
+    const float half_h = (float)vp->height * 0.5f;
+    g->vp_scale[1] = -half_h;
+    g->vp_offset[1] = (float)height - ((float)vp->y + half_h);
     g->vp_scale[2] = (float)((vp->far_val - vp->near_val) * 0.5);
     g->vp_offset[2] = (float)((vp->far_val + vp->near_val) * 0.5);
 
@@ -70,7 +80,6 @@ void pgl_geometry_setup_init(pgl_geometry_setup *g, const pgl_draw_state *s, int
     }
     r->point_size = s->point.size;
     r->line_width = s->line.width;
-    r->state = state_index;
     g->flat = s->shading.shade_model == GL_FLAT;
 
     if (s->polygon.cull_enabled) {
@@ -115,31 +124,76 @@ static void transform(const pgl_geometry_setup *g, const pgl_rvertex *in, pgl_cv
     out->edge = in->edge;
 }
 
-static void to_window(const pgl_geometry_setup *g, const pgl_cvertex *in, pgl_wvertex *out)
+/* The framebuffer height H behind the y-down mapping: vp_offset[1] = H - (y + h/2) was
+ * exact for every viewport that can intersect the framebuffer (|y| and H below 2^17), so
+ * adding y + h/2 back gives H; other viewports draw nothing, and the clamp only keeps the
+ * conversion defined. */
+static int32_t fb_height(const pgl_geometry_setup *g)
+{
+    const pgl_viewport_state *vp = &g->state->viewport;
+    double h = (double)g->vp_offset[1] + ((double)(float)vp->y + (double)vp->height * 0.5);
+    if (!(h > -1e9))
+        h = -1e9;
+    if (h > 1e9)
+        h = 1e9;
+    return (int32_t)lrint(h);
+}
+
+/* A window-space vertex as the rasterizer gets it, with llvmpipe's y-down coordinate. */
+typedef struct wvert {
+    pgl_wvertex w;
+    float y_down;
+} wvert;
+
+/* Clip coordinates to window coordinates as Mesa computes them, measured with OSMesa
+ * feedback (which reports H - y_down) on vertices where the variants differ: x_ndc =
+ * x_clip * (1 / w), then a fused multiply-add x_ndc * scale + translate for vertices out
+ * of the vertex shader (draw's generated code, llvm.fmuladd; the host has FMA: 8 of 8
+ * such x in a 160-wide window, and y = 115.5 in a 120-high one, which comes out
+ * 115.500008 only this way), and an unfused multiply, then add, for vertices the
+ * clipper interpolated (draw_pipe_clip.c is plain C, built for baseline x86-64). */
+static void to_window(const pgl_geometry_setup *g, const pgl_cvertex *in, int fused,
+                      int32_t height, wvert *out)
 {
     const float inv_w = 1.0f / in->clip[3];
-    out->x = in->clip[0] * inv_w * g->vp_scale[0] + g->vp_offset[0];
-    out->y = in->clip[1] * inv_w * g->vp_scale[1] + g->vp_offset[1];
-    out->z = in->clip[2] * inv_w * g->vp_scale[2] + g->vp_offset[2];
-    out->inv_w = inv_w;
+    float win[3];
+    for (int i = 0; i < 3; i++) {
+        const float ndc = in->clip[i] * inv_w;
+        if (fused) {
+            win[i] = fmaf(ndc, g->vp_scale[i], g->vp_offset[i]);
+        } else {
+            const float scaled = ndc * g->vp_scale[i];
+            win[i] = scaled + g->vp_offset[i];
+        }
+    }
+    out->w.x = win[0];
+    out->y_down = win[1];
+    out->w.y = (float)height - win[1];
+    out->w.z = win[2];
+    out->w.inv_w = inv_w;
     for (int i = 0; i < 4; i++)
-        out->c[i] = in->attr[PGL_ATTR_COLOR + i];
-    out->fog = in->attr[PGL_ATTR_FOG];
+        out->w.c[i] = in->attr[PGL_ATTR_COLOR + i];
+    out->w.fog = in->attr[PGL_ATTR_FOG];
+}
+
+/* Whether the clipper passed v through unchanged, rather than making it. */
+static int same_clip(const pgl_cvertex *a, const pgl_cvertex *b)
+{
+    return memcmp(a->clip, b->clip, sizeof a->clip) == 0;
 }
 
 /* Per-primitive context while a recorded primitive is drawn. */
 typedef struct draw {
     const pgl_geometry_setup *g;
     pgl_raster_params raster;
-    uint32_t *seq;
     pgl_span_sink sink;
     void *user;
     float flat_front[4], flat_back[4]; /* the provoking vertex's colours, two-sided flat */
+    int outline_in_order;              /* GL_LINE outlines from edge 0 on (polygons) */
 } draw;
 
 static void begin_primitive(draw *d, const pgl_cvertex *provoking)
 {
-    d->raster.seq = (*d->seq)++;
     d->raster.flags = PGL_SPAN_PERSPECTIVE;
     if (d->g->fog)
         d->raster.flags |= PGL_SPAN_FOG;
@@ -171,9 +225,15 @@ static void draw_point(draw *d, const pgl_cvertex *v)
     if (pgl_clip_outcode(&d->g->clip, v) & ~(unsigned)(PGL_CLIP_USER0 - 1))
         return;
     begin_primitive(d, v);
-    pgl_wvertex w;
-    to_window(d->g, v, &w);
-    pgl_raster_point(&d->raster, &w, d->sink, d->user);
+    wvert w;
+    to_window(d->g, v, 1, fb_height(d->g), &w);
+    pgl_raster_point(&d->raster, &w.w, d->sink, d->user);
+}
+
+static void raster_line(draw *d, const wvert *a, const wvert *b, int32_t height)
+{
+    pgl_raster_line_ydown(&d->raster, &a->w, &b->w, height, a->y_down, b->y_down, d->sink,
+                          d->user);
 }
 
 static void draw_segment(draw *d, const pgl_cvertex *v0, const pgl_cvertex *v1)
@@ -182,10 +242,11 @@ static void draw_segment(draw *d, const pgl_cvertex *v0, const pgl_cvertex *v1)
     begin_primitive(d, v1); /* a segment's provoking vertex is its second */
     if (!pgl_clip_line(&d->g->clip, &a, &b))
         return;
-    pgl_wvertex wa, wb;
-    to_window(d->g, &a, &wa);
-    to_window(d->g, &b, &wb);
-    pgl_raster_line(&d->raster, &wa, &wb, d->sink, d->user);
+    const int32_t height = fb_height(d->g);
+    wvert wa, wb;
+    to_window(d->g, &a, same_clip(&a, v0), height, &wa);
+    to_window(d->g, &b, same_clip(&b, v1), height, &wb);
+    raster_line(d, &wa, &wb, height);
 }
 
 /* Signed doubled area in window space: positive for counter-clockwise. */
@@ -196,20 +257,29 @@ static float window_area(const pgl_wvertex *a, const pgl_wvertex *b, const pgl_w
 
 /* A window-space polygon (one clipped triangle) in its polygon mode. edge[i] says
  * whether the edge from vertex i to i + 1 is a boundary edge. */
-static void draw_window_polygon(draw *d, const pgl_wvertex *w, const uint8_t *edge, int n,
-                                GLenum mode)
+static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, int n,
+                                GLenum mode, int32_t height)
 {
     if (mode == GL_FILL) {
         for (int i = 1; i + 1 < n; i++)
-            pgl_raster_triangle(&d->raster, &w[0], &w[i], &w[i + 1], d->sink, d->user);
+            pgl_raster_triangle(&d->raster, &w[0].w, &w[i].w, &w[i + 1].w, d->sink, d->user);
     } else if (mode == GL_LINE) {
-        for (int i = 0; i < n; i++)
+        /* Mesa's unfilled stage outlines each triangle it gets as v2 -> v0, v0 -> v1,
+         * v1 -> v2, and where two edges cover the same pixel the later one's colour stays
+         * (measured, smooth-shaded outlines of random triangles, strips and fans: 0 of
+         * 100 differ by more than a unit with this order, about 30 with v0 -> v1 first).
+         * A polygon reaches it as triangles (i+1, i+2, 0), which is the boundary in
+         * order, as is a clipped triangle, which the clipper emits the same way. */
+        const int first = n == 3 && !d->outline_in_order ? 2 : 0;
+        for (int k = 0; k < n; k++) {
+            const int i = (first + k) % n;
             if (edge[i])
-                pgl_raster_line(&d->raster, &w[i], &w[(i + 1) % n], d->sink, d->user);
+                raster_line(d, &w[i], &w[(i + 1) % n], height);
+        }
     } else {
         for (int i = 0; i < n; i++)
             if (edge[i])
-                pgl_raster_point(&d->raster, &w[i], d->sink, d->user);
+                pgl_raster_point(&d->raster, &w[i].w, d->sink, d->user);
     }
 }
 
@@ -240,86 +310,133 @@ static void draw_triangle(draw *d, const pgl_cvertex *v0, const pgl_cvertex *v1,
         poly = clipped;
     }
 
-    pgl_wvertex w[PGL_CLIP_MAX_VERTS];
+    const int32_t height = fb_height(g);
+    wvert w[PGL_CLIP_MAX_VERTS];
     uint8_t edge[PGL_CLIP_MAX_VERTS];
     for (int i = 0; i < n; i++) {
-        to_window(g, &poly[i], &w[i]);
+        int fused = poly == in || same_clip(&poly[i], &in[0]) ||
+                    same_clip(&poly[i], &in[1]) || same_clip(&poly[i], &in[2]);
+        to_window(g, &poly[i], fused, height, &w[i]);
         edge[i] = poly[i].edge;
     }
     /* Facing from the first non-degenerate corner of the (planar) clipped polygon. */
     float area = 0.0f;
     for (int i = 1; i + 1 < n && area == 0.0f; i++)
-        area = window_area(&w[0], &w[i], &w[i + 1]);
-    if (!(area != 0.0f)) /* degenerate, or NaN from non-finite input */
+        area = window_area(&w[0].w, &w[i].w, &w[i + 1].w);
+    if (isnan(area))
         return;
+    /* A zero-area triangle fills nothing, but Mesa still outlines it (or draws its
+     * vertices) when its facing's polygon mode is GL_LINE (GL_POINT). Measured with a
+     * collinear triangle under each glFrontFace, glCullFace and mode pair: without
+     * culling it counts as clockwise (back for GL_CCW, front for GL_CW); with culling
+     * on it is back-facing, so culling back faces drops it and culling front faces
+     * outlines it in the back mode. */
     int ccw = area > 0.0f;
     int front = ccw == (g->state->polygon.front_face == GL_CCW);
+    if (area == 0.0f && (g->cull_front || g->cull_back))
+        front = 0;
     if (front ? g->cull_front : g->cull_back)
         return;
     if (g->two_side) {
         /* Two-sided lighting: the facing chooses the colour (GL 1.1 section 2.13.1). */
         if (!front)
             for (int i = 0; i < n; i++)
-                memcpy(w[i].c, &poly[i].attr[PGL_ATTR_BACK], 4 * sizeof(float));
+                memcpy(w[i].w.c, &poly[i].attr[PGL_ATTR_BACK], 4 * sizeof(float));
+        if (g->flat)
+            memcpy(d->raster.flat_color, front ? d->flat_front : d->flat_back,
+                   4 * sizeof(float));
+    }
+    if (g->two_side) {
+        /* Two-sided lighting: the facing chooses the colour (GL 1.1 section 2.13.1). */
+        if (!front)
+            for (int i = 0; i < n; i++)
+                memcpy(w[i].w.c, &poly[i].attr[PGL_ATTR_BACK], 4 * sizeof(float));
         if (g->flat)
             memcpy(d->raster.flat_color, front ? d->flat_front : d->flat_back,
                    4 * sizeof(float));
     }
     GLenum mode = front ? g->state->polygon.mode_front : g->state->polygon.mode_back;
-    draw_window_polygon(d, w, edge, n, mode);
+    draw_window_polygon(d, w, edge, n, mode, height);
+}
+
+uint32_t pgl_geometry_units(GLenum mode, uint32_t count)
+{
+    switch (mode) {
+    case GL_POINTS: return count;
+    case GL_LINES: return count / 2;
+    case GL_LINE_STRIP: return count >= 2 ? count - 1 : 0;
+    case GL_LINE_LOOP: return count >= 2 ? count : 0;
+    case GL_TRIANGLES: return count / 3;
+    case GL_TRIANGLE_STRIP:
+    case GL_TRIANGLE_FAN: return count >= 3 ? count - 2 : 0;
+    case GL_QUADS: return count / 4;
+    case GL_QUAD_STRIP: return count >= 4 ? (count - 2) / 2 : 0;
+    case GL_POLYGON: return count >= 3 ? 1 : 0;
+    default: return 0;
+    }
 }
 
 void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
-                            const pgl_rvertex *rv, uint32_t count, uint32_t *seq,
+                            const pgl_rvertex *rv, uint32_t count, uint32_t first_unit,
+                            uint32_t unit_count, uint32_t segment, uint32_t order,
                             pgl_span_sink sink, void *user)
 {
-    draw d = {.g = g, .raster = g->raster, .seq = seq, .sink = sink, .user = user};
+    draw d = {.g = g, .raster = g->raster, .sink = sink, .user = user};
+    d.raster.segment = segment;
+    d.raster.order = order;
     enum { ALL = EDGE0 | EDGE1 | EDGE2 };
     pgl_cvertex v[4];
     pgl_cvertex first; /* fans and polygons keep vertex 0; loops close on it */
+    const uint32_t units = pgl_geometry_units(mode, count);
+    const uint32_t u0 = first_unit;
+    const uint32_t u1 = first_unit < units ? first_unit + (unit_count < units - first_unit
+                                                               ? unit_count
+                                                               : units - first_unit)
+                                           : first_unit;
+    if (u0 >= u1)
+        return;
 
     switch (mode) {
     case GL_POINTS:
-        for (uint32_t i = 0; i < count; i++) {
+        for (uint32_t i = u0; i < u1; i++) {
             transform(g, &rv[i], &v[0]);
             draw_point(&d, &v[0]);
         }
         break;
     case GL_LINES:
-        for (uint32_t i = 0; i + 1 < count; i += 2) {
-            transform(g, &rv[i], &v[0]);
-            transform(g, &rv[i + 1], &v[1]);
+        for (uint32_t i = u0; i < u1; i++) {
+            transform(g, &rv[2 * i], &v[0]);
+            transform(g, &rv[2 * i + 1], &v[1]);
             draw_segment(&d, &v[0], &v[1]);
         }
         break;
     case GL_LINE_STRIP:
     case GL_LINE_LOOP:
-        if (count < 2)
-            break;
-        transform(g, &rv[0], &first);
-        v[0] = first;
-        for (uint32_t i = 1; i < count; i++) {
-            transform(g, &rv[i], &v[1]);
+        /* Segment i joins vertices i and i + 1; a loop's last one closes on vertex 0. */
+        transform(g, &rv[u0], &v[0]);
+        for (uint32_t i = u0; i < u1; i++) {
+            if (i + 1 < count) {
+                transform(g, &rv[i + 1], &v[1]);
+            } else {
+                transform(g, &rv[0], &first);
+                v[1] = first;
+            }
             draw_segment(&d, &v[0], &v[1]);
             v[0] = v[1];
         }
-        if (mode == GL_LINE_LOOP)
-            draw_segment(&d, &v[0], &first);
         break;
     case GL_TRIANGLES:
-        for (uint32_t i = 0; i + 2 < count; i += 3) {
+        for (uint32_t i = u0; i < u1; i++) {
             for (int k = 0; k < 3; k++)
-                transform(g, &rv[i + k], &v[k]);
+                transform(g, &rv[3 * i + (uint32_t)k], &v[k]);
             begin_primitive(&d, &v[2]);
             draw_triangle(&d, &v[0], &v[1], &v[2], ALL, 1);
         }
         break;
     case GL_TRIANGLE_STRIP:
-        if (count < 3)
-            break;
-        transform(g, &rv[0], &v[0]);
-        transform(g, &rv[1], &v[1]);
-        for (uint32_t i = 0; i + 2 < count; i++) {
+        transform(g, &rv[u0], &v[0]);
+        transform(g, &rv[u0 + 1], &v[1]);
+        for (uint32_t i = u0; i < u1; i++) {
             transform(g, &rv[i + 2], &v[2]);
             begin_primitive(&d, &v[2]);
             if (i & 1)
@@ -331,11 +448,9 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         }
         break;
     case GL_TRIANGLE_FAN:
-        if (count < 3)
-            break;
         transform(g, &rv[0], &first);
-        transform(g, &rv[1], &v[1]);
-        for (uint32_t i = 0; i + 2 < count; i++) {
+        transform(g, &rv[u0 + 1], &v[1]);
+        for (uint32_t i = u0; i < u1; i++) {
             transform(g, &rv[i + 2], &v[2]);
             begin_primitive(&d, &v[2]);
             draw_triangle(&d, &first, &v[1], &v[2], ALL, 0);
@@ -343,11 +458,12 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         }
         break;
     case GL_QUADS:
-        for (uint32_t i = 0; i + 3 < count; i += 4) {
+        for (uint32_t i = u0; i < u1; i++) {
             for (int k = 0; k < 4; k++)
-                transform(g, &rv[i + k], &v[k]);
+                transform(g, &rv[4 * i + (uint32_t)k], &v[k]);
             begin_primitive(&d, &v[3]);
-            if (g->lighting) {
+            if (g->lighting || g->state->polygon.mode_front != GL_FILL ||
+                g->state->polygon.mode_back != GL_FILL) {
                 /* Lit quads are cut along the other diagonal, (a, b, d) and (b, c, d):
                  * measured, Mesa decomposes them so once lighting is on (its draw module
                  * takes over the split), which shows wherever lit colour varies
@@ -362,15 +478,13 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         }
         break;
     case GL_QUAD_STRIP:
-        if (count < 4)
-            break;
-        transform(g, &rv[0], &v[0]);
-        transform(g, &rv[1], &v[1]);
-        for (uint32_t i = 0; i + 3 < count; i += 2) {
-            transform(g, &rv[i + 2], &v[2]);
-            transform(g, &rv[i + 3], &v[3]);
-            /* Quad (i, i+1, i+3, i+2) in boundary order, split like a separate quad:
-             * (i, i+1, i+3) and (i, i+3, i+2); the diagonal i -> i+3 is inner. */
+        transform(g, &rv[2 * u0], &v[0]);
+        transform(g, &rv[2 * u0 + 1], &v[1]);
+        for (uint32_t i = u0; i < u1; i++) {
+            transform(g, &rv[2 * i + 2], &v[2]);
+            transform(g, &rv[2 * i + 3], &v[3]);
+            /* Quad (2i, 2i+1, 2i+3, 2i+2) in boundary order, split like a separate quad:
+             * (2i, 2i+1, 2i+3) and (2i, 2i+3, 2i+2); the diagonal is inner. */
             begin_primitive(&d, &v[3]);
             draw_triangle(&d, &v[0], &v[1], &v[3], EDGE0 | EDGE1, 0);
             draw_triangle(&d, &v[0], &v[3], &v[2], EDGE1 | EDGE2, 0);
@@ -379,8 +493,7 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         }
         break;
     case GL_POLYGON:
-        if (count < 3)
-            break;
+        d.outline_in_order = 1;
         transform(g, &rv[0], &first);
         transform(g, &rv[1], &v[1]);
         begin_primitive(&d, &first);

@@ -22,7 +22,7 @@ typedef struct pgl_geometry_setup {
     int need_eye;               /* clip planes, lighting or fog need eye coordinates */
     float vp_scale[3], vp_offset[3]; /* viewport mapping of normalized device coordinates */
     pgl_clip_config clip;
-    pgl_raster_params raster;   /* clip rectangle, sizes, flags; seq set per primitive */
+    pgl_raster_params raster;   /* clip rectangle, sizes; key and flags set per primitive */
     int flat;                   /* GL_FLAT */
     int cull_front, cull_back;  /* which facings are discarded */
     int lighting;               /* GL_LIGHTING: colours from pgl_light_vertex */
@@ -33,12 +33,17 @@ typedef struct pgl_geometry_setup {
 
 /* Derives the setup for drawing with state into a width x height framebuffer. */
 void pgl_geometry_setup_init(pgl_geometry_setup *setup, const pgl_draw_state *state,
-                             int width, int height, uint16_t state_index);
+                             int width, int height);
 
-/* Draws one recorded primitive. seq counts primitives: each triangle, segment or point
- * takes the next value, so that span order follows GL's primitive order. */
+/* A primitive of count vertices is made of units: points, segments (a loop's closing
+ * one included), triangles, quads, or one whole polygon. The number of them. */
+uint32_t pgl_geometry_units(GLenum mode, uint32_t count);
+
+/* Draws units [first_unit, first_unit + unit_count) of one recorded primitive (a share
+ * of a large primitive can go to each rank); every span carries (segment, order). */
 void pgl_geometry_primitive(const pgl_geometry_setup *setup, GLenum mode,
-                            const pgl_rvertex *vertices, uint32_t count, uint32_t *seq,
+                            const pgl_rvertex *vertices, uint32_t count, uint32_t first_unit,
+                            uint32_t unit_count, uint32_t segment, uint32_t order,
                             pgl_span_sink sink, void *user);
 
 #endif

@@ -63,8 +63,8 @@ void pgl_raster_eval(const pgl_raster_params *params, const pgl_raster_planes *p
 {
     float fx = (float)px + 0.5f - pl->ox;
     float fy = (float)py + 0.5f - pl->oy;
-    s->seq = params->seq;
-    s->state = params->state;
+    s->segment = params->segment;
+    s->order = params->order;
     s->flags = params->flags;
     s->z = pl->z0 + pl->zx * fx + pl->zy * fy;
     s->dz = pl->zx;

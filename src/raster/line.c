@@ -10,8 +10,17 @@
  * llvmpipe does this in its own window space, whose y axis points down (the GL
  * framebuffer is flipped for it), and the diamond tests look at floor() and the signs of
  * coordinates there; the results differ from a y-up evaluation exactly when a coordinate
- * is integral. So the end-point decisions below run on (x, -y) and the corners are mapped
- * back to y-up lattice coordinates afterwards (y_lattice = -y_flipped_lattice - 256).
+ * is integral. So the end-point decisions below run on y-down coordinates and the corners
+ * are mapped back to y-up lattice coordinates afterwards
+ * (y_lattice = 256 (H - 1) - y_down_lattice for a framebuffer of height H).
+ *
+ * Which y-down coordinates: llvmpipe's own, y_down = H - y_up computed by its viewport
+ * transform, are not in general H minus the rounded y-up float (nor its negation plus
+ * H): a vertex meant to lie on a pixel centre typically ends up a few ulps off it in one
+ * space and exactly on it in the other, and the diamond tests turn that into a drawn or
+ * dropped end pixel. pgl_raster_line_ydown takes them from the caller (the geometry stage
+ * computes them as Mesa does); pgl_raster_line uses -y with H = 0, exact for the
+ * already-exact window coordinates of the raster tests.
  *
  * Attributes vary along the major axis only (GL's "wide line" formula): for x-major
  * lines a(x) = a0 + (x - x0) (a1 - a0) / (x1 - x0), independent of y. */
@@ -32,8 +41,8 @@ static inline float fracf(float v)
 }
 
 /* llvmpipe snaps with util_iround (half away from zero). x is the same in both spaces;
- * llvmpipe's y is H - y, positive on screen, where that means half up: in our flipped
- * space (-y, off by the integer H) that is still half up. */
+ * llvmpipe's y is H - y, positive on screen, where that means half up (also in the
+ * -y space of pgl_raster_line, which is off by the integer H). */
 static inline int64_t snap_x(float v)
 {
     return pgl_raster_iround(v * (float)PGL_FIX_ONE);
@@ -47,9 +56,16 @@ static inline int64_t snap_y(float v)
 void pgl_raster_line(const pgl_raster_params *params, const pgl_wvertex *v0,
                      const pgl_wvertex *v1, pgl_span_sink sink, void *user)
 {
+    pgl_raster_line_ydown(params, v0, v1, 0, -v0->y, -v1->y, sink, user);
+}
+
+void pgl_raster_line_ydown(const pgl_raster_params *params, const pgl_wvertex *v0,
+                           const pgl_wvertex *v1, int32_t height, float y0_down,
+                           float y1_down, pgl_span_sink sink, void *user)
+{
     /* Flipped-space end points: a = first vertex, b = second. */
-    float ax = v0->x, ay = -v0->y;
-    float bx = v1->x, by = -v1->y;
+    float ax = v0->x, ay = y0_down;
+    float bx = v1->x, by = y1_down;
     float dx = ax - bx, dy = ay - by;
     if (dx == 0.0f && dy == 0.0f)
         return;
@@ -183,9 +199,11 @@ void pgl_raster_line(const pgl_raster_params *params, const pgl_wvertex *v0,
         Y[0] = Y[3] = snap_y(sy + yo - 0.5f);
         Y[1] = Y[2] = snap_y(ey + yo_end - 0.5f);
     }
-    /* Back to y-up lattice coordinates: flipped lattice y = -y_up - 256. */
+    /* Back to y-up lattice coordinates: y_up = H - y_down, and the lattice is offset by
+     * half a pixel in each space, so y_up_lattice = 256 (H - 1) - y_down_lattice. */
+    const int64_t flip = ((int64_t)height - 1) * PGL_FIX_ONE;
     for (int i = 0; i < 4; i++)
-        Y[i] = -Y[i] - PGL_FIX_ONE;
+        Y[i] = flip - Y[i];
 
     /* Attributes along the major axis, in y-up window space. */
     pgl_raster_planes pl;

@@ -54,8 +54,8 @@ void pgl_raster_point(const pgl_raster_params *params, const pgl_wvertex *v,
     pgl_span s;
     s.x = (int32_t)x0;
     s.n = (int32_t)(x1 - x0);
-    s.seq = params->seq;
-    s.state = params->state;
+    s.segment = params->segment;
+    s.order = params->order;
     /* Constant colour: the span needs no perspective division. */
     s.flags = (uint16_t)(params->flags & ~PGL_SPAN_PERSPECTIVE);
     s.z = v->z;

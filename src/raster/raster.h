@@ -22,6 +22,14 @@ void pgl_raster_triangle(const pgl_raster_params *params, const pgl_wvertex *v0,
 void pgl_raster_line(const pgl_raster_params *params, const pgl_wvertex *v0,
                      const pgl_wvertex *v1, pgl_span_sink sink, void *user);
 
+/* The same, with the end points' y also given in llvmpipe's y-down window space of a
+ * framebuffer of height rows: y_down = height - y in exact arithmetic, but as the
+ * viewport transform rounded it, which decides the end pixels of segments whose ends lie
+ * on pixel centres (see line.c). v0->y and v1->y still serve for the attributes. */
+void pgl_raster_line_ydown(const pgl_raster_params *params, const pgl_wvertex *v0,
+                           const pgl_wvertex *v1, int32_t height, float y0_down,
+                           float y1_down, pgl_span_sink sink, void *user);
+
 /* A non-antialiased point of size params->point_size. */
 void pgl_raster_point(const pgl_raster_params *params, const pgl_wvertex *v,
                       pgl_span_sink sink, void *user);

@@ -32,9 +32,10 @@ typedef struct pgl_span {
     int32_t y;          /* row */
     int32_t x;          /* first pixel */
     int32_t n;          /* pixel count, >= 1 */
-    uint32_t seq;       /* primitive order within the frame: applied in increasing seq */
-    uint16_t state;     /* index of the fragment state in the frame's state table */
-    uint16_t flags;     /* PGL_SPAN_* */
+    uint32_t segment;   /* stretch of the frame between cooperative events */
+    uint32_t order;     /* the primitive's place in the frame: spans are applied in
+                         * increasing (segment, order), see exchange/exchange.h */
+    uint32_t flags;     /* PGL_SPAN_* */
     float z, dz;        /* window depth at the first pixel, step per pixel */
     float q, dq;        /* 1 / w_clip (only with PGL_SPAN_PERSPECTIVE) */
     float c[4], dc[4];  /* RGBA (divided by w_clip under PGL_SPAN_PERSPECTIVE) */
@@ -58,8 +59,7 @@ typedef struct pgl_raster_params {
     int32_t clip_x1, clip_y1;   /* exclusive upper-right pixel (framebuffer ∩ scissor) */
     float point_size;           /* glPointSize as given (rounding is the rasterizer's) */
     float line_width;           /* glLineWidth as given */
-    uint32_t seq;               /* copied into every span */
-    uint16_t state;             /* copied into every span */
+    uint32_t segment, order;    /* copied into every span */
     uint16_t flags;             /* PGL_SPAN_PERSPECTIVE, PGL_SPAN_FLAT, PGL_SPAN_FOG */
     float flat_color[4];        /* the provoking vertex's colour, used under PGL_SPAN_FLAT */
 } pgl_raster_params;

@@ -226,14 +226,19 @@ static uint32_t unit_vertices(GLenum mode)
 }
 
 void pgl_vsource_draw(pgl_vscratch *scratch, const pgl_geometry_setup *setup,
-                      const pgl_cmd_primitive *prim, uint32_t *seq, pgl_span_sink sink,
-                      void *user)
+                      const pgl_cmd_primitive *prim, uint32_t first_unit, uint32_t unit_count,
+                      uint32_t segment, uint32_t order, pgl_span_sink sink, void *user)
 {
     const pgl_vsource *src = prim->source;
     if (!src) {
-        pgl_geometry_primitive(setup, prim->mode, prim->vertices, prim->count, seq, sink, user);
+        pgl_geometry_primitive(setup, prim->mode, prim->vertices, prim->count, first_unit,
+                               unit_count, segment, order, sink, user);
         return;
     }
+    const uint32_t units = pgl_geometry_units(prim->mode, prim->count);
+    const uint32_t end = first_unit < units && unit_count < units - first_unit
+                             ? first_unit + unit_count
+                             : units;
     const uint32_t k = unit_vertices(prim->mode);
     if (k == 0) {
         /* Connected: the units need their neighbours; convert the whole primitive. */
@@ -241,19 +246,17 @@ void pgl_vsource_draw(pgl_vscratch *scratch, const pgl_geometry_setup *setup,
         if (!v)
             return; /* out of memory at replay: the primitive is lost, nothing else is */
         pgl_vsource_gather(src, 0, prim->count, v);
-        pgl_geometry_primitive(setup, prim->mode, v, prim->count, seq, sink, user);
+        pgl_geometry_primitive(setup, prim->mode, v, prim->count, first_unit, unit_count,
+                               segment, order, sink, user);
         return;
     }
-    /* Whole units per conversion; seq carries on from block to block, so the spans
-     * come out as from one call. */
-    const uint32_t block = (BLOCK / k) * k;
-    const uint32_t usable = prim->count - prim->count % k;
-    pgl_rvertex *v = scratch_for(scratch, block);
+    const uint32_t block = BLOCK / k > 0 ? BLOCK / k : 1; /* units per conversion */
+    pgl_rvertex *v = scratch_for(scratch, block * k);
     if (!v)
         return;
-    for (uint32_t start = 0; start < usable; start += block) {
-        uint32_t n = usable - start < block ? usable - start : block;
-        pgl_vsource_gather(src, start, n, v);
-        pgl_geometry_primitive(setup, prim->mode, v, n, seq, sink, user);
+    for (uint32_t u = first_unit; u < end; u += block) {
+        uint32_t n = end - u < block ? end - u : block;
+        pgl_vsource_gather(src, u * k, n * k, v);
+        pgl_geometry_primitive(setup, prim->mode, v, n * k, 0, n, segment, order, sink, user);
     }
 }

@@ -79,11 +79,11 @@ void pgl_vscratch_free(pgl_vscratch *scratch);
 /* Converts vertices [start, start + n) of src into out. */
 void pgl_vsource_gather(const pgl_vsource *src, uint32_t start, uint32_t n, pgl_rvertex *out);
 
-/* Draws one recorded primitive (see pgl_geometry_primitive), from its source if it
- * has one. */
+/* Draws units [first_unit, first_unit + unit_count) of one recorded primitive (see
+ * pgl_geometry_primitive), from its source if it has one. */
 void pgl_vsource_draw(pgl_vscratch *scratch, const pgl_geometry_setup *setup,
-                      const pgl_cmd_primitive *prim, uint32_t *seq, pgl_span_sink sink,
-                      void *user);
+                      const pgl_cmd_primitive *prim, uint32_t first_unit, uint32_t unit_count,
+                      uint32_t segment, uint32_t order, pgl_span_sink sink, void *user);
 
 /* Bytes of one element of an array of size components of type, 0 for a bad type. */
 size_t pgl_varray_element_bytes(GLenum type, int size);

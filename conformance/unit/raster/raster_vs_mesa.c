@@ -176,7 +176,7 @@ static void draw_pgl(void)
     par.flags = flat_mode ? PGL_SPAN_FLAT : persp_mode ? PGL_SPAN_PERSPECTIVE : 0;
     for (int i = 0; i < nprims; i++) {
         const prim *p = &prims[i];
-        par.seq = (uint32_t)i;
+        par.order = (uint32_t)i;
         par.line_width = p->size;
         par.point_size = p->size;
         /* GL's provoking vertex is the last one of the primitive. */

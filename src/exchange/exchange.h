@@ -1,0 +1,115 @@
+/* The span exchange: the sort in the middle of rasterization (DESIGN.md stage 5).
+ *
+ * Every rank is a source (it rasterizes its share of the frame's primitives and hands
+ * each span to pgl_exchange_send) and an owner (it applies the spans of the rows it owns,
+ * from every source, through the apply callback). Spans are packed per destination into
+ * messages of a tunable length and sent without blocking while rasterization goes on.
+ *
+ * Order. Each span carries a key, (segment, order): segments are the stretches of the
+ * frame between cooperative events (a clear, a change of fragment state); order ranks
+ * the primitives within the frame. Keys from different sources never tie, and each source
+ * produces non-decreasing keys. The owner applies spans in increasing key order, which is
+ * the order a serial GL would draw them in, whatever the order messages arrive in: it
+ * merges its per-source queues and applies a span only once every other source has
+ * announced (by a watermark carried in its messages) that it will produce no smaller
+ * key. Equal-depth ties and, later, blending therefore resolve as in serial GL.
+ *
+ * Memory. The exchange owns a fixed number of bytes whatever the scene and the rank
+ * count: half for per-destination send buffers, half for per-source receive queues.
+ * Credits bound what a source may have unapplied at an owner to that owner's queue for
+ * it, so a queue never overflows. A source out of credits keeps receiving and applying
+ * while it waits; the source holding the smallest key can always make progress, so the
+ * exchange cannot deadlock.
+ *
+ * Termination needs no global span count: a source ends with a DONE message to every
+ * owner (after its last spans, in the same FIFO channel); an owner is finished when
+ * every source is done and its queues are empty; a rank leaves the frame when, in
+ * addition, every span it sent has been credited back, so no message is left in flight. */
+#ifndef PGL_EXCHANGE_H
+#define PGL_EXCHANGE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "raster/span.h"
+
+/* Rows to ranks. */
+enum pgl_row_ownership { PGL_ROWS_INTERLEAVED, PGL_ROWS_STRIPS };
+
+typedef struct pgl_exchange_config {
+    int rank, size;
+    int height;                 /* framebuffer rows */
+    int ownership;              /* enum pgl_row_ownership */
+    int message_spans;          /* requested message length, in spans */
+    size_t memory_bytes;        /* the cap on all exchange buffers */
+} pgl_exchange_config;
+
+/* Counters of one frame, for statistics. */
+typedef struct pgl_exchange_stats {
+    uint64_t spans_sent;        /* to other ranks */
+    uint64_t spans_local;       /* applied where they were made */
+    uint64_t messages_sent;
+    uint64_t bytes_sent;
+    double wait_seconds;        /* blocked for credits, buffers or the frame's end */
+    double apply_seconds;       /* in the apply and event callbacks */
+} pgl_exchange_stats;
+
+/* The owner's callbacks: apply one span; start segment k (apply the clear or fragment
+ * state that opens it). Segment 0 opens the frame and has no event. */
+typedef void (*pgl_exchange_apply_fn)(void *user, const pgl_span *span);
+typedef void (*pgl_exchange_event_fn)(void *user, uint32_t segment);
+
+typedef struct pgl_exchange pgl_exchange;
+
+/* NULL when memory is short. */
+pgl_exchange *pgl_exchange_create(const pgl_exchange_config *config);
+void pgl_exchange_destroy(pgl_exchange *x);
+
+/* The rows of rank r among p for a framebuffer of height rows: y0, y0 + ystep, ...
+ * (rows of them). */
+void pgl_rows_of(int ownership, int32_t height, int p, int r, int32_t *y0, int32_t *ystep,
+                 int32_t *rows);
+
+/* The rank owning window row y. */
+int pgl_exchange_owner(const pgl_exchange *x, int32_t y);
+/* This rank's rows: y0, y0 + ystep, ... (rows of them). */
+void pgl_exchange_rows(const pgl_exchange *x, int32_t *y0, int32_t *ystep, int32_t *rows);
+/* The message length in use after the memory cap is applied. */
+int pgl_exchange_message_spans(const pgl_exchange *x);
+
+void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
+                              pgl_exchange_event_fn event, void *user);
+
+/* Source progress: every span this rank sends from now on has a key >= (segment, order).
+ * Also the moment to receive and apply what has arrived. */
+void pgl_exchange_progress(pgl_exchange *x, uint32_t segment, uint32_t order);
+
+/* Segment k has begun on this rank (its event exists and may be applied once every
+ * source has passed it). Segments are announced in order, 1, 2, ... */
+void pgl_exchange_segment(pgl_exchange *x, uint32_t segment);
+
+/* Routes a span to the owner of its row. Suitable as a pgl_span_sink (user = x). */
+void pgl_exchange_send(void *x, const pgl_span *span);
+
+/* Ends the frame: flushes, terminates, applies everything; collective. */
+void pgl_exchange_end_frame(pgl_exchange *x);
+
+const pgl_exchange_stats *pgl_exchange_frame_stats(const pgl_exchange *x);
+
+/* Messages as they travel: a header, then count spans. Exposed for the tests. */
+#define PGL_EXCHANGE_MAGIC 0x53474C50u /* "PLGS" little-endian */
+#define PGL_EXCHANGE_VERSION 1u
+enum { PGL_MSG_SPANS = 1, PGL_MSG_DONE = 2 };
+typedef struct pgl_exchange_header {
+    uint32_t magic;
+    uint16_t version, kind;
+    uint32_t count;             /* spans that follow */
+    uint32_t wm_segment, wm_order; /* the source's watermark when it sent this */
+    uint32_t reserved;
+} pgl_exchange_header;
+
+/* Checks a received message: 0 when well formed (magic, version, kind, and a count that
+ * matches its size and fits max_spans), -1 otherwise. */
+int pgl_exchange_check_message(const void *msg, size_t bytes, int max_spans);
+
+#endif

@@ -1,0 +1,98 @@
+/* Settings of the parallel frame (see config.h) and their GL/pgl.h setters.
+ *
+ * Environment: PGL_STREAMS=replicated|partitioned, PGL_ROWS=interleaved|strips,
+ * PGL_MESSAGE_SPANS=n, PGL_EXCHANGE_BYTES=n, PGL_BATCH=n, PGL_STATS=1. A malformed value
+ * is reported on stderr and ignored. */
+#include "frame/config.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "comm/comm.h"
+#include "pgl_visibility.h"
+
+static pgl_config config;
+static int loaded;
+
+static long env_long(const char *name, long fallback, long lo, long hi)
+{
+    const char *v = getenv(name);
+    if (!v || !*v)
+        return fallback;
+    char *end;
+    long n = strtol(v, &end, 10);
+    if (*end || n < lo || n > hi) {
+        fprintf(stderr, "pgl: ignoring %s=%s (expected %ld..%ld)\n", name, v, lo, hi);
+        return fallback;
+    }
+    return n;
+}
+
+static GLenum env_choice(const char *name, GLenum fallback, const char *a, GLenum va,
+                         const char *b, GLenum vb)
+{
+    const char *v = getenv(name);
+    if (!v || !*v)
+        return fallback;
+    if (strcmp(v, a) == 0)
+        return va;
+    if (strcmp(v, b) == 0)
+        return vb;
+    fprintf(stderr, "pgl: ignoring %s=%s (expected %s or %s)\n", name, v, a, b);
+    return fallback;
+}
+
+pgl_config *pgl_config_get(void)
+{
+    if (loaded)
+        return &config;
+    loaded = 1;
+    /* A program that never touched MPI is a serial program run on every rank:
+     * replicated streams. One that initialised MPI itself is SPMD: partitioned. */
+    GLenum streams = pgl_comm_initialised_by_pgl() ? PGL_REPLICATED : PGL_PARTITIONED;
+    config.streams = env_choice("PGL_STREAMS", streams, "replicated", PGL_REPLICATED,
+                                "partitioned", PGL_PARTITIONED);
+    config.rows = env_choice("PGL_ROWS", PGL_INTERLEAVED, "interleaved", PGL_INTERLEAVED,
+                             "strips", PGL_STRIPS);
+    config.message_spans = (int)env_long("PGL_MESSAGE_SPANS", 512, 1, 1 << 24);
+    config.exchange_bytes = (size_t)env_long("PGL_EXCHANGE_BYTES", 8l << 20, 4096, 1l << 40);
+    config.batch_units = (int)env_long("PGL_BATCH", 256, 1, 1 << 24);
+    config.stats = (int)env_long("PGL_STATS", 0, 0, 1);
+    return &config;
+}
+
+PGL_API void pglStreams(GLenum mode)
+{
+    if (mode == PGL_REPLICATED || mode == PGL_PARTITIONED)
+        pgl_config_get()->streams = mode;
+}
+
+PGL_API void pglRowOwnership(GLenum mode)
+{
+    if (mode == PGL_INTERLEAVED || mode == PGL_STRIPS)
+        pgl_config_get()->rows = mode;
+}
+
+PGL_API void pglMessageSpans(GLint spans)
+{
+    if (spans >= 1)
+        pgl_config_get()->message_spans = spans;
+}
+
+PGL_API void pglExchangeBytes(size_t bytes)
+{
+    if (bytes >= 4096)
+        pgl_config_get()->exchange_bytes = bytes;
+}
+
+PGL_API void pglBatchSize(GLint units)
+{
+    if (units >= 1)
+        pgl_config_get()->batch_units = units;
+}
+
+PGL_API void pglStatistics(GLboolean print)
+{
+    pgl_config_get()->stats = print ? 1 : 0;
+}

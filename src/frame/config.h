@@ -1,0 +1,24 @@
+/* How frames are rendered across ranks: stream mode, row ownership, exchange sizes and
+ * statistics. One process-wide setting, read from the environment at the first context
+ * and changed through GL/pgl.h; every rank must use the same values (they shape
+ * collective behaviour), which pgl_frame checks once per frame. */
+#ifndef PGL_FRAME_CONFIG_H
+#define PGL_FRAME_CONFIG_H
+
+#include <stddef.h>
+
+#include <GL/pgl.h>
+
+typedef struct pgl_config {
+    GLenum streams;             /* PGL_REPLICATED or PGL_PARTITIONED */
+    GLenum rows;                /* PGL_INTERLEAVED or PGL_STRIPS */
+    int message_spans;          /* requested message length */
+    size_t exchange_bytes;      /* the exchange memory cap */
+    int batch_units;            /* replicated streams: primitives per share */
+    int stats;                  /* PGL_STATS: print per frame and at exit */
+} pgl_config;
+
+/* The settings in force (the environment is read on first use). */
+pgl_config *pgl_config_get(void);
+
+#endif

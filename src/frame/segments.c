@@ -1,0 +1,325 @@
+/* Segments of a frame and the check that ranks agree on them (see segments.h).
+ *
+ * Segment records are zeroed before they are filled, so that they can be hashed and
+ * compared as bytes. */
+#include "frame/segments.h"
+
+#include "fragment/fog.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "comm/comm.h"
+
+void pgl_coop_from_state(const pgl_draw_state *s, const pgl_band *band, pgl_coop_state *c)
+{
+    memset(c, 0, sizeof *c);
+    c->frag.depth_test = s->depth.test && band->depth != NULL;
+    c->frag.depth_func = (uint8_t)(s->depth.func - GL_NEVER);
+    c->frag.depth_write = s->depth.mask;
+    for (int i = 0; i < 4; i++)
+        c->frag.color_write[i] = s->color_mask[i];
+    pgl_frag_fog_setup(&c->frag, s->fog.enabled, s->fog.mode, s->fog.density, s->fog.start,
+                       s->fog.end, s->fog.color);
+    c->viewport[0] = s->viewport.x;
+    c->viewport[1] = s->viewport.y;
+    c->viewport[2] = s->viewport.width;
+    c->viewport[3] = s->viewport.height;
+    c->depth_range[0] = (float)s->viewport.near_val;
+    c->depth_range[1] = (float)s->viewport.far_val;
+}
+
+static int32_t clamp_to(int64_t v, int32_t hi)
+{
+    return (int32_t)(v < 0 ? 0 : (v > hi ? hi : v));
+}
+
+void pgl_clear_from_command(const pgl_cmd_clear *cmd, const pgl_draw_state *s,
+                            const pgl_band *band, pgl_frag_clear *c)
+{
+    memset(c, 0, sizeof *c);
+    c->x1 = band->width;
+    c->y1 = band->height;
+    if (s->scissor.enabled) {
+        int64_t x0 = s->scissor.x, y0 = s->scissor.y;
+        c->x0 = clamp_to(x0, band->width);
+        c->y0 = clamp_to(y0, band->height);
+        c->x1 = clamp_to(x0 + s->scissor.width, band->width);
+        c->y1 = clamp_to(y0 + s->scissor.height, band->height);
+    }
+    c->clear_color = (cmd->mask & GL_COLOR_BUFFER_BIT) != 0;
+    /* The depth mask governs depth clears (GL 1.1 section 4.2.3). */
+    c->clear_depth = (cmd->mask & GL_DEPTH_BUFFER_BIT) && s->depth.mask;
+    for (int i = 0; i < 4; i++) {
+        c->color[i] = pgl_frag_color_to_ubyte(cmd->color[i]);
+        c->color_write[i] = s->color_mask[i];
+    }
+    c->depth = pgl_frag_depth_to_fixed(cmd->depth, band->depth_max);
+}
+
+uint32_t pgl_segment_cursor_step(pgl_segment_cursor *cur, const pgl_cmd *cmd,
+                                 const pgl_band *band)
+{
+    if (cmd->kind == PGL_CMD_STATE) {
+        pgl_coop_state c;
+        pgl_coop_from_state(&((const pgl_cmd_state *)cmd)->state, band, &c);
+        if (!cur->started) {
+            cur->started = 1;
+            cur->coop = c;
+        } else if (memcmp(&c, &cur->coop, sizeof c) != 0) {
+            cur->coop = c;
+            cur->segment++;
+        }
+    } else if (cmd->kind == PGL_CMD_CLEAR) {
+        cur->segment++;
+    }
+    return cur->segment;
+}
+
+static int push(pgl_segment_table *t, const pgl_segment *s)
+{
+    if (t->count == t->capacity) {
+        size_t cap = t->capacity ? t->capacity * 2 : 16;
+        pgl_segment *items = realloc(t->items, cap * sizeof *items);
+        if (!items)
+            return -1;
+        t->items = items;
+        t->capacity = cap;
+    }
+    t->items[t->count++] = *s;
+    return 0;
+}
+
+int pgl_segments_build(pgl_segment_table *t, const pgl_stream *stream, const pgl_band *band)
+{
+    t->count = 0;
+    pgl_segment_cursor cur = {0};
+    const pgl_draw_state *state = NULL;
+    pgl_segment seg;
+    memset(&seg, 0, sizeof seg);
+    seg.kind = PGL_SEGMENT_START;
+    if (push(t, &seg) != 0)
+        return -1;
+    for (const pgl_cmd *cmd = stream->head; cmd; cmd = cmd->next) {
+        uint32_t before = cur.segment;
+        int was_started = cur.started;
+        uint32_t k = pgl_segment_cursor_step(&cur, cmd, band);
+        if (cmd->kind == PGL_CMD_STATE)
+            state = &((const pgl_cmd_state *)cmd)->state;
+        if (cmd->kind == PGL_CMD_STATE && !was_started) {
+            t->items[0].coop = cur.coop;
+            continue;
+        }
+        if (k == before)
+            continue;
+        memset(&seg, 0, sizeof seg);
+        seg.coop = cur.coop;
+        if (cmd->kind == PGL_CMD_CLEAR) {
+            seg.kind = PGL_SEGMENT_CLEAR;
+            if (state)
+                pgl_clear_from_command((const pgl_cmd_clear *)cmd, state, band, &seg.clear);
+        } else {
+            seg.kind = PGL_SEGMENT_STATE;
+        }
+        if (push(t, &seg) != 0)
+            return -1;
+    }
+    return 0;
+}
+
+void pgl_segments_free(pgl_segment_table *t)
+{
+    free(t->items);
+    memset(t, 0, sizeof *t);
+}
+
+/* FNV-1a, 64 bits. */
+static uint64_t hash_bytes(uint64_t h, const void *data, size_t n)
+{
+    const unsigned char *p = data;
+    for (size_t i = 0; i < n; i++) {
+        h ^= p[i];
+        h *= 0x100000001b3ull;
+    }
+    return h;
+}
+
+typedef struct summary {
+    uint64_t hash;
+    uint64_t count;
+    int32_t width, height;
+} summary;
+
+/* A rank's first difference from rank 0, as text, for the message. */
+typedef struct difference {
+    int64_t segment;            /* -1: none */
+    char field[48];
+    char mine[64], root[64];
+} difference;
+
+static const char *depth_func_name(int f)
+{
+    static const char *names[] = {"GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL",
+                                  "GL_GREATER", "GL_NOTEQUAL", "GL_GEQUAL", "GL_ALWAYS"};
+    return f >= 0 && f < 8 ? names[f] : "?";
+}
+
+static const char *kind_name(pgl_segment_kind k)
+{
+    return k == PGL_SEGMENT_CLEAR ? "glClear" : k == PGL_SEGMENT_STATE ? "state change" : "start";
+}
+
+/* Fills d->field and d->mine/d->root for the first field where a and b differ. */
+static int first_field(const pgl_segment *a, const pgl_segment *b, difference *d)
+{
+    const pgl_coop_state *x = &a->coop, *y = &b->coop;
+    if (a->kind != b->kind) {
+        snprintf(d->field, sizeof d->field, "segment kind");
+        snprintf(d->mine, sizeof d->mine, "%s", kind_name(a->kind));
+        snprintf(d->root, sizeof d->root, "%s", kind_name(b->kind));
+        return 1;
+    }
+    if (x->frag.depth_test != y->frag.depth_test) {
+        snprintf(d->field, sizeof d->field, "GL_DEPTH_TEST");
+        snprintf(d->mine, sizeof d->mine, "%s", x->frag.depth_test ? "enabled" : "disabled");
+        snprintf(d->root, sizeof d->root, "%s", y->frag.depth_test ? "enabled" : "disabled");
+        return 1;
+    }
+    if (x->frag.depth_func != y->frag.depth_func) {
+        snprintf(d->field, sizeof d->field, "glDepthFunc");
+        snprintf(d->mine, sizeof d->mine, "%s", depth_func_name(x->frag.depth_func));
+        snprintf(d->root, sizeof d->root, "%s", depth_func_name(y->frag.depth_func));
+        return 1;
+    }
+    if (x->frag.depth_write != y->frag.depth_write) {
+        snprintf(d->field, sizeof d->field, "glDepthMask");
+        snprintf(d->mine, sizeof d->mine, "%s", x->frag.depth_write ? "GL_TRUE" : "GL_FALSE");
+        snprintf(d->root, sizeof d->root, "%s", y->frag.depth_write ? "GL_TRUE" : "GL_FALSE");
+        return 1;
+    }
+    if (memcmp(x->frag.color_write, y->frag.color_write, 4) != 0) {
+        snprintf(d->field, sizeof d->field, "glColorMask");
+        snprintf(d->mine, sizeof d->mine, "%d %d %d %d", x->frag.color_write[0],
+                 x->frag.color_write[1], x->frag.color_write[2], x->frag.color_write[3]);
+        snprintf(d->root, sizeof d->root, "%d %d %d %d", y->frag.color_write[0],
+                 y->frag.color_write[1], y->frag.color_write[2], y->frag.color_write[3]);
+        return 1;
+    }
+    if (memcmp(x->viewport, y->viewport, sizeof x->viewport) != 0) {
+        snprintf(d->field, sizeof d->field, "glViewport");
+        snprintf(d->mine, sizeof d->mine, "%d %d %d %d", x->viewport[0], x->viewport[1],
+                 x->viewport[2], x->viewport[3]);
+        snprintf(d->root, sizeof d->root, "%d %d %d %d", y->viewport[0], y->viewport[1],
+                 y->viewport[2], y->viewport[3]);
+        return 1;
+    }
+    if (memcmp(x->depth_range, y->depth_range, sizeof x->depth_range) != 0) {
+        snprintf(d->field, sizeof d->field, "glDepthRange");
+        snprintf(d->mine, sizeof d->mine, "%g %g", x->depth_range[0], x->depth_range[1]);
+        snprintf(d->root, sizeof d->root, "%g %g", y->depth_range[0], y->depth_range[1]);
+        return 1;
+    }
+    const pgl_frag_clear *c = &a->clear, *e = &b->clear;
+    if (c->x0 != e->x0 || c->y0 != e->y0 || c->x1 != e->x1 || c->y1 != e->y1) {
+        snprintf(d->field, sizeof d->field, "glScissor (of a glClear)");
+        snprintf(d->mine, sizeof d->mine, "%d %d %d %d", c->x0, c->y0, c->x1 - c->x0,
+                 c->y1 - c->y0);
+        snprintf(d->root, sizeof d->root, "%d %d %d %d", e->x0, e->y0, e->x1 - e->x0,
+                 e->y1 - e->y0);
+        return 1;
+    }
+    if (c->clear_color != e->clear_color || c->clear_depth != e->clear_depth) {
+        snprintf(d->field, sizeof d->field, "glClear mask");
+        snprintf(d->mine, sizeof d->mine, "color %d depth %d", c->clear_color, c->clear_depth);
+        snprintf(d->root, sizeof d->root, "color %d depth %d", e->clear_color, e->clear_depth);
+        return 1;
+    }
+    if (memcmp(c->color, e->color, 4) != 0 || memcmp(c->color_write, e->color_write, 4) != 0) {
+        snprintf(d->field, sizeof d->field, "glClearColor");
+        snprintf(d->mine, sizeof d->mine, "%d %d %d %d", c->color[0], c->color[1],
+                 c->color[2], c->color[3]);
+        snprintf(d->root, sizeof d->root, "%d %d %d %d", e->color[0], e->color[1],
+                 e->color[2], e->color[3]);
+        return 1;
+    }
+    if (c->depth != e->depth) {
+        snprintf(d->field, sizeof d->field, "glClearDepth");
+        snprintf(d->mine, sizeof d->mine, "%u", c->depth);
+        snprintf(d->root, sizeof d->root, "%u", e->depth);
+        return 1;
+    }
+    return 0;
+}
+
+int pgl_segments_agree(const pgl_segment_table *t, int width, int height, char *msg,
+                       size_t msg_size)
+{
+    const int p = pgl_comm_size(), rank = pgl_comm_rank();
+    if (p == 1)
+        return 0;
+    summary mine = {hash_bytes(0xcbf29ce484222325ull, t->items, t->count * sizeof *t->items),
+                    t->count, width, height};
+    summary *all = malloc((size_t)p * sizeof *all);
+    difference *diffs = malloc((size_t)p * sizeof *diffs);
+    int agree = 1;
+    if (!all || !diffs) {
+        /* A rank that cannot take part in the collective calls below would hang the
+         * others; a few bytes per rank are missing, so nothing else would work either. */
+        fprintf(stderr, "pgl[%d]: out of memory checking cooperative state\n", rank);
+        abort();
+    }
+    pgl_comm_allgather(&mine, sizeof mine, all);
+    for (int r = 1; r < p; r++)
+        if (memcmp(&all[r], &all[0], sizeof all[0]) != 0)
+            agree = 0;
+    if (agree) {
+        free(all);
+        free(diffs);
+        return 0;
+    }
+
+    /* Everyone compares itself with rank 0's segments and reports its first difference. */
+    uint64_t root_count = all[0].count;
+    pgl_segment *root = calloc(root_count ? root_count : 1, sizeof *root);
+    if (root && rank == 0)
+        memcpy(root, t->items, root_count * sizeof *root);
+    if (root)
+        pgl_comm_bcast(root, root_count * sizeof *root, 0);
+    difference d;
+    memset(&d, 0, sizeof d);
+    d.segment = -1;
+    if (all[rank].width != all[0].width || all[rank].height != all[0].height) {
+        d.segment = 0;
+        snprintf(d.field, sizeof d.field, "framebuffer size");
+        snprintf(d.mine, sizeof d.mine, "%dx%d", width, height);
+        snprintf(d.root, sizeof d.root, "%dx%d", all[0].width, all[0].height);
+    } else if (root) {
+        uint64_t n = t->count < root_count ? t->count : root_count;
+        for (uint64_t k = 0; k < n && d.segment < 0; k++)
+            if (first_field(&t->items[k], &root[k], &d))
+                d.segment = (int64_t)k;
+        if (d.segment < 0 && t->count != root_count) {
+            d.segment = (int64_t)n;
+            snprintf(d.field, sizeof d.field, "number of glClear and state changes");
+            snprintf(d.mine, sizeof d.mine, "%llu", (unsigned long long)t->count - 1);
+            snprintf(d.root, sizeof d.root, "%llu", (unsigned long long)root_count - 1);
+        }
+    }
+    free(root);
+    pgl_comm_allgather(&d, sizeof d, diffs);
+    int len = snprintf(msg, msg_size,
+                       "pgl: partitioned streams need the same framebuffer and fragment state "
+                       "on every rank, but");
+    for (int r = 0; r < p && len >= 0 && (size_t)len < msg_size; r++) {
+        if (diffs[r].segment < 0)
+            continue;
+        len += snprintf(msg + len, msg_size - (size_t)len,
+                        " rank %d has %s %s where rank 0 has %s (segment %lld);", r,
+                        diffs[r].field, diffs[r].mine, diffs[r].root,
+                        (long long)diffs[r].segment);
+    }
+    free(all);
+    free(diffs);
+    return -1;
+}
