@@ -2,7 +2,11 @@
 # Installs what building and testing PGL needs on Debian 12, as root, when it is missing.
 set -euo pipefail
 packages=(build-essential cmake pkg-config libopenmpi-dev openmpi-bin libpng-dev
-          libosmesa6-dev libglu1-mesa-dev)
+          libosmesa6-dev libglu1-mesa-dev
+          # the image stream and its viewer: codecs compared with the paper's, the GLFW
+          # window, the fuzzers (clang's libFuzzer), and the viewer's tests under Xvfb
+          zlib1g-dev liblz4-dev libglfw3-dev clang libclang-rt-14-dev xvfb xdotool
+          x11-apps imagemagick)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
