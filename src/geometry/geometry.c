@@ -486,8 +486,18 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
             /* Quad (2i, 2i+1, 2i+3, 2i+2) in boundary order, split like a separate quad:
              * (2i, 2i+1, 2i+3) and (2i, 2i+3, 2i+2); the diagonal is inner. */
             begin_primitive(&d, &v[3]);
-            draw_triangle(&d, &v[0], &v[1], &v[3], EDGE0 | EDGE1, 0);
-            draw_triangle(&d, &v[0], &v[3], &v[2], EDGE1 | EDGE2, 0);
+            if (g->state->polygon.mode_front != GL_FILL ||
+                g->state->polygon.mode_back != GL_FILL) {
+                /* Outlined, Mesa's draw module splits the quad (2i+2, 2i, 2i+3) and
+                 * (2i, 2i+1, 2i+3), so its edges come as 2i+3 -> 2i+2, 2i+2 -> 2i,
+                 * 2i -> 2i+1, 2i+1 -> 2i+3 (measured: random smooth-shaded strips agree
+                 * to a unit with this split, 13 of 100 do not with the filled one). */
+                draw_triangle(&d, &v[2], &v[0], &v[3], EDGE0 | EDGE2, 0);
+                draw_triangle(&d, &v[0], &v[1], &v[3], EDGE0 | EDGE1, 0);
+            } else {
+                draw_triangle(&d, &v[0], &v[1], &v[3], EDGE0 | EDGE1, 0);
+                draw_triangle(&d, &v[0], &v[3], &v[2], EDGE1 | EDGE2, 0);
+            }
             v[0] = v[2];
             v[1] = v[3];
         }
