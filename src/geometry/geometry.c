@@ -346,15 +346,6 @@ static void draw_triangle(draw *d, const pgl_cvertex *v0, const pgl_cvertex *v1,
             memcpy(d->raster.flat_color, front ? d->flat_front : d->flat_back,
                    4 * sizeof(float));
     }
-    if (g->two_side) {
-        /* Two-sided lighting: the facing chooses the colour (GL 1.1 section 2.13.1). */
-        if (!front)
-            for (int i = 0; i < n; i++)
-                memcpy(w[i].w.c, &poly[i].attr[PGL_ATTR_BACK], 4 * sizeof(float));
-        if (g->flat)
-            memcpy(d->raster.flat_color, front ? d->flat_front : d->flat_back,
-                   4 * sizeof(float));
-    }
     GLenum mode = front ? g->state->polygon.mode_front : g->state->polygon.mode_back;
     draw_window_polygon(d, w, edge, n, mode, height);
 }
