@@ -413,6 +413,17 @@ static void tell(pgl_exchange *x, int dest)
     }
 }
 
+/* Time spent waiting, without the applying done meanwhile (counted as apply time). */
+static double wait_start(const pgl_exchange *x)
+{
+    return pgl_comm_time() - x->stats.apply_seconds;
+}
+
+static void wait_stop(pgl_exchange *x, double start)
+{
+    x->stats.wait_seconds += pgl_comm_time() - x->stats.apply_seconds - start;
+}
+
 /* Sends what the outbox for dest holds; the caller has checked the credits. */
 static void send_outbox(pgl_exchange *x, int dest)
 {
@@ -462,7 +473,7 @@ static void flush(pgl_exchange *x, int dest)
     outbox *o = &x->out[dest];
     if (o->fill == 0)
         return;
-    double t0 = pgl_comm_time();
+    double t0 = wait_start(x);
     int waited = 0;
     while (o->fill > 0 && o->credits < (int64_t)o->fill) {
         wait_step(x); /* may send this very outbox through try_flush */
@@ -475,7 +486,7 @@ static void flush(pgl_exchange *x, int dest)
         waited = 1;
     }
     if (waited)
-        x->stats.wait_seconds += pgl_comm_time() - t0;
+        wait_stop(x, t0);
 }
 
 void pgl_exchange_send(void *user, const pgl_span *span)
@@ -487,11 +498,11 @@ void pgl_exchange_send(void *user, const pgl_span *span)
     if (dest == x->rank) {
         inbox *in = &x->in[dest];
         if (in->count == x->Q) {
-            double t0 = pgl_comm_time();
+            double t0 = wait_start(x);
             poll(x);
             while (in->count == x->Q)
                 wait_step(x);
-            x->stats.wait_seconds += pgl_comm_time() - t0;
+            wait_stop(x, t0);
         }
         uint32_t tail = in->head + in->count;
         if (tail >= x->Q)
@@ -560,10 +571,10 @@ static int finished_as_source(pgl_exchange *x)
 
 void pgl_exchange_end_frame(pgl_exchange *x)
 {
-    double t0 = pgl_comm_time();
     for (int d = 0; d < x->p; d++)
         if (d != x->rank)
-            flush(x, d);
+            flush(x, d); /* counts its own waiting */
+    double t0 = wait_start(x);
     x->in[x->rank].watermark = KEY_DONE;
     for (int d = 0; d < x->p; d++) {
         if (d == x->rank)
@@ -586,5 +597,5 @@ void pgl_exchange_end_frame(pgl_exchange *x)
                 return_credits(x, s, 1);
         poll(x);
     }
-    x->stats.wait_seconds += pgl_comm_time() - t0;
+    wait_stop(x, t0);
 }
