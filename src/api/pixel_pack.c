@@ -131,11 +131,11 @@ static void store_depth(unsigned char *dst, GLenum type, uint32_t z, uint32_t de
     }
 }
 
-/* Writes one colour pixel (RGBA8 at px) in format as type. */
-static void pack_color_pixel(unsigned char *dst, const uint8_t *px, int has_alpha,
-                             GLenum format, GLenum type, int size, int swap)
+/* Writes one colour pixel (at px, its channels at off[0..3]) in format as type. */
+static void pack_color_pixel(unsigned char *dst, const uint8_t *px, const uint8_t off[4],
+                             int has_alpha, GLenum format, GLenum type, int size, int swap)
 {
-    unsigned r = px[0], g = px[1], b = px[2], a = has_alpha ? px[3] : 255u;
+    unsigned r = px[off[0]], g = px[off[1]], b = px[off[2]], a = has_alpha ? px[off[3]] : 255u;
     unsigned c[4];
     int n = 0;
     switch (format) {
@@ -193,16 +193,24 @@ void pgl_pack_pixels(const pgl_pack_source *src, GLint x, GLint y, GLsizei width
     unsigned char *base = (unsigned char *)dst + (size_t)pack->skip_rows * stride +
                           (size_t)pack->skip_pixels * group;
     int swap = pack->swap_bytes != GL_FALSE;
+    static const uint8_t rgba_offset[4] = {0, 1, 2, 3};
+    const int custom = src->color_bytes != 0;
+    const size_t cbytes = custom ? (size_t)src->color_bytes : 4;
+    const uint8_t *off = custom ? src->color_offset : rgba_offset;
+    const size_t crow = custom ? src->color_row_bytes : (size_t)src->width * 4;
     for (int64_t j = j0; j < j1; j++) {
         size_t row = (size_t)(y + j) * (size_t)src->width;
+        size_t stored = custom && src->color_top_first ? (size_t)(src->height - 1 - (y + j))
+                                                       : (size_t)(y + j);
+        const uint8_t *crow_px = depth ? NULL : src->color + stored * crow;
         unsigned char *out = base + (size_t)j * stride + (size_t)i0 * group;
         for (int64_t i = i0; i < i1; i++, out += group) {
-            size_t p = row + (size_t)(x + i);
             if (depth)
-                store_depth(out, type, src->depth[p], src->depth_max, swap);
+                store_depth(out, type, src->depth[row + (size_t)(x + i)], src->depth_max,
+                            swap);
             else
-                pack_color_pixel(out, src->color + 4 * p, src->color_has_alpha, format, type,
-                                 size, swap);
+                pack_color_pixel(out, crow_px + cbytes * (size_t)(x + i), off,
+                                 src->color_has_alpha, format, type, size, swap);
         }
     }
 }

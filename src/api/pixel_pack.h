@@ -4,8 +4,10 @@
  * Pure functions of a whole-framebuffer image, a region, a format/type and the pack
  * parameters; no GL context, no MPI, so they are unit-tested on their own.
  *
- * Conventions: the source image has row 0 at the bottom (window y up), colour as RGBA8,
- * depth as integers in units of depth_max (2^depth_bits - 1). Pixels of the region that
+ * Conventions: the source image has row 0 at the bottom (window y up), colour as RGBA8
+ * unless the source describes another byte layout (glReadPixels reads the application's
+ * OSMesa buffer in its own format), depth as integers in units of depth_max
+ * (2^depth_bits - 1). Pixels of the region that
  * lie outside the framebuffer are not written at all: their client memory keeps what it
  * held, as Mesa leaves it. */
 #ifndef PGL_API_PIXEL_PACK_H
@@ -24,6 +26,14 @@ typedef struct pgl_pack_source {
     int color_has_alpha;        /* 0: the buffer has no alpha, which reads as 1.0 */
     const uint32_t *depth;      /* width * height depth values, or NULL */
     uint32_t depth_max;         /* 2^depth_bits - 1, depth_bits in 16..32 */
+    /* The colour layout; all zero means RGBA8 rows of width pixels, row 0 at the bottom.
+     * Otherwise: bytes a pixel (3 or 4), the byte offsets of R, G, B and A in a pixel (A
+     * unused without alpha), bytes from one stored row to the next, and whether the
+     * first stored row is the top of the image. */
+    int color_bytes;
+    uint8_t color_offset[4];
+    size_t color_row_bytes;
+    int color_top_first;
 } pgl_pack_source;
 
 /* Components per pixel of a colour or depth format (GL_RED ... GL_LUMINANCE_ALPHA,

@@ -1,9 +1,11 @@
 /* Pixel store and glReadPixels (GL 1.1 sections 3.6.1 and 4.3.2).
  *
  * glReadPixels observes pixels, so it ends the frame (collectively: every rank of the
- * context must make the same call, as DESIGN.md's flush rule says) and then packs from
- * the whole-framebuffer images the frame stage assembles; the conversion itself is in
- * pixel_pack.c. A call that raises an error has no effect, so it does not end the frame.
+ * context must make the same call, as DESIGN.md's flush rule says) and then packs colour
+ * from the application's OSMesa buffer, which the frame's end has just filled (in its
+ * format: RGB and BGR buffers have no alpha, which reads as 1.0), and depth from rows
+ * the frame stage gathers a bounded chunk at a time (no whole-image copy exists, DESIGN.md
+ * invariant 3); the conversion itself is in pixel_pack.c. A call that raises an error has no effect, so it does not end the frame.
  *
  * Formats PGL cannot read answer as Mesa does where the reason is the same (no index
  * mode, no depth buffer, no stencil buffer: GL_INVALID_OPERATION). Stencil storage does
@@ -12,6 +14,8 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "api/pixel_pack.h"
 #include "context/context.h"
@@ -94,6 +98,32 @@ PGL_API void glPixelStoref(GLenum pname, GLfloat param)
     glPixelStorei(pname, rounded);
 }
 
+/* A glReadPixels of depth in progress: each gathered window row is packed on its own,
+ * as a one-row source placed so that only that row of the region is written. */
+typedef struct depth_read {
+    pgl_context *ctx;
+    GLint x, y;
+    GLsizei width, height;
+    GLenum type;
+    GLvoid *pixels;
+} depth_read;
+
+static void pack_depth_row(void *user, int32_t wy, const uint32_t *values)
+{
+    const depth_read *r = user;
+    if (!r->pixels || r->width == 0)
+        return;
+    pgl_pack_source src = {
+        .width = r->ctx->band.width,
+        .height = 1,
+        .depth = values,
+        .depth_max = r->ctx->band.depth_max,
+    };
+    /* Region row j is source row (y - wy) + j: row 0 only for j = wy - y. */
+    pgl_pack_pixels(&src, r->x, (GLint)((int64_t)r->y - wy), r->width, r->height,
+                    GL_DEPTH_COMPONENT, r->type, &r->ctx->pack, r->pixels);
+}
+
 /* GL_INVALID_ENUM for a token glReadPixels does not take, else GL_NO_ERROR. */
 static GLenum check_format_type(GLenum format, GLenum type)
 {
@@ -154,23 +184,39 @@ PGL_API void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
     }
 
     pgl_frame_finish(ctx);
-    if (!pixels || width == 0 || height == 0)
+    if (format == GL_DEPTH_COMPONENT) {
+        /* Collective whatever this rank's pixels pointer: only the rows of the region
+         * travel, a chunk at a time. */
+        depth_read r = {ctx, x, y, width, height, type, pixels};
+        int64_t yb = (int64_t)y + height;
+        pgl_frame_read_depth(ctx, y, yb > INT32_MAX ? INT32_MAX : (int32_t)yb, pack_depth_row,
+                             &r);
+        return;
+    }
+    /* Ranks that do not receive the image have nothing to read. */
+    if (!pixels || width == 0 || height == 0 || !pgl_frame_color_in_buffer(ctx))
         return;
     pgl_pack_source src = {
-        .width = ctx->band.width,
-        .height = ctx->band.height,
+        .width = ctx->width,
+        .height = ctx->height,
+        .color = ctx->buffer,
         .color_has_alpha = !(ctx->format == OSMESA_RGB || ctx->format == OSMESA_BGR),
-        .depth_max = ctx->band.depth_max,
+        .color_top_first = !ctx->y_up,
     };
-    /* Ranks that do not receive the image have nothing to read. */
-    if (format == GL_DEPTH_COMPONENT) {
-        src.depth = pgl_frame_depth_image(ctx);
-        if (!src.depth)
-            return;
-    } else {
-        src.color = pgl_frame_color_image(ctx);
-        if (!src.color)
-            return;
-    }
+    static const struct { GLenum format; int bytes; uint8_t offset[4]; } layouts[] = {
+        {OSMESA_RGBA, 4, {0, 1, 2, 3}}, {OSMESA_BGRA, 4, {2, 1, 0, 3}},
+        {OSMESA_ARGB, 4, {1, 2, 3, 0}}, {OSMESA_RGB, 3, {0, 1, 2, 0}},
+        {OSMESA_BGR, 3, {2, 1, 0, 0}},
+    };
+    for (size_t i = 0; i < sizeof layouts / sizeof layouts[0]; i++)
+        if (layouts[i].format == ctx->format) {
+            src.color_bytes = layouts[i].bytes;
+            memcpy(src.color_offset, layouts[i].offset, 4);
+        }
+    if (src.color_bytes == 0)
+        return;
+    size_t row_pixels = ctx->user_row_length > 0 ? (size_t)ctx->user_row_length
+                                                 : (size_t)ctx->width;
+    src.color_row_bytes = row_pixels * (size_t)src.color_bytes;
     pgl_pack_pixels(&src, x, y, width, height, format, type, &ctx->pack, pixels);
 }

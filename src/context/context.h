@@ -129,10 +129,14 @@ void pgl_frame_finish(pgl_context *ctx);
 
 
 
-/* After pgl_frame_finish: the whole framebuffer as RGBA8, row 0 at the bottom, width *
- * height pixels, on every rank that receives the image; NULL elsewhere. */
-const uint8_t *pgl_frame_color_image(pgl_context *ctx);
-/* The whole depth buffer in buffer units (see pgl_band.depth_max), assembled on demand;
- * NULL without a depth buffer or on ranks that do not receive the image. */
-const uint32_t *pgl_frame_depth_image(pgl_context *ctx);
+/* After pgl_frame_finish: whether the application's buffer holds the frame (on every
+ * rank that receives the image; glReadPixels reads colour from it). */
+int pgl_frame_color_in_buffer(pgl_context *ctx);
+/* The depth values of window rows [ya, yb), delivered a row at a time (width values in
+ * buffer units, see pgl_band.depth_max) on the ranks that receive the image, gathered in
+ * bounded chunks: no whole depth image is made. Collective; every rank passes the same
+ * rows. Returns 0, or -1 without a depth buffer or memory. */
+typedef void (*pgl_depth_row_fn)(void *user, int32_t y, const uint32_t *values);
+int pgl_frame_read_depth(pgl_context *ctx, int32_t ya, int32_t yb, pgl_depth_row_fn row,
+                         void *user);
 #endif

@@ -109,7 +109,7 @@ int pgl_frame_bind(pgl_context *ctx, int width, int height)
     b->color = color;
     b->depth = depth;
     b->depth_max = depth_max_for_bits(ctx->depth_bits);
-    fd->image_valid = fd->depth_valid = 0;
+    fd->image_valid = 0;
     return 0;
 }
 
@@ -125,8 +125,6 @@ void pgl_frame_release(pgl_context *ctx)
     if (fd) {
         pgl_exchange_destroy(fd->exchange);
         pgl_segments_free(&fd->segments);
-        free(fd->image);
-        free(fd->depth_image);
         free(fd->gather);
         free(fd);
         ctx->frame = NULL;
@@ -325,13 +323,14 @@ void pgl_frame_finish(pgl_context *ctx)
 
     if (ready) {
         const double ta = pgl_comm_time();
-        fd->depth_valid = 0;
         if (p == 1) {
             pgl_write_app_buffer(ctx, ctx->band.color);
+            fd->image_valid = 1;
         } else {
-            pgl_assemble_color(ctx, fd, pgl_config_get()->streams == PGL_REPLICATED);
-            if (receives_image())
-                pgl_write_app_buffer(ctx, fd->image);
+            int to_all = pgl_config_get()->streams == PGL_REPLICATED;
+            fd->image_valid = pgl_assemble_color(ctx, fd, to_all) == 0 && receives_image();
+            if (!fd->image_valid && receives_image())
+                pgl_error(ctx, GL_OUT_OF_MEMORY);
         }
         st.assembly = pgl_comm_time() - ta;
     }
@@ -347,48 +346,67 @@ void pgl_frame_finish(pgl_context *ctx)
     }
 }
 
-const uint8_t *pgl_frame_color_image(pgl_context *ctx)
+int pgl_frame_color_in_buffer(pgl_context *ctx)
 {
-    if (pgl_comm_size() == 1)
-        return ctx->band.color;
-    pgl_frame_data *fd = ctx->frame;
-    return fd && fd->image_valid && receives_image() ? fd->image : NULL;
+    return ctx->frame && ctx->frame->image_valid;
 }
 
-const uint32_t *pgl_frame_depth_image(pgl_context *ctx)
+int pgl_frame_read_depth(pgl_context *ctx, int32_t ya, int32_t yb, pgl_depth_row_fn row,
+                         void *user)
 {
-    if (pgl_comm_size() == 1)
-        return ctx->band.depth;
     pgl_frame_data *fd = ctx->frame;
     if (!fd || !ctx->band.depth)
-        return NULL;
-    if (!fd->depth_valid)
-        pgl_assemble_depth(ctx, fd, pgl_config_get()->streams == PGL_REPLICATED);
-    return fd->depth_valid && receives_image() ? fd->depth_image : NULL;
+        return -1;
+    if (pgl_comm_size() == 1) {
+        /* The band is the whole framebuffer. */
+        if (ya < 0)
+            ya = 0;
+        for (int32_t y = ya; y < yb && y < ctx->band.height; y++)
+            row(user, y, ctx->band.depth + (size_t)y * (size_t)ctx->band.width);
+        return 0;
+    }
+    return pgl_assemble_depth(ctx, fd, pgl_config_get()->streams == PGL_REPLICATED, ya, yb,
+                              row, user);
+}
+
+/* Depth rows into OSMesa's layout (2 bytes a value for 16 bits, else 4). */
+static void export_depth_row(void *user, int32_t y, const uint32_t *values)
+{
+    pgl_context *ctx = user;
+    const size_t w = (size_t)ctx->band.width;
+    if (ctx->depth_bits <= 16) {
+        uint16_t *d = (uint16_t *)ctx->depth_export + (size_t)y * w;
+        for (size_t i = 0; i < w; i++)
+            d[i] = (uint16_t)values[i];
+    } else {
+        memcpy((uint32_t *)ctx->depth_export + (size_t)y * w, values, w * 4);
+    }
 }
 
 void *pgl_frame_export_depth(pgl_context *ctx)
 {
+    /* OSMesaGetDepthBuffer's contract is a pointer to the whole depth buffer, so this
+     * one copy is whole-sized; it is made only when the application asks for it, and
+     * only on the ranks that receive the image. */
     pgl_frame_finish(ctx);
-    const uint32_t *depth = pgl_frame_depth_image(ctx);
-    if (!depth)
-        return NULL;
+    const int receiver = pgl_comm_size() == 1 || receives_image();
     size_t n = (size_t)ctx->band.width * (size_t)ctx->band.height;
     size_t bytes = n * (ctx->depth_bits <= 16 ? 2 : 4);
-    if (ctx->depth_export_bytes != bytes) {
+    int ok = 1;
+    if (receiver && ctx->depth_export_bytes != bytes) {
         void *p = realloc(ctx->depth_export, bytes);
-        if (!p)
-            return NULL;
-        ctx->depth_export = p;
-        ctx->depth_export_bytes = bytes;
+        if (p) {
+            ctx->depth_export = p;
+            ctx->depth_export_bytes = bytes;
+        } else {
+            ok = 0;
+        }
     }
-    if (ctx->depth_bits <= 16) {
-        uint16_t *d = ctx->depth_export;
-        for (size_t i = 0; i < n; i++)
-            d[i] = (uint16_t)depth[i];
-    } else {
-        memcpy(ctx->depth_export, depth, bytes);
-    }
+    /* Every rank learns whether all could allocate, and all skip the gather together. */
+    if (pgl_comm_any(!ok))
+        return NULL;
+    if (pgl_frame_read_depth(ctx, 0, ctx->band.height, export_depth_row, ctx) != 0 || !receiver)
+        return NULL;
     return ctx->depth_export;
 }
 

@@ -19,13 +19,11 @@ typedef struct pgl_frame_data {
 
     pgl_segment_table segments;
 
-    /* The assembled image (RGBA8, row 0 at the bottom) on ranks that receive it, when
-     * the framebuffer is spread over ranks; and the gather buffer it is made from. */
-    uint8_t *image;
-    uint32_t *depth_image;
+    /* Assembly's chunk buffers (frame/assemble.c: a send and a receive chunk, bounded);
+     * image_valid: this rank's application buffer holds the last frame. */
     uint8_t *gather;
-    size_t image_pixels, gather_bytes;
-    int image_valid, depth_valid;
+    size_t gather_bytes;
+    int image_valid;
 
     PGLframestats stats;
     double last_frame_end;
@@ -35,13 +33,18 @@ typedef struct pgl_frame_data {
 /* ctx->frame, made on first use; NULL when out of memory. */
 pgl_frame_data *pgl_frame_data_get(pgl_context *ctx);
 
-/* Gathers the bands into fd->image on the ranks that receive the image (all with
- * replicated streams, rank 0 with partitioned ones). Collective. */
-void pgl_assemble_color(pgl_context *ctx, pgl_frame_data *fd, int to_all);
-/* The same for the depth buffer, on demand. Collective. */
-void pgl_assemble_depth(pgl_context *ctx, pgl_frame_data *fd, int to_all);
-/* Writes a whole RGBA8 image (row 0 at the bottom) into the application's buffer in
- * its format and layout. */
+/* Gathers the bands, in bounded chunks, into the application's buffer (its format and
+ * layout) on the ranks that receive the image: all with replicated streams (to_all), rank
+ * 0 with partitioned ones. Collective. Returns 0, or -1 when memory was short (on any
+ * rank; no buffer was then written). */
+int pgl_assemble_color(pgl_context *ctx, pgl_frame_data *fd, int to_all);
+/* The depth values of window rows [ya, yb) in the same bounded chunks: row(user, y,
+ * values) is called on the receiving ranks once per row, with width values. Collective;
+ * every rank passes the same range. Returns 0 or -1 as above. */
+int pgl_assemble_depth(pgl_context *ctx, pgl_frame_data *fd, int to_all, int32_t ya,
+                       int32_t yb, pgl_depth_row_fn row, void *user);
+/* One rank: writes its band, the whole RGBA8 image (row 0 at the bottom), into the
+ * application's buffer in its format and layout. */
 void pgl_write_app_buffer(pgl_context *ctx, const uint8_t *image);
 
 /* Statistics: gathered at the frame's end, printed by rank 0 with PGL_STATS. */

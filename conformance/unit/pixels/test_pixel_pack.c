@@ -36,14 +36,15 @@ static pgl_pixel_store store(GLint row_length, GLint skip_pixels, GLint skip_row
 static void read_color(const uint8_t rgba[4], int has_alpha, GLenum format, GLenum type,
                        void *out)
 {
-    pgl_pack_source src = { 1, 1, rgba, has_alpha, NULL, 0 };
+    pgl_pack_source src = { .width = 1, .height = 1, .color = rgba, .color_has_alpha = has_alpha };
     pgl_pixel_store s = store(0, 0, 0, 1, GL_FALSE);
     pgl_pack_pixels(&src, 0, 0, 1, 1, format, type, &s, out);
 }
 
 static void read_depth(uint32_t z, uint32_t depth_max, GLenum type, GLboolean swap, void *out)
 {
-    pgl_pack_source src = { 1, 1, NULL, 1, &z, depth_max };
+    pgl_pack_source src = { .width = 1, .height = 1, .color_has_alpha = 1, .depth = &z,
+                            .depth_max = depth_max };
     pgl_pixel_store s = store(0, 0, 0, 1, swap);
     pgl_pack_pixels(&src, 0, 0, 1, 1, GL_DEPTH_COMPONENT, type, &s, out);
 }
@@ -74,7 +75,7 @@ static void test_layout_and_clipping(void)
         fb[4 * i + 0] = (uint8_t)i;            /* red = pixel index y * W + x */
         fb[4 * i + 1] = fb[4 * i + 2] = fb[4 * i + 3] = 0;
     }
-    pgl_pack_source src = { W, H, fb, 1, NULL, 0 };
+    pgl_pack_source src = { .width = W, .height = H, .color = fb, .color_has_alpha = 1 };
     unsigned char out[256];
 
     /* Region (-1, -1) 3 x 3: only its top-right 2 x 2 lies inside. Row length 5, skip 1
@@ -244,7 +245,7 @@ static void test_depth(void)
 static void test_swap_bytes(void)
 {
     uint8_t fb[8] = { 1, 2, 3, 4, 5, 6, 7, 8 };
-    pgl_pack_source src = { 2, 1, fb, 1, NULL, 0 };
+    pgl_pack_source src = { .width = 2, .height = 1, .color = fb, .color_has_alpha = 1 };
     pgl_pixel_store s = store(0, 0, 0, 1, GL_TRUE);
     GLushort us[2];
     unsigned char ub[2];
@@ -264,8 +265,29 @@ static void test_swap_bytes(void)
     CHECK(sh == (GLshort)0x8000, "short 128 (0x0080) swapped: 0x%04x", (unsigned)(GLushort)sh);
 }
 
+/* The application-buffer layouts glReadPixels reads: BGR, rows padded by a longer row
+ * length, top row stored first (OSMESA_Y_UP false). */
+static void test_buffer_layout(void)
+{
+    /* 2 x 2, row length 3 pixels: stored row 0 is window row 1. */
+    uint8_t fb[2 * 3 * 3] = {
+        30, 20, 10,  60, 50, 40,  0, 0, 0,     /* window row 1 (top) */
+        90, 80, 70,  120, 110, 100,  0, 0, 0,  /* window row 0 */
+    };
+    pgl_pack_source src = { .width = 2, .height = 2, .color = fb, .color_has_alpha = 0,
+                            .color_bytes = 3, .color_offset = {2, 1, 0, 0},
+                            .color_row_bytes = 9, .color_top_first = 1 };
+    pgl_pixel_store s = store(0, 0, 0, 1, GL_FALSE);
+    uint8_t out[16];
+    pgl_pack_pixels(&src, 0, 0, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, &s, out);
+    static const uint8_t want[16] = { 70, 80, 90, 255, 100, 110, 120, 255,
+                                      10, 20, 30, 255, 40, 50, 60, 255 };
+    CHECK(memcmp(out, want, 16) == 0, "BGR, padded rows, top first, alpha 1");
+}
+
 int main(void)
 {
+    test_buffer_layout();
     test_row_stride();
     test_layout_and_clipping();
     test_color_types();
