@@ -3,6 +3,15 @@
 foreach(t hostile_geometry no_context huge_viewport)
   add_executable(robust_${t} ${t}.c)
   target_link_libraries(robust_${t} PRIVATE pgl m)
-  add_test(NAME robust.${t} COMMAND robust_${t})
-  set_tests_properties(robust.${t} PROPERTIES LABELS robustness TIMEOUT 120)
 endforeach()
+add_test(NAME robust.hostile_geometry COMMAND robust_hostile_geometry)
+add_test(NAME robust.no_context COMMAND robust_no_context)
+# The 16384-pixel window in the release build; sanitized, a 4096 one (a gigabyte of
+# shadowed memory takes minutes to clear).
+if(PGL_SANITIZE)
+  add_test(NAME robust.huge_viewport COMMAND robust_huge_viewport 4096)
+else()
+  add_test(NAME robust.huge_viewport COMMAND robust_huge_viewport)
+endif()
+set_tests_properties(robust.hostile_geometry robust.no_context robust.huge_viewport
+                     PROPERTIES LABELS robustness TIMEOUT 300)

@@ -1,6 +1,7 @@
 /* The largest window (16384 x 16384) and viewports beyond it: GL_MAX_VIEWPORT_DIMS is
  * honoured, a huge viewport is clamped, and drawing into the big window works. Also a
- * 1-pixel viewport. Memory stays that of the framebuffer (about 1 GiB here). */
+ * 1-pixel viewport. Memory stays that of the framebuffer (about 1 GiB here). An argument
+ * gives a smaller big window. */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <stdio.h>
@@ -16,7 +17,7 @@ static void check(int ok, const char *what)
     }
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     GLint dims[2];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
@@ -38,7 +39,9 @@ int main(void)
     check(small[0] == 255 && small[4] == 0, "1-pixel viewport draws one pixel");
     check(!OSMesaMakeCurrent(ctx, small, GL_UNSIGNED_BYTE, 16385, 4), "too wide refused");
 
-    const int n = 16384;
+    /* The largest window by default; a smaller one on request (sanitized builds, where a
+     * gigabyte of shadowed memory takes minutes to clear). */
+    const int n = argc > 1 ? atoi(argv[1]) : 16384;
     unsigned char *big = malloc((size_t)n * n * 4);
     check(big != NULL, "allocate 1 GiB");
     if (big && OSMesaMakeCurrent(ctx, big, GL_UNSIGNED_BYTE, n, n)) {
