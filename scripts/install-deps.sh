@@ -6,7 +6,9 @@ packages=(build-essential cmake pkg-config libopenmpi-dev openmpi-bin libpng-dev
           # the image stream and its viewer: codecs compared with the paper's, the GLFW
           # window, the fuzzers (clang's libFuzzer), and the viewer's tests under Xvfb
           zlib1g-dev liblz4-dev libglfw3-dev clang libclang-rt-14-dev xvfb xdotool
-          x11-apps imagemagick)
+          x11-apps imagemagick
+          # the benchmark report's plots (samples/bench/run.sh; no test uses it)
+          gnuplot-nox)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -12,6 +12,9 @@
 #     Runs the program in a scratch folder and passes when it exits 0 and leaves a
 #     non-empty <file>. No timing and no picture comparison: samples are not tests.
 
+# Headers shared by the samples (common/): plain C, no GL implementation's own.
+set(PGL_SAMPLES_COMMON_DIR ${CMAKE_CURRENT_LIST_DIR}/../common)
+
 find_library(PGL_SAMPLES_OSMESA_LIBRARY OSMesa)
 find_library(PGL_SAMPLES_GLU_LIBRARY GLU)
 
@@ -23,6 +26,7 @@ function(pgl_sample_mesa_executable target)
   add_executable(${target} ${ARGN})
   target_link_libraries(${target} PRIVATE
     ${PGL_SAMPLES_OSMESA_LIBRARY} ${PGL_SAMPLES_GLU_LIBRARY} PNG::PNG m)
+  target_include_directories(${target} PRIVATE ${PGL_SAMPLES_COMMON_DIR})
 endfunction()
 
 set(PGL_SAMPLES_SMOKE_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/smoke_test.cmake)
@@ -50,4 +54,5 @@ function(pgl_sample_pgl_executable target)
     add_executable(${target} EXCLUDE_FROM_ALL ${ARGN})
   endif()
   target_link_libraries(${target} PRIVATE pgl PNG::PNG m)
+  target_include_directories(${target} PRIVATE ${PGL_SAMPLES_COMMON_DIR})
 endfunction()

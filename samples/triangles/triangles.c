@@ -11,10 +11,13 @@
  *              unsigned-byte colour array, every frame
  *   list       one display list compiled before the first frame, called every frame
  * --nocopy (PGL only) calls pglArraysStable(GL_TRUE): the arrays mode's stream then
- * references the arrays instead of copying them.
+ * references the arrays instead of copying them. --report makes every rank print its
+ * peak memory, PGL's memory accounting and its stage times (samples/common/rank_report.h)
+ * for samples/bench.
  *
  *   triangles [--size N | --width W --height H] [--count T] [--frames F]
- *             [--seed S] [--mode immediate|arrays|list] [--nocopy] [--out file.png]
+ *             [--seed S] [--mode immediate|arrays|list] [--nocopy] [--report]
+ *             [--out file.png]
  *   defaults: 1024x1024, 100000 triangles, 5 frames, seed 1, immediate, no picture
  *
  * One source, built against Mesa's OSMesa and against PGL (samples/triangles/bench.sh
@@ -40,6 +43,7 @@
 #ifdef PGL_GL_H
 #include <GL/pgl.h>
 #endif
+#include "rank_report.h"
 
 /* The cube is [-1, 1]^3 (edge 2). The legs are 1/50 of the edge: seen from the chosen
  * view a triangle then covers some 60 pixels on average at 1024x1024 (the legs project
@@ -213,7 +217,8 @@ static int usage(const char *prog)
 {
     fprintf(stderr,
             "usage: %s [--size N | --width W --height H] [--count T] [--frames F]\n"
-            "          [--seed S] [--mode immediate|arrays|list] [--nocopy] [--out file.png]\n",
+            "          [--seed S] [--mode immediate|arrays|list] [--nocopy] [--report]\n"
+            "          [--out file.png]\n",
             prog);
     return 2;
 }
@@ -224,11 +229,15 @@ int main(int argc, char **argv)
     unsigned long long seed = 1;
     const char *out = NULL;
     enum mode mode = IMMEDIATE;
-    int nocopy = 0;
+    int nocopy = 0, report = 0;
     for (int i = 1; i < argc; i++) {
         const char *opt = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(opt, "--nocopy")) {
             nocopy = 1;
+            continue;
+        }
+        if (!strcmp(opt, "--report")) {
+            report = 1;
             continue;
         }
         if (!val)
@@ -256,7 +265,8 @@ int main(int argc, char **argv)
     triangle *tris = malloc((size_t)(count ? count : 1) * sizeof *tris);
     double *times = malloc((size_t)frames * sizeof *times);
     GLubyte *pixels = malloc((size_t)width * (size_t)height * 4);
-    if (!tris || !times || !pixels) {
+    rank_report rr;
+    if (!tris || !times || !pixels || rank_report_init(&rr, frames) != 0) {
         fprintf(stderr, "triangles: out of memory\n");
         return 1;
     }
@@ -320,6 +330,7 @@ int main(int argc, char **argv)
         double t0 = now_ms();
         draw_frame(tris, count, mode, list);
         times[f] = now_ms() - t0;
+        rank_report_frame(&rr, f);
     }
     qsort(times, (size_t)frames, sizeof *times, cmp_double);
     double median = frames % 2 ? times[frames / 2]
@@ -343,6 +354,11 @@ int main(int argc, char **argv)
         if (out && write_png(out, pixels, (int)width, (int)height) != 0)
             status = 1;
     }
+
+    if (report)
+        rank_report_print(&rr, "triangles");
+    else
+        free(rr.stage_ms);
 
     if (list)
         glDeleteLists(list, 1);

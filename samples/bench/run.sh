@@ -1,0 +1,444 @@
+#!/usr/bin/env bash
+# run.sh: every PGL benchmark against Mesa's llvmpipe, from the same sources, in one run;
+# writes a Markdown report and PNG plots.
+#
+#   run.sh [-b BUILD_DIR] [-o OUT_DIR] [-r ROUNDS] [-q]
+#   defaults: the build tree this copy sits in, OUT_DIR = BUILD_DIR/samples/bench/report,
+#             3 rounds; -q is a quick pass at tiny sizes (a smoke run, figures meaningless)
+#
+# Sections of the report (issue 4, "Speed and memory"):
+#   1. rate against message length, 1, 2 and 4 ranks, figure-7 scene (paper figure 6)
+#   2. the localized scene (paper figure 5), interleaved rows against strips, 2 and 4 ranks
+#   3. speed-up 1 -> 2 ranks and PGL against llvmpipe (default threads), figure-7 scene
+#   4. where the time goes: stage times per rank (PGL's own clocks, pglGetFrameStats)
+#   5. peak memory per rank (getrusage) beside PGL's accounting, up to 1,000,000 triangles
+#
+# Noise: these machines are shared. Each round runs every configuration once, in an
+# order reversed from one round to the next, so that a drift in load hits all of them
+# alike; a run's figure is the median of its timed frames, a table's the median over
+# rounds, and the spread over rounds (min..max) is printed beside it. The load average
+# at the start and end is in the report: read the figures against it.
+set -euo pipefail
+
+here="$(cd "$(dirname "$0")" && pwd)"
+build=""
+out=""
+rounds=3
+quick=0
+while getopts "b:o:r:qh" opt; do
+  case $opt in
+    b) build=$OPTARG ;;
+    o) out=$OPTARG ;;
+    r) rounds=$OPTARG ;;
+    q) quick=1 ;;
+    *) sed -n '2,8p' "$0"; exit 2 ;;
+  esac
+done
+# The build tree holds a copy of this script in samples/bench/.
+[ -n "$build" ] || build="$(cd "$here/../.." && pwd)"
+tri="$build/samples/triangles"
+loc="$build/samples/localized"
+for prog in "$tri/triangles_pgl" "$tri/triangles_mesa" "$tri/pixel_share" \
+            "$loc/localized_pgl" "$loc/localized_mesa"; do
+  if [ ! -x "$prog" ]; then
+    echo "run.sh: no $prog; build first or pass -b BUILD_DIR" >&2
+    exit 1
+  fi
+done
+[ -n "$out" ] || out="$build/samples/bench/report"
+mkdir -p "$out/raw" "$out/pictures"
+report="$out/report.md"
+
+# Open MPI refuses root unless told; these machines log in as root.
+if [ "$(id -u)" = 0 ]; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+fi
+mpirun="${MPIRUN:-mpirun}"
+# The environment must not choose for us: each configuration sets what it varies.
+unset PGL_MESSAGE_SPANS PGL_ROWS PGL_EXCHANGE_BYTES PGL_BATCH PGL_STATS PGL_STREAMS \
+      LP_NUM_THREADS
+
+if ((quick)); then
+  size=128 count=2000 frames=2 big_count=20000 lengths="1 16 max" sizes="128"
+  loc_args=(--size 128 --layers 2 --grid 16)
+else
+  size=1024 count=100000 frames=5 big_count=1000000 lengths="1 4 16 64 256 1024 4096 max"
+  sizes="512 1024 2048"
+  loc_args=(--size 1024)
+fi
+
+# ---------------------------------------------------------------------------------------
+# Running one configuration.
+#
+# run LABEL NP PROG ARGS... runs PROG (under mpirun with NP ranks when NP > 0, alone when
+# NP is 0: the Mesa build), keeps its whole stdout as raw/LABEL.rROUND, and appends its
+# median frame time to times[LABEL]. Environment for PGL goes in front as VAR=value words
+# in the array cfg_env (set by the caller, reset after each call).
+declare -A times
+cfg_env=()
+round=0
+run() {
+  local label=$1 np=$2
+  shift 2
+  local raw="$out/raw/$label.r$round" cmd=()
+  if ((np > 0)); then
+    cmd=(env "${cfg_env[@]}" "$mpirun" --oversubscribe -np "$np" "$@" --report)
+  else
+    cmd=(env -u LP_NUM_THREADS "$@" --report)
+  fi
+  if ! "${cmd[@]}" >"$raw" 2>"$raw.err"; then
+    echo "run.sh: failed: ${cmd[*]} (see $raw.err)" >&2
+    exit 1
+  fi
+  local ms
+  ms=$(sed -n 's/.*median_ms=\([0-9.]*\).*/\1/p' "$raw" | head -1)
+  [ -n "$ms" ] || { echo "run.sh: no median_ms from ${cmd[*]}" >&2; exit 1; }
+  times[$label]+="$ms "
+  cfg_env=()
+  printf '  %-34s %10s ms\n' "$label" "$ms" >&2
+}
+
+# Median, min and max of the numbers in $1 (space separated).
+stat3() {
+  tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '
+    { v[NR] = $1 }
+    END { m = NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2
+          printf "%.1f %.1f %.1f\n", m, v[1], v[NR] }'
+}
+med() { stat3 "${times[$1]}" | cut -d' ' -f1; }
+spread() { stat3 "${times[$1]}" | awk '{ printf "%.0f..%.0f", $2, $3 }'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
+
+# A field of the rank_report lines of LABEL: the largest over the ranks of each round,
+# then the median over rounds (a frame takes as long as its slowest rank).
+field_max() {
+  local label=$1 key=$2 vals="" f v
+  for f in "$out/raw/$label".r[0-9]*; do
+    [[ $f == *.err ]] && continue
+    v=$(grep '^rank_report' "$f" | sed -n "s/.* $key=\([0-9.]*\).*/\1/p" |
+        sort -g | tail -1)
+    vals+="$v "
+  done
+  stat3 "$vals" | cut -d' ' -f1
+}
+# The same for the smallest over the ranks (shows imbalance next to field_max).
+field_min() {
+  local label=$1 key=$2 vals="" f v
+  for f in "$out/raw/$label".r[0-9]*; do
+    [[ $f == *.err ]] && continue
+    v=$(grep '^rank_report' "$f" | sed -n "s/.* $key=\([0-9.]*\).*/\1/p" | sort -g | head -1)
+    vals+="$v "
+  done
+  stat3 "$vals" | cut -d' ' -f1
+}
+# A field of one rank in the last round's run of LABEL.
+field_rank() {
+  grep "^rank_report.* rank=$3 " "$out/raw/$1.r$rounds" | sed -n "s/.* $2=\([0-9.]*\).*/\1/p"
+}
+
+# Runs the configurations named in the array configs once each, in the given order on
+# odd rounds and reversed on even ones. Each entry is "LABEL NP ENV... -- PROG ARGS...".
+run_round() {
+  local -a order=("${configs[@]}")
+  if ((round % 2 == 0)); then
+    local -a rev=()
+    for ((i = ${#order[@]} - 1; i >= 0; i--)); do rev+=("${order[i]}"); done
+    order=("${rev[@]}")
+  fi
+  local entry
+  for entry in "${order[@]}"; do
+    local -a words
+    read -r -a words <<<"$entry"
+    local label=${words[0]} np=${words[1]} i=2
+    cfg_env=()
+    while [ "${words[i]}" != "--" ]; do cfg_env+=("${words[i]}"); i=$((i + 1)); done
+    run "$label" "$np" "${words[@]:i+1}"
+  done
+}
+
+run_rounds() {
+  for ((round = 1; round <= rounds; round++)); do
+    echo "round $round/$rounds" >&2
+    run_round
+  done
+}
+
+load() { cut -d' ' -f1-3 /proc/loadavg; }
+cpu_model=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
+load_start=$(load)
+started=$(date -u '+%Y-%m-%d %H:%M UTC')
+# The source tree, from the build tree's cache (this script runs from the build tree).
+src_dir=$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$build/CMakeCache.txt" 2>/dev/null)
+commit=$(git -C "${src_dir:-$here}" rev-parse --short HEAD 2>/dev/null || echo unknown)
+if [ -n "$(git -C "${src_dir:-$here}" status --porcelain -- src include samples 2>/dev/null)" ]; then
+  commit+=" (with uncommitted changes)"
+fi
+
+targs=(--count "$count" --frames "$frames")
+
+# ---------------------------------------------------------------------------------------
+echo "1. rate against message length" >&2
+configs=("mesa_fig7 0 -- $tri/triangles_mesa --size $size ${targs[*]}"
+         "fig7_p1 1 -- $tri/triangles_pgl --size $size ${targs[*]}")
+for len in $lengths; do
+  # "max": ask for more than the cap allows; the exchange clamps to its useful maximum
+  # (cap / (4 p) bytes of spans per message) and reports the length it used.
+  spans=$len
+  [ "$len" = max ] && spans=16777216
+  for p in 2 4; do
+    configs+=("len${len}_p$p $p PGL_MESSAGE_SPANS=$spans -- $tri/triangles_pgl --size $size ${targs[*]}")
+  done
+done
+run_rounds
+
+tri_per_s() { awk -v n="$count" -v ms="$1" 'BEGIN { printf "%.0f", n / (ms / 1e3) }'; }
+mesa_ms=$(med mesa_fig7)
+p1_ms=$(med fig7_p1)
+sweep_dat="$out/rate_vs_length.dat"
+{
+  echo "# spans_per_message p=2_tri_per_s p=4_tri_per_s (actual lengths differ only at max)"
+} >"$sweep_dat"
+sweep_md="| message length (spans) | p=2 tri/s | p=2 vs Mesa | p=4 tri/s | p=4 vs Mesa | p=2 ms (spread) | p=4 ms (spread) |
+|---:|---:|---:|---:|---:|---:|---:|"
+for len in $lengths; do
+  l2=$(field_max "len${len}_p2" message_spans)
+  l4=$(field_max "len${len}_p4" message_spans)
+  m2=$(med "len${len}_p2")
+  m4=$(med "len${len}_p4")
+  shown=$len
+  [ "$len" = max ] && shown="max (p=2: ${l2%.*}, p=4: ${l4%.*})"
+  sweep_md+="
+| $shown | $(tri_per_s "$m2") | $(ratio "$mesa_ms" "$m2") | $(tri_per_s "$m4") | $(ratio "$mesa_ms" "$m4") | $m2 ($(spread "len${len}_p2")) | $m4 ($(spread "len${len}_p4")) |"
+  echo "${l2%.*} $(tri_per_s "$m2") ${l4%.*} $(tri_per_s "$m4")" >>"$sweep_dat"
+done
+
+# ---------------------------------------------------------------------------------------
+echo "2. localized scene: interleaved rows against strips" >&2
+configs=("loc_mesa 0 -- $loc/localized_mesa ${loc_args[*]} --frames $frames"
+         "loc_p1 1 -- $loc/localized_pgl ${loc_args[*]} --frames $frames")
+for p in 2 4; do
+  configs+=("loc_p${p}_interleaved $p PGL_ROWS=interleaved -- $loc/localized_pgl ${loc_args[*]} --frames $frames"
+            "loc_p${p}_strips $p PGL_ROWS=strips -- $loc/localized_pgl ${loc_args[*]} --frames $frames")
+done
+run_rounds
+# One picture of each, for the pixel check against Mesa.
+"$loc/localized_mesa" "${loc_args[@]}" --frames 1 --out "$out/pictures/localized_mesa.png" >/dev/null
+for rows in interleaved strips; do
+  PGL_ROWS=$rows "$mpirun" --oversubscribe -np 2 "$loc/localized_pgl" "${loc_args[@]}" \
+    --frames 1 --out "$out/pictures/localized_p2_$rows.png" >/dev/null
+done
+
+loc_mesa=$(med loc_mesa)
+loc_md="| configuration | PGL ms (spread) | Mesa ms | Mesa/PGL | fragment ms, busiest rank | fragment ms, idlest rank | local spans, busiest / idlest |
+|---|---:|---:|---:|---:|---:|---:|
+| 1 rank | $(med loc_p1) ($(spread loc_p1)) | $loc_mesa | $(ratio "$loc_mesa" "$(med loc_p1)") | | | |"
+for p in 2 4; do
+  for rows in interleaved strips; do
+    l="loc_p${p}_$rows"
+    loc_md+="
+| $p ranks, $rows | $(med "$l") ($(spread "$l")) | $loc_mesa | $(ratio "$loc_mesa" "$(med "$l")") | $(field_max "$l" fragment_ms) | $(field_min "$l" fragment_ms) | $(field_max "$l" spans_local | cut -d. -f1) / $(field_min "$l" spans_local | cut -d. -f1) |"
+  done
+done
+loc_tris=$(sed -n 's/.*triangles=\([0-9]*\).*/\1/p' "$out/raw/loc_mesa.r1" | head -1)
+loc_same=$("$tri/pixel_share" "$out/pictures/localized_p2_interleaved.png" \
+           "$out/pictures/localized_mesa.png" | sed 's/identical=\([0-9.]*\).*/\1/')
+
+# ---------------------------------------------------------------------------------------
+echo "3. speed-up and PGL against llvmpipe" >&2
+configs=()
+for s in $sizes; do
+  configs+=("su_mesa_$s 0 -- $tri/triangles_mesa --size $s ${targs[*]}"
+            "su_p1_$s 1 -- $tri/triangles_pgl --size $s ${targs[*]}"
+            "su_p2_$s 2 -- $tri/triangles_pgl --size $s ${targs[*]}"
+            "su_p4_$s 4 -- $tri/triangles_pgl --size $s ${targs[*]}")
+done
+run_rounds
+"$tri/triangles_mesa" --size "$size" --count "$count" --frames 1 \
+  --out "$out/pictures/fig7_mesa.png" >/dev/null
+"$mpirun" --oversubscribe -np 2 "$tri/triangles_pgl" --size "$size" --count "$count" \
+  --frames 1 --out "$out/pictures/fig7_p2.png" >/dev/null
+fig7_same=$("$tri/pixel_share" "$out/pictures/fig7_p2.png" "$out/pictures/fig7_mesa.png" |
+            sed 's/identical=\([0-9.]*\).*/\1/')
+
+su_md="| scene | resolution | ranks | PGL ms (spread) | Mesa ms (spread) | Mesa/PGL | speed-up over 1 rank |
+|---|---|---:|---:|---:|---:|---:|"
+su_dat="$out/speedup.dat"
+echo "# ranks speedup_over_p1 (one block per resolution)" >"$su_dat"
+for s in $sizes; do
+  m=$(med "su_mesa_$s")
+  one=$(med "su_p1_$s")
+  for p in 1 2 4; do
+    g=$(med "su_p${p}_$s")
+    su_md+="
+| $count random triangles (fig. 7) | ${s}x$s | $p | $g ($(spread "su_p${p}_$s")) | $m ($(spread "su_mesa_$s")) | $(ratio "$m" "$g") | $(ratio "$one" "$g") |"
+    echo "$p $(ratio "$one" "$g")" >>"$su_dat"
+  done
+  printf '\n\n' >>"$su_dat"
+done
+
+# ---------------------------------------------------------------------------------------
+# 4. where the time goes, from the runs of section 3 at the main size.
+stage_md="| ranks | record | render (geometry + raster + sends) | exchange wait | fragment | assembly | total (PGL's clock) | frame (app's clock) |
+|---:|---:|---:|---:|---:|---:|---:|---:|"
+stage_dat="$out/stages.dat"
+echo "# ranks record render wait fragment assembly (ms, slowest rank)" >"$stage_dat"
+for p in 1 2 4; do
+  l="su_p${p}_$size"
+  r=$(field_max "$l" record_ms) re=$(field_max "$l" render_ms) w=$(field_max "$l" wait_ms)
+  fr=$(field_max "$l" fragment_ms) a=$(field_max "$l" assembly_ms) t=$(field_max "$l" total_ms)
+  stage_md+="
+| $p | $r | $re | $w | $fr | $a | $t | $(med "$l") |"
+  echo "$p $r $re $w $fr $a" >>"$stage_dat"
+done
+
+# ---------------------------------------------------------------------------------------
+echo "5. memory" >&2
+configs=()
+for n in "$count" "$big_count"; do
+  for p in 1 2 4; do
+    configs+=("mem_${n}_p$p $p -- $tri/triangles_pgl --size $size --count $n --frames 2")
+  done
+  configs+=("mem_${n}_mesa 0 -- $tri/triangles_mesa --size $size --count $n --frames 2")
+done
+# A quarter of the default cap on the big scene: the exchange shrinks its buffers to fit
+# and the frame still completes (messages get shorter, memory does not grow).
+configs+=("mem_${big_count}_p2_cap2M 2 PGL_EXCHANGE_BYTES=2097152 -- $tri/triangles_pgl --size $size --count $big_count --frames 2")
+saved_rounds=$rounds
+rounds=1 # memory does not depend on the load
+run_rounds
+rounds=$saved_rounds
+
+mem_md="| triangles | ranks | rank | maxrss MiB | framebuffer share MiB | exchange cap MiB | recorded stream MiB | spans sent per frame | message length | frame ms |
+|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+mib() { awk -v b="$1" 'BEGIN { printf "%.1f", b / 1048576 }'; }
+for l in "mem_${count}_p1" "mem_${count}_p2" "mem_${count}_p4" \
+         "mem_${big_count}_p1" "mem_${big_count}_p2" "mem_${big_count}_p4" \
+         "mem_${big_count}_p2_cap2M"; do
+  f="$out/raw/$l.r1"
+  n=$(sed -n 's/.*triangles=\([0-9]*\).*/\1/p' "$f" | head -1)
+  ms=$(sed -n 's/.*median_ms=\([0-9.]*\).*/\1/p' "$f" | head -1)
+  while read -r line; do
+    get() { sed -n "s/.* $1=\([0-9.]*\).*/\1/p" <<<"$line"; }
+    mem_md+="
+| $n | $(get ranks) | $(get rank) | $(awk -v k="$(get maxrss_kb)" 'BEGIN { printf "%.1f", k / 1024 }') | $(mib "$(get framebuffer_bytes)") | $(mib "$(get exchange_bytes)") | $(mib "$(get stream_bytes)") | $(get spans_sent) | $(get message_spans) | $ms |"
+  done < <(grep '^rank_report' "$f" | sort -t= -k3 -n)
+done
+mesa_rss() { sed -n 's/.*maxrss_kb=\([0-9]*\).*/\1/p' "$out/raw/mem_$1_mesa.r1" | head -1 |
+             awk '{ printf "%.1f", $1 / 1024 }'; }
+
+# ---------------------------------------------------------------------------------------
+# Plots (gnuplot, when installed; scripts/install-deps.sh installs gnuplot-nox).
+plots=""
+if command -v gnuplot >/dev/null; then
+  gnuplot <<EOF
+set terminal pngcairo size 900,560 font "sans,11"
+set output "$out/rate_vs_length.png"
+set title "Figure-7 scene ($count triangles, ${size}x$size): rate against message length"
+set logscale x 2
+set xlabel "spans per message"
+set ylabel "triangles per second"
+set key bottom right
+set grid
+mesa = $(tri_per_s "$mesa_ms")
+one = $(tri_per_s "$p1_ms")
+plot "$sweep_dat" using 1:2 with linespoints lw 2 title "PGL, 2 ranks", \
+     "$sweep_dat" using 3:4 with linespoints lw 2 title "PGL, 4 ranks", \
+     one with lines dt 2 lw 2 title "PGL, 1 rank (no exchange)", \
+     mesa with lines dt 3 lw 2 title "Mesa llvmpipe, default threads"
+set output "$out/speedup.png"
+set title "Figure-7 scene: speed-up of PGL over its own 1-rank time"
+unset logscale x
+set xlabel "ranks"
+set ylabel "speed-up"
+set xtics 1
+set key top left
+sizes = "$sizes"
+plot for [i=1:words(sizes)] "$su_dat" index (i - 1) using 1:2 with linespoints lw 2 \
+       title word(sizes, i)."x".word(sizes, i), \
+     x with lines dt 2 title "linear"
+set output "$out/stages.png"
+set title "Figure-7 scene at ${size}x$size: time per stage (slowest rank, ms)"
+set style data histograms
+set style histogram rowstacked
+set style fill solid 0.8 border -1
+set boxwidth 0.6
+set xlabel "ranks"
+set ylabel "ms per frame"
+set key top left
+plot "$stage_dat" using 2:xtic(1) title "record", "" using 3 title "render", \
+     "" using 4 title "exchange wait", "" using 5 title "fragment", "" using 6 title "assembly"
+EOF
+  plots="![rate against message length](rate_vs_length.png)
+
+![speed-up](speedup.png)
+
+![stages](stages.png)"
+else
+  plots="(gnuplot not installed: no plots; the data are in rate_vs_length.dat, speedup.dat, stages.dat)"
+fi
+
+load_end=$(load)
+cat >"$report" <<EOF
+# PGL benchmarks against Mesa llvmpipe
+
+Machine: $(nproc) cores, $cpu_model. Load average (1, 5, 15 min) at the start
+$load_start, at the end $load_end. Started $started, commit $commit.
+Mesa: llvmpipe with its default thread count (LP_NUM_THREADS unset). PGL ranks run
+oversubscribed under \`$mpirun\`. Every figure is the median over $rounds rounds of a run's
+median frame time ($frames timed frames after one warm-up); "spread" is the smallest and
+largest run over the rounds. Configurations alternate within each round (order reversed
+every other round). Mesa/PGL above 1 means PGL is faster.
+
+Reproduce: \`bash samples/bench/run.sh -b <build dir>\` (this report: \`$report\`).
+
+## 1. Rate against message length (paper figure 6), figure-7 scene
+
+$count random triangles, ${size}x$size. PGL 1 rank (no exchange): $p1_ms ms,
+$(tri_per_s "$p1_ms") triangles/s. Mesa: $mesa_ms ms, $(tri_per_s "$mesa_ms") triangles/s.
+"max" asks for more than the exchange cap allows; the exchange uses its useful maximum
+(cap / (4 p) bytes of spans per message, default cap 8 MiB).
+
+$sweep_md
+
+## 2. Localized scene (paper figure 5): interleaved rows against strips
+
+$loc_tris triangles, almost all in the bottom-left 1/16 of a ${loc_args[*]#--size } window.
+Fragment ms: time applying spans on the busiest and idlest rank. PGL 2 ranks
+(interleaved) against Mesa: $loc_same% of pixels identical.
+
+$loc_md
+
+## 3. Speed-up and PGL against llvmpipe, figure-7 scene
+
+Targets (issue 4): 1 -> 2 ranks at 1024x1024 at least 1.8x; 2 ranks at least 2x faster
+than llvmpipe. PGL 2 ranks against Mesa at ${size}x$size: $fig7_same% of pixels identical.
+
+$su_md
+
+## 4. Where the time goes (figure-7 scene, ${size}x$size, slowest rank, ms per frame)
+
+PGL's own clocks (pglGetFrameStats; PGL_STATS=1 prints the same). record: the
+application's GL calls, from the previous frame end to glFinish (every rank records the
+whole replicated stream). render: geometry, rasterization and handing spans to the
+exchange. exchange wait: blocked on credits, buffers or the ordered merge. fragment:
+applying spans. assembly: gathering the image to every rank.
+
+$stage_md
+
+## 5. Peak memory per rank (figure-7 scene, ${size}x$size)
+
+maxrss is the process's peak resident set (getrusage), which includes the application's
+own scene ($((count * 45 / 1048576)) MiB for $count triangles, $((big_count * 45 / 1048576)) MiB for
+$big_count), its full-size colour buffer, MPI's own buffers and the gathered image. The
+other columns are PGL's accounting (pglGetFrameStats): the framebuffer share is
+W x ceil(H/p) x 8 bytes (colour + depth), the exchange cap is fixed, and the recorded
+stream is the replicated stream (every rank holds all of it). Mesa's maxrss for the same
+program: $(mesa_rss "$count") MiB ($count triangles), $(mesa_rss "$big_count") MiB ($big_count).
+
+$mem_md
+
+## Plots
+
+$plots
+EOF
+echo "report: $report" >&2
