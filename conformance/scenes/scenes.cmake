@@ -73,3 +73,9 @@ endforeach()
 foreach(v linear exp exp2 linear_lit)
   pgl_add_scene(fog_${v} SOURCE fog.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
 endforeach()
+# Lighting and fog state compiled into display lists, glMaterial inside a compiled
+# glBegin/glEnd, and push/pop of the lighting and fog groups: lit and fogged colours,
+# so the lighting threshold above.
+foreach(v state material attrib)
+  pgl_add_scene(lists_lighting_${v} SOURCE lists_lighting.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
+endforeach()

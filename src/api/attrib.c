@@ -6,7 +6,15 @@
  * GL_ENABLE_BIT restores every capability glEnable knows (api/enable.h), wherever its
  * flag lives in pgl_gl_state, so a capability added there is covered without an edit
  * here. A group whose feature PGL lacks (accumulation, stencil, pixel modes,
- * evaluators, texture, fog until it exists) is accepted and has nothing to restore.
+ * evaluators, texture) is accepted and has nothing to restore.
+ *
+ * GL_LIGHTING_BIT is two structs (shading, lighting): the shade model, and the lights,
+ * materials, light model, colour-material state and the GL_LIGHTING and GL_LIGHTi
+ * enables. Light positions and spot directions come back as the eye-space values they
+ * were saved as, not transformed again; materials come back as saved even while
+ * GL_COLOR_MATERIAL is on, as Mesa restores them. GL_FOG_BIT is the fog struct, GL_FOG
+ * included; GL_NORMALIZE lives in the transform struct (GL 1.1 table 6.x lists it
+ * under GL_TRANSFORM_BIT and GL_ENABLE_BIT).
  *
  * glPushAttrib and glPopAttrib are compiled into display lists; the client calls are
  * executed at once. */
@@ -16,6 +24,7 @@
 #include <string.h>
 
 #include "api/enable.h"
+#include "api/lighting.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
 #include "record/list.h"
@@ -34,6 +43,8 @@ static const attrib_group groups[] = {
     GROUP(GL_LINE_BIT, line),
     GROUP(GL_POLYGON_BIT, polygon),
     GROUP(GL_LIGHTING_BIT, shading),
+    GROUP(GL_LIGHTING_BIT, lighting),
+    GROUP(GL_FOG_BIT, fog),
     GROUP(GL_SCISSOR_BIT, scissor),
     GROUP(GL_DEPTH_BUFFER_BIT, depth),
     GROUP(GL_COLOR_BUFFER_BIT, color),
@@ -71,7 +82,12 @@ static void restore_enables(pgl_context *ctx, const pgl_gl_state *saved)
         } else if (flag && (const unsigned char *)flag >= base &&
                    (const unsigned char *)flag < base + sizeof ctx->gl) {
             size_t offset = (size_t)((const unsigned char *)flag - base);
+            GLboolean was = *flag;
             *flag = *((const unsigned char *)saved + offset);
+            /* As glEnable would: colour material turned back on takes the current
+             * colour at once (glGetMaterial shows it). */
+            if (caps[i] == GL_COLOR_MATERIAL && *flag && !was)
+                pgl_lighting_track_color(ctx);
         }
     }
 }

@@ -3,11 +3,15 @@
  * The fog colour is clamped to [0, 1] when given; integer colours map by table 2.6.
  * GL_FOG_MODE takes GL_LINEAR, GL_EXP or GL_EXP2, the density must not be negative;
  * start, end and the fog index take any value. glHint(GL_FOG_HINT) lives with the other
- * hints in api/get.c: PGL evaluates fog per fragment whatever the hint says. */
+ * hints in api/get.c: PGL evaluates fog per fragment whatever the hint says.
+ *
+ * glFog is compiled into display lists (GL 1.1 section 5.4) with its values as floats,
+ * and checked when the list runs. */
 #include <GL/gl.h>
 
 #include "context/context.h"
 #include "pgl_visibility.h"
+#include "record/list.h"
 
 static float clampf01(float v)
 {
@@ -22,10 +26,25 @@ static void set_float(pgl_context *ctx, float *dst, float value)
     pgl_draw_state_changed(ctx);
 }
 
+/* How many values glFog reads for pname; 0 for a pname it rejects. */
+static int fog_count(GLenum pname)
+{
+    switch (pname) {
+    case GL_FOG_COLOR: return 4;
+    case GL_FOG_MODE: case GL_FOG_DENSITY: case GL_FOG_START: case GL_FOG_END:
+    case GL_FOG_INDEX:
+        return 1;
+    default: return 0;
+    }
+}
+
 /* params: the float values; mode: the GL_FOG_MODE value as the caller's type gave it. */
 static void fog(GLenum pname, const GLfloat *params)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building &&
+        !pgl_list_save_fv(ctx, PGL_LOP_FOG, 1, pname, 0, params, fog_count(pname)))
+        return;
     PGL_OUTSIDE_BEGIN_END(ctx);
     pgl_fog_state *f = &ctx->gl.fog;
     switch (pname) {

@@ -15,6 +15,13 @@
  * While GL_COLOR_MATERIAL is enabled the tracked parameters follow the current colour;
  * glMaterial leaves them alone then, as Mesa does (its vbo_Materialfv masks them out).
  *
+ * Display lists: glLight, glLightModel, glMaterial and glColorMaterial are compiled
+ * (GL 1.1 section 5.4), as one op each with the values converted to float, and checked
+ * when the list runs, so that their errors are generated then; a light position or
+ * spot direction is transformed by the modelview matrix current at execution. A
+ * glMaterial between a compiled glBegin and glEnd splits the list's primitive there
+ * (record/list_ops.c gives the vertices after it the new material).
+ *
  * Integer forms: colours map by GL 1.1 table 2.6 (signed, (2c + 1) / (2^32 - 1));
  * everything else converts directly. Integer queries of colours map back linearly
  * (1.0 to the largest integer, truncating), other values round to nearest. */
@@ -28,6 +35,7 @@
 #include "api/lighting.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
+#include "record/list.h"
 #include "record/record.h"
 
 /* Material parameters as bits, front face in the low byte, back face in the next. */
@@ -164,15 +172,17 @@ void pgl_lighting_end(pgl_context *ctx)
 }
 
 /* glMaterial between glBegin and glEnd: the primitive's draw state is captured as it
- * was at glBegin at the first call, then each call adds a snapshot. */
-static void material_in_begin(pgl_context *ctx)
+ * was at glBegin at the first call, before updated becomes the material (the vertices
+ * before that call keep the material current at glBegin), then each call adds a
+ * snapshot. */
+static void material_in_begin(pgl_context *ctx, const pgl_material updated[2])
 {
     if (ctx->begin_material_count == 0) {
         ctx->draw_state_dirty = 1;
-        if (pgl_record_draw_state(ctx) != 0)
-            return;
-        ctx->begin_state = (pgl_cmd_state *)ctx->stream.tail;
+        if (pgl_record_draw_state(ctx) == 0)
+            ctx->begin_state = (pgl_cmd_state *)ctx->stream.tail;
     }
+    memcpy(ctx->gl.lighting.material, updated, sizeof ctx->gl.lighting.material);
     if (!ctx->begin_state || ctx->begin_material_count >= UINT16_MAX)
         return;
     if (ctx->begin_material_count == ctx->begin_material_capacity) {
@@ -189,9 +199,47 @@ static void material_in_begin(pgl_context *ctx)
            sizeof ctx->begin_materials[0]);
 }
 
+/* How many values glMaterial, glLight and glLightModel read for pname; 0 for a pname
+ * they reject (nothing is read, the call errs). */
+static int material_count(GLenum pname)
+{
+    switch (pname) {
+    case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_EMISSION:
+    case GL_AMBIENT_AND_DIFFUSE:
+        return 4;
+    case GL_COLOR_INDEXES: return 3;
+    case GL_SHININESS: return 1;
+    default: return 0;
+    }
+}
+
+static int light_count(GLenum pname)
+{
+    switch (pname) {
+    case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_POSITION: return 4;
+    case GL_SPOT_DIRECTION: return 3;
+    case GL_SPOT_EXPONENT: case GL_SPOT_CUTOFF: case GL_CONSTANT_ATTENUATION:
+    case GL_LINEAR_ATTENUATION: case GL_QUADRATIC_ATTENUATION:
+        return 1;
+    default: return 0;
+    }
+}
+
+static int light_model_count(GLenum pname)
+{
+    switch (pname) {
+    case GL_LIGHT_MODEL_AMBIENT: return 4;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: case GL_LIGHT_MODEL_TWO_SIDE: return 1;
+    default: return 0;
+    }
+}
+
 static void material(GLenum face, GLenum pname, const GLfloat *params)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building &&
+        !pgl_list_save_fv(ctx, PGL_LOP_MATERIAL, 2, face, pname, params, material_count(pname)))
+        return;
     unsigned bits;
     switch (pname) {
     case GL_AMBIENT: bits = MAT_AMBIENT; break;
@@ -218,8 +266,7 @@ static void material(GLenum face, GLenum pname, const GLfloat *params)
     if (!set_material(updated, bits, params))
         return;
     if (ctx->begin_mode != PGL_NO_PRIMITIVE) {
-        memcpy(ctx->gl.lighting.material, updated, sizeof updated);
-        material_in_begin(ctx);
+        material_in_begin(ctx, updated);
         return;
     }
     memcpy(ctx->gl.lighting.material, updated, sizeof updated);
@@ -315,6 +362,7 @@ PGL_API void glGetMaterialiv(GLenum face, GLenum pname, GLint *params)
 PGL_API void glColorMaterial(GLenum face, GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_LIST_SAVE(ctx, PGL_LOP_COLOR_MATERIAL, PGL_LU(face), PGL_LU(mode));
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (!face_bits(face, color_mode_bits(mode))) {
         pgl_error(ctx, GL_INVALID_ENUM);
@@ -344,6 +392,9 @@ static pgl_light *light_of(pgl_context *ctx, GLenum light)
 static void light(GLenum which, GLenum pname, const GLfloat *params)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building &&
+        !pgl_list_save_fv(ctx, PGL_LOP_LIGHT, 2, which, pname, params, light_count(pname)))
+        return;
     PGL_OUTSIDE_BEGIN_END(ctx);
     pgl_light *l = light_of(ctx, which);
     if (!l)
@@ -500,6 +551,10 @@ PGL_API void glGetLightiv(GLenum which, GLenum pname, GLint *params)
 static void light_model(GLenum pname, const GLfloat *params)
 {
     PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building &&
+        !pgl_list_save_fv(ctx, PGL_LOP_LIGHT_MODEL, 1, pname, 0, params,
+                          light_model_count(pname)))
+        return;
     PGL_OUTSIDE_BEGIN_END(ctx);
     pgl_lighting_state *l = &ctx->gl.lighting;
     switch (pname) {

@@ -272,6 +272,18 @@ int pgl_list_save(pgl_context *ctx, pgl_list_opcode code, const pgl_list_arg *ar
     return executes(ctx);
 }
 
+int pgl_list_save_fv(pgl_context *ctx, pgl_list_opcode code, int n_enums, GLenum e0,
+                     GLenum e1, const GLfloat *v, int count)
+{
+    pgl_list_arg a[6];
+    memset(a, 0, sizeof a);
+    a[0].u = e0;
+    a[1].u = e1;
+    for (int i = 0; i < count && i < 4; i++)
+        a[n_enums + i].f = v[i];
+    return pgl_list_save(ctx, code, a, (uint32_t)n_enums + 4);
+}
+
 int pgl_list_save_error(pgl_context *ctx, GLenum error)
 {
     const pgl_list_arg a[1] = {{.u = error}};

@@ -63,6 +63,12 @@ typedef enum pgl_list_opcode {
     PGL_LOP_CLEAR, PGL_LOP_CLEAR_COLOR, PGL_LOP_CLEAR_DEPTH,
     PGL_LOP_HINT, PGL_LOP_ENABLE, PGL_LOP_DISABLE,
     PGL_LOP_PUSH_ATTRIB, PGL_LOP_POP_ATTRIB,
+    /* Lighting and fog: the enums, then four floats (pgl_list_save_fv). */
+    PGL_LOP_LIGHT,          /* light, pname, v[4] */
+    PGL_LOP_LIGHT_MODEL,    /* pname, v[4] */
+    PGL_LOP_MATERIAL,       /* face, pname, v[4] */
+    PGL_LOP_COLOR_MATERIAL, /* face, mode */
+    PGL_LOP_FOG,            /* pname, v[4] */
     PGL_LOP_COUNT
 } pgl_list_opcode;
 
@@ -134,6 +140,14 @@ int pgl_list_save_attr(pgl_list_context *ctx, int attr, const float *value);
 int pgl_list_save_vertex(pgl_list_context *ctx, const float obj[4]);
 int pgl_list_save_begin(pgl_list_context *ctx, GLenum mode);
 int pgl_list_save_end(pgl_list_context *ctx);
+/* Records a call of n_enums (1 or 2) enums e0, e1 and count (at most 4) float values,
+ * stored as four (the rest zero) so that replay passes a full vector whatever the
+ * parameter: the vector forms of glLight, glLightModel, glMaterial and glFog. Integer
+ * forms convert their values as the specification says and are saved as the float
+ * call. Only count values are read from v: a scalar parameter may come from a pointer
+ * to one value. */
+int pgl_list_save_fv(pgl_list_context *ctx, pgl_list_opcode code, int n_enums, GLenum e0,
+                     GLenum e1, const GLfloat *v, int count);
 /* Records a call that generates error at execution. */
 int pgl_list_save_error(pgl_list_context *ctx, GLenum error);
 /* Ends the list being built: flushes what is pending. */

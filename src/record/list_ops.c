@@ -52,7 +52,14 @@ static void append_open(pgl_context *ctx, const pgl_rvertex *v, uint32_t count,
     }
     pgl_vsource src;
     patch_source(ctx, v, inherit, &src);
-    pgl_vsource_gather(&src, 0, count, ctx->begin_vertices + ctx->begin_count);
+    pgl_rvertex *out = ctx->begin_vertices + ctx->begin_count;
+    pgl_vsource_gather(&src, 0, count, out);
+    /* Like a glVertex, each takes the materials set so far inside this glBegin/glEnd:
+     * a compiled glMaterial between the list's glBegin and glEnd splits the primitive
+     * into runs, and this is how the runs after it see the material it set. */
+    const uint16_t material = (uint16_t)ctx->begin_material_count;
+    for (uint32_t i = 0; i < count; i++)
+        out[i].material = material;
     ctx->begin_count = need;
 }
 
@@ -193,6 +200,33 @@ static void r_enable(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, uint3
 static void r_disable(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, uint32_t n) { ARGS; glDisable(a[0].u); }
 static void r_push_attrib(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, uint32_t n) { ARGS; glPushAttrib(a[0].u); }
 static void r_pop_attrib(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, uint32_t n) { NOARGS; glPopAttrib(); }
+/* Lighting and fog: the enums, then four floats (pgl_list_save_fv). The vector entry
+ * points take every parameter, scalar ones included, with the same checks. */
+static void r_light(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, uint32_t n)
+{
+    ARGS;
+    const GLfloat v[4] = {a[2].f, a[3].f, a[4].f, a[5].f};
+    glLightfv(a[0].u, a[1].u, v);
+}
+static void r_light_model(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, uint32_t n)
+{
+    ARGS;
+    const GLfloat v[4] = {a[1].f, a[2].f, a[3].f, a[4].f};
+    glLightModelfv(a[0].u, v);
+}
+static void r_material(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, uint32_t n)
+{
+    ARGS;
+    const GLfloat v[4] = {a[2].f, a[3].f, a[4].f, a[5].f};
+    glMaterialfv(a[0].u, a[1].u, v);
+}
+static void r_color_material(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, uint32_t n) { ARGS; glColorMaterial(a[0].u, a[1].u); }
+static void r_fog(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, uint32_t n)
+{
+    ARGS;
+    const GLfloat v[4] = {a[1].f, a[2].f, a[3].f, a[4].f};
+    glFogfv(a[0].u, v);
+}
 #undef ARGS
 #undef NOARGS
 
@@ -238,6 +272,11 @@ static const replay_fn replay[PGL_LOP_COUNT] = {
     [PGL_LOP_DISABLE] = r_disable,
     [PGL_LOP_PUSH_ATTRIB] = r_push_attrib,
     [PGL_LOP_POP_ATTRIB] = r_pop_attrib,
+    [PGL_LOP_LIGHT] = r_light,
+    [PGL_LOP_LIGHT_MODEL] = r_light_model,
+    [PGL_LOP_MATERIAL] = r_material,
+    [PGL_LOP_COLOR_MATERIAL] = r_color_material,
+    [PGL_LOP_FOG] = r_fog,
 };
 
 void pgl_list_execute(pgl_context *ctx, GLuint name)
