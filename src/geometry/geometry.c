@@ -42,6 +42,7 @@ void pgl_geometry_setup_init(pgl_geometry_setup *g, const pgl_draw_state *s, int
 {
     memset(g, 0, sizeof *g);
     g->state = s;
+    g->fb_height = height;
     pgl_mat4_multiply(g->mvp, s->projection, s->modelview);
     const pgl_viewport_state *vp = &s->viewport;
     g->vp_scale[0] = (float)vp->width * 0.5f;
@@ -124,19 +125,10 @@ static void transform(const pgl_geometry_setup *g, const pgl_rvertex *in, pgl_cv
     out->edge = in->edge;
 }
 
-/* The framebuffer height H behind the y-down mapping: vp_offset[1] = H - (y + h/2) was
- * exact for every viewport that can intersect the framebuffer (|y| and H below 2^17), so
- * adding y + h/2 back gives H; other viewports draw nothing, and the clamp only keeps the
- * conversion defined. */
+/* The framebuffer height, for the y-down mapping. */
 static int32_t fb_height(const pgl_geometry_setup *g)
 {
-    const pgl_viewport_state *vp = &g->state->viewport;
-    double h = (double)g->vp_offset[1] + ((double)(float)vp->y + (double)vp->height * 0.5);
-    if (!(h > -1e9))
-        h = -1e9;
-    if (h > 1e9)
-        h = 1e9;
-    return (int32_t)lrint(h);
+    return g->fb_height;
 }
 
 /* A window-space vertex as the rasterizer gets it, with llvmpipe's y-down coordinate. */

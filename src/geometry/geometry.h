@@ -18,6 +18,7 @@
 /* What one draw state means for the geometry stage, derived once per state change. */
 typedef struct pgl_geometry_setup {
     const pgl_draw_state *state;
+    int32_t fb_height;          /* framebuffer rows (the y-down mapping needs them) */
     float mvp[16];              /* projection * modelview */
     int need_eye;               /* clip planes, lighting or fog need eye coordinates */
     float vp_scale[3], vp_offset[3]; /* viewport mapping of normalized device coordinates */
