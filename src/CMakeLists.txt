@@ -4,6 +4,13 @@
 file(GLOB_RECURSE PGL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 list(FILTER PGL_SOURCES EXCLUDE REGEX "/src/viewer/")
 
+# The image stream's codecs beside the paper's one (src/codec/): zlib and LZ4.
+# Plain paths, not imported targets: the static copy carries them into test folders.
+find_package(ZLIB REQUIRED)
+find_library(PGL_LZ4_LIBRARY lz4 REQUIRED)
+find_path(PGL_LZ4_INCLUDE_DIR lz4.h REQUIRED)
+set(PGL_CODEC_LIBS ${ZLIB_LIBRARIES} ${PGL_LZ4_LIBRARY} CACHE INTERNAL "zlib and LZ4, for the stream's codecs")
+
 # Compiled once; the shared library exports the API, and a static copy lets unit tests
 # call the hidden-visibility stage functions directly.
 add_library(pgl_objects OBJECT ${PGL_SOURCES})
@@ -15,11 +22,11 @@ target_compile_definitions(pgl_objects PRIVATE PGL_BUILDING_LIBRARY)
 # PGL never reads errno after maths calls; this lets lrint and sqrtf become single
 # instructions in the per-pixel paths.
 target_compile_options(pgl_objects PRIVATE -fno-math-errno)
-target_link_libraries(pgl_objects PRIVATE MPI::MPI_C PNG::PNG)
+target_link_libraries(pgl_objects PRIVATE MPI::MPI_C PNG::PNG ${PGL_CODEC_LIBS})
 
 add_library(pgl_core STATIC $<TARGET_OBJECTS:pgl_objects>)
 target_include_directories(pgl_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pgl_core PUBLIC MPI::MPI_C PNG::PNG m)
+target_link_libraries(pgl_core PUBLIC MPI::MPI_C PNG::PNG m ${PGL_CODEC_LIBS})
 
 add_library(pgl SHARED $<TARGET_OBJECTS:pgl_objects>)
 add_library(PGL::pgl ALIAS pgl)
@@ -27,7 +34,10 @@ set_target_properties(pgl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJ
 target_include_directories(pgl INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pgl PRIVATE MPI::MPI_C PNG::PNG m)
+target_link_libraries(pgl PRIVATE MPI::MPI_C PNG::PNG m ${PGL_CODEC_LIBS})
+
+# The viewer program and the stream's pure parts it shares with the tests.
+add_subdirectory(viewer)
 
 install(TARGETS pgl EXPORT PGLTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -34,16 +34,19 @@ static int stable; /* nocopy: arrays stay untouched until glFinish */
 static void put(void *base, GLenum type, size_t stride, int i, int c, double v)
 {
     unsigned char *p = (unsigned char *)base + (size_t)i * stride;
+    /* Through memcpy: a padded stride may leave elements unaligned for their type. */
+#define PUT(ctype) do { ctype x_ = (ctype)v; memcpy(p + (size_t)c * sizeof x_, &x_, sizeof x_); } while (0)
     switch (type) {
-    case GL_BYTE: ((GLbyte *)p)[c] = (GLbyte)v; break;
-    case GL_UNSIGNED_BYTE: ((GLubyte *)p)[c] = (GLubyte)v; break;
-    case GL_SHORT: ((GLshort *)p)[c] = (GLshort)v; break;
-    case GL_UNSIGNED_SHORT: ((GLushort *)p)[c] = (GLushort)v; break;
-    case GL_INT: ((GLint *)p)[c] = (GLint)v; break;
-    case GL_UNSIGNED_INT: ((GLuint *)p)[c] = (GLuint)v; break;
-    case GL_FLOAT: ((GLfloat *)p)[c] = (GLfloat)v; break;
-    default: ((GLdouble *)p)[c] = v; break;
+    case GL_BYTE: PUT(GLbyte); break;
+    case GL_UNSIGNED_BYTE: PUT(GLubyte); break;
+    case GL_SHORT: PUT(GLshort); break;
+    case GL_UNSIGNED_SHORT: PUT(GLushort); break;
+    case GL_INT: PUT(GLint); break;
+    case GL_UNSIGNED_INT: PUT(GLuint); break;
+    case GL_FLOAT: PUT(GLfloat); break;
+    default: PUT(GLdouble); break;
     }
+#undef PUT
 }
 
 static size_t type_bytes(GLenum type)

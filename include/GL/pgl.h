@@ -94,6 +94,68 @@ GLAPI void GLAPIENTRY pglStatistics(GLboolean print);
  * disagreed between which ranks), or an empty string. */
 GLAPI const char *GLAPIENTRY pglLastMessage(void);
 
+/* Live display (the paper's section 5): the image stream to `pgl-view HOST:PORT`.
+ *
+ * pglListen(address) makes rank 0 listen for viewers on a TCP address, "PORT" or
+ * "HOST:PORT" ("127.0.0.1" unless a host is given; port 0 picks a free one); call it on
+ * every rank, as the other settings. Environment: PGL_LISTEN. NULL or "" stops listening
+ * and closes every viewer. Takes effect at the next frame end. Returns 0, or -1 for an
+ * address that does not parse.
+ *
+ * Every frame end sends the frame to the viewers that are ready for it; a viewer still
+ * receiving an earlier frame misses this one (counted as dropped), and rendering never
+ * waits for a viewer. Frames travel compressed, each rank coding its own rows:
+ * PGL_CODEC_RLE (the paper's run-length + frame-difference codec, the default), or that
+ * followed by zlib level 1 (PGL_CODEC_ZLIB) or LZ4 (PGL_CODEC_LZ4). Environment:
+ * PGL_STREAM_CODEC=rle|zlib|lz4. */
+#define PGL_CODEC_RLE 0x9A10
+#define PGL_CODEC_ZLIB 0x9A11
+#define PGL_CODEC_LZ4 0x9A12
+GLAPI int GLAPIENTRY pglListen(const char *address);
+GLAPI void GLAPIENTRY pglStreamCodec(GLenum codec);
+
+/* The port rank 0 listens on (every rank knows it after the frame end that opened
+ * it), or 0. */
+GLAPI int GLAPIENTRY pglStreamPort(void);
+
+/* The stream's figures: rank 0's counts; the other ranks get them with each frame end
+ * broadcast, so they show the counts as of that frame end's decision. */
+typedef struct PGLstreamstats {
+    unsigned long frames_sent;       /* frames sent to at least one viewer */
+    unsigned long frames_dropped;    /* frames a connected viewer missed: still busy */
+    unsigned long key_frames;        /* of frames_sent, coded without the previous one */
+    unsigned long long bytes_sent;   /* frame messages, headers included, all viewers */
+    unsigned long long last_frame_bytes; /* the last frame sent, as one viewer gets it */
+    unsigned long viewers;           /* connected now */
+    unsigned long connections;       /* accepted since listening started */
+    unsigned long rejected;          /* connections closed for malformed input or errors */
+    unsigned long events;            /* input events delivered so far */
+    double encode_seconds;           /* this rank: coding its rows in the last frame */
+    GLenum codec;
+} PGLstreamstats;
+GLAPI void GLAPIENTRY pglGetStreamStats(PGLstreamstats *stats);
+
+/* Input from the viewer. Mouse drags, the wheel and keys in a viewer's window reach
+ * rank 0; at each frame end rank 0 hands every rank the same events, so that all ranks
+ * see the same events at the same frame boundary (SPMD code stays in step).
+ * pglPollEvent returns 1 and the oldest event delivered at an earlier frame end, or 0
+ * when there is none. Keys are GLFW key codes (printable keys: their upper-case ASCII
+ * code); buttons 0 left, 1 right, 2 middle; x and y are in image pixels, origin at the
+ * bottom left, as glReadPixels counts them. */
+#define PGL_EVENT_KEY 1       /* key: key code; action: 1 press, 0 release, 2 repeat */
+#define PGL_EVENT_BUTTON 2    /* key: button; action: 1 press, 0 release; x, y */
+#define PGL_EVENT_MOTION 3    /* the cursor moved with a button held: x, y */
+#define PGL_EVENT_SCROLL 4    /* x, y: the wheel's offsets (y > 0: away from the user) */
+#define PGL_MOD_SHIFT 0x1
+#define PGL_MOD_CONTROL 0x2
+#define PGL_MOD_ALT 0x4
+typedef struct PGLevent {
+    int type, action, key, mods;
+    float x, y;
+    unsigned long frame;             /* the frame at whose end it was delivered */
+} PGLevent;
+GLAPI int GLAPIENTRY pglPollEvent(PGLevent *event);
+
 #ifdef __cplusplus
 }
 #endif

@@ -28,6 +28,7 @@
 #include "geometry/geometry.h"
 #include "pgl_visibility.h"
 #include "record/vsource.h"
+#include "stream/stream.h"
 
 static uint32_t depth_max_for_bits(int bits)
 {
@@ -334,6 +335,8 @@ void pgl_frame_finish(pgl_context *ctx)
         }
         st.assembly = pgl_comm_time() - ta;
     }
+    if (ready) /* the live image stream, when one is open (stream/stream.h) */
+        pgl_stream_frame_end(&ctx->band, st.frame);
     if (fd) {
         st.total = pgl_comm_time() - t0;
         st.exchange_bytes = fd->exchange ? pgl_config_get()->exchange_bytes : 0;

@@ -72,10 +72,12 @@ static void elements(const pgl_vsource *src, uint32_t start, uint32_t n, uint32_
  * types are normalised (signed ones as table 2.6's (2c + 1) / (2^b - 1)). */
 #define CONVERT(ctype, expr)                                                          \
     for (uint32_t k = 0; k < n; k++) {                                                \
-        const ctype *p = (const ctype *)(const void *)(a->ptr + (size_t)e[k] * a->stride); \
+        const unsigned char *p = a->ptr + (size_t)e[k] * a->stride;                   \
         float *o = (float *)(void *)((unsigned char *)out + k * sizeof(pgl_rvertex)); \
         for (int c = 0; c < size; c++) {                                              \
-            const ctype v = p[c];                                                     \
+            /* memcpy: GL lets an application's stride misalign its elements */       \
+            ctype v;                                                                  \
+            memcpy(&v, p + (size_t)c * sizeof v, sizeof v);                           \
             o[c] = (expr);                                                            \
         }                                                                             \
         for (int c = size; c < comps; c++)                                            \

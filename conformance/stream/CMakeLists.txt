@@ -1,0 +1,39 @@
+# The image stream: codec round trips (pure), the protocol against hostile peers, and
+# end-to-end runs of real MPI jobs streaming to pgl-view, under Xvfb when it is there.
+add_executable(stream_test_codec test_codec.c)
+target_link_libraries(stream_test_codec PRIVATE pgl pgl_wire m)
+add_test(NAME stream.codec COMMAND stream_test_codec)
+set_tests_properties(stream.codec PROPERTIES LABELS stream TIMEOUT 300)
+
+foreach(t garbage_client garbage_server)
+  add_executable(stream_${t} ${t}.c)
+  target_link_libraries(stream_${t} PRIVATE pgl_wire)
+endforeach()
+
+# End to end: needs the spin sample (the job) and pgl-view; the window test needs Xvfb,
+# xdotool and ImageMagick (scripts/install-deps.sh installs them).
+if(TARGET spin)
+  set(e2e ${CMAKE_CURRENT_SOURCE_DIR}/stream_e2e.sh)
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/out)
+  foreach(p 1 2 3 4)
+    foreach(codec rle zlib lz4)
+      add_test(NAME stream.roundtrip.p${p}.${codec}
+        COMMAND bash ${e2e} roundtrip ${PROJECT_BINARY_DIR} ${work}/roundtrip-p${p}-${codec} ${p} ${codec})
+      set_tests_properties(stream.roundtrip.p${p}.${codec} PROPERTIES LABELS stream TIMEOUT 180
+        DEPENDS stream.codec)
+    endforeach()
+  endforeach()
+  add_test(NAME stream.hostile COMMAND bash ${e2e} hostile ${PROJECT_BINARY_DIR} ${work}/hostile 2)
+  set_tests_properties(stream.hostile PROPERTIES LABELS stream TIMEOUT 300)
+  find_program(PGL_XVFB Xvfb)
+  find_program(PGL_XDOTOOL xdotool)
+  find_program(PGL_IMPORT import)
+  if(PGL_XVFB AND PGL_XDOTOOL AND PGL_IMPORT)
+    foreach(p 1 3)
+      add_test(NAME stream.window.p${p} COMMAND bash ${e2e} window ${PROJECT_BINARY_DIR} ${work}/window-p${p} ${p})
+      set_tests_properties(stream.window.p${p} PROPERTIES LABELS stream TIMEOUT 300)
+    endforeach()
+  else()
+    message(STATUS "stream: no Xvfb/xdotool/ImageMagick, the window tests are not run")
+  endif()
+endif()

@@ -1,0 +1,168 @@
+#!/usr/bin/env bash
+# End-to-end tests of the image stream with real processes over loopback: an MPI job
+# (samples/spin) streams to pgl-view. Bounded: every wait has a deadline, and the job is
+# bounded by its frame count.
+#
+#   stream_e2e.sh MODE BIN_DIR WORK_DIR [RANKS] [CODEC]
+#     roundtrip  the job on RANKS ranks in CODEC streams to a headless viewer; the last
+#                frame the viewer decoded equals the job's own, byte for byte.
+#     window     under Xvfb: a screenshot of pgl-view's window equals the rendered frame
+#                (and has the stream's size: the window resized); a key pressed in the
+#                window reaches every rank at the same frame; killing the viewer leaves
+#                the job running; a second viewer attaches and quits the job with Q.
+#     hostile    hostile viewers (garbage_client) are each closed, while the job goes
+#                on and a real viewer still gets frames; hostile jobs (garbage_server)
+#                make pgl-view say so and exit 1, headless and in a window.
+set -euo pipefail
+mode=$1 bin=$2 work=$3 ranks=${4:-2} codec=${5:-rle}
+spin=$bin/samples/spin/spin view=$bin/src/viewer/pgl-view tools=$bin/conformance/stream
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_mpi_yield_when_idle=1
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; for f in *.out *.err; do echo "== $f"; tail -20 "$f"; done >&2; exit 1; }
+
+# Waits up to $2 seconds for the command $1 to succeed.
+wait_for() {
+  local deadline=$((SECONDS + $2))
+  until eval "$1"; do
+    ((SECONDS < deadline)) || return 1
+    sleep 0.1
+  done
+}
+
+# Starts the job: $1 extra arguments; sets job_pid and port.
+start_job() {
+  PGL_LISTEN=127.0.0.1:0 PGL_STREAM_CODEC=$codec \
+    mpirun --oversubscribe -np "$ranks" "$spin" $1 > job.out 2> job.err &
+  job_pid=$!
+  pids+=("$job_pid")
+  wait_for "grep -q 'listening for viewers' job.err" 60 || fail "the job never listened"
+  port=$(sed -n 's/.*listening for viewers on .*:\([0-9][0-9]*\)$/\1/p' job.err | head -1)
+}
+
+finish_job() {
+  local rc=0
+  wait "$job_pid" || rc=$?
+  [ "$rc" = 0 ] || fail "the job exited with $rc"
+}
+
+start_x() {
+  Xvfb -displayfd 3 -screen 0 800x600x24 -nolisten tcp 3> display.txt 2> xvfb.err &
+  pids+=($!)
+  wait_for "[ -s display.txt ]" 20 || fail "Xvfb did not start"
+  export DISPLAY=":$(cat display.txt)"
+}
+
+# The window of the viewer on $port: its id, once it shows a frame.
+viewer_window() {
+  local id
+  id=$(xdotool search --name "pgl-view 127.0.0.1:$port frame" 2>/dev/null | head -1) || true
+  [ -n "$id" ] && echo "$id"
+}
+
+same_image() { # differing pixels between two pictures, 0 when equal
+  compare -metric AE "$1" "$2" null: 2>&1 || true
+}
+
+case $mode in
+roundtrip)
+  # Still from frame 5 on: the viewer's 30th frame and the job's last one are the same.
+  start_job "--size 173 131 --still 5 --frames 400 --sleep-ms 5 --ppm job.ppm --stats"
+  "$view" --headless --frames 30 --dump view.ppm --stats "127.0.0.1:$port" > view.out 2> view.err ||
+    fail "viewer failed"
+  finish_job
+  cmp job.ppm view.ppm || fail "the viewer's frame differs from the job's"
+  grep -q "rejected 0" job.out || fail "the job rejected a viewer"
+  echo "ranks=$ranks codec=$codec: $(cat view.out)"
+  ;;
+window)
+  start_x
+  # The job runs until Q comes from the viewer (3000 frames at most: about a minute).
+  start_job "--size 200 150 --still 5 --frames 3000 --sleep-ms 10 --log --ppm job.ppm --stats"
+  "$view" -v "127.0.0.1:$port" > view1.out 2> view1.err &
+  v1=$!
+  pids+=("$v1")
+  wait_for "[ \$(wc -l < view1.out) -ge 15 ]" 60 || fail "viewer 1 shows no frames"
+  wid=$(viewer_window) || fail "no viewer window titled with its frame number"
+  xdotool getwindowname "$wid"
+  import -window "$wid" shot1.ppm
+  # A key pressed in the window goes to rank 0 and from there to every rank.
+  xdotool key --window "$wid" a
+  wait_for "[ \$(grep -c 'event type 1 action 1 key 65' job.out) -ge $ranks ]" 30 ||
+    fail "the key did not reach every rank"
+  frames=$(grep 'event type 1 action 1 key 65' job.out | sed 's/.*frame \([0-9]*\) .*/\1/' | sort -u)
+  [ "$(wc -l <<<"$frames")" = 1 ] || fail "ranks got the key at different frames: $frames"
+  echo "key 'a' reached all $ranks ranks at frame $frames"
+  # Killing the viewer mid-stream: the job goes on.
+  kill -9 "$v1"
+  before=$(grep -c . job.out || true)
+  sleep 1
+  kill -0 "$job_pid" 2>/dev/null || fail "the job died with its viewer"
+  # A second viewer attaches, shows the same picture, and ends the job with Q.
+  "$view" -v "127.0.0.1:$port" > view2.out 2> view2.err &
+  v2=$!
+  pids+=("$v2")
+  wait_for "[ \$(wc -l < view2.out) -ge 10 ]" 60 || fail "viewer 2 shows no frames"
+  wid=$(viewer_window) || fail "no window for viewer 2"
+  import -window "$wid" shot2.ppm
+  xdotool key --window "$wid" q
+  finish_job
+  wait "$v2" || true
+  grep -q "quit from the viewer" job.out || fail "Q did not end the job"
+  [ "$(grep -c 'quit from the viewer' job.out)" = "$ranks" ] || fail "not every rank quit"
+  for s in shot1.ppm shot2.ppm; do
+    size=$(identify -format '%wx%h' "$s")
+    [ "$size" = 200x150 ] || fail "$s is $size, not the stream's 200x150"
+    d=$(same_image "$s" job.ppm)
+    [ "$d" = 0 ] || fail "$s differs from the rendered frame in $d pixels"
+  done
+  grep -q "connections 2" job.out || fail "the job did not count two viewers"
+  echo "screenshots of both viewers equal the rendered frame"
+  ;;
+hostile)
+  start_job "--size 120 90 --frames 1500 --sleep-ms 10 --stats"
+  kinds="random magic version length type early event flood truncated"
+  for k in $kinds; do
+    "$tools/stream_garbage_client" "$port" "$k" >> client.out 2>&1 || fail "client $k"
+  done
+  kill -0 "$job_pid" 2>/dev/null || fail "the job died of hostile viewers"
+  "$view" --headless --frames 10 --stats "127.0.0.1:$port" > view.out 2> view.err ||
+    fail "a real viewer got no frames after the hostile ones"
+  kill -9 "$job_pid" 2>/dev/null || true
+  grep -c "connection closed" job.err
+  cat client.out
+  # The other way: hostile jobs.
+  skinds="magic version length type segment delta codec size zlib truncated random"
+  for k in $skinds; do
+    "$tools/stream_garbage_server" "$k" > srv.out 2> srv.err &
+    spid=$!
+    pids+=("$spid")
+    wait_for "[ -s srv.out ]" 10 || fail "garbage server $k did not start"
+    rc=0
+    timeout 20 "$view" --headless "127.0.0.1:$(cat srv.out)" > v.out 2> v.err || rc=$?
+    [ "$rc" = 1 ] || fail "viewer against '$k' exited with $rc, not 1: $(cat v.err)"
+    echo "$k: $(cat v.err)"
+    wait "$spid" || true
+    rm -f srv.out
+  done
+  if command -v Xvfb > /dev/null; then
+    start_x
+    "$tools/stream_garbage_server" segment > srv.out 2> srv.err &
+    pids+=($!)
+    wait_for "[ -s srv.out ]" 10 || fail "garbage server did not start"
+    rc=0
+    timeout 20 "$view" "127.0.0.1:$(cat srv.out)" > v.out 2> v.err || rc=$?
+    [ "$rc" = 1 ] || fail "windowed viewer against a bad segment exited with $rc"
+    echo "window: $(cat v.err)"
+  fi
+  ;;
+*)
+  echo "unknown mode $mode" >&2
+  exit 2
+  ;;
+esac
+echo PASS

@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# bench.sh: the image stream's speed. The spin sample turns its scene continuously at
+# 1280x1024 (the paper's demanding case: 30 frames per second) under mpirun and streams
+# it over loopback to pgl-view; for each codec: frames per second delivered to the
+# viewer, bytes per frame, frames dropped; then the codecs against zlib and LZ4 on one
+# run's recorded frames (codec_bench).
+#
+#   bench.sh [-b BUILD_DIR] [-s "W H"] [-n FRAMES] [-p RANKS] [-w] [-o OUT_DIR]
+#   defaults: "1280 1024", 120 frames delivered, 2 ranks, headless viewer, ./stream-bench
+#   -w: the viewer opens its window (needs a display; under Xvfb when DISPLAY is unset)
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+build="" size="1280 1024" frames=120 ranks=2 window=0 out="$PWD/stream-bench"
+while getopts "b:s:n:p:wo:h" opt; do
+  case $opt in
+    b) build=$OPTARG ;;
+    s) size=$OPTARG ;;
+    n) frames=$OPTARG ;;
+    p) ranks=$OPTARG ;;
+    w) window=1 ;;
+    o) out=$OPTARG ;;
+    *) sed -n '2,12p' "$0"; exit 2 ;;
+  esac
+done
+[ -n "$build" ] || build="$(cd "$here/../.." && pwd)"
+spin=$build/samples/spin/spin view=$build/src/viewer/pgl-view bench=$build/samples/spin/codec_bench
+for p in "$spin" "$view" "$bench"; do
+  [ -x "$p" ] || { echo "bench.sh: no $p; build first or pass -b BUILD_DIR" >&2; exit 1; }
+done
+mkdir -p "$out"
+if [ "$(id -u)" = 0 ]; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+fi
+export OMPI_MCA_mpi_yield_when_idle=1
+pids=()
+trap 'for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done' EXIT
+view_args=(--headless)
+if [ "$window" = 1 ]; then
+  view_args=()
+  if [ -z "${DISPLAY:-}" ]; then
+    Xvfb -displayfd 3 -screen 0 1600x1200x24 -nolisten tcp 3> "$out/display" 2>/dev/null &
+    pids+=($!)
+    for _ in $(seq 100); do [ -s "$out/display" ] && break; sleep 0.1; done
+    export DISPLAY=":$(cat "$out/display")"
+  fi
+fi
+
+# One run: the job renders until the viewer, after FRAMES frames, sends Q.
+# Prints "fps bytes_per_frame dropped sent".
+run() { # codec, extra viewer args...
+  local codec=$1; shift
+  PGL_LISTEN=127.0.0.1:0 PGL_STREAM_CODEC=$codec mpirun --oversubscribe -np "$ranks" \
+    "$spin" --size $size --stats > "$out/job-$codec.out" 2> "$out/job-$codec.err" &
+  local job=$!
+  pids+=("$job")
+  for _ in $(seq 600); do grep -q 'listening for viewers' "$out/job-$codec.err" && break; sleep 0.1; done
+  local port
+  port=$(sed -n 's/.*listening for viewers on .*:\([0-9][0-9]*\)$/\1/p' "$out/job-$codec.err" | head -1)
+  "$view" "${view_args[@]}" --stats --frames "$frames" --key-after "$frames:81" "$@" \
+    "127.0.0.1:$port" > "$out/view-$codec.out" 2> "$out/view-$codec.err"
+  wait "$job"
+  local fps bpf dropped sent
+  fps=$(sed -n 's/.*fps=\([0-9.]*\).*/\1/p' "$out/view-$codec.out")
+  bpf=$(sed -n 's/.*bytes_per_frame=\([0-9]*\).*/\1/p' "$out/view-$codec.out")
+  dropped=$(sed -n 's/.*dropped \([0-9]*\),.*/\1/p' "$out/job-$codec.out")
+  sent=$(sed -n 's/.*sent \([0-9]*\) (key.*/\1/p' "$out/job-$codec.out")
+  echo "$fps $bpf $dropped $sent"
+}
+
+# The renderer alone, no viewer: the rate the stream is to keep up with.
+start=$(date +%s.%N)
+mpirun --oversubscribe -np "$ranks" "$spin" --size $size --frames "$frames" > /dev/null
+alone=$(awk -v s="$start" -v e="$(date +%s.%N)" -v n="$frames" 'BEGIN { printf "%.1f", n / (e - s) }')
+
+echo "| codec | frames/s delivered | bytes/frame | ratio | frames dropped / sent |"
+echo "|---|---:|---:|---:|---:|"
+raw=$(awk -v s="$size" 'BEGIN { split(s, a, " "); print a[1] * a[2] * 4 }')
+for codec in rle zlib lz4; do
+  read -r fps bpf dropped sent < <(run "$codec")
+  ratio=$(awk -v r="$raw" -v b="$bpf" 'BEGIN { printf "%.1f", r / b }')
+  echo "| $codec | $fps | $bpf | $ratio | $dropped / $sent |"
+done
+echo
+echo "${size/ /x}, $ranks ranks, $(nproc) cores, loopback, $([ "$window" = 1 ] && echo "pgl-view window" || echo "headless pgl-view");" \
+     "the renderer alone (no stream, startup included): $alone frames/s."
+echo
+# The codecs on one run's frames (recorded by a separate run, so that writing them does
+# not slow the figures above).
+run rle --record "$out/frames.rec" > /dev/null
+"$bench" "$out/frames.rec" --markdown
+rm -f "$out/frames.rec"
