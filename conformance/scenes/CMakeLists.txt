@@ -76,7 +76,14 @@ function(pgl_add_scene name)
             "-DCOMPARE=${compare}"
             "-DLAUNCH=${PGL_SCENE_LAUNCH}" "-DRANKS=${ranks}" "-DCAND_ENVS=${variants}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_scene.cmake)
-  set_tests_properties(scene.${name} PROPERTIES LABELS scene TIMEOUT 300)
+  # Each PGL run is an mpiexec launch (seconds under a sanitizer): the limit grows with
+  # the number of runs.
+  list(LENGTH S_VARIANTS nvariants)
+  if(nvariants EQUAL 0)
+    set(nvariants 1)
+  endif()
+  math(EXPR limit "300 * ${nvariants}")
+  set_tests_properties(scene.${name} PROPERTIES LABELS scene TIMEOUT ${limit})
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake)
