@@ -323,6 +323,18 @@ for l in "mem_${count}_p1" "mem_${count}_p2" "mem_${count}_p4" \
 | $n | $(get ranks) | $(get rank) | $(awk -v k="$(get maxrss_kb)" 'BEGIN { printf "%.1f", k / 1024 }') | $(mib "$(get framebuffer_bytes)") | $(mib "$(get exchange_bytes)") | $(mib "$(get stream_bytes)") | $(get spans_sent) | $(get message_spans) | $ms |"
   done < <(grep '^rank_report' "$f" | sort -t= -k3 -n)
 done
+# The exchange's share of the peak: rank 0's maxrss at p ranks minus at 1 rank (which has
+# no exchange), for the small and the big scene. If the exchange grew with the scene the
+# difference would grow with it; the framebuffer share shrinks by the same amount in both.
+rss0() { grep '^rank_report.* rank=0 ' "$out/raw/$1.r1" | sed -n 's/.* maxrss_kb=\([0-9]*\).*/\1/p'; }
+delta_md="| ranks | maxrss minus 1 rank, $count triangles (MiB) | the same, $big_count triangles (MiB) |
+|---|---:|---:|"
+for p in 2 4; do
+  delta_md+="
+| $p | $(awk -v a="$(rss0 "mem_${count}_p$p")" -v b="$(rss0 "mem_${count}_p1")" 'BEGIN { printf "%+.1f", (a - b) / 1024 }') | $(awk -v a="$(rss0 "mem_${big_count}_p$p")" -v b="$(rss0 "mem_${big_count}_p1")" 'BEGIN { printf "%+.1f", (a - b) / 1024 }') |"
+done
+delta_md+="
+| 2, cap 2 MiB | | $(awk -v a="$(rss0 "mem_${big_count}_p2_cap2M")" -v b="$(rss0 "mem_${big_count}_p1")" 'BEGIN { printf "%+.1f", (a - b) / 1024 }') |"
 mesa_rss() { sed -n 's/.*maxrss_kb=\([0-9]*\).*/\1/p' "$out/raw/mem_$1_mesa.r1" | head -1 |
              awk '{ printf "%.1f", $1 / 1024 }'; }
 
@@ -436,6 +448,13 @@ stream is the replicated stream (every rank holds all of it). Mesa's maxrss for 
 program: $(mesa_rss "$count") MiB ($count triangles), $(mesa_rss "$big_count") MiB ($big_count).
 
 $mem_md
+
+Whether the exchange grows with the scene: rank 0's peak at p ranks minus its peak at one
+rank (which has no exchange), for both scene sizes. The spans sent per frame grow with the
+scene (table above); a fixed exchange keeps this difference the same for both, and a
+smaller cap (PGL_EXCHANGE_BYTES) lowers it.
+
+$delta_md
 
 ## Plots
 
