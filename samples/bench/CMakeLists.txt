@@ -3,7 +3,9 @@
 # arguments there. The smoke test runs its quick pass (tiny sizes, one round): it checks
 # that the driver and the programs work together, not any figure.
 configure_file(run.sh ${CMAKE_CURRENT_BINARY_DIR}/run.sh COPYONLY)
-if(TARGET triangles_mesa AND TARGET localized_mesa)
+# The Mesa builds it runs exist when the system has OSMesa and GLU (samples.cmake); they
+# are not targets yet here, since this folder is added before theirs.
+if(PGL_SAMPLES_OSMESA_LIBRARY AND PGL_SAMPLES_GLU_LIBRARY)
   add_test(NAME sample.bench_quick
     COMMAND bash ${CMAKE_CURRENT_BINARY_DIR}/run.sh -q -r 1
             -b ${CMAKE_BINARY_DIR} -o ${CMAKE_CURRENT_BINARY_DIR}/smoke)
