@@ -98,10 +98,13 @@ static inline float *pgl_stack_top(pgl_matrix_stack *stack)
     return stack->m[stack->depth - 1];
 }
 
-/* Marks state that primitives are drawn with as changed. */
+/* Marks state that primitives are drawn with as changed; a change of cooperative state
+ * is recorded at once (record/record.h). Called after the state was set. */
+void pgl_record_cooperative(pgl_context *ctx);
 static inline void pgl_draw_state_changed(pgl_context *ctx)
 {
     ctx->draw_state_dirty = 1;
+    pgl_record_cooperative(ctx);
 }
 
 /* Ends the frame: replays the stream through every stage, then writes the image into

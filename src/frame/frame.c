@@ -298,6 +298,7 @@ void pgl_frame_finish(pgl_context *ctx)
         st.record = fd->last_frame_end > 0.0 ? t0 - fd->last_frame_end : 0.0;
     }
     st.stream_bytes = ctx->stream.bytes;
+    int disagreed = 0;
 
     if (ready && p == 1) {
         replay_local(ctx, &st);
@@ -309,7 +310,9 @@ void pgl_frame_finish(pgl_context *ctx)
         }
         if (pgl_segments_agree(&fd->segments, ctx->band.width, ctx->band.height,
                                fd->message, sizeof fd->message) != 0) {
-            /* Every rank learns the same and skips the frame together. */
+            /* Every rank learns the same and skips the frame together, assembly too:
+             * with framebuffers of different sizes the ranks' gathers would not match. */
+            disagreed = 1;
             if (pgl_comm_rank() == 0)
                 fprintf(stderr, "%s\n", fd->message);
             pgl_error(ctx, GL_INVALID_OPERATION);
@@ -322,7 +325,7 @@ void pgl_frame_finish(pgl_context *ctx)
     /* The stream no longer holds a state command for the next primitive to refer to. */
     ctx->draw_state_dirty = 1;
 
-    if (ready) {
+    if (ready && !disagreed) {
         const double ta = pgl_comm_time();
         if (p == 1) {
             pgl_write_app_buffer(ctx, ctx->band.color);

@@ -125,6 +125,10 @@ int pgl_segments_build(pgl_segment_table *t, const pgl_stream *stream, const pgl
         if (push(t, &seg) != 0)
             return -1;
     }
+    /* A rank that neither drew nor changed any state this frame holds no state command;
+     * its frame ran under the state the frame started with, as its peers' did. */
+    if (!cur.started && stream->has_start)
+        pgl_coop_from_state(&stream->start, band, &t->items[0].coop);
     return 0;
 }
 
@@ -299,6 +303,17 @@ int pgl_segments_agree(const pgl_segment_table *t, int width, int height, char *
         for (uint64_t k = 0; k < n && d.segment < 0; k++)
             if (first_field(&t->items[k], &root[k], &d))
                 d.segment = (int64_t)k;
+        /* One more segment than the other: a change of state only one of them made (or a
+         * clear). Name the state by comparing the extra segment's with the other's last;
+         * an extra clear falls through to the count below. */
+        if (d.segment < 0 && t->count != root_count && n > 0) {
+            pgl_segment a = t->count > n ? t->items[n] : t->items[n - 1];
+            pgl_segment b = root_count > n ? root[n] : root[n - 1];
+            b.kind = a.kind;
+            b.clear = a.clear;
+            if (first_field(&a, &b, &d))
+                d.segment = (int64_t)n;
+        }
         if (d.segment < 0 && t->count != root_count) {
             d.segment = (int64_t)n;
             snprintf(d.field, sizeof d.field, "number of glClear and state changes");

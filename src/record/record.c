@@ -49,6 +49,37 @@ int pgl_record_draw_state(pgl_context *ctx)
     return 0;
 }
 
+/* Whether d holds the cooperative part of gl: what frame/segments.c derives a segment's
+ * fragment state and viewport from (the clear values travel with each glClear). */
+static int same_cooperative(const pgl_gl_state *gl, const pgl_draw_state *d)
+{
+    const pgl_viewport_state *v = &gl->viewport, *w = &d->viewport;
+    const pgl_fog_state *f = &gl->fog, *g = &d->fog;
+    return v->x == w->x && v->y == w->y && v->width == w->width && v->height == w->height &&
+           v->near_val == w->near_val && v->far_val == w->far_val &&
+           gl->depth.test == d->depth.test && gl->depth.func == d->depth.func &&
+           gl->depth.mask == d->depth.mask &&
+           memcmp(gl->color.mask, d->color_mask, sizeof d->color_mask) == 0 &&
+           f->enabled == g->enabled && f->mode == g->mode && f->density == g->density &&
+           f->start == g->start && f->end == g->end &&
+           memcmp(f->color, g->color, sizeof f->color) == 0;
+}
+
+void pgl_record_cooperative(pgl_context *ctx)
+{
+    pgl_stream *s = &ctx->stream;
+    /* Cooperative state cannot change between glBegin and glEnd. */
+    if (ctx->begin_mode != PGL_NO_PRIMITIVE)
+        return;
+    /* Before the frame's first primitive or clear nothing has been drawn under the
+     * state, and ranks compare it from that first command on (the state left by a
+     * frame whose ranks disagreed is set again by then). */
+    if (!s->last_state || same_cooperative(&ctx->gl, &s->last_state->state))
+        return;
+    ctx->draw_state_dirty = 1;
+    pgl_record_draw_state(ctx);
+}
+
 void pgl_record_primitive(pgl_context *ctx, GLenum mode, const pgl_rvertex *vertices,
                           size_t count)
 {

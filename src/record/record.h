@@ -8,6 +8,15 @@
  * when out of memory (GL_OUT_OF_MEMORY recorded, the command is dropped). */
 int pgl_record_draw_state(pgl_context *ctx);
 
+/* Called at every change of draw state (pgl_draw_state_changed): once the frame has a
+ * state command (its first primitive or clear), appends a PGL_CMD_STATE at once when the
+ * cooperative part of the state (viewport, depth range, depth, colour mask and fog
+ * state: what frame/segments.c compares between ranks) differs from the last one's.
+ * Otherwise state is captured only when a primitive or clear needs it, and with
+ * partitioned streams a rank that draws nothing after a change would not show the change
+ * its peers show: the ranks would seem to disagree. */
+void pgl_record_cooperative(pgl_context *ctx);
+
 /* Appends a primitive made of count vertices. */
 void pgl_record_primitive(pgl_context *ctx, GLenum mode, const pgl_rvertex *vertices,
                           size_t count);

@@ -57,6 +57,13 @@ void pgl_stream_reset(pgl_stream *stream)
 {
     run_deferred(stream);
     stream->frame++;
+    if (stream->last_state) {
+        stream->start = stream->last_state->state;
+        stream->start.materials = NULL;
+        stream->start.material_count = 0;
+        stream->has_start = 1;
+    }
+    stream->last_state = NULL;
     for (pgl_stream_chunk *c = stream->chunks; c; c = c->next)
         c->used = 0;
     stream->current = stream->chunks;
@@ -111,4 +118,6 @@ void pgl_stream_append(pgl_stream *stream, pgl_cmd *cmd, pgl_cmd_kind kind)
         stream->head = cmd;
     stream->tail = cmd;
     stream->commands++;
+    if (kind == PGL_CMD_STATE)
+        stream->last_state = (const pgl_cmd_state *)(const void *)cmd;
 }

@@ -102,6 +102,13 @@ typedef struct pgl_stream {
     int out_of_memory;          /* an allocation failed this frame: GL_OUT_OF_MEMORY given */
     uint64_t frame;             /* frames reset so far: tells whether an object is in use */
     pgl_stream_deferred *deferred;
+    /* The frame's last state command (record.c compares cooperative state with it), and
+     * a copy of it kept over the reset (without its materials, which lived in the
+     * frame): the state a frame in which a rank records nothing ran under
+     * (frame/segments.c). */
+    const pgl_cmd_state *last_state;
+    pgl_draw_state start;
+    int has_start;
 } pgl_stream;
 
 void pgl_stream_init(pgl_stream *stream);

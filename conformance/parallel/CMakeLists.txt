@@ -1,0 +1,78 @@
+# Parallel tests: SPMD programs that call MPI themselves (partitioned streams, disagreeing
+# cooperative state, edge cases of the decomposition, split communicators), and unit
+# tests of the exchange's message checker. The image scenes at 1-4 ranks live in
+# conformance/scenes; these cover what a program that never calls MPI cannot reach.
+#
+# Every test is labelled "parallel" and has a timeout: a hang is a failure, not a stall.
+
+# As root, Open MPI's mpiexec refuses to start unless told (scripts/mpi-env.sh exports
+# the same); yield_when_idle keeps oversubscribed ranks from spinning on two cores.
+set(PGL_PARALLEL_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    OMPI_MCA_mpi_yield_when_idle=1 OMPI_MCA_mca_base_component_disable_dlclose=1)
+
+add_library(pgl_par_common STATIC par.c)
+target_link_libraries(pgl_par_common PUBLIC pgl MPI::MPI_C)
+
+function(pgl_parallel_program name)
+  add_executable(par_${name} ${name}.c)
+  target_link_libraries(par_${name} PRIVATE pgl_par_common pgl MPI::MPI_C)
+endfunction()
+
+# pgl_parallel_test(<test name> <ranks> <program> <arguments>... [TIMEOUT s])
+function(pgl_parallel_test test np program)
+  cmake_parse_arguments(T "" "TIMEOUT" "ENV" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 60)
+  endif()
+  if(PGL_SANITIZE)
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 4")
+  endif()
+  add_test(NAME parallel.${test}
+    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np} $<TARGET_FILE:par_${program}>
+            ${T_UNPARSED_ARGUMENTS})
+  set_tests_properties(parallel.${test} PROPERTIES LABELS parallel TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "${PGL_PARALLEL_ENV};${T_ENV}")
+endfunction()
+
+# pgl_parallel_compare(<test name> <program> <mode> <run>...): see run_compare.cmake.
+function(pgl_parallel_compare test program mode)
+  string(REPLACE ";" "#" runs "${ARGN}")
+  add_test(NAME parallel.${test}
+    COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DEXE=$<TARGET_FILE:par_${program}>
+            -DMODE=${mode} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/${test} "-DRUNS=${runs}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_compare.cmake)
+  # Each run starts MPI afresh: seconds apiece under the sanitizers.
+  set(timeout 120)
+  if(PGL_SANITIZE)
+    set(timeout 480)
+  endif()
+  set_tests_properties(parallel.${test} PROPERTIES LABELS parallel TIMEOUT ${timeout}
+    ENVIRONMENT "${PGL_PARALLEL_ENV}")
+endfunction()
+
+pgl_parallel_program(partitioned)
+# The one-rank run draws everything; the others split it, at several rank counts, run
+# twice at 3 ranks, and under exchange settings that change message timing and routing.
+pgl_parallel_compare(partitioned_split partitioned split
+  1 3 3,PGL_MESSAGE_SPANS=1 2,PGL_ROWS=strips 4,PGL_EXCHANGE_BYTES=4096)
+# Ties resolve by the documented interleaving (checked in the program); the same bytes
+# every run, whatever the message timing.
+pgl_parallel_compare(partitioned_ties partitioned ties
+  3 3,PGL_MESSAGE_SPANS=1 3,PGL_ROWS=strips,PGL_MESSAGE_SPANS=2)
+
+pgl_parallel_program(disagree)
+pgl_parallel_test(disagree_2 2 disagree TIMEOUT 30)
+pgl_parallel_test(disagree_3 3 disagree TIMEOUT 30)
+
+# The exchange's message checker: malformed headers and a seeded mutation loop.
+add_executable(par_msgcheck msgcheck.c)
+target_link_libraries(par_msgcheck PRIVATE pgl_core)
+add_test(NAME parallel.msgcheck COMMAND par_msgcheck 300000)
+set_tests_properties(parallel.msgcheck PROPERTIES LABELS parallel TIMEOUT 60)
+
+# Edge cases, all in one run per rank count: 4 ranks put more ranks than rows in the
+# 7x2 window, 3 ranks in the 1x1 window (and 2x7 in strips of 3 rows).
+pgl_parallel_program(edges)
+pgl_parallel_test(edges_3 3 edges all TIMEOUT 90)
+pgl_parallel_test(edges_4 4 edges all TIMEOUT 90)
+pgl_parallel_test(edges_split 4 edges split TIMEOUT 30)

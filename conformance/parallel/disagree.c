@@ -1,0 +1,144 @@
+/* Disagreeing cooperative state under partitioned streams (DESIGN.md: "a rank that
+ * disagrees gets a clear error").
+ *
+ * Each case makes one frame in which some ranks set a piece of cooperative state (the
+ * depth function, the clear colour, the viewport, the number of clears, the
+ * framebuffer's size, the depth mask) differently from rank 0. Every rank must then get
+ * GL_INVALID_OPERATION from glGetError after glFinish (once: the next glGetError is
+ * GL_NO_ERROR), pglLastMessage must name the state and the disagreeing ranks, no rank may
+ * hang (the test has a timeout), and the next frame, in which the ranks agree, must
+ * render exactly. */
+#include "par.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { W = 23, H = 17 };
+
+typedef struct scase {
+    const char *name;
+    const char *field;  /* what the message must name */
+} scase;
+
+static const scase cases[] = {
+    {"depthfunc", "glDepthFunc"},   {"clearcolor", "glClearColor"},
+    {"viewport", "glViewport"},     {"clears", "glClear"},
+    {"size", "framebuffer size"},   {"depthmask", "glDepthMask"},
+    {"two_ranks", "glDepthFunc"},
+};
+
+/* The ranks that disagree in a case: the last rank, or in "two_ranks" every rank but 0. */
+static int disagrees(const scase *c, int rank)
+{
+    if (strcmp(c->name, "two_ranks") == 0)
+        return rank != 0;
+    return rank == par_size - 1;
+}
+
+/* Rank r's rectangle: a band of its own, so that the image shows every rank drew. */
+static par_rect rank_rect(int r)
+{
+    par_rect q = {1 + 3 * r, 2, 4 + 3 * r, H - 2, {0, 0, 0}, 0.25f * (float)(r % 3)};
+    par_palette(r + 3, q.rgb);
+    return q;
+}
+
+static void bad_frame(const scase *c, par_ctx *ctx, uint8_t *other)
+{
+    const int bad = disagrees(c, par_rank);
+    if (strcmp(c->name, "size") == 0 && bad)
+        OSMesaMakeCurrent(ctx->ctx, other, GL_UNSIGNED_BYTE, W + 2, H);
+    par_pixel_space(W, H);
+    if (strcmp(c->name, "viewport") == 0 && bad)
+        glViewport(0, 0, W - 1, H);
+    glClearColor(0.5f, 0.25f, 0.75f, 1.0f);
+    if (strcmp(c->name, "clearcolor") == 0 && bad)
+        glClearColor(0.5f, 0.25f, 0.7f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (strcmp(c->name, "clears") == 0 && bad)
+        glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc((strcmp(c->name, "depthfunc") == 0 || strcmp(c->name, "two_ranks") == 0) &&
+                        bad
+                    ? GL_LEQUAL
+                    : GL_LESS);
+    glDepthMask(strcmp(c->name, "depthmask") == 0 && bad ? GL_FALSE : GL_TRUE);
+    par_rect q = rank_rect(par_rank);
+    par_draw_rect(&q);
+    glFinish();
+}
+
+static void check_error(const scase *c)
+{
+    GLenum e = glGetError();
+    CHECK(e == GL_INVALID_OPERATION, "%s: glGetError gave 0x%x, not GL_INVALID_OPERATION",
+          c->name, e);
+    e = glGetError();
+    CHECK(e == GL_NO_ERROR, "%s: a second glGetError gave 0x%x", c->name, e);
+    const char *msg = pglLastMessage();
+    CHECK(msg && strstr(msg, c->field), "%s: the message does not name %s: \"%s\"", c->name,
+          c->field, msg ? msg : "(null)");
+    for (int r = 1; r < par_size; r++) {
+        char who[32];
+        snprintf(who, sizeof who, "rank %d ", r);
+        int named = msg && strstr(msg, who) != NULL;
+        CHECK(named == disagrees(c, r), "%s: the message %s rank %d: \"%s\"", c->name,
+              named ? "names" : "does not name", r, msg ? msg : "(null)");
+    }
+}
+
+/* The agreeing frame after a disagreeing one. */
+static void good_frame(const scase *c, par_ctx *ctx)
+{
+    /* Cooperative state is compared from the frame's first clear or primitive on, so
+     * the state the disagreeing frame left is set again before the clear. */
+    OSMesaMakeCurrent(ctx->ctx, ctx->buf, GL_UNSIGNED_BYTE, W, H);
+    par_pixel_space(W, H);
+    glDisable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    par_rect q = rank_rect(par_rank);
+    par_draw_rect(&q);
+    glFinish();
+    GLenum e = glGetError();
+    CHECK(e == GL_NO_ERROR, "%s: the agreeing frame gave error 0x%x", c->name, e);
+    if (par_rank != 0)
+        return;
+    const uint8_t blue[4] = {0, 0, 255, 255};
+    par_image want;
+    par_image_init(&want, W, H, blue);
+    for (int r = 0; r < par_size; r++) {
+        par_rect s = rank_rect(r);
+        par_image_rect(&want, NULL, GL_LESS, &s);
+    }
+    char what[64];
+    snprintf(what, sizeof what, "%s: the agreeing frame", c->name);
+    par_same_image(ctx->buf, &want, what);
+    par_image_free(&want);
+}
+
+int main(int argc, char **argv)
+{
+    par_init(&argc, &argv);
+    pglStreams(PGL_PARTITIONED);
+    par_ctx ctx;
+    par_ctx_open(&ctx, W, H);
+    uint8_t *other = calloc((size_t)(W + 2) * H, 4);
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        const scase *c = &cases[i];
+        if (argc > 1 && strcmp(argv[1], c->name) != 0)
+            continue;
+        if (strcmp(c->name, "two_ranks") == 0 && par_size < 3)
+            continue;
+        bad_frame(c, &ctx, other);
+        check_error(c);
+        good_frame(c, &ctx);
+    }
+    free(other);
+    par_ctx_close(&ctx);
+    return par_finish();
+}
