@@ -26,6 +26,14 @@ static int format_supported(GLenum format)
     }
 }
 
+/* Whether rebinding must end the frame first. With several ranks the answer must be the
+ * same everywhere (ending a frame is collective) while this rank's stream says nothing
+ * of the others': always end it then. */
+static int frame_pending(const pgl_context *ctx)
+{
+    return pgl_comm_size() > 1 || ctx->stream.commands > 0;
+}
+
 PGL_API OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
                                              GLint accumBits, OSMesaContext sharelist)
 {
@@ -74,7 +82,7 @@ PGL_API GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type
     /* OSMesa: a NULL context releases the current one. */
     if (!ctx && !buffer) {
         pgl_context *old = pgl_current_context();
-        if (old && old->stream.commands > 0)
+        if (old && old->buffer && frame_pending(old))
             pgl_frame_finish(old);
         pgl_set_current_context(NULL);
         return GL_TRUE;
@@ -83,7 +91,7 @@ PGL_API GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type
         width > PGL_MAX_VIEWPORT || height > PGL_MAX_VIEWPORT)
         return GL_FALSE;
     /* What was drawn for the old buffer goes into the old buffer. */
-    if (ctx->buffer && ctx->stream.commands > 0)
+    if (ctx->buffer && frame_pending(ctx))
         pgl_frame_finish(ctx);
     if (pgl_frame_bind(ctx, width, height) != 0)
         return GL_FALSE;

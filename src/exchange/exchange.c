@@ -1,7 +1,7 @@
 /* The span exchange (see exchange.h for the protocol and its guarantees).
  *
- * Layout of the memory: per destination two send buffers of L spans (one filling while
- * the other is in flight) and a header-only buffer for watermarks; per source a ring of
+ * Layout of the memory: per destination a few send buffers of L spans (one filling while
+ * the others are in flight) and a header-only buffer for watermarks; per source a ring of
  * Q spans. L and Q come from the memory cap and the rank count, so the total stays under
  * the cap for any p (at least one span each). Everything is allocated once, at creation.
  *
@@ -32,10 +32,10 @@ static uint64_t span_key(const pgl_span *s)
 }
 
 typedef struct outbox {
-    unsigned char *buf[2];      /* header + L spans each */
+    unsigned char **buf;        /* nbuf buffers of header + L spans, used in turn */
     uint32_t fill;              /* spans in buf[cur] */
     int cur;
-    pgl_comm_request req[2];
+    pgl_comm_request *req;      /* one per buffer */
     int64_t credits;            /* spans this owner can still take from us */
     pgl_exchange_header wm_msg; /* bare watermark or DONE */
     pgl_comm_request wm_req;
@@ -56,6 +56,7 @@ struct pgl_exchange {
     pgl_exchange_config cfg;
     int p, rank;
     uint32_t L, Q;
+    int nbuf;                   /* send buffers per destination */
     int32_t rows_per_strip;
     outbox *out;
     inbox *in;
@@ -90,6 +91,13 @@ pgl_exchange *pgl_exchange_create(const pgl_exchange_config *cfg)
         l = q;
     x->Q = q > 0 ? (q > UINT32_MAX / 2 ? UINT32_MAX / 2 : (uint32_t)q) : 1;
     x->L = l > 0 ? (uint32_t)l : 1;
+    /* Send buffers per destination: as many as the owner's queue for us can take (a
+     * message in flight waits for the receiver to pick it up, so with only two a
+     * sender would stall on every message), at least 2 and at most 64 so that polling
+     * their completion stays cheap. nbuf * L <= max(2 L, Q) keeps the send side within
+     * half the cap. */
+    size_t nb = (size_t)x->Q / x->L;
+    x->nbuf = nb < 2 ? 2 : (nb > 64 ? 64 : (int)nb);
     x->rows_per_strip = (cfg->height + x->p - 1) / x->p;
     if (x->rows_per_strip < 1)
         x->rows_per_strip = 1;
@@ -106,7 +114,11 @@ pgl_exchange *pgl_exchange_create(const pgl_exchange_config *cfg)
             goto fail;
         if (r == x->rank)
             continue;
-        for (int b = 0; b < 2; b++) {
+        x->out[r].buf = calloc((size_t)x->nbuf, sizeof *x->out[r].buf);
+        x->out[r].req = calloc((size_t)x->nbuf, sizeof *x->out[r].req);
+        if (!x->out[r].buf || !x->out[r].req)
+            goto fail;
+        for (int b = 0; b < x->nbuf; b++) {
             x->out[r].buf[b] = malloc(message_bytes(x->L));
             if (!x->out[r].buf[b])
                 goto fail;
@@ -123,8 +135,10 @@ void pgl_exchange_destroy(pgl_exchange *x)
     if (!x)
         return;
     for (int r = 0; x->out && r < x->p; r++) {
-        free(x->out[r].buf[0]);
-        free(x->out[r].buf[1]);
+        for (int b = 0; x->out[r].buf && b < x->nbuf; b++)
+            free(x->out[r].buf[b]);
+        free(x->out[r].buf);
+        free(x->out[r].req);
     }
     for (int r = 0; x->in && r < x->p; r++)
         free(x->in[r].ring);
@@ -424,6 +438,11 @@ static void wait_stop(pgl_exchange *x, double start)
     x->stats.wait_seconds += pgl_comm_time() - x->stats.apply_seconds - start;
 }
 
+static int next_buffer(const pgl_exchange *x, int b)
+{
+    return b + 1 == x->nbuf ? 0 : b + 1;
+}
+
 /* Sends what the outbox for dest holds; the caller has checked the credits. */
 static void send_outbox(pgl_exchange *x, int dest)
 {
@@ -439,7 +458,7 @@ static void send_outbox(pgl_exchange *x, int dest)
     x->stats.messages_sent++;
     x->stats.bytes_sent += bytes;
     x->stats.spans_sent += n;
-    o->cur ^= 1;
+    o->cur = next_buffer(x, o->cur);
     o->fill = 0;
 }
 
@@ -449,7 +468,8 @@ static void send_outbox(pgl_exchange *x, int dest)
 static void try_flush(pgl_exchange *x, int dest)
 {
     outbox *o = &x->out[dest];
-    if (o->fill == 0 || o->credits < (int64_t)o->fill || !pgl_comm_test(&o->req[o->cur ^ 1]))
+    if (o->fill == 0 || o->credits < (int64_t)o->fill ||
+        !pgl_comm_test(&o->req[next_buffer(x, o->cur)]))
         return;
     send_outbox(x, dest);
 }
@@ -560,9 +580,11 @@ static int finished_as_source(pgl_exchange *x)
         if (d == x->rank)
             continue;
         outbox *o = &x->out[d];
-        if (o->credits != (int64_t)x->Q || !pgl_comm_test(&o->req[0]) ||
-            !pgl_comm_test(&o->req[1]) || !pgl_comm_test(&o->wm_req))
+        if (o->credits != (int64_t)x->Q || !pgl_comm_test(&o->wm_req))
             return 0;
+        for (int b = 0; b < x->nbuf; b++)
+            if (!pgl_comm_test(&o->req[b]))
+                return 0;
         if (!pgl_comm_test(&x->in[d].credit_req) || x->in[d].uncredited != 0)
             return 0;
     }
