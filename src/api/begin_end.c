@@ -49,6 +49,14 @@ PGL_API void glEnd(void)
     pgl_record_primitive(ctx, mode, ctx->begin_vertices, ctx->begin_count);
     ctx->begin_count = 0;
     pgl_lighting_end(ctx);
+    /* The stream now holds its own copy. A huge glBegin/glEnd (a million triangles in
+     * one) must not leave its vertices in memory twice until the context dies: give
+     * back a buffer beyond 1 MiB (growing it again costs about one more copy). */
+    if (ctx->begin_capacity * sizeof(pgl_rvertex) > ((size_t)1 << 20)) {
+        free(ctx->begin_vertices);
+        ctx->begin_vertices = NULL;
+        ctx->begin_capacity = 0;
+    }
 }
 
 static int grow(pgl_context *ctx)
