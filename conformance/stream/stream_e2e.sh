@@ -50,6 +50,13 @@ finish_job() {
   [ "$rc" = 0 ] || fail "the job exited with $rc"
 }
 
+# A windowed pgl-view loads the system's GL driver, whose own allocations a sanitized
+# build would report as leaks at exit, and whose unwinder deadlocks against the slow
+# unwinding CI asks for on malloc (fast_unwind_on_malloc=0: malloc inside
+# _Unwind_Find_FDE re-enters it). Both stay as CI sets them for everything else.
+gui=(env "LSAN_OPTIONS=fast_unwind_on_malloc=1"
+     "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0:fast_unwind_on_malloc=1")
+
 start_x() {
   Xvfb -displayfd 3 -screen 0 800x600x24 -nolisten tcp 3> display.txt 2> xvfb.err &
   pids+=($!)
@@ -81,12 +88,13 @@ roundtrip)
   ;;
 window)
   start_x
-  # The job runs until Q comes from the viewer (3000 frames at most: about a minute).
-  start_job "--size 200 150 --still 5 --frames 3000 --sleep-ms 10 --log --ppm job.ppm --stats"
-  "$view" -v "127.0.0.1:$port" > view1.out 2> view1.err &
+  # The job runs until Q comes from the viewer; the frame bound (minutes, more than the
+  # test's time limit) only keeps a lost job from running on.
+  start_job "--size 200 150 --still 5 --frames 30000 --sleep-ms 10 --log --ppm job.ppm --stats"
+  "${gui[@]}" "$view" -v "127.0.0.1:$port" > view1.out 2> view1.err &
   v1=$!
   pids+=("$v1")
-  wait_for "[ \$(wc -l < view1.out) -ge 15 ]" 60 || fail "viewer 1 shows no frames"
+  wait_for "[ -f view1.out ] && [ \$(wc -l < view1.out) -ge 15 ]" 150 || fail "viewer 1 shows no frames"
   wid=$(viewer_window) || fail "no viewer window titled with its frame number"
   xdotool getwindowname "$wid"
   import -window "$wid" shot1.ppm
@@ -103,10 +111,10 @@ window)
   sleep 1
   kill -0 "$job_pid" 2>/dev/null || fail "the job died with its viewer"
   # A second viewer attaches, shows the same picture, and ends the job with Q.
-  "$view" -v "127.0.0.1:$port" > view2.out 2> view2.err &
+  "${gui[@]}" "$view" -v "127.0.0.1:$port" > view2.out 2> view2.err &
   v2=$!
   pids+=("$v2")
-  wait_for "[ \$(wc -l < view2.out) -ge 10 ]" 60 || fail "viewer 2 shows no frames"
+  wait_for "[ -f view2.out ] && [ \$(wc -l < view2.out) -ge 10 ]" 150 || fail "viewer 2 shows no frames"
   wid=$(viewer_window) || fail "no window for viewer 2"
   import -window "$wid" shot2.ppm
   xdotool key --window "$wid" q
@@ -155,7 +163,7 @@ hostile)
     pids+=($!)
     wait_for "[ -s srv.out ]" 10 || fail "garbage server did not start"
     rc=0
-    timeout 20 "$view" "127.0.0.1:$(cat srv.out)" > v.out 2> v.err || rc=$?
+    timeout 60 "${gui[@]}" "$view" "127.0.0.1:$(cat srv.out)" > v.out 2> v.err || rc=$?
     [ "$rc" = 1 ] || fail "windowed viewer against a bad segment exited with $rc"
     echo "window: $(cat v.err)"
   fi

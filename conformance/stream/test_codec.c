@@ -29,6 +29,13 @@ typedef struct seq {
     uint8_t **frames;
 } seq;
 
+static void free_seq(seq *s)
+{
+    for (int i = 0; i < s->n; i++)
+        free(s->frames[i]);
+    free(s->frames);
+}
+
 static seq make_seq(const char *name, int w, int h, int n)
 {
     seq s = {name, w, h, n, calloc((size_t)n, sizeof(uint8_t *))};
@@ -259,6 +266,9 @@ int main(void)
     uint8_t over[] = {0xFF, 0xFF, 0xFF, 0xFF, 0x1F};
     uint32_t v;
     CHECK(pgl_varint_get(over, 5, &v) == 0, "33-bit varint accepted");
+    for (int k = 0; k < 4; k++)
+        free_seq(&seqs[k]);
+    free_seq(&tiny);
     if (failures) {
         fprintf(stderr, "%d failures\n", failures);
         return 1;

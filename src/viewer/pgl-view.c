@@ -116,7 +116,8 @@ static void queue_message(uint16_t type, const uint8_t *payload, uint32_t n)
     if (V.out_len + PGL_PROTO_HEADER + n > OUT_MAX)
         return;
     pgl_msg_header(V.out + V.out_len, type, n);
-    memcpy(V.out + V.out_len + PGL_PROTO_HEADER, payload, n);
+    if (n)
+        memcpy(V.out + V.out_len + PGL_PROTO_HEADER, payload, n);
     V.out_len += PGL_PROTO_HEADER + n;
 }
 
