@@ -26,12 +26,13 @@ static int format_supported(GLenum format)
     }
 }
 
-/* Whether rebinding must end the frame first. With several ranks the answer must be the
- * same everywhere (ending a frame is collective) while this rank's stream says nothing
- * of the others': always end it then. */
+/* Whether rebinding must end the frame first: when this rank recorded something. With
+ * partitioned streams a rank that recorded nothing skips the collective frame end that
+ * the others make (a known gap: rebind after glFinish to be safe). Ending it on every
+ * rank alike would make a program that rebinds on some ranks only hang instead. */
 static int frame_pending(const pgl_context *ctx)
 {
-    return pgl_comm_size() > 1 || ctx->stream.commands > 0;
+    return ctx->stream.commands > 0;
 }
 
 PGL_API OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,

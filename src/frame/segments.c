@@ -94,6 +94,9 @@ static int push(pgl_segment_table *t, const pgl_segment *s)
 int pgl_segments_build(pgl_segment_table *t, const pgl_stream *stream, const pgl_band *band)
 {
     t->count = 0;
+    t->drew = 0;
+    for (const pgl_cmd *cmd = stream->head; cmd && !t->drew; cmd = cmd->next)
+        t->drew = cmd->kind == PGL_CMD_PRIMITIVE || cmd->kind == PGL_CMD_CLEAR;
     pgl_segment_cursor cur = {0};
     const pgl_draw_state *state = NULL;
     pgl_segment seg;
@@ -153,6 +156,7 @@ typedef struct summary {
     uint64_t hash;
     uint64_t count;
     int32_t width, height;
+    int32_t drew, unused;       /* drew is not compared: ranks may draw nothing */
 } summary;
 
 /* A rank's first difference from rank 0, as text, for the message. */
@@ -263,7 +267,7 @@ int pgl_segments_agree(const pgl_segment_table *t, int width, int height, char *
     if (p == 1)
         return 0;
     summary mine = {hash_bytes(0xcbf29ce484222325ull, t->items, t->count * sizeof *t->items),
-                    t->count, width, height};
+                    t->count, width, height, t->drew, 0};
     summary *all = malloc((size_t)p * sizeof *all);
     difference *diffs = malloc((size_t)p * sizeof *diffs);
     int agree = 1;
@@ -274,8 +278,14 @@ int pgl_segments_agree(const pgl_segment_table *t, int width, int height, char *
         abort();
     }
     pgl_comm_allgather(&mine, sizeof mine, all);
-    for (int r = 1; r < p; r++)
-        if (memcmp(&all[r], &all[0], sizeof all[0]) != 0)
+    /* A frame in which no rank drew or cleared anything shows nothing: no state of it
+     * can be wrong (an empty frame ends at every rebinding with several ranks). */
+    int any_drew = 0;
+    for (int r = 0; r < p; r++)
+        any_drew |= all[r].drew;
+    for (int r = 1; r < p && any_drew; r++)
+        if (all[r].hash != all[0].hash || all[r].count != all[0].count ||
+            all[r].width != all[0].width || all[r].height != all[0].height)
             agree = 0;
     if (agree) {
         free(all);

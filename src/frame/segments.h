@@ -37,6 +37,7 @@ typedef struct pgl_segment {
 typedef struct pgl_segment_table {
     pgl_segment *items;
     size_t count, capacity;
+    int drew;                   /* the stream holds a primitive or a clear */
 } pgl_segment_table;
 
 /* The cooperative part of a draw state, for a framebuffer band. */
