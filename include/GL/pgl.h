@@ -94,6 +94,26 @@ GLAPI void GLAPIENTRY pglStatistics(GLboolean print);
  * disagreed between which ranks), or an empty string. */
 GLAPI const char *GLAPIENTRY pglLastMessage(void);
 
+/* Frames to files. pglWriteFrame ends the frame (as glFinish does) and writes it to path,
+ * which ends in .png or .ppm (either case) to pick the format: PNG keeps alpha when the
+ * context's format has it (OSMESA_RGBA, BGRA, ARGB), else it is RGB; PPM is binary P6,
+ * RGB. Rows are written top row first, as image files have them. Collective: every rank
+ * calls it, and rank 0's path names the file. Each rank writes its own rows straight to
+ * the file (MPI-IO; PNG through a deflate stream made of per-rank pieces), so no rank holds
+ * the whole image, however large. PGL creates no directories. Returns GL_TRUE on every
+ * rank when the file was written, else GL_FALSE on every rank, with the reason in
+ * pglLastMessage().
+ *
+ * pglOutputPattern(pattern) writes every frame that draws anything, at its end, to a
+ * file named by pattern: one integer conversion %d, %Nd or %0Nd takes the frame number
+ * (0, 1, 2, ... in the order frames are written), %% is a percent sign, any other
+ * conversion is refused, at most 1024 bytes, ending in .png or .ppm; for example
+ * "frames/f%05d.png". NULL or "" stops it. Call it on every rank. Returns GL_FALSE for a
+ * pattern it refuses (pglLastMessage says why), keeping the previous one. Environment:
+ * PGL_OUTPUT=pattern (a refused pattern is reported by rank 0 and writes nothing). */
+GLAPI GLboolean GLAPIENTRY pglWriteFrame(const char *path);
+GLAPI GLboolean GLAPIENTRY pglOutputPattern(const char *pattern);
+
 /* Live display (the paper's section 5): the image stream to `pgl-view HOST:PORT`.
  *
  * pglListen(address) makes rank 0 listen for viewers on a TCP address, "PORT" or

@@ -5,6 +5,7 @@
  * and MPI_Finalize at exit. A program that initialises MPI itself keeps that job. */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "comm/comm.h"
+#include "comm/comm_mpi.h"
 
 #include <mpi.h>
 #include <stdio.h>
@@ -54,6 +55,11 @@ int pgl_comm_init(void)
     MPI_Comm_size(pgl_comm, &comm_size);
     comm_ready = 1;
     return 0;
+}
+
+MPI_Comm pgl_comm_handle(void)
+{
+    return pgl_comm;
 }
 
 int pgl_comm_rank(void)

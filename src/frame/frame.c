@@ -26,6 +26,7 @@
 #include "frame/config.h"
 #include "frame/frame_data.h"
 #include "geometry/geometry.h"
+#include "output/output.h"
 #include "pgl_visibility.h"
 #include "record/vsource.h"
 #include "stream/stream.h"
@@ -298,7 +299,7 @@ void pgl_frame_finish(pgl_context *ctx)
         st.record = fd->last_frame_end > 0.0 ? t0 - fd->last_frame_end : 0.0;
     }
     st.stream_bytes = ctx->stream.bytes;
-    int disagreed = 0;
+    const int drew = ctx->stream.commands > 0; /* before the stream is reset */
 
     if (ready && p == 1) {
         replay_local(ctx, &st);
@@ -310,9 +311,7 @@ void pgl_frame_finish(pgl_context *ctx)
         }
         if (pgl_segments_agree(&fd->segments, ctx->band.width, ctx->band.height,
                                fd->message, sizeof fd->message) != 0) {
-            /* Every rank learns the same and skips the frame together, assembly too:
-             * with framebuffers of different sizes the ranks' gathers would not match. */
-            disagreed = 1;
+            /* Every rank learns the same and skips the frame together. */
             if (pgl_comm_rank() == 0)
                 fprintf(stderr, "%s\n", fd->message);
             pgl_error(ctx, GL_INVALID_OPERATION);
@@ -325,7 +324,7 @@ void pgl_frame_finish(pgl_context *ctx)
     /* The stream no longer holds a state command for the next primitive to refer to. */
     ctx->draw_state_dirty = 1;
 
-    if (ready && !disagreed) {
+    if (ready) {
         const double ta = pgl_comm_time();
         if (p == 1) {
             pgl_write_app_buffer(ctx, ctx->band.color);
@@ -338,6 +337,8 @@ void pgl_frame_finish(pgl_context *ctx)
         }
         st.assembly = pgl_comm_time() - ta;
     }
+    if (ready) /* PGL_OUTPUT: every frame to a file (output/output.h) */
+        pgl_output_frame_end(ctx, drew);
     if (ready) /* the live image stream, when one is open (stream/stream.h) */
         pgl_stream_frame_end(&ctx->band, st.frame);
     if (fd) {
@@ -424,6 +425,13 @@ PGL_API void pglGetFrameStats(PGLframestats *stats)
     memset(stats, 0, sizeof *stats);
     if (ctx && ctx->frame)
         *stats = ctx->frame->stats;
+}
+
+void pgl_frame_set_message(pgl_context *ctx, const char *text)
+{
+    pgl_frame_data *fd = pgl_frame_data_get(ctx);
+    if (fd)
+        snprintf(fd->message, sizeof fd->message, "%s", text);
 }
 
 PGL_API const char *pglLastMessage(void)

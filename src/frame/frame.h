@@ -19,4 +19,7 @@ void pgl_frame_release(pgl_context *ctx);
  * value for 16 bits, 4 otherwise, row 0 at the bottom), or NULL. */
 void *pgl_frame_export_depth(pgl_context *ctx);
 
+/* Sets the text pglLastMessage returns (a diagnostic given with a failure). */
+void pgl_frame_set_message(pgl_context *ctx, const char *text);
+
 #endif
