@@ -300,6 +300,7 @@ void pgl_frame_finish(pgl_context *ctx)
     }
     st.stream_bytes = ctx->stream.bytes;
     const int drew = ctx->stream.commands > 0; /* before the stream is reset */
+    int disagreed = 0;
 
     if (ready && p == 1) {
         replay_local(ctx, &st);
@@ -311,7 +312,9 @@ void pgl_frame_finish(pgl_context *ctx)
         }
         if (pgl_segments_agree(&fd->segments, ctx->band.width, ctx->band.height,
                                fd->message, sizeof fd->message) != 0) {
-            /* Every rank learns the same and skips the frame together. */
+            /* Every rank learns the same and skips the frame together, assembly too:
+             * with framebuffers of different sizes the ranks' gathers would not match. */
+            disagreed = 1;
             if (pgl_comm_rank() == 0)
                 fprintf(stderr, "%s\n", fd->message);
             pgl_error(ctx, GL_INVALID_OPERATION);
@@ -324,7 +327,7 @@ void pgl_frame_finish(pgl_context *ctx)
     /* The stream no longer holds a state command for the next primitive to refer to. */
     ctx->draw_state_dirty = 1;
 
-    if (ready) {
+    if (ready && !disagreed) {
         const double ta = pgl_comm_time();
         if (p == 1) {
             pgl_write_app_buffer(ctx, ctx->band.color);
@@ -337,7 +340,7 @@ void pgl_frame_finish(pgl_context *ctx)
         }
         st.assembly = pgl_comm_time() - ta;
     }
-    if (ready) /* PGL_OUTPUT: every frame to a file (output/output.h) */
+    if (ready && !disagreed) /* PGL_OUTPUT: every frame to a file (output/output.h) */
         pgl_output_frame_end(ctx, drew);
     if (ready) /* the live image stream, when one is open (stream/stream.h) */
         pgl_stream_frame_end(&ctx->band, st.frame);
