@@ -5,7 +5,9 @@
 configure_file(run.sh ${CMAKE_CURRENT_BINARY_DIR}/run.sh COPYONLY)
 # The Mesa builds it runs exist when the system has OSMesa and GLU (samples.cmake); they
 # are not targets yet here, since this folder is added before theirs.
-if(PGL_SAMPLES_OSMESA_LIBRARY AND PGL_SAMPLES_GLU_LIBRARY)
+# Not in sanitized builds: the quick pass launches dozens of MPI jobs, which take minutes
+# there, and it exercises the script, not PGL's memory safety (the scenes do that).
+if(PGL_SAMPLES_OSMESA_LIBRARY AND PGL_SAMPLES_GLU_LIBRARY AND NOT PGL_SANITIZE)
   add_test(NAME sample.bench_quick
     COMMAND bash ${CMAKE_CURRENT_BINARY_DIR}/run.sh -q -r 1
             -b ${CMAKE_BINARY_DIR} -o ${CMAKE_CURRENT_BINARY_DIR}/smoke)
