@@ -54,7 +54,7 @@ void pgl_output_frame_end(pgl_context *ctx, int drew)
     load_pattern();
     if (!pattern_active || !pgl_comm_any(drew))
         return;
-    char name[PGL_OUTPUT_MAX_NAME + 64], message[600];
+    char name[PGL_OUTPUT_MAX_NAME + 64], message[PGL_OUTPUT_MAX_NAME + 1024];
     if (pgl_pattern_format(&pattern, next_frame++, name, sizeof name) != 0) {
         snprintf(message, sizeof message, "the name is too long");
     } else if (pgl_write_image(&ctx->band, has_alpha(ctx), name, pattern.format, message,
@@ -79,7 +79,7 @@ PGL_API GLboolean pglOutputPattern(const char *text)
     if (pgl_pattern_parse(text, &parsed, why, sizeof why) != 0) {
         pgl_context *ctx = pgl_current_context();
         if (ctx) {
-            char message[400];
+            char message[PGL_OUTPUT_MAX_NAME + 1024];
             snprintf(message, sizeof message, "pglOutputPattern: %s", why);
             pgl_frame_set_message(ctx, message);
         }
@@ -115,7 +115,8 @@ PGL_API GLboolean pglWriteFrame(const char *path)
     pgl_comm_bcast(&len, sizeof len, 0);
     if (len > 0)
         pgl_comm_bcast(name, (size_t)len + 1, 0);
-    char message[700];
+    /* Room for the longest name and the longest reason. */
+    char message[PGL_OUTPUT_MAX_NAME + 1024];
     enum pgl_image_format format = len > 0 ? pgl_format_of_name(name) : PGL_FORMAT_NONE;
     if (len == -1 || len == 0)
         snprintf(message, sizeof message, "pglWriteFrame: no file name");
