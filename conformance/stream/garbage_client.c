@@ -2,10 +2,12 @@
  * the job must close the connection (and keep rendering: the test script checks that).
  *
  *   garbage_client PORT KIND      KIND: random magic version length type early event
- *                                       truncated flood
+ *                                       truncated flood stall
  * Exits 0 when the job closed the connection within 20 s (for "truncated", which the
  * job cannot tell from a slow viewer, when the job is still serving frames), 1 when it
- * did not. */
+ * did not. "stall" is a well-behaved viewer that stops reading: it greets the job with a
+ * small receive buffer, reads nothing for 4 s (the job must keep rendering and count the
+ * frames this viewer misses), then reads again and must find whole messages. */
 #define _POSIX_C_SOURCE 200809L
 #define _DEFAULT_SOURCE
 #include <arpa/inet.h>
@@ -68,6 +70,10 @@ int main(int argc, char **argv)
         return 2;
     const char *kind = argv[2];
     int fd = socket(AF_INET, SOCK_STREAM, 0);
+    if (!strcmp(kind, "stall")) {
+        int small = 4096; /* set before connecting, so the window stays small */
+        setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+    }
     struct sockaddr_in a = {.sin_family = AF_INET, .sin_port = htons((uint16_t)atoi(argv[1]))};
     inet_pton(AF_INET, "127.0.0.1", &a.sin_addr);
     if (connect(fd, (struct sockaddr *)&a, sizeof a) != 0) {
@@ -129,6 +135,42 @@ int main(int argc, char **argv)
             send_all(fd, m, PGL_PROTO_HEADER + PGL_PROTO_EVENT_BYTES);
         close(fd);
         return 0;
+    } else if (!strcmp(kind, "stall")) {
+        hello(fd);
+        struct timespec pause = {4, 0};
+        nanosleep(&pause, NULL);
+        /* Reading again: the bytes held back are whole messages, a HELLO then frames. */
+        pgl_msg_reader r;
+        pgl_msg_reader_init(&r, (size_t)1 << 28, 1u << PGL_MSG_HELLO | 1u << PGL_MSG_FRAME);
+        int frames = 0, bad = 0;
+        struct timespec t0, t;
+        clock_gettime(CLOCK_MONOTONIC, &t0);
+        uint8_t buf[65536];
+        while (frames < 3 && !bad) {
+            clock_gettime(CLOCK_MONOTONIC, &t);
+            if (t.tv_sec - t0.tv_sec >= 20)
+                break;
+            struct pollfd p = {fd, POLLIN, 0};
+            if (poll(&p, 1, 200) <= 0)
+                continue;
+            ssize_t k = recv(fd, buf, sizeof buf, 0);
+            if (k <= 0)
+                break;
+            for (size_t off = 0; off < (size_t)k && !bad;) {
+                size_t used = 0;
+                int rc = pgl_msg_reader_feed(&r, buf + off, (size_t)k - off, &used);
+                off += used;
+                if (rc < 0) {
+                    fprintf(stderr, "stall: %s\n", r.error);
+                    bad = 1;
+                }
+                frames += rc == 1 && r.type == PGL_MSG_FRAME;
+            }
+        }
+        pgl_msg_reader_free(&r);
+        close(fd);
+        printf("stall: %d whole frames after reading nothing for 4 s\n", frames);
+        return !bad && frames >= 3 ? 0 : 1;
     } else {
         return 2;
     }

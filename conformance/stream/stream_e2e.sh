@@ -13,6 +13,12 @@
 #     hostile    hostile viewers (garbage_client) are each closed, while the job goes
 #                on and a real viewer still gets frames; hostile jobs (garbage_server)
 #                make pgl-view say so and exit 1, headless and in a window.
+#     slow       a viewer that stops reading for 4 s: the job keeps rendering, another
+#                viewer keeps getting frames meanwhile, the missed frames are counted
+#                (PGL_STATS=1's stream lines), and the stalled viewer then gets whole
+#                frames again.
+#     stats      PGL_STATS=1 prints the stream's share of each frame end and its counts,
+#                and a run summary that agrees with pglGetStreamStats (spin --stats).
 set -euo pipefail
 mode=$1 bin=$2 work=$3 ranks=${4:-2} codec=${5:-rle}
 spin=$bin/samples/spin/spin view=$bin/src/viewer/pgl-view tools=$bin/conformance/stream
@@ -167,6 +173,44 @@ hostile)
     [ "$rc" = 1 ] || fail "windowed viewer against a bad segment exited with $rc"
     echo "window: $(cat v.err)"
   fi
+  ;;
+slow)
+  export PGL_STATS=1
+  start_job "--size 320 240 --frames 3000 --sleep-ms 5 --stats"
+  "$tools/stream_garbage_client" "$port" stall > stall.out 2>&1 &
+  stall=$!
+  pids+=("$stall")
+  sleep 0.5
+  # While the first viewer reads nothing, a second one still gets frames, in far less
+  # than the stall.
+  t0=$SECONDS
+  timeout 20 "$view" --headless --frames 40 --stats "127.0.0.1:$port" > view.out 2> view.err ||
+    fail "the second viewer got no frames while the first stalled"
+  echo "second viewer: $(cat view.out) ($((SECONDS - t0)) s)"
+  wait "$stall" || fail "the stalled viewer: $(cat stall.out)"
+  cat stall.out
+  kill -0 "$job_pid" 2>/dev/null || fail "the job died"
+  dropped=$(grep -o 'dropped [0-9]*' job.err | tail -1 | cut -d' ' -f2)
+  [ "${dropped:-0}" -gt 0 ] || fail "no dropped frames counted while a viewer stalled"
+  echo "frames dropped for the stalled viewer: $dropped"
+  kill -9 "$job_pid" 2>/dev/null || true
+  ;;
+stats)
+  export PGL_STATS=1
+  start_job "--size 160 120 --frames 60 --sleep-ms 5 --stats"
+  "$view" --headless --frames 20 --stats "127.0.0.1:$port" > view.out 2> view.err ||
+    fail "viewer failed"
+  finish_job
+  grep -q '^pgl frame [0-9]* stream (ms): stream [0-9.]*  encode [0-9.]*  gather [0-9.]*  send [0-9.]*;  frames sent [0-9]*, dropped [0-9]*, [0-9]* bytes, this frame sent' job.err ||
+    fail "no per-frame stream line"
+  summary=$(grep '^pgl run stream:' job.err) || fail "no stream summary"
+  echo "$summary"
+  sent=$(sed -n 's/.*stream: sent \([0-9]*\) .*/\1/p' job.out)
+  bytes=$(sed -n 's/.*dropped [0-9]*, \([0-9]*\) bytes,.*/\1/p' job.out)
+  grep -q "frames sent $sent (key [0-9]*), dropped [0-9]*, $bytes bytes" <<<"$summary" ||
+    fail "the summary disagrees with pglGetStreamStats (sent $sent, $bytes bytes)"
+  [ "$sent" -ge 20 ] || fail "only $sent frames sent"
+  grep -q 'encode [0-9.]* ms' job.out || fail "spin --stats shows no stream times"
   ;;
 *)
   echo "unknown mode $mode" >&2

@@ -61,6 +61,16 @@ GLAPI void GLAPIENTRY pglRowOwnership(GLenum mode);
 GLAPI void GLAPIENTRY pglMessageSpans(GLint spans);
 GLAPI void GLAPIENTRY pglExchangeBytes(size_t bytes);
 
+/* How spans travel to the rank owning their row: PGL_DIRECT (every rank sends to every
+ * other, the default) or PGL_TWO_STEP (the paper's section 4.7: ranks stand in a grid of
+ * about sqrt p x sqrt p, and spans go through the rank in the source's row and the
+ * owner's column, so each rank exchanges messages with O(sqrt p) ranks instead of p;
+ * below 4 ranks it is direct). The image is the same either way. Takes effect at the
+ * next OSMesaMakeCurrent. Environment: PGL_ROUTING=direct|two-step. */
+#define PGL_DIRECT 0x9A05
+#define PGL_TWO_STEP 0x9A06
+GLAPI void GLAPIENTRY pglRouting(GLenum routing);
+
 /* Replicated streams: how many primitives (triangles, segments, points, quads) make one
  * share; shares go to the ranks in turn (default 256; PGL_BATCH). */
 GLAPI void GLAPIENTRY pglBatchSize(GLint primitives);
@@ -152,6 +162,10 @@ typedef struct PGLstreamstats {
     unsigned long events;            /* input events delivered so far */
     double encode_seconds;           /* this rank: coding its rows in the last frame */
     GLenum codec;
+    /* Where the last frame end's stream time went (0 when no frame was sent). */
+    double gather_seconds;           /* this rank: bringing the segments to rank 0 */
+    double send_seconds;             /* rank 0: socket work (accept, read, write) */
+    double frame_seconds;            /* this rank: the stream's whole part of it */
 } PGLstreamstats;
 GLAPI void GLAPIENTRY pglGetStreamStats(PGLstreamstats *stats);
 

@@ -6,6 +6,7 @@
  *
  *   mpirun -np 2 spin [--listen ADDR] [--size W H] [--frames N] [--still K]
  *                     [--sleep-ms MS] [--codec rle|zlib|lz4] [--ppm FILE] [--log] [--stats]
+ *                     [--scene spin|field]
  *   pgl-view 127.0.0.1:PORT              (the port spin prints, or the one given)
  *
  * An unchanged GL + OSMesa program, plus GL/pgl.h for the stream: every rank makes the
@@ -13,7 +14,10 @@
  * same frame end (pglPollEvent), so the ranks' scenes stay identical. --frames ends the
  * run after N frames (0: only Q ends it); --still K stops the turning after frame K;
  * --ppm writes rank 0's last frame; --log prints every event each rank receives, with
- * its frame; --stats prints the stream's figures at the end. */
+ * its frame; --stats prints the stream's figures at the end. --scene field draws, instead
+ * of the lit scene, one smooth-shaded quad over the whole window whose colours change
+ * every frame: nearly free to render, while every pixel of every frame changes, so the
+ * stream (coding, socket, viewer) is the limit; the benchmark measures both. */
 #define _POSIX_C_SOURCE 200809L /* nanosleep */
 #include <math.h>
 #include <stdio.h>
@@ -105,6 +109,31 @@ static void draw(const view *v, int w, int h)
     ring();
 }
 
+/* The stream's worst case that costs almost nothing to render: each corner's colour
+ * turns with the frame at its own rate, so every pixel changes every frame, and the three
+ * channels' gradients run different ways, so neighbouring pixels seldom repeat. */
+static void draw_field(long f, int w, int h)
+{
+    glViewport(0, 0, w, h);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_LIGHTING);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    const double t = 0.37 * (double)f;
+    static const double corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    glBegin(GL_QUADS);
+    for (int i = 0; i < 4; i++) {
+        double a = t * (1 + 0.3 * i) + 1.7 * i;
+        glColor3d(0.5 + 0.5 * sin(a), 0.5 + 0.5 * sin(1.3 * a + 2), 0.5 + 0.5 * sin(0.7 * a + 4));
+        glVertex2d(corner[i][0], corner[i][1]);
+    }
+    glEnd();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_DEPTH_TEST);
+}
+
 static void handle(view *v, const PGLevent *e, int *quit)
 {
     switch (e->type) {
@@ -167,6 +196,7 @@ int main(int argc, char **argv)
     int w = 640, h = 480, log = 0, stats = 0;
     long frames = 0, still = -1, sleep_ms = 0;
     const char *listen = NULL, *ppm = NULL, *codec = NULL;
+    int field = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--size") && i + 2 < argc) {
             w = atoi(argv[++i]);
@@ -183,6 +213,9 @@ int main(int argc, char **argv)
             codec = argv[++i];
         } else if (!strcmp(argv[i], "--ppm") && i + 1 < argc) {
             ppm = argv[++i];
+        } else if (!strcmp(argv[i], "--scene") && i + 1 < argc &&
+                   (!strcmp(argv[i + 1], "spin") || !strcmp(argv[i + 1], "field"))) {
+            field = !strcmp(argv[++i], "field");
         } else if (!strcmp(argv[i], "--log")) {
             log = 1;
         } else if (!strcmp(argv[i], "--stats")) {
@@ -217,7 +250,10 @@ int main(int argc, char **argv)
     int quit = 0;
     long f = 0;
     for (; !quit && (frames == 0 || f < frames); f++) {
-        draw(&v, w, h);
+        if (field)
+            draw_field(f, w, h);
+        else
+            draw(&v, w, h);
         glFinish(); /* the frame end: every rank, the stream goes out, events come in */
         PGLevent e;
         while (pglPollEvent(&e)) {
@@ -241,9 +277,11 @@ int main(int argc, char **argv)
         PGLstreamstats s;
         pglGetStreamStats(&s);
         printf("spin: %ld frames; stream: sent %lu (key %lu), dropped %lu, %llu bytes, "
-               "last frame %llu bytes, connections %lu, rejected %lu, events %lu\n",
+               "last frame %llu bytes, connections %lu, rejected %lu, events %lu; last frame "
+               "end: stream %.2f ms (encode %.2f ms, gather %.2f ms, send %.2f ms)\n",
                f, s.frames_sent, s.key_frames, s.frames_dropped, s.bytes_sent,
-               s.last_frame_bytes, s.connections, s.rejected, s.events);
+               s.last_frame_bytes, s.connections, s.rejected, s.events, 1e3 * s.frame_seconds,
+               1e3 * s.encode_seconds, 1e3 * s.gather_seconds, 1e3 * s.send_seconds);
     }
     printf("spin: rank %d ended at frame %ld%s\n", pglRank(), f, quit ? " (quit from the viewer)" : "");
     OSMesaDestroyContext(ctx);

@@ -1,20 +1,32 @@
 /* Frame statistics printed with PGL_STATS (the paper's table 1 per frame and for the
  * run): times are the largest over the ranks (the frame takes as long as its slowest
  * rank), counts the sum. Printing is rank 0's; the reductions are collective, and every
- * rank takes part since the setting is the same everywhere. */
+ * rank takes part since the setting is the same everywhere. While the image stream is
+ * open the line also has its share of the frame end (coding, gathering the segments,
+ * socket work) and rank 0's counts of frames sent and dropped and bytes written. */
 #include <stdio.h>
 #include <stdlib.h>
+
+#include <GL/pgl.h>
 
 #include "comm/comm.h"
 #include "frame/config.h"
 #include "frame/frame_data.h"
 
-enum { T_RECORD, T_RENDER, T_WAIT, T_FRAGMENT, T_ASSEMBLY, T_TOTAL, NTIMES };
+enum { T_RECORD, T_RENDER, T_WAIT, T_FRAGMENT, T_ASSEMBLY, T_TOTAL,
+       T_STREAM, T_ENCODE, T_GATHER, T_SEND, NTIMES };
 enum { C_SPANS, C_LOCAL, C_MESSAGES, C_BYTES, C_PRIMS, NCOUNTS };
 
 static double run_times[NTIMES], run_counts[NCOUNTS];
-static unsigned long run_frames;
+static unsigned long run_frames, run_stream_frames;
 static int summary_registered;
+
+/* Rank 0's stream counts, when the stream is open; 0 otherwise. */
+static int stream_open(PGLstreamstats *s)
+{
+    pglGetStreamStats(s);
+    return pglStreamPort() > 0;
+}
 
 static void print_summary(void)
 {
@@ -30,6 +42,20 @@ static void print_summary(void)
             1e3 * run_times[T_FRAGMENT] / n, 1e3 * run_times[T_ASSEMBLY] / n,
             1e3 * run_times[T_TOTAL] / n, run_counts[C_PRIMS] / n, run_counts[C_SPANS] / n,
             run_counts[C_LOCAL] / n, run_counts[C_MESSAGES] / n, run_counts[C_BYTES] / n);
+    PGLstreamstats s;
+    pglGetStreamStats(&s);
+    if (run_stream_frames == 0)
+        return;
+    double m = (double)run_stream_frames;
+    fprintf(stderr,
+            "pgl run stream: %lu frame ends streaming, per frame end (ms, slowest rank): "
+            "stream %.2f  encode %.2f  gather %.2f  send %.2f;  frames sent %lu (key %lu), "
+            "dropped %lu, %llu bytes (%.0f per frame sent), connections %lu, rejected %lu\n",
+            run_stream_frames, 1e3 * run_times[T_STREAM] / m, 1e3 * run_times[T_ENCODE] / m,
+            1e3 * run_times[T_GATHER] / m, 1e3 * run_times[T_SEND] / m, s.frames_sent,
+            s.key_frames, s.frames_dropped, s.bytes_sent,
+            s.frames_sent ? (double)s.bytes_sent / (double)s.frames_sent : 0.0,
+            s.connections, s.rejected);
 }
 
 void pgl_stats_frame_end(pgl_frame_data *fd)
@@ -37,8 +63,11 @@ void pgl_stats_frame_end(pgl_frame_data *fd)
     if (!pgl_config_get()->stats)
         return;
     const PGLframestats *s = &fd->stats;
+    PGLstreamstats ss;
+    const int streaming = stream_open(&ss);
     double t[NTIMES] = {s->record, s->render, s->exchange_wait, s->fragment, s->assembly,
-                        s->total};
+                        s->total, ss.frame_seconds, ss.encode_seconds, ss.gather_seconds,
+                        ss.send_seconds};
     double c[NCOUNTS] = {(double)s->spans_sent, (double)s->spans_local,
                          (double)s->messages_sent, (double)s->bytes_sent,
                          (double)s->primitives};
@@ -49,6 +78,7 @@ void pgl_stats_frame_end(pgl_frame_data *fd)
     for (int i = 0; i < NCOUNTS; i++)
         run_counts[i] += c[i];
     run_frames++;
+    run_stream_frames += streaming != 0;
     if (pgl_comm_rank() != 0)
         return;
     if (!summary_registered) {
@@ -62,4 +92,12 @@ void pgl_stats_frame_end(pgl_frame_data *fd)
             s->frame, 1e3 * t[T_RECORD], 1e3 * t[T_RENDER], 1e3 * t[T_WAIT],
             1e3 * t[T_FRAGMENT], 1e3 * t[T_ASSEMBLY], 1e3 * t[T_TOTAL], c[C_PRIMS],
             c[C_SPANS], c[C_LOCAL], c[C_MESSAGES], c[C_BYTES], s->message_spans);
+    if (streaming)
+        fprintf(stderr,
+                "pgl frame %lu stream (ms): stream %.2f  encode %.2f  gather %.2f  send %.2f;  "
+                "frames sent %lu, dropped %lu, %llu bytes, this frame %s, %lu viewers\n",
+                s->frame, 1e3 * t[T_STREAM], 1e3 * t[T_ENCODE], 1e3 * t[T_GATHER],
+                1e3 * t[T_SEND], ss.frames_sent, ss.frames_dropped, ss.bytes_sent,
+                ss.frame_seconds > 0 && ss.encode_seconds > 0 ? "sent" : "not sent",
+                ss.viewers);
 }

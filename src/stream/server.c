@@ -91,6 +91,8 @@ static struct {
     size_t msg_cap;
     int32_t *sizes;
     int sizes_cap;
+    int32_t *all;                /* every rank: every rank's segment size, this frame */
+    int all_cap;
 } S = {.listen_fd = -1, .codec = PGL_CODEC_ID_RLE};
 
 static int codec_from_name(const char *s)
@@ -467,7 +469,8 @@ static long make_frame(const pgl_band *band, unsigned long frame, int key, int c
     } else {
         S.prev_valid = 0;
     }
-    S.stats.encode_seconds = pgl_comm_time() - t0;
+    const double t1 = pgl_comm_time();
+    S.stats.encode_seconds = t1 - t0;
 
     if (rank == 0 && S.sizes_cap < p) {
         int32_t *s = realloc(S.sizes, (size_t)p * 2 * sizeof *s);
@@ -478,8 +481,15 @@ static long make_frame(const pgl_band *band, unsigned long frame, int key, int c
     }
     /* Every rank learns every size (small), so all agree on whether the frame fits. */
     int32_t mine = n < 0 || n > INT32_MAX ? -1 : (int32_t)n;
-    int32_t *all = malloc((size_t)p * sizeof *all);
-    int32_t fail = all == NULL;
+    if (S.all_cap < p) {
+        int32_t *a = realloc(S.all, (size_t)p * sizeof *a);
+        if (a) {
+            S.all = a;
+            S.all_cap = p;
+        }
+    }
+    int32_t *all = S.all;
+    int32_t fail = S.all_cap < p;
     if (pgl_comm_any(fail))
         goto fail;
     pgl_comm_allgather(&mine, sizeof mine, all);
@@ -520,10 +530,10 @@ static long make_frame(const pgl_band *band, unsigned long frame, int key, int c
         for (int r = 0; r < p; r++)
             pgl_put_u32(f + PGL_PROTO_FRAME_HEADER + (size_t)r * 4, (uint32_t)all[r]);
     }
-    free(all);
+    S.stats.gather_seconds = pgl_comm_time() - t1;
     return rank == 0 ? (long)(head + total) : 0;
 fail:
-    free(all);
+    S.stats.gather_seconds = pgl_comm_time() - t1;
     S.prev_valid = 0;
     return -1;
 }
@@ -539,14 +549,22 @@ static void deliver(size_t len, int key, double now)
             missed = 1;
             continue;
         }
-        if (queue_out(v, S.msg, len) != 0) {
+        /* Straight from the frame message: only what the socket does not take now is
+         * copied, to be written at the next frame ends. */
+        ssize_t k = send(v->fd, S.msg, len, MSG_NOSIGNAL | MSG_DONTWAIT);
+        if (k < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
+            close_viewer(i, "gone");
+            continue;
+        }
+        size_t taken = k > 0 ? (size_t)k : 0;
+        if (taken > 0)
+            v->last_progress = now;
+        if (taken < len && queue_out(v, S.msg + taken, len - taken) != 0) {
             reject_viewer(i, "out of memory");
             continue;
         }
         v->need_key = 0;
         S.stats.bytes_sent += len;
-        if (flush_viewer(v, now) != 0)
-            close_viewer(i, "gone");
     }
     S.stats.frames_sent++;
     S.stats.key_frames += key != 0;
@@ -559,6 +577,8 @@ void pgl_stream_frame_end(const pgl_band *band, unsigned long frame)
     if (!S.decided)
         decide();
     const int root = pgl_comm_rank() == 0;
+    S.stats.encode_seconds = S.stats.gather_seconds = 0;
+    S.stats.send_seconds = S.stats.frame_seconds = 0;
     if (!S.active) {
         if (root && S.listen_fd >= 0)
             close_all();
@@ -574,6 +594,7 @@ void pgl_stream_frame_end(const pgl_band *band, unsigned long frame)
         }
         c.listening = S.listen_fd >= 0;
         service(now);
+        S.stats.send_seconds = pgl_comm_time() - now;
         int connected = 0, ready = 0, want_key = !prev_matches(band);
         for (int i = 0; i < S.nviewers; i++) {
             const viewer *v = &S.viewers[i];
@@ -627,8 +648,11 @@ void pgl_stream_frame_end(const pgl_band *band, unsigned long frame)
     }
     if (c.action != ACTION_NONE) {
         long len = make_frame(band, frame, c.action == ACTION_KEY, c.codec);
-        if (root && len > 0)
-            deliver((size_t)len, c.action == ACTION_KEY, pgl_comm_time());
+        if (root && len > 0) {
+            const double td = pgl_comm_time();
+            deliver((size_t)len, c.action == ACTION_KEY, td);
+            S.stats.send_seconds += pgl_comm_time() - td;
+        }
     }
     if (root) {
         S.stats.viewers = (unsigned long)S.nviewers;
@@ -642,6 +666,7 @@ void pgl_stream_frame_end(const pgl_band *band, unsigned long frame)
         S.stats.connections = (unsigned long)c.connections;
         S.stats.rejected = (unsigned long)c.rejected;
     }
+    S.stats.frame_seconds = pgl_comm_time() - now;
 }
 
 PGL_API int pglListen(const char *address)
