@@ -47,6 +47,15 @@ if(PGL_BUILD_TESTS)
             --frames 3 --out viewer_smoke.png --report)
   set_tests_properties(sample.viewer PROPERTIES LABELS "sample;parallel")
 
+  # A malformed file given to the program itself, on 2 ranks: every rank refuses it
+  # before any collective call, names the file and the line, and the job exits 1.
+  set(bad_obj ${CMAKE_CURRENT_BINARY_DIR}/malformed.obj)
+  file(WRITE ${bad_obj} "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 7\n")
+  add_test(NAME sample.viewer_badobj
+    COMMAND bash -c "out=$(timeout 60 \"$0\" --oversubscribe --allow-run-as-root -np 2 \"$1\" --obj \"$2\" 2>&1); rc=$?; echo \"$out\"; [ $rc = 1 ] && grep -q 'malformed.obj:4: face: vertex index 7 out of range' <<< \"$out\""
+            ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:viewer> ${bad_obj})
+  set_tests_properties(sample.viewer_badobj PROPERTIES LABELS "sample;parallel" TIMEOUT 90)
+
   add_test(NAME sample.viewer_stream
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_stream.sh $<TARGET_FILE:viewer>
             $<TARGET_FILE:pgl-view> ${VIEWER_WING_SMALL_OBJ}
