@@ -4,9 +4,8 @@
  * the others are in flight) and a header-only buffer for watermarks; per source a ring of
  * Q spans. L and Q come from the memory cap and the rank count, so the total stays under
  * the cap for any p (at least one span each). Everything is allocated once, at creation.
- *
- * Keys are 64-bit: segment in the high half, order in the low half; KEY_DONE, the
- * largest, is the watermark of a source that has finished. */
+ * With two-step routing (relay.c) the owner's side, the merge of drain(), is the same;
+ * the entry points hand the sending and forwarding over to relay.c. */
 #include "exchange/exchange.h"
 
 #include <stdio.h>
@@ -14,65 +13,7 @@
 #include <string.h>
 
 #include "comm/comm.h"
-
-#define KEY_DONE UINT64_MAX
-/* After this many steps of progress without a message to an owner, a source sends it
- * what it has (or a bare watermark), so the owner's merge is never held up for long by
- * a source that is busy elsewhere. */
-#define TELL_EVERY 8
-
-static uint64_t make_key(uint32_t segment, uint32_t order)
-{
-    return ((uint64_t)segment << 32) | order;
-}
-
-static uint64_t span_key(const pgl_span *s)
-{
-    return make_key(s->segment, s->order);
-}
-
-typedef struct outbox {
-    unsigned char **buf;        /* nbuf buffers of header + L spans, used in turn */
-    uint32_t fill;              /* spans in buf[cur] */
-    int cur;
-    pgl_comm_request *req;      /* one per buffer */
-    int64_t credits;            /* spans this owner can still take from us */
-    pgl_exchange_header wm_msg; /* bare watermark or DONE */
-    pgl_comm_request wm_req;
-    uint64_t told;              /* the last watermark this owner has from us */
-    int since_told;
-} outbox;
-
-typedef struct inbox {
-    pgl_span *ring;             /* Q spans */
-    uint32_t head, count;
-    uint64_t watermark;         /* this source's next key is at least this */
-    uint32_t uncredited;        /* applied spans not yet credited back */
-    uint32_t credit_msg;
-    pgl_comm_request credit_req;
-} inbox;
-
-struct pgl_exchange {
-    pgl_exchange_config cfg;
-    int p, rank;
-    uint32_t L, Q;
-    int nbuf;                   /* send buffers per destination */
-    int32_t rows_per_strip;
-    outbox *out;
-    inbox *in;
-    unsigned char *scratch;     /* one received message */
-    size_t scratch_bytes;
-    uint32_t known_segments, applied_segment;
-    pgl_exchange_apply_fn apply;
-    pgl_exchange_event_fn event;
-    void *user;
-    pgl_exchange_stats stats;
-};
-
-static size_t message_bytes(uint32_t spans)
-{
-    return sizeof(pgl_exchange_header) + (size_t)spans * sizeof(pgl_span);
-}
+#include "exchange/exchange_impl.h"
 
 pgl_exchange *pgl_exchange_create(const pgl_exchange_config *cfg)
 {
@@ -82,6 +23,15 @@ pgl_exchange *pgl_exchange_create(const pgl_exchange_config *cfg)
     x->cfg = *cfg;
     x->p = cfg->size > 0 ? cfg->size : 1;
     x->rank = cfg->rank;
+    x->rows_per_strip = (cfg->height + x->p - 1) / x->p;
+    if (x->rows_per_strip < 1)
+        x->rows_per_strip = 1;
+    /* Two-step routing pays off only when a rank has more than a few partners. */
+    if (cfg->routing == PGL_ROUTE_TWO_STEP && x->p > 3) {
+        if (pgl_relay_create(x) != 0)
+            goto fail;
+        return x;
+    }
     size_t total = cfg->memory_bytes / sizeof(pgl_span);
     size_t q = total / (2 * (size_t)x->p);
     size_t l = total / (4 * (size_t)x->p);
@@ -98,9 +48,6 @@ pgl_exchange *pgl_exchange_create(const pgl_exchange_config *cfg)
      * half the cap. */
     size_t nb = (size_t)x->Q / x->L;
     x->nbuf = nb < 2 ? 2 : (nb > 64 ? 64 : (int)nb);
-    x->rows_per_strip = (cfg->height + x->p - 1) / x->p;
-    if (x->rows_per_strip < 1)
-        x->rows_per_strip = 1;
 
     x->out = calloc((size_t)x->p, sizeof *x->out);
     x->in = calloc((size_t)x->p, sizeof *x->in);
@@ -108,10 +55,12 @@ pgl_exchange *pgl_exchange_create(const pgl_exchange_config *cfg)
     x->scratch = malloc(x->scratch_bytes);
     if (!x->out || !x->in || !x->scratch)
         goto fail;
+    x->buffer_bytes = x->scratch_bytes;
     for (int r = 0; r < x->p; r++) {
         x->in[r].ring = malloc((size_t)x->Q * sizeof(pgl_span));
         if (!x->in[r].ring)
             goto fail;
+        x->buffer_bytes += (size_t)x->Q * sizeof(pgl_span);
         if (r == x->rank)
             continue;
         x->out[r].buf = calloc((size_t)x->nbuf, sizeof *x->out[r].buf);
@@ -122,6 +71,7 @@ pgl_exchange *pgl_exchange_create(const pgl_exchange_config *cfg)
             x->out[r].buf[b] = malloc(message_bytes(x->L));
             if (!x->out[r].buf[b])
                 goto fail;
+            x->buffer_bytes += message_bytes(x->L);
         }
     }
     return x;
@@ -134,6 +84,7 @@ void pgl_exchange_destroy(pgl_exchange *x)
 {
     if (!x)
         return;
+    pgl_relay_destroy(x);
     for (int r = 0; x->out && r < x->p; r++) {
         for (int b = 0; x->out[r].buf && b < x->nbuf; b++)
             free(x->out[r].buf[b]);
@@ -183,6 +134,16 @@ int pgl_exchange_message_spans(const pgl_exchange *x)
     return (int)x->L;
 }
 
+size_t pgl_exchange_buffer_bytes(const pgl_exchange *x)
+{
+    return x->buffer_bytes;
+}
+
+int pgl_exchange_two_step(const pgl_exchange *x)
+{
+    return x->relay != NULL;
+}
+
 const pgl_exchange_stats *pgl_exchange_frame_stats(const pgl_exchange *x)
 {
     return &x->stats;
@@ -207,6 +168,29 @@ int pgl_exchange_check_message(const void *msg, size_t bytes, int max_spans)
     return 0;
 }
 
+size_t pgl_exchange_relay_bytes(uint32_t spans, uint32_t sources)
+{
+    return sizeof(pgl_exchange_header) + (size_t)sources * sizeof(pgl_exchange_relay_mark) +
+           (size_t)spans * (sizeof(pgl_span) + sizeof(uint32_t));
+}
+
+int pgl_exchange_check_relay(const void *msg, size_t bytes, int max_spans, int max_sources)
+{
+    pgl_exchange_header h;
+    if (bytes < sizeof h)
+        return -1;
+    memcpy(&h, msg, sizeof h);
+    if (h.magic != PGL_EXCHANGE_MAGIC || h.version != PGL_EXCHANGE_VERSION ||
+        h.kind != PGL_MSG_RELAY || h.wm_segment != 0 || h.wm_order != 0)
+        return -1;
+    if (max_spans < 0 || max_sources < 0 || h.count > (uint32_t)max_spans ||
+        h.reserved > (uint32_t)max_sources)
+        return -1;
+    if (bytes != pgl_exchange_relay_bytes(h.count, h.reserved))
+        return -1;
+    return 0;
+}
+
 void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
                               pgl_exchange_event_fn event, void *user)
 {
@@ -220,6 +204,8 @@ void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
         x->in[r].head = x->in[r].count = 0;
         x->in[r].watermark = 0;
         x->in[r].uncredited = 0;
+        if (x->relay)
+            continue;
         outbox *o = &x->out[r];
         o->fill = 0;
         o->cur = 0;
@@ -227,6 +213,8 @@ void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
         o->told = 0;
         o->since_told = 0;
     }
+    if (x->relay)
+        pgl_relay_begin_frame(x);
 }
 
 static uint64_t frontier(const pgl_exchange *x)
@@ -252,7 +240,7 @@ static void return_credits(pgl_exchange *x, int source, int force)
 }
 
 /* Applies, in key order, everything no source can precede any more. */
-static void drain(pgl_exchange *x)
+void pgl_xchg_drain(pgl_exchange *x)
 {
     double t0 = pgl_comm_time();
     int applied = 0;
@@ -380,13 +368,13 @@ static void poll(pgl_exchange *x)
         receive_credit(x, source, bytes);
     while (pgl_comm_probe(PGL_TAG_SPANS, &source, &bytes))
         receive_spans(x, source, bytes);
-    drain(x);
+    pgl_xchg_drain(x);
     for (int s = 0; s < x->p; s++)
         if (s != x->rank)
             return_credits(x, s, 0);
 }
 
-static void fill_header(pgl_exchange_header *h, int kind, uint32_t count, uint64_t wm)
+void pgl_xchg_fill_header(pgl_exchange_header *h, int kind, uint32_t count, uint64_t wm)
 {
     h->magic = PGL_EXCHANGE_MAGIC;
     h->version = PGL_EXCHANGE_VERSION;
@@ -395,11 +383,6 @@ static void fill_header(pgl_exchange_header *h, int kind, uint32_t count, uint64
     h->wm_segment = (uint32_t)(wm >> 32);
     h->wm_order = (uint32_t)wm;
     h->reserved = 0;
-}
-
-static uint64_t own_watermark(const pgl_exchange *x)
-{
-    return x->in[x->rank].watermark;
 }
 
 /* A header-only message carrying our watermark, when the owner's copy is stale and the
@@ -418,7 +401,7 @@ static void tell(pgl_exchange *x, int dest)
     }
     if (o->told >= wm || wm == KEY_DONE || !pgl_comm_test(&o->wm_req))
         return;
-    fill_header(&o->wm_msg, PGL_MSG_SPANS, 0, wm);
+    pgl_xchg_fill_header(&o->wm_msg, PGL_MSG_SPANS, 0, wm);
     if (pgl_comm_isend(&o->wm_msg, sizeof o->wm_msg, dest, PGL_TAG_SPANS, &o->wm_req) == 0) {
         o->told = wm;
         o->since_told = 0;
@@ -428,12 +411,12 @@ static void tell(pgl_exchange *x, int dest)
 }
 
 /* Time spent waiting, without the applying done meanwhile (counted as apply time). */
-static double wait_start(const pgl_exchange *x)
+double pgl_xchg_wait_start(const pgl_exchange *x)
 {
     return pgl_comm_time() - x->stats.apply_seconds;
 }
 
-static void wait_stop(pgl_exchange *x, double start)
+void pgl_xchg_wait_stop(pgl_exchange *x, double start)
 {
     x->stats.wait_seconds += pgl_comm_time() - x->stats.apply_seconds - start;
 }
@@ -449,7 +432,7 @@ static void send_outbox(pgl_exchange *x, int dest)
     outbox *o = &x->out[dest];
     uint32_t n = o->fill;
     uint64_t wm = own_watermark(x);
-    fill_header((pgl_exchange_header *)(void *)o->buf[o->cur], PGL_MSG_SPANS, n, wm);
+    pgl_xchg_fill_header((pgl_exchange_header *)(void *)o->buf[o->cur], PGL_MSG_SPANS, n, wm);
     size_t bytes = message_bytes(n);
     pgl_comm_isend(o->buf[o->cur], bytes, dest, PGL_TAG_SPANS, &o->req[o->cur]);
     o->credits -= n;
@@ -493,7 +476,7 @@ static void flush(pgl_exchange *x, int dest)
     outbox *o = &x->out[dest];
     if (o->fill == 0)
         return;
-    double t0 = wait_start(x);
+    double t0 = pgl_xchg_wait_start(x);
     int waited = 0;
     while (o->fill > 0 && o->credits < (int64_t)o->fill) {
         wait_step(x); /* may send this very outbox through try_flush */
@@ -506,7 +489,7 @@ static void flush(pgl_exchange *x, int dest)
         waited = 1;
     }
     if (waited)
-        wait_stop(x, t0);
+        pgl_xchg_wait_stop(x, t0);
 }
 
 void pgl_exchange_send(void *user, const pgl_span *span)
@@ -514,15 +497,19 @@ void pgl_exchange_send(void *user, const pgl_span *span)
     pgl_exchange *x = user;
     if (span->y < 0 || span->y >= x->cfg.height)
         return;
+    if (x->relay) {
+        pgl_relay_send(x, span);
+        return;
+    }
     int dest = pgl_exchange_owner(x, span->y);
     if (dest == x->rank) {
         inbox *in = &x->in[dest];
         if (in->count == x->Q) {
-            double t0 = wait_start(x);
+            double t0 = pgl_xchg_wait_start(x);
             poll(x);
             while (in->count == x->Q)
                 wait_step(x);
-            wait_stop(x, t0);
+            pgl_xchg_wait_stop(x, t0);
         }
         uint32_t tail = in->head + in->count;
         if (tail >= x->Q)
@@ -544,6 +531,10 @@ void pgl_exchange_progress(pgl_exchange *x, uint32_t segment, uint32_t order)
     uint64_t wm = make_key(segment, order);
     if (wm > x->in[x->rank].watermark)
         x->in[x->rank].watermark = wm;
+    if (x->relay) {
+        pgl_relay_progress(x);
+        return;
+    }
     for (int d = 0; d < x->p; d++) {
         if (d == x->rank)
             continue;
@@ -564,7 +555,7 @@ void pgl_exchange_segment(pgl_exchange *x, uint32_t segment)
         x->known_segments = segment;
 }
 
-static int finished_as_owner(const pgl_exchange *x)
+int pgl_xchg_finished_as_owner(const pgl_exchange *x)
 {
     if (x->applied_segment < x->known_segments)
         return 0;
@@ -593,10 +584,14 @@ static int finished_as_source(pgl_exchange *x)
 
 void pgl_exchange_end_frame(pgl_exchange *x)
 {
+    if (x->relay) {
+        pgl_relay_end_frame(x);
+        return;
+    }
     for (int d = 0; d < x->p; d++)
         if (d != x->rank)
             flush(x, d); /* counts its own waiting */
-    double t0 = wait_start(x);
+    double t0 = pgl_xchg_wait_start(x);
     x->in[x->rank].watermark = KEY_DONE;
     for (int d = 0; d < x->p; d++) {
         if (d == x->rank)
@@ -604,13 +599,13 @@ void pgl_exchange_end_frame(pgl_exchange *x)
         outbox *o = &x->out[d];
         while (!pgl_comm_test(&o->wm_req))
             poll(x);
-        fill_header(&o->wm_msg, PGL_MSG_DONE, 0, KEY_DONE);
+        pgl_xchg_fill_header(&o->wm_msg, PGL_MSG_DONE, 0, KEY_DONE);
         pgl_comm_isend(&o->wm_msg, sizeof o->wm_msg, d, PGL_TAG_SPANS, &o->wm_req);
         o->told = KEY_DONE;
         x->stats.messages_sent++;
         x->stats.bytes_sent += sizeof o->wm_msg;
     }
-    while (!finished_as_owner(x))
+    while (!pgl_xchg_finished_as_owner(x))
         poll(x);
     /* Every span applied: hand back the last credits, and wait for ours. */
     while (!finished_as_source(x)) {
@@ -619,5 +614,5 @@ void pgl_exchange_end_frame(pgl_exchange *x)
                 return_credits(x, s, 1);
         poll(x);
     }
-    wait_stop(x, t0);
+    pgl_xchg_wait_stop(x, t0);
 }

@@ -24,7 +24,14 @@
  * Termination needs no global span count: a source ends with a DONE message to every
  * owner (after its last spans, in the same FIFO channel); an owner is finished when
  * every source is done and its queues are empty; a rank leaves the frame when, in
- * addition, every span it sent has been credited back, so no message is left in flight. */
+ * addition, every span it sent has been credited back, so no message is left in flight.
+ *
+ * Routing. Direct: every source sends to every owner, p - 1 partners. Two-step (paper
+ * 4.7, exchange/route.h): a source sends to the ranks of its grid row, which forward the
+ * spans down their columns; O(sqrt p) partners and fewer, fuller messages. The forwarding
+ * rank (relay.c) keeps per-source order and carries each source's watermark on, so the
+ * owner's merge, and so the image, is the same; credits are per hop, and a relay holds
+ * what it forwards in its own bounded queues, counted in the cap. */
 #ifndef PGL_EXCHANGE_H
 #define PGL_EXCHANGE_H
 
@@ -35,6 +42,8 @@
 
 /* Rows to ranks. */
 enum pgl_row_ownership { PGL_ROWS_INTERLEAVED, PGL_ROWS_STRIPS };
+/* How spans travel to their owner (two-step falls back to direct at p <= 3). */
+enum pgl_routing { PGL_ROUTE_DIRECT, PGL_ROUTE_TWO_STEP };
 
 typedef struct pgl_exchange_config {
     int rank, size;
@@ -42,6 +51,7 @@ typedef struct pgl_exchange_config {
     int ownership;              /* enum pgl_row_ownership */
     int message_spans;          /* requested message length, in spans */
     size_t memory_bytes;        /* the cap on all exchange buffers */
+    int routing;                /* enum pgl_routing */
 } pgl_exchange_config;
 
 /* Counters of one frame, for statistics. */
@@ -76,6 +86,11 @@ int pgl_exchange_owner(const pgl_exchange *x, int32_t y);
 void pgl_exchange_rows(const pgl_exchange *x, int32_t *y0, int32_t *ystep, int32_t *rows);
 /* The message length in use after the memory cap is applied. */
 int pgl_exchange_message_spans(const pgl_exchange *x);
+/* The bytes allocated for spans and messages (queues, forwarding queues, send buffers,
+ * the receive buffer): what the cap bounds. */
+size_t pgl_exchange_buffer_bytes(const pgl_exchange *x);
+/* Whether two-step routing is in use (asked for, and p > 3). */
+int pgl_exchange_two_step(const pgl_exchange *x);
 
 void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
                               pgl_exchange_event_fn event, void *user);
@@ -96,10 +111,14 @@ void pgl_exchange_end_frame(pgl_exchange *x);
 
 const pgl_exchange_stats *pgl_exchange_frame_stats(const pgl_exchange *x);
 
-/* Messages as they travel: a header, then count spans. Exposed for the tests. */
+/* Messages as they travel: a header, then count spans. Exposed for the tests.
+ * A forwarded message (PGL_MSG_RELAY, two-step routing) carries spans of several
+ * sources: the header (reserved = the number of sources n), then n watermark entries
+ * (pgl_exchange_relay_mark), then count spans, then count uint32 source ranks, one per
+ * span. wm_segment and wm_order are 0. */
 #define PGL_EXCHANGE_MAGIC 0x53474C50u /* "PLGS" little-endian */
 #define PGL_EXCHANGE_VERSION 1u
-enum { PGL_MSG_SPANS = 1, PGL_MSG_DONE = 2 };
+enum { PGL_MSG_SPANS = 1, PGL_MSG_DONE = 2, PGL_MSG_RELAY = 3 };
 typedef struct pgl_exchange_header {
     uint32_t magic;
     uint16_t version, kind;
@@ -111,5 +130,18 @@ typedef struct pgl_exchange_header {
 /* Checks a received message: 0 when well formed (magic, version, kind, and a count that
  * matches its size and fits max_spans), -1 otherwise. */
 int pgl_exchange_check_message(const void *msg, size_t bytes, int max_spans);
+
+/* One source's watermark in a forwarded message: its next key to this owner is at least
+ * (segment, order); UINT32_MAX twice when it has finished. */
+typedef struct pgl_exchange_relay_mark {
+    uint32_t source, segment, order;
+} pgl_exchange_relay_mark;
+
+/* The same for a forwarded message: kind PGL_MSG_RELAY, at most max_sources sources and
+ * max_spans spans, and a size that matches both. The sources' ranks are checked by the
+ * receiver, which knows which it expects. */
+int pgl_exchange_check_relay(const void *msg, size_t bytes, int max_spans, int max_sources);
+/* The size of a forwarded message. */
+size_t pgl_exchange_relay_bytes(uint32_t spans, uint32_t sources);
 
 #endif

@@ -1,7 +1,8 @@
 /* Settings of the parallel frame (see config.h) and their GL/pgl.h setters.
  *
  * Environment: PGL_STREAMS=replicated|partitioned, PGL_ROWS=interleaved|strips,
- * PGL_MESSAGE_SPANS=n, PGL_EXCHANGE_BYTES=n, PGL_BATCH=n, PGL_STATS=1. A malformed value
+ * PGL_MESSAGE_SPANS=n, PGL_EXCHANGE_BYTES=n, PGL_ROUTING=direct|two-step, PGL_BATCH=n,
+ * PGL_STATS=1. A malformed value
  * is reported on stderr and ignored. */
 #include "frame/config.h"
 
@@ -57,6 +58,8 @@ pgl_config *pgl_config_get(void)
                              "strips", PGL_STRIPS);
     config.message_spans = (int)env_long("PGL_MESSAGE_SPANS", 512, 1, 1 << 24);
     config.exchange_bytes = (size_t)env_long("PGL_EXCHANGE_BYTES", 8l << 20, 4096, 1l << 40);
+    config.routing = env_choice("PGL_ROUTING", PGL_DIRECT, "direct", PGL_DIRECT, "two-step",
+                                PGL_TWO_STEP);
     config.batch_units = (int)env_long("PGL_BATCH", 256, 1, 1 << 24);
     config.stats = (int)env_long("PGL_STATS", 0, 0, 1);
     return &config;
@@ -84,6 +87,12 @@ PGL_API void pglExchangeBytes(size_t bytes)
 {
     if (bytes >= 4096)
         pgl_config_get()->exchange_bytes = bytes;
+}
+
+PGL_API void pglRouting(GLenum routing)
+{
+    if (routing == PGL_DIRECT || routing == PGL_TWO_STEP)
+        pgl_config_get()->routing = routing;
 }
 
 PGL_API void pglBatchSize(GLint units)

@@ -58,7 +58,7 @@ static int setup_rows(pgl_context *ctx, pgl_frame_data *fd, int height, int32_t 
     }
     if (!fd->exchange || fd->exchange_height != height || fd->exchange_rows != cfg->rows ||
         fd->exchange_message_spans != cfg->message_spans ||
-        fd->exchange_bytes != cfg->exchange_bytes) {
+        fd->exchange_bytes != cfg->exchange_bytes || fd->exchange_routing != cfg->routing) {
         pgl_exchange_destroy(fd->exchange);
         pgl_exchange_config xc = {
             .rank = pgl_comm_rank(),
@@ -67,6 +67,7 @@ static int setup_rows(pgl_context *ctx, pgl_frame_data *fd, int height, int32_t 
             .ownership = cfg->rows == PGL_STRIPS ? PGL_ROWS_STRIPS : PGL_ROWS_INTERLEAVED,
             .message_spans = cfg->message_spans,
             .memory_bytes = cfg->exchange_bytes,
+            .routing = cfg->routing == PGL_TWO_STEP ? PGL_ROUTE_TWO_STEP : PGL_ROUTE_DIRECT,
         };
         fd->exchange = pgl_exchange_create(&xc);
         if (!fd->exchange)
@@ -75,6 +76,7 @@ static int setup_rows(pgl_context *ctx, pgl_frame_data *fd, int height, int32_t 
         fd->exchange_rows = cfg->rows;
         fd->exchange_message_spans = cfg->message_spans;
         fd->exchange_bytes = cfg->exchange_bytes;
+        fd->exchange_routing = cfg->routing;
     }
     (void)ctx;
     pgl_exchange_rows(fd->exchange, y0, ystep, rows);

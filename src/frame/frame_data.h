@@ -16,6 +16,7 @@ typedef struct pgl_frame_data {
     GLenum exchange_rows;
     int exchange_message_spans;
     size_t exchange_bytes;
+    GLenum exchange_routing;
 
     pgl_segment_table segments;
 

@@ -1,0 +1,102 @@
+/* The exchange's internals, shared by the direct protocol (exchange.c) and two-step
+ * routing (relay.c). Private to src/exchange/.
+ *
+ * Keys are 64-bit: segment in the high half, order in the low half; KEY_DONE, the
+ * largest, is the watermark of a source that has finished. */
+#ifndef PGL_EXCHANGE_IMPL_H
+#define PGL_EXCHANGE_IMPL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "comm/comm.h"
+#include "exchange/exchange.h"
+
+#define KEY_DONE UINT64_MAX
+/* After this many steps of progress without a message to an owner, a source sends it
+ * what it has (or a bare watermark), so the owner's merge is never held up for long by
+ * a source that is busy elsewhere. */
+#define TELL_EVERY 8
+
+static inline uint64_t make_key(uint32_t segment, uint32_t order)
+{
+    return ((uint64_t)segment << 32) | order;
+}
+
+static inline uint64_t span_key(const pgl_span *s)
+{
+    return make_key(s->segment, s->order);
+}
+
+/* Direct routing: what this rank sends to one owner. */
+typedef struct outbox {
+    unsigned char **buf;        /* nbuf buffers of header + L spans, used in turn */
+    uint32_t fill;              /* spans in buf[cur] */
+    int cur;
+    pgl_comm_request *req;      /* one per buffer */
+    int64_t credits;            /* spans this owner can still take from us */
+    pgl_exchange_header wm_msg; /* bare watermark or DONE */
+    pgl_comm_request wm_req;
+    uint64_t told;              /* the last watermark this owner has from us */
+    int since_told;
+} outbox;
+
+/* What this rank, as owner, holds from one source (the merge's queue for it). */
+typedef struct inbox {
+    pgl_span *ring;             /* Q spans */
+    uint32_t head, count;
+    uint64_t watermark;         /* this source's next key is at least this */
+    uint32_t uncredited;        /* applied spans not yet credited back */
+    uint32_t credit_msg;        /* direct routing: the credit message to the source */
+    pgl_comm_request credit_req;
+} inbox;
+
+typedef struct pgl_relay pgl_relay;
+
+struct pgl_exchange {
+    pgl_exchange_config cfg;
+    int p, rank;
+    uint32_t L, Q;
+    int nbuf;                   /* send buffers per destination */
+    int32_t rows_per_strip;
+    outbox *out;                /* direct routing only */
+    inbox *in;
+    unsigned char *scratch;     /* one received message */
+    size_t scratch_bytes;
+    size_t buffer_bytes;        /* everything allocated for spans and messages */
+    pgl_relay *relay;           /* two-step routing, else NULL */
+    uint32_t known_segments, applied_segment;
+    pgl_exchange_apply_fn apply;
+    pgl_exchange_event_fn event;
+    void *user;
+    pgl_exchange_stats stats;
+};
+
+static inline size_t message_bytes(uint32_t spans)
+{
+    return sizeof(pgl_exchange_header) + (size_t)spans * sizeof(pgl_span);
+}
+
+static inline uint64_t own_watermark(const pgl_exchange *x)
+{
+    return x->in[x->rank].watermark;
+}
+
+/* From exchange.c, for relay.c. */
+void pgl_xchg_drain(pgl_exchange *x);
+void pgl_xchg_fill_header(pgl_exchange_header *h, int kind, uint32_t count, uint64_t wm);
+double pgl_xchg_wait_start(const pgl_exchange *x);
+void pgl_xchg_wait_stop(pgl_exchange *x, double start);
+int pgl_xchg_finished_as_owner(const pgl_exchange *x);
+
+/* Two-step routing (relay.c): the same entry points as exchange.h's. pgl_relay_create
+ * sets x->L, x->Q, allocates the inboxes' rings and everything else, and counts them in
+ * x->buffer_bytes; -1 when memory is short. */
+int pgl_relay_create(pgl_exchange *x);
+void pgl_relay_destroy(pgl_exchange *x);
+void pgl_relay_begin_frame(pgl_exchange *x);
+void pgl_relay_send(pgl_exchange *x, const pgl_span *span);
+void pgl_relay_progress(pgl_exchange *x);
+void pgl_relay_end_frame(pgl_exchange *x);
+
+#endif
