@@ -33,6 +33,10 @@ static int fail(reader *r, const char *fmt, ...)
         vsnprintf(r->err + n, r->errlen - (size_t)n, fmt, ap);
         va_end(ap);
     }
+    /* The message quotes the file, which may be binary: keep it printable text. */
+    for (char *p = r->err; r->errlen && *p; p++)
+        if ((unsigned char)*p < 0x20 || (unsigned char)*p >= 0x7f)
+            *p = '?';
     return -1;
 }
 

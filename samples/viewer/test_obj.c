@@ -157,7 +157,8 @@ static void bad_files(void)
     BAD("too large", "v 0 0 1e35\n", 1, "not a finite number");
     BAD("word for a number", "v 0 zero 0\n", 1, "not a finite number");
     BAD("unknown statement", "v 0 0 0\nbogus 1 2 3\n", 2, "unknown statement");
-    BAD("binary", "\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", 1, "");
+    BAD("binary, quoted printable", "\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", 1,
+        "unknown statement '?PNG'");
     BAD("NUL inside a line", "v 0 0 0\nv 1 0\0 0\n", 2, "NUL");
     BAD("no faces", "v 0 0 0\nv 1 0 0\n", 3, "no faces");
     BAD("empty file", "", 1, "no faces");
