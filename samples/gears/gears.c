@@ -137,7 +137,7 @@ static void gear_phase(gear *g, const gear *d)
 
 /* The three gears: one big driver and two half-size gears on either side of it, their
  * centres one pitch radius apart plus a little play. All share one tooth pitch. */
-static void make_gears(gear g[3], int teeth)
+static void make_gears(gear g[3], int teeth, double centre[2])
 {
     double depth = 0.7 * 20.0 / teeth; /* tooth size follows the pitch */
     g[0] = (gear){1.0, 4.0, 1.0, depth, teeth, {0.8f, 0.1f, 0.0f, 1.0f}, -3.0, -2.0, 1.0, 0, 0};
@@ -151,16 +151,28 @@ static void make_gears(gear g[3], int teeth)
         g[i].ratio = -(double)g[0].teeth / g[i].teeth;
         gear_phase(&g[i], &g[0]);
     }
+    /* The middle of the three gears' box, so that the picture is centred on them. */
+    double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+    for (int i = 0; i < 3; i++) {
+        double r = g[i].radius + 0.5 * g[i].depth, c[2] = {g[i].x, g[i].y};
+        for (int k = 0; k < 2; k++) {
+            lo[k] = c[k] - r < lo[k] ? c[k] - r : lo[k];
+            hi[k] = c[k] + r > hi[k] ? c[k] + r : hi[k];
+        }
+    }
+    for (int k = 0; k < 2; k++)
+        centre[k] = 0.5 * (lo[k] + hi[k]);
     for (int i = 0; i < 3; i++)
         compile_gear(&g[i]);
 }
 
-static void draw_frame(const gear g[3], double angle)
+static void draw_frame(const gear g[3], const double centre[2], double angle)
 {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glPushMatrix();
     glRotated(20.0, 1.0, 0.0, 0.0);
     glRotated(30.0, 0.0, 1.0, 0.0);
+    glTranslated(-centre[0], -centre[1], 0.0);
     for (int i = 0; i < 3; i++) {
         glPushMatrix();
         glTranslated(g[i].x, g[i].y, 0.0);
@@ -294,15 +306,16 @@ int main(int argc, char **argv)
     glEnable(GL_NORMALIZE);
 
     gear g[3];
-    make_gears(g, (int)teeth);
+    double centre[2];
+    make_gears(g, (int)teeth, centre);
 
     int status = 0;
     double angle = 0.0;
-    draw_frame(g, angle); /* warm-up: first touch of buffers, Mesa's JIT */
+    draw_frame(g, centre, angle); /* warm-up: first touch of buffers, Mesa's JIT */
     for (long f = 0; f < frames; f++) {
         angle += step;
         double t0 = now_ms();
-        draw_frame(g, angle);
+        draw_frame(g, centre, angle);
         times[f] = now_ms() - t0;
         rank_report_frame(&rr, f);
         if (every && rank0) {
