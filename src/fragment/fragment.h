@@ -70,6 +70,11 @@ uint8_t pgl_frag_color_to_ubyte(float c);
  * and a bad span must not write out of bounds). */
 void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, const pgl_span *span);
 
+/* The same through the general loop only, never the fast paths (for the test that
+ * compares the two). */
+void pgl_frag_apply_span_general(const pgl_band *band, const pgl_frag_state *state,
+                                 const pgl_span *span);
+
 /* Clears the part of the rectangle this band owns. */
 void pgl_frag_apply_clear(const pgl_band *band, const pgl_frag_clear *clear);
 

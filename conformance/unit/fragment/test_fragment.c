@@ -1,0 +1,172 @@
+/* test_fragment: the fragment stage's fast loops write exactly what its general loop
+ * writes, and both round as documented.
+ *
+ * pgl_frag_apply_span takes loops of its own for the common shape of span (all colour
+ * channels written, no fog, depth test off or LESS/LEQUAL/ALWAYS); every other span goes
+ * through the general loop, which pgl_frag_apply_span_general runs for any span. Random
+ * spans (flat, linear and perspective shading, spans hanging off either side, spans on
+ * rows the band does not own, depth values outside [0, 1] and NaN) under random states
+ * are applied to two copies of the same random band, one each way; the bytes of colour
+ * and depth must be equal after every span. A few fixed conversions pin the rounding. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fragment/fog.h"
+#include "fragment/fragment.h"
+
+static uint64_t rng = 0x2545F4914F6CDD1Dull;
+
+static uint32_t next_u32(void)
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return (uint32_t)(rng >> 16);
+}
+
+static float unit(void) { return (float)(next_u32() & 0xFFFFFF) / (float)0x1000000; }
+
+static float range(float lo, float hi) { return lo + (hi - lo) * unit(); }
+
+static int failures;
+
+static void expect_u32(const char *what, uint32_t got, uint32_t want)
+{
+    if (got != want) {
+        fprintf(stderr, "FAIL %s: got %u, want %u\n", what, got, want);
+        failures++;
+    }
+}
+
+static void check_conversions(void)
+{
+    const uint32_t max24 = (1u << 24) - 1;
+    expect_u32("depth 0.3 (a tie at 24 bits, to even)", pgl_frag_depth_to_fixed(0.3, max24),
+               5033164);
+    expect_u32("depth -0.1", pgl_frag_depth_to_fixed(-0.1, max24), 0);
+    expect_u32("depth NaN", pgl_frag_depth_to_fixed(NAN, max24), 0);
+    expect_u32("depth 1", pgl_frag_depth_to_fixed(1.0, max24), max24);
+    expect_u32("depth 2", pgl_frag_depth_to_fixed(2.0, max24), max24);
+    expect_u32("depth 0.5 at 16 bits", pgl_frag_depth_to_fixed(0.5, 65535), 32768);
+    expect_u32("colour 0.5/255", pgl_frag_color_to_ubyte(0.5f / 255.0f), 0);
+    expect_u32("colour 1.5/255", pgl_frag_color_to_ubyte(1.5f / 255.0f), 2);
+    expect_u32("colour 0.5", pgl_frag_color_to_ubyte(0.5f), 128);
+    expect_u32("colour -1", pgl_frag_color_to_ubyte(-1.0f), 0);
+    expect_u32("colour NaN", pgl_frag_color_to_ubyte(NAN), 0);
+    expect_u32("colour 1", pgl_frag_color_to_ubyte(1.0f), 255);
+    expect_u32("colour 7", pgl_frag_color_to_ubyte(7.0f), 255);
+}
+
+static void random_state(pgl_frag_state *st)
+{
+    memset(st, 0, sizeof *st);
+    st->depth_test = next_u32() % 4 != 0;
+    /* Mostly the functions of the fast loops, sometimes any. */
+    static const uint8_t common[] = {PGL_DEPTH_LESS, PGL_DEPTH_LEQUAL, PGL_DEPTH_ALWAYS};
+    st->depth_func = next_u32() % 4 ? common[next_u32() % 3] : (uint8_t)(next_u32() % 8);
+    st->depth_write = next_u32() % 5 != 0;
+    int all = next_u32() % 4 != 0;
+    for (int ch = 0; ch < 4; ch++)
+        st->color_write[ch] = all ? 1 : (uint8_t)(next_u32() % 2);
+    if (next_u32() % 6 == 0) {
+        st->fog = PGL_FOG_LINEAR;
+        st->fog_param[0] = 0.5f;
+        st->fog_param[1] = 2.0f;
+        st->fog_color[0] = 0.2f;
+        st->fog_color[1] = 0.4f;
+        st->fog_color[2] = 0.6f;
+    }
+}
+
+static void random_span(pgl_span *s, int32_t width, int32_t height)
+{
+    memset(s, 0, sizeof *s);
+    s->y = (int32_t)(next_u32() % (uint32_t)(height + 2)) - 1;
+    s->x = (int32_t)(next_u32() % (uint32_t)(width + 20)) - 10;
+    s->n = 1 + (int32_t)(next_u32() % (uint32_t)(width + 10));
+    uint32_t shade = next_u32() % 3;
+    s->flags = shade == 0 ? PGL_SPAN_FLAT : shade == 1 ? 0 : PGL_SPAN_PERSPECTIVE;
+    if (next_u32() % 3 == 0)
+        s->flags |= PGL_SPAN_FOG;
+    s->z = range(-0.2f, 1.2f);
+    s->dz = range(-0.01f, 0.01f);
+    if (next_u32() % 50 == 0)
+        s->z = NAN;
+    s->q = range(0.2f, 2.0f);
+    s->dq = range(-0.001f, 0.001f);
+    for (int ch = 0; ch < 4; ch++) {
+        s->c[ch] = range(-0.1f, 1.1f);
+        s->dc[ch] = s->flags & PGL_SPAN_FLAT ? 0.0f : range(-0.01f, 0.01f);
+    }
+    s->f = range(0.0f, 3.0f);
+    s->df = range(-0.01f, 0.01f);
+}
+
+int main(void)
+{
+    check_conversions();
+
+    const int32_t width = 97, height = 13;
+    /* Interleaved rows of three ranks, this one rank 1: rows 1, 4, 7, 10. */
+    pgl_band a = {.width = width, .height = height, .y0 = 1, .ystep = 3, .rows = 4,
+                  .depth_max = (1u << 24) - 1};
+    size_t pixels = (size_t)width * (size_t)a.rows;
+    a.color = malloc(pixels * 4);
+    a.depth = malloc(pixels * sizeof *a.depth);
+    pgl_band b = a;
+    b.color = malloc(pixels * 4);
+    b.depth = malloc(pixels * sizeof *b.depth);
+    if (!a.color || !a.depth || !b.color || !b.depth)
+        return 2;
+    for (size_t i = 0; i < pixels * 4; i++)
+        a.color[i] = (uint8_t)next_u32();
+    for (size_t i = 0; i < pixels; i++)
+        a.depth[i] = next_u32() & a.depth_max;
+    memcpy(b.color, a.color, pixels * 4);
+    memcpy(b.depth, a.depth, pixels * sizeof *a.depth);
+    uint8_t *initial = malloc(pixels * 4);
+    if (!initial)
+        return 2;
+    memcpy(initial, a.color, pixels * 4);
+
+    long spans = 0;
+    for (int round = 0; round < 20000 && failures < 10; round++) {
+        pgl_frag_state st;
+        pgl_span s;
+        random_state(&st);
+        random_span(&s, width, height);
+        pgl_frag_apply_span(&a, &st, &s);
+        pgl_frag_apply_span_general(&b, &st, &s);
+        spans++;
+        if (memcmp(a.color, b.color, pixels * 4) != 0 ||
+            memcmp(a.depth, b.depth, pixels * sizeof *a.depth) != 0) {
+            fprintf(stderr,
+                    "FAIL span %ld (y %d x %d n %d flags %u; depth test %d func %d write %d, "
+                    "mask %d%d%d%d, fog %d): fast and general loops differ\n",
+                    spans, s.y, s.x, s.n, s.flags, st.depth_test, st.depth_func,
+                    st.depth_write, st.color_write[0], st.color_write[1], st.color_write[2],
+                    st.color_write[3], st.fog);
+            failures++;
+            memcpy(b.color, a.color, pixels * 4);
+            memcpy(b.depth, a.depth, pixels * sizeof *a.depth);
+        }
+    }
+    /* The test can only pass if the spans really wrote something. */
+    size_t changed = 0;
+    for (size_t i = 0; i < pixels * 4; i++)
+        changed += a.color[i] != initial[i];
+    if (changed < pixels) {
+        fprintf(stderr, "FAIL: no span reached the band\n");
+        failures++;
+    }
+    free(initial);
+    free(a.color);
+    free(a.depth);
+    free(b.color);
+    free(b.depth);
+    printf("%ld spans, %d failures\n", spans, failures);
+    return failures ? 1 : 0;
+}
