@@ -6,12 +6,14 @@
 #   defaults: the build tree this copy sits in, OUT_DIR = BUILD_DIR/samples/bench/report,
 #             3 rounds; -q is a quick pass at tiny sizes (a smoke run, figures meaningless)
 #
-# Sections of the report (issue 4, "Speed and memory"):
+# Sections of the report (issues 4, 6 and 7):
 #   1. rate against message length, 1, 2 and 4 ranks, figure-7 scene (paper figure 6)
 #   2. the localized scene (paper figure 5), interleaved rows against strips, 2 and 4 ranks
 #   3. speed-up 1 -> 2 ranks and PGL against llvmpipe (default threads), figure-7 scene
 #   4. where the time goes: stage times per rank (PGL's own clocks, pglGetFrameStats)
 #   5. peak memory per rank (getrusage) beside PGL's accounting, up to 1,000,000 triangles
+#   6. every scene against Mesa at 1, 2 and 4 ranks: scene, resolution, ranks, PGL ms,
+#      Mesa ms, ratio (figure 7, localized, fill-bound, lit, arrays, display list)
 #
 # Noise: these machines are shared. Each round runs every configuration once, in an
 # order reversed from one round to the next, so that a drift in load hits all of them
@@ -39,7 +41,9 @@ done
 tri="$build/samples/triangles"
 loc="$build/samples/localized"
 for prog in "$tri/triangles_pgl" "$tri/triangles_mesa" "$tri/pixel_share" \
-            "$loc/localized_pgl" "$loc/localized_mesa"; do
+            "$loc/localized_pgl" "$loc/localized_mesa" \
+            "$build/samples/lit_triangles/lit_triangles_pgl" \
+            "$build/samples/lit_triangles/lit_triangles_mesa"; do
   if [ ! -x "$prog" ]; then
     echo "run.sh: no $prog; build first or pass -b BUILD_DIR" >&2
     exit 1
@@ -59,10 +63,11 @@ unset PGL_MESSAGE_SPANS PGL_ROWS PGL_EXCHANGE_BYTES PGL_BATCH PGL_STATS PGL_STRE
       LP_NUM_THREADS
 
 if ((quick)); then
-  size=128 count=2000 frames=2 big_count=20000 lengths="1 16 max" sizes="128"
+  size=128 count=2000 frames=2 big_count=20000 lengths="1 16 max" sizes="128" fill_count=20
   loc_args=(--size 128 --layers 2 --grid 16)
 else
   size=1024 count=100000 frames=5 big_count=1000000 lengths="1 4 16 64 256 1024 4096 max"
+  fill_count=400
   sizes="512 1024 2048"
   loc_args=(--size 1024)
 fi
@@ -339,6 +344,50 @@ mesa_rss() { sed -n 's/.*maxrss_kb=\([0-9]*\).*/\1/p' "$out/raw/mem_$1_mesa.r1" 
              awk '{ printf "%.1f", $1 / 1024 }'; }
 
 # ---------------------------------------------------------------------------------------
+echo "6. every scene against Mesa" >&2
+# Each scene: "NAME|RESOLUTION|PGL program and arguments|Mesa program and arguments", run
+# at 1, 2 and 4 ranks against the Mesa build of the same source. The figure-7 scene and
+# the localized one are in sections 1 to 3; they come back here from those runs.
+lit="$build/samples/lit_triangles"
+scenes=("fill-bound: $fill_count large triangles (legs half the cube)|${size}x$size|$tri/triangles_pgl --size $size --count $fill_count --leg 0.5 --frames $frames|$tri/triangles_mesa --size $size --count $fill_count --leg 0.5 --frames $frames"
+        "lit: $count triangles, 2 lights, two-sided|${size}x$size|$lit/lit_triangles_pgl --size $size --count $count --frames $frames|$lit/lit_triangles_mesa --size $size --count $count --frames $frames"
+        "fig. 7 by glDrawArrays|${size}x$size|$tri/triangles_pgl --size $size ${targs[*]} --mode arrays|$tri/triangles_mesa --size $size ${targs[*]} --mode arrays"
+        "fig. 7 from a display list|${size}x$size|$tri/triangles_pgl --size $size ${targs[*]} --mode list|$tri/triangles_mesa --size $size ${targs[*]} --mode list")
+configs=()
+for ((k = 0; k < ${#scenes[@]}; k++)); do
+  IFS='|' read -r _ _ pgl_cmd mesa_cmd <<<"${scenes[k]}"
+  configs+=("sc${k}_mesa 0 -- $mesa_cmd")
+  for p in 1 2 4; do
+    configs+=("sc${k}_p$p $p -- $pgl_cmd")
+  done
+done
+run_rounds
+
+all_md="| scene | resolution | ranks | PGL ms (spread) | Mesa ms (spread) | Mesa/PGL |
+|---|---|---:|---:|---:|---:|"
+# The figure-7 and localized rows come from the runs of sections 2 and 3.
+for s in $sizes; do
+  for p in 1 2 4; do
+    all_md+="
+| fig. 7: $count random triangles | ${s}x$s | $p | $(med "su_p${p}_$s") ($(spread "su_p${p}_$s")) | $(med "su_mesa_$s") ($(spread "su_mesa_$s")) | $(ratio "$(med "su_mesa_$s")" "$(med "su_p${p}_$s")") |"
+  done
+done
+for l in loc_p1 loc_p2_interleaved loc_p4_interleaved; do
+  p=${l#loc_p}
+  p=${p%%_*}
+  all_md+="
+| localized (fig. 5), interleaved rows | ${loc_args[1]}x${loc_args[1]} | $p | $(med "$l") ($(spread "$l")) | $loc_mesa ($(spread loc_mesa)) | $(ratio "$loc_mesa" "$(med "$l")") |"
+done
+for ((k = 0; k < ${#scenes[@]}; k++)); do
+  IFS='|' read -r name res _ _ <<<"${scenes[k]}"
+  m=$(med "sc${k}_mesa")
+  for p in 1 2 4; do
+    all_md+="
+| $name | $res | $p | $(med "sc${k}_p$p") ($(spread "sc${k}_p$p")) | $m ($(spread "sc${k}_mesa")) | $(ratio "$m" "$(med "sc${k}_p$p")") |"
+  done
+done
+
+# ---------------------------------------------------------------------------------------
 # Plots (gnuplot, when installed; scripts/install-deps.sh installs gnuplot-nox).
 plots=""
 if command -v gnuplot >/dev/null; then
@@ -455,6 +504,15 @@ scene (table above); a fixed exchange keeps this difference the same for both, a
 smaller cap (PGL_EXCHANGE_BYTES) lowers it.
 
 $delta_md
+
+## 6. Every scene against Mesa
+
+Mesa/PGL above 1: PGL is faster. The fill-bound scene is the figure-7 generator with legs
+25 times longer: a few hundred triangles of tens of thousands of pixels each, overlapping
+many times, so that nearly all the time goes to applying fragments, where llvmpipe's
+vectorized, JIT-compiled shading is strongest.
+
+$all_md
 
 ## Plots
 

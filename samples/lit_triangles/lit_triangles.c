@@ -7,8 +7,10 @@
  * diffuse, a specular highlight, and per-triangle normals. Each frame is ended by
  * glFinish; the median time per frame is printed as median_ms=...
  *
- *   lit_triangles [--size N] [--count T] [--frames F]
+ *   lit_triangles [--size N] [--count T] [--frames F] [--report]
  *   defaults: 1024x1024, 100000 triangles, 5 timed frames after one warm-up frame
+ * --report makes every rank print its peak memory and stage times for samples/bench
+ * (samples/common/rank_report.h).
  *
  * One source, built against Mesa's OSMesa and against PGL (bench.sh runs both); the
  * scene comes from a PRNG of its own, so both draw the same triangles. */
@@ -22,6 +24,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+
+#include "rank_report.h"
 
 typedef struct tri {
     float pos[3][3];
@@ -111,20 +115,32 @@ static int cmp_double(const void *a, const void *b)
 
 int main(int argc, char **argv)
 {
-    int size = 1024, frames = 5;
+    int size = 1024, frames = 5, report = 0;
     long count = 100000;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        if (!strcmp(argv[i], "--size")) size = atoi(argv[i + 1]);
-        else if (!strcmp(argv[i], "--count")) count = atol(argv[i + 1]);
-        else if (!strcmp(argv[i], "--frames")) frames = atoi(argv[i + 1]);
+    for (int i = 1; i < argc; i++) {
+        const char *val = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(argv[i], "--report")) {
+            report = 1;
+            continue;
+        }
+        if (val && !strcmp(argv[i], "--size")) size = atoi(val);
+        else if (val && !strcmp(argv[i], "--count")) count = atol(val);
+        else if (val && !strcmp(argv[i], "--frames")) frames = atoi(val);
         else {
-            fprintf(stderr, "usage: %s [--size N] [--count T] [--frames F]\n", argv[0]);
+            fprintf(stderr, "usage: %s [--size N] [--count T] [--frames F] [--report]\n",
+                    argv[0]);
             return 2;
         }
+        i++;
     }
     if (size < 1 || count < 0 || frames < 1 || frames > 1000) {
         fprintf(stderr, "lit_triangles: bad arguments\n");
         return 2;
+    }
+    rank_report rr;
+    if (rank_report_init(&rr, frames) != 0) {
+        fprintf(stderr, "lit_triangles: out of memory\n");
+        return 1;
     }
     tri *t = malloc((size_t)(count ? count : 1) * sizeof *t);
     unsigned char *buffer = malloc((size_t)size * (size_t)size * 4);
@@ -156,10 +172,21 @@ int main(int argc, char **argv)
         glEnd();
         glFinish();
         ms[f] = now_ms() - t0;
+        if (f > 0)
+            rank_report_frame(&rr, f - 1);
     }
     qsort(ms + 1, (size_t)frames, sizeof ms[0], cmp_double);
-    printf("lit_triangles %dx%d count=%ld frames=%d median_ms=%.3f\n", size, size, count,
-           frames, ms[1 + frames / 2]);
+    int rank0 = 1;
+#ifdef PGL_H
+    rank0 = pglRank() == 0; /* under mpirun every rank runs this; one prints */
+#endif
+    if (rank0)
+        printf("lit_triangles %dx%d count=%ld frames=%d median_ms=%.3f\n", size, size, count,
+               frames, ms[1 + frames / 2]);
+    if (report)
+        rank_report_print(&rr, "lit_triangles");
+    else
+        free(rr.stage_ms);
     OSMesaDestroyContext(ctx);
     free(buffer);
     free(t);

@@ -16,9 +16,12 @@
  * for samples/bench.
  *
  *   triangles [--size N | --width W --height H] [--count T] [--frames F]
- *             [--seed S] [--mode immediate|arrays|list] [--nocopy] [--report]
- *             [--out file.png]
- *   defaults: 1024x1024, 100000 triangles, 5 frames, seed 1, immediate, no picture
+ *             [--seed S] [--leg L] [--mode immediate|arrays|list] [--nocopy]
+ *             [--report] [--out file.png]
+ *   defaults: 1024x1024, 100000 triangles, 5 frames, seed 1, legs 1/50 of the cube's
+ *   edge, immediate, no picture
+ * --leg L sets the legs to L times the edge: a few hundred triangles with L = 0.5 make
+ * the fill-bound scene of the benchmark report (few large triangles, deep overdraw). 
  *
  * One source, built against Mesa's OSMesa and against PGL (samples/triangles/bench.sh
  * runs both). The scene comes from a PRNG of its own with a fixed seed, so both builds
@@ -51,7 +54,7 @@
  * image, while 100,000 of them cover every pixel of the cube's silhouette about ten
  * times over, so the whole picture is textured noise with no gaps. */
 #define CUBE_HALF 1.0
-#define LEG (2.0 * CUBE_HALF / 50.0)
+#define DEFAULT_LEG_FRACTION (1.0 / 50.0)
 
 typedef struct {
     float pos[3][3];
@@ -82,16 +85,20 @@ static double rng_range(double lo, double hi)
 }
 
 /* Each triangle: its right-angle corner uniform in the cube (kept one leg from the
- * faces so the whole triangle stays inside), the first leg along a direction uniform on
+ * faces so the whole triangle stays inside, for legs up to half the cube's half-edge), the first leg along a direction uniform on
  * the sphere, the second leg perpendicular to it at a uniform angle around it. */
-static void make_scene(triangle *tris, long count, uint64_t seed)
+static void make_scene(triangle *tris, long count, uint64_t seed, double leg_fraction)
 {
     const double pi = 3.14159265358979323846;
+    const double leg = 2.0 * CUBE_HALF * leg_fraction;
+    /* Long legs (the fill-bound variant) would leave no room for the corner: keep it in
+     * the middle half of the cube instead, and let the far ends leave the cube. */
+    const double margin = leg < 0.5 * CUBE_HALF ? leg : 0.5 * CUBE_HALF;
     rng_state = seed;
     for (long i = 0; i < count; i++) {
         double p[3], u[3], a[3], b[3];
         for (int k = 0; k < 3; k++)
-            p[k] = rng_range(-CUBE_HALF + LEG, CUBE_HALF - LEG);
+            p[k] = rng_range(-CUBE_HALF + margin, CUBE_HALF - margin);
 
         /* Archimedes: z uniform in [-1, 1] and a uniform azimuth give a uniform
          * direction. */
@@ -123,8 +130,8 @@ static void make_scene(triangle *tris, long count, uint64_t seed)
         for (int k = 0; k < 3; k++) {
             double v = c * a[k] + sn * b[k];
             t->pos[0][k] = (float)p[k];
-            t->pos[1][k] = (float)(p[k] + LEG * u[k]);
-            t->pos[2][k] = (float)(p[k] + LEG * v);
+            t->pos[1][k] = (float)(p[k] + leg * u[k]);
+            t->pos[2][k] = (float)(p[k] + leg * v);
         }
         for (int j = 0; j < 3; j++)
             for (int k = 0; k < 3; k++)
@@ -213,12 +220,23 @@ static int write_png(const char *path, const GLubyte *rgba, int width, int heigh
     return fclose(f) == 0 ? 0 : -1;
 }
 
+/* A leg length as a fraction of the cube's edge: (0, 2]. */
+static int parse_fraction(const char *val, double *out)
+{
+    char *end = NULL;
+    double v = strtod(val, &end);
+    if (!*val || *end || !(v > 0.0 && v <= 2.0))
+        return 0;
+    *out = v;
+    return 1;
+}
+
 static int usage(const char *prog)
 {
     fprintf(stderr,
             "usage: %s [--size N | --width W --height H] [--count T] [--frames F]\n"
-            "          [--seed S] [--mode immediate|arrays|list] [--nocopy] [--report]\n"
-            "          [--out file.png]\n",
+            "          [--seed S] [--leg L] [--mode immediate|arrays|list] [--nocopy]\n"
+            "          [--report] [--out file.png]\n",
             prog);
     return 2;
 }
@@ -228,6 +246,7 @@ int main(int argc, char **argv)
     long width = 1024, height = 1024, count = 100000, frames = 5;
     unsigned long long seed = 1;
     const char *out = NULL;
+    double leg_fraction = DEFAULT_LEG_FRACTION;
     enum mode mode = IMMEDIATE;
     int nocopy = 0, report = 0;
     for (int i = 1; i < argc; i++) {
@@ -251,6 +270,10 @@ int main(int argc, char **argv)
         else if (!strcmp(opt, "--count") && numeric) count = n;
         else if (!strcmp(opt, "--frames") && numeric) frames = n;
         else if (!strcmp(opt, "--seed") && numeric) seed = strtoull(val, NULL, 10);
+        else if (!strcmp(opt, "--leg")) {
+            if (!parse_fraction(val, &leg_fraction))
+                return usage(argv[0]);
+        }
         else if (!strcmp(opt, "--out")) out = val;
         else if (!strcmp(opt, "--mode") && !strcmp(val, "immediate")) mode = IMMEDIATE;
         else if (!strcmp(opt, "--mode") && !strcmp(val, "arrays")) mode = ARRAYS;
@@ -270,7 +293,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "triangles: out of memory\n");
         return 1;
     }
-    make_scene(tris, count, seed);
+    make_scene(tris, count, seed, leg_fraction);
 
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, (GLsizei)width,
@@ -347,9 +370,9 @@ int main(int argc, char **argv)
         struct rusage ru;
         getrusage(RUSAGE_SELF, &ru);
         static const char *const names[] = {"immediate", "arrays", "list"};
-        printf("renderer=%s size=%ldx%ld triangles=%ld frames=%ld mode=%s nocopy=%d "
+        printf("renderer=%s size=%ldx%ld triangles=%ld leg=%g frames=%ld mode=%s nocopy=%d "
                "median_ms=%.3f min_ms=%.3f max_ms=%.3f maxrss_kb=%ld\n",
-               (const char *)glGetString(GL_RENDERER), width, height, count, frames,
+               (const char *)glGetString(GL_RENDERER), width, height, count, leg_fraction, frames,
                names[mode], nocopy, median, times[0], times[frames - 1], ru.ru_maxrss);
         if (out && write_png(out, pixels, (int)width, (int)height) != 0)
             status = 1;
