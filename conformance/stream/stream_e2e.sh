@@ -6,6 +6,10 @@
 #   stream_e2e.sh MODE BIN_DIR WORK_DIR [RANKS] [CODEC]
 #     roundtrip  the job on RANKS ranks in CODEC streams to a headless viewer; the last
 #                frame the viewer decoded equals the job's own, byte for byte.
+#     field      the same with spin's field scene, where every pixel of every frame
+#                changes, and every frame the viewer shows must equal the job's frame
+#                of that number (hashes): each difference frame is coded against the
+#                rows the ranks keep of the last one sent.
 #     window     under Xvfb: a screenshot of pgl-view's window equals the rendered frame
 #                (and has the stream's size: the window resized); a key pressed in the
 #                window reaches every rank at the same frame; killing the viewer leaves
@@ -82,13 +86,26 @@ same_image() { # differing pixels between two pictures, 0 when equal
 }
 
 case $mode in
-roundtrip)
-  # Still from frame 5 on: the viewer's 30th frame and the job's last one are the same.
-  start_job "--size 173 131 --still 5 --frames 400 --sleep-ms 5 --ppm job.ppm --stats"
-  "$view" --headless --frames 30 --dump view.ppm --stats "127.0.0.1:$port" > view.out 2> view.err ||
+roundtrip|field)
+  # Still from frame 20 on: the viewer's 30th frame and the job's last one are the same.
+  # The field scene never holds still: every frame the viewer shows is checked instead.
+  scene=spin still=20
+  [ "$mode" = field ] && scene=field still=-1
+  start_job "--size 173 131 --scene $scene --still $still --frames 400 --sleep-ms 5 --ppm job.ppm --stats --hashes"
+  "$view" --headless -v --frames 30 --dump view.ppm --stats "127.0.0.1:$port" > view.out 2> view.err ||
     fail "viewer failed"
   finish_job
-  cmp job.ppm view.ppm || fail "the viewer's frame differs from the job's"
+  [ "$mode" = field ] || cmp job.ppm view.ppm || fail "the viewer's frame differs from the job's"
+  if [ "$mode" = field ]; then
+    checked=0
+    while read -r _ n _ _ h; do
+      grep -qx "hash $n $h" job.out || fail "the viewer's frame $n differs from the job's"
+      checked=$((checked + 1))
+    done < <(grep '^frame ' view.out)
+    [ "$checked" = 30 ] || fail "checked $checked frames, not 30"
+    echo "all $checked frames shown equal the job's"
+  fi
+  sed -i '/^frame \|^hash /d' view.out job.out
   grep -q "rejected 0" job.out || fail "the job rejected a viewer"
   echo "ranks=$ranks codec=$codec: $(cat view.out)"
   ;;

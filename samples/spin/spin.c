@@ -6,7 +6,7 @@
  *
  *   mpirun -np 2 spin [--listen ADDR] [--size W H] [--frames N] [--still K]
  *                     [--sleep-ms MS] [--codec rle|zlib|lz4] [--ppm FILE] [--log] [--stats]
- *                     [--scene spin|field]
+ *                     [--scene spin|field] [--hashes]
  *   pgl-view 127.0.0.1:PORT              (the port spin prints, or the one given)
  *
  * An unchanged GL + OSMesa program, plus GL/pgl.h for the stream: every rank makes the
@@ -14,7 +14,8 @@
  * same frame end (pglPollEvent), so the ranks' scenes stay identical. --frames ends the
  * run after N frames (0: only Q ends it); --still K stops the turning after frame K;
  * --ppm writes rank 0's last frame; --log prints every event each rank receives, with
- * its frame; --stats prints the stream's figures at the end. --scene field draws, instead
+ * its frame; --stats prints the stream's figures at the end; --hashes prints, on rank 0,
+ * "hash N H" for every frame N (H as pgl-view -v prints it: FNV-1a of the RGBA rows). --scene field draws, instead
  * of the lit scene, one smooth-shaded quad over the whole window whose colours change
  * every frame: nearly free to render, while every pixel of every frame changes, so the
  * stream (coding, socket, viewer) is the limit; the benchmark measures both. */
@@ -109,9 +110,12 @@ static void draw(const view *v, int w, int h)
     ring();
 }
 
-/* The stream's worst case that costs almost nothing to render: each corner's colour
- * turns with the frame at its own rate, so every pixel changes every frame, and the three
- * channels' gradients run different ways, so neighbouring pixels seldom repeat. */
+/* The stream's worst case that costs little to render: frames alternate between two
+ * pictures that differ at nearly every pixel, so every pixel changes every frame, and in
+ * each the three channels' gradients run different ways, so neighbouring pixels seldom
+ * repeat. Alternating is also the hardest test of the coders' references: a rank whose
+ * reference row were stale (older than the last frame sent) would code as unchanged
+ * pixels that the viewer has changed. */
 static void draw_field(long f, int w, int h)
 {
     glViewport(0, 0, w, h);
@@ -121,7 +125,7 @@ static void draw_field(long f, int w, int h)
     glLoadIdentity();
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
-    const double t = 0.37 * (double)f;
+    const double t = f % 2 ? 5.0 : 1.0;
     static const double corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
     glBegin(GL_QUADS);
     for (int i = 0; i < 4; i++) {
@@ -177,6 +181,14 @@ static void handle(view *v, const PGLevent *e, int *quit)
         v->distance = 30;
 }
 
+static unsigned long long image_hash(const unsigned char *rgba, int w, int h)
+{
+    unsigned long long v = 14695981039346656037ull;
+    for (size_t i = 0; i < (size_t)w * h * 4; i++)
+        v = (v ^ rgba[i]) * 1099511628211ull;
+    return v;
+}
+
 static void write_ppm(const char *path, const unsigned char *rgba, int w, int h)
 {
     FILE *f = fopen(path, "wb");
@@ -196,7 +208,7 @@ int main(int argc, char **argv)
     int w = 640, h = 480, log = 0, stats = 0;
     long frames = 0, still = -1, sleep_ms = 0;
     const char *listen = NULL, *ppm = NULL, *codec = NULL;
-    int field = 0;
+    int field = 0, hashes = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--size") && i + 2 < argc) {
             w = atoi(argv[++i]);
@@ -216,6 +228,8 @@ int main(int argc, char **argv)
         } else if (!strcmp(argv[i], "--scene") && i + 1 < argc &&
                    (!strcmp(argv[i + 1], "spin") || !strcmp(argv[i + 1], "field"))) {
             field = !strcmp(argv[++i], "field");
+        } else if (!strcmp(argv[i], "--hashes")) {
+            hashes = 1;
         } else if (!strcmp(argv[i], "--log")) {
             log = 1;
         } else if (!strcmp(argv[i], "--stats")) {
@@ -251,10 +265,12 @@ int main(int argc, char **argv)
     long f = 0;
     for (; !quit && (frames == 0 || f < frames); f++) {
         if (field)
-            draw_field(f, w, h);
+            draw_field(still >= 0 && f > still ? still : f, w, h); /* --still holds it too */
         else
             draw(&v, w, h);
         glFinish(); /* the frame end: every rank, the stream goes out, events come in */
+        if (hashes && pglRank() == 0)
+            printf("hash %ld %016llx\n", f + 1, image_hash(buf, w, h));
         PGLevent e;
         while (pglPollEvent(&e)) {
             if (log)

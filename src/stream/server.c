@@ -412,6 +412,33 @@ static int ensure(uint8_t **p, size_t *cap, size_t need)
     return 0;
 }
 
+/* Brings this rank's reference rows up to the frame just coded. A difference segment
+ * carries exactly the rows that changed (codec/codec.h), so only those are copied: the
+ * others already equal the frame. raw is the segment's row records (after the zlib or
+ * LZ4 prefix is taken off); a record that does not parse (it cannot: this rank wrote
+ * it) falls back to a whole copy. */
+static void update_reference(const pgl_band *b, const uint8_t *raw, size_t n, int key)
+{
+    const size_t row_bytes = (size_t)b->width * 4;
+    if (!key) {
+        size_t i = 0;
+        while (i < n) {
+            uint32_t y, len;
+            size_t k = pgl_varint_get(raw + i, n - i, &y);
+            size_t k2 = k ? pgl_varint_get(raw + i + k, n - i - k, &len) : 0;
+            if (!k || !k2 || (int64_t)y < b->y0 || ((int64_t)y - b->y0) % b->ystep != 0 ||
+                ((int64_t)y - b->y0) / b->ystep >= b->rows || len > n - i - k - k2)
+                break;
+            const size_t r = (size_t)(((int64_t)y - b->y0) / b->ystep);
+            memcpy(S.prev + r * row_bytes, b->color + r * row_bytes, row_bytes);
+            i += k + k2 + len;
+        }
+        if (i == n)
+            return;
+    }
+    memcpy(S.prev, b->color, row_bytes * (size_t)b->rows);
+}
+
 /* Rank 0: the first frame end reads the environment and tells every rank. */
 static void decide(void)
 {
@@ -458,8 +485,15 @@ static long make_frame(const pgl_band *band, unsigned long frame, int key, int c
                                S.scratch);
     /* The reference is the frame being sent, whether or not a rank failed: a failure
      * anywhere forces the next frame to be a key frame (below). */
-    if (ensure(&S.prev, &S.prev_cap, band_bytes) == 0) {
-        memcpy(S.prev, band->color, band_bytes);
+    const int whole = local_key || n < 0 || (codec != PGL_CODEC_ID_RLE && n < 4);
+    if (!whole) {
+        /* The reference exists and has this layout (prev_matches). */
+        const uint8_t *raw = codec == PGL_CODEC_ID_RLE ? S.seg : S.scratch;
+        size_t raw_n = codec == PGL_CODEC_ID_RLE ? (size_t)n : pgl_get_u32(S.seg);
+        update_reference(band, raw, raw_n, raw_n > bound);
+        S.prev_valid = 1;
+    } else if (ensure(&S.prev, &S.prev_cap, band_bytes) == 0) {
+        update_reference(band, NULL, 0, 1);
         S.prev_valid = 1;
         S.prev_w = band->width;
         S.prev_h = band->height;

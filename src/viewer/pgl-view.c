@@ -7,8 +7,9 @@
  * it arrives in a GLFW window that takes the stream's size, with the frame number and
  * the rate in the title, and sends mouse drags, the wheel and keys back to the job. The
  * stream is untrusted input: a malformed message closes the connection with a message
- * (exit status 1), never a crash. -v prints "frame N WxH" on stdout for each frame
- * shown; --retry keeps trying to connect for that long (a job may still be starting).
+ * (exit status 1), never a crash. -v prints "frame N WxH hash H" on stdout for each
+ * frame shown (H: 64-bit FNV-1a of its RGBA rows, bottom first, in hex, as spin --hashes
+ * prints them, so that a test can check every frame, not only the last); --retry keeps trying to connect for that long (a job may still be starting).
  * For tests and benchmarks: --frames exits after N frames, --dump writes the last frame
  * shown as a PPM, --record appends every frame to FILE (per frame: "PGLR", u32 width,
  * u32 height, then RGBA rows bottom first), --stats prints frames, rate and bytes at
@@ -328,6 +329,16 @@ static void record_frame(FILE *f)
     fwrite(V.image.pixels, 4, (size_t)V.image.width * (size_t)V.image.height, f);
 }
 
+/* FNV-1a over the picture's bytes: cheap, and any wrong pixel changes it. */
+static uint64_t image_hash(void)
+{
+    uint64_t h = 14695981039346656037ull;
+    const size_t n = (size_t)V.image.width * (size_t)V.image.height * 4;
+    for (size_t i = 0; i < n; i++)
+        h = (h ^ V.image.pixels[i]) * 1099511628211ull;
+    return h;
+}
+
 int main(int argc, char **argv)
 {
     double retry = 0;
@@ -457,8 +468,8 @@ int main(int argc, char **argv)
             glfwSetWindowTitle(win, title);
         }
         if (V.verbose) {
-            printf("frame %llu %dx%d\n", (unsigned long long)V.image.frame, V.image.width,
-                   V.image.height);
+            printf("frame %llu %dx%d hash %016llx\n", (unsigned long long)V.image.frame,
+                   V.image.width, V.image.height, (unsigned long long)image_hash());
             fflush(stdout);
         }
         if (key_after >= 0 && V.shown == (unsigned long)key_after) {
