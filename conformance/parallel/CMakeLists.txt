@@ -76,3 +76,47 @@ pgl_parallel_program(edges)
 pgl_parallel_test(edges_3 3 edges all TIMEOUT 90)
 pgl_parallel_test(edges_4 4 edges all TIMEOUT 90)
 pgl_parallel_test(edges_split 4 edges split TIMEOUT 30)
+
+# Two-step routing (src/exchange/relay.c). The grid's routes and the exchange's sizes for
+# 1 to 150 ranks, without MPI:
+add_executable(par_routes routes.c)
+target_link_libraries(par_routes PRIVATE pgl_core)
+add_test(NAME parallel.routes COMMAND par_routes)
+set_tests_properties(parallel.routes PROPERTIES LABELS parallel TIMEOUT 60)
+# The exchange alone under real ranks, direct and two-step in each run: every span once,
+# in key order, to its owner; O(sqrt p) partners. 5 ranks make a short last row (3 + 2),
+# 7 a last row of one, 9 a full 3 x 3 grid; one-span messages and the smallest cap
+# stress credits and forwarding.
+add_executable(par_exchange_order exchange_order.c)
+target_link_libraries(par_exchange_order PRIVATE pgl_core MPI::MPI_C)
+set(PGL_ORDER_SCENARIOS_5 spread one_owner empty tiny strips)
+set(PGL_ORDER_SCENARIOS_7 spread empty tiny)
+set(PGL_ORDER_SCENARIOS_9 one_owner strips)
+foreach(np 5 7 9)
+  add_test(NAME parallel.exchange_order_${np}
+    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np} $<TARGET_FILE:par_exchange_order>
+            1 4096 ${PGL_ORDER_SCENARIOS_${np}})
+  set(timeout 60)
+  if(PGL_SANITIZE)
+    set(timeout 240)
+  endif()
+  set_tests_properties(parallel.exchange_order_${np} PROPERTIES LABELS parallel
+    TIMEOUT ${timeout} ENVIRONMENT "${PGL_PARALLEL_ENV}")
+endforeach()
+add_test(NAME parallel.exchange_order_8_long
+  COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 8 $<TARGET_FILE:par_exchange_order>
+          64 65536 spread one_owner)
+set_tests_properties(parallel.exchange_order_8_long PROPERTIES LABELS parallel TIMEOUT 120
+  ENVIRONMENT "${PGL_PARALLEL_ENV}")
+# Pictures through GL: the decomposition's edge cases (a rank with no primitives, every
+# primitive on one rank's rows, more ranks than rows) with two-step routing, one-span
+# messages and the smallest cap, at a short and a full grid; and partitioned streams
+# giving the one-rank image's bytes through two-step routing at 5 to 8 ranks.
+set(PGL_TWO_STEP_STRESS PGL_ROUTING=two-step PGL_MESSAGE_SPANS=1 PGL_EXCHANGE_BYTES=4096)
+pgl_parallel_test(two_step_edges_5 5 edges empty_rank one_band tiny TIMEOUT 60
+  ENV ${PGL_TWO_STEP_STRESS})
+pgl_parallel_test(two_step_edges_9 9 edges empty_rank one_band tiny TIMEOUT 90
+  ENV ${PGL_TWO_STEP_STRESS})
+pgl_parallel_compare(two_step_partitioned partitioned split
+  1 5,PGL_ROUTING=two-step,PGL_MESSAGE_SPANS=1,PGL_EXCHANGE_BYTES=4096
+  8,PGL_ROUTING=two-step,PGL_ROWS=strips 6,PGL_ROUTING=two-step,PGL_MESSAGE_SPANS=2)

@@ -336,26 +336,36 @@ static void split(void)
     MPI_Comm_free(&half);
 }
 
+/* Whether the arguments name mode (or "all"; no argument is "all"). Several modes may be
+ * given, to keep the test's MPI launches few. */
+static int wanted(int argc, char **argv, const char *mode)
+{
+    if (argc < 2)
+        return 1;
+    for (int i = 1; i < argc; i++)
+        if (strcmp(argv[i], "all") == 0 || strcmp(argv[i], mode) == 0)
+            return 1;
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     par_init(&argc, &argv);
-    const char *mode = argc > 1 ? argv[1] : "all";
-    if (strcmp(mode, "split") == 0) {
+    if (argc > 1 && strcmp(argv[1], "split") == 0) {
         split();
         return par_finish();
     }
-    const int all = strcmp(mode, "all") == 0;
-    if (all || strcmp(mode, "empty_rank") == 0)
+    if (wanted(argc, argv, "empty_rank"))
         empty_rank();
-    if (all || strcmp(mode, "one_band") == 0)
+    if (wanted(argc, argv, "one_band"))
         one_band();
-    if (all || strcmp(mode, "tiny") == 0)
+    if (wanted(argc, argv, "tiny"))
         tiny();
-    if (all || strcmp(mode, "nothing") == 0)
+    if (wanted(argc, argv, "nothing"))
         nothing();
-    if (all || strcmp(mode, "frames") == 0)
+    if (wanted(argc, argv, "frames"))
         frames();
-    if (all || strcmp(mode, "readpixels") == 0)
+    if (wanted(argc, argv, "readpixels"))
         readpixels();
     return par_finish();
 }

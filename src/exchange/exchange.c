@@ -26,6 +26,9 @@ pgl_exchange *pgl_exchange_create(const pgl_exchange_config *cfg)
     x->rows_per_strip = (cfg->height + x->p - 1) / x->p;
     if (x->rows_per_strip < 1)
         x->rows_per_strip = 1;
+    x->talked = calloc((size_t)x->p, 1);
+    if (!x->talked)
+        goto fail;
     /* Two-step routing pays off only when a rank has more than a few partners. */
     if (cfg->routing == PGL_ROUTE_TWO_STEP && x->p > 3) {
         if (pgl_relay_create(x) != 0)
@@ -85,6 +88,7 @@ void pgl_exchange_destroy(pgl_exchange *x)
     if (!x)
         return;
     pgl_relay_destroy(x);
+    free(x->talked);
     for (int r = 0; x->out && r < x->p; r++) {
         for (int b = 0; x->out[r].buf && b < x->nbuf; b++)
             free(x->out[r].buf[b]);
@@ -200,6 +204,7 @@ void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
     x->known_segments = 0;
     x->applied_segment = 0;
     memset(&x->stats, 0, sizeof x->stats);
+    memset(x->talked, 0, (size_t)x->p);
     for (int r = 0; r < x->p; r++) {
         x->in[r].head = x->in[r].count = 0;
         x->in[r].watermark = 0;
@@ -235,7 +240,7 @@ static void return_credits(pgl_exchange *x, int source, int force)
         return;
     in->credit_msg = in->uncredited;
     in->uncredited = 0;
-    pgl_comm_isend(&in->credit_msg, sizeof in->credit_msg, source, PGL_TAG_CREDIT,
+    pgl_xchg_isend(x, &in->credit_msg, sizeof in->credit_msg, source, PGL_TAG_CREDIT,
                    &in->credit_req);
 }
 
@@ -402,7 +407,7 @@ static void tell(pgl_exchange *x, int dest)
     if (o->told >= wm || wm == KEY_DONE || !pgl_comm_test(&o->wm_req))
         return;
     pgl_xchg_fill_header(&o->wm_msg, PGL_MSG_SPANS, 0, wm);
-    if (pgl_comm_isend(&o->wm_msg, sizeof o->wm_msg, dest, PGL_TAG_SPANS, &o->wm_req) == 0) {
+    if (pgl_xchg_isend(x, &o->wm_msg, sizeof o->wm_msg, dest, PGL_TAG_SPANS, &o->wm_req) == 0) {
         o->told = wm;
         o->since_told = 0;
         x->stats.messages_sent++;
@@ -434,7 +439,7 @@ static void send_outbox(pgl_exchange *x, int dest)
     uint64_t wm = own_watermark(x);
     pgl_xchg_fill_header((pgl_exchange_header *)(void *)o->buf[o->cur], PGL_MSG_SPANS, n, wm);
     size_t bytes = message_bytes(n);
-    pgl_comm_isend(o->buf[o->cur], bytes, dest, PGL_TAG_SPANS, &o->req[o->cur]);
+    pgl_xchg_isend(x, o->buf[o->cur], bytes, dest, PGL_TAG_SPANS, &o->req[o->cur]);
     o->credits -= n;
     o->told = wm;
     o->since_told = 0;
@@ -582,10 +587,18 @@ static int finished_as_source(pgl_exchange *x)
     return 1;
 }
 
+static void count_partners(pgl_exchange *x)
+{
+    x->stats.partners = 0;
+    for (int r = 0; r < x->p; r++)
+        x->stats.partners += x->talked[r];
+}
+
 void pgl_exchange_end_frame(pgl_exchange *x)
 {
     if (x->relay) {
         pgl_relay_end_frame(x);
+        count_partners(x);
         return;
     }
     for (int d = 0; d < x->p; d++)
@@ -600,7 +613,7 @@ void pgl_exchange_end_frame(pgl_exchange *x)
         while (!pgl_comm_test(&o->wm_req))
             poll(x);
         pgl_xchg_fill_header(&o->wm_msg, PGL_MSG_DONE, 0, KEY_DONE);
-        pgl_comm_isend(&o->wm_msg, sizeof o->wm_msg, d, PGL_TAG_SPANS, &o->wm_req);
+        pgl_xchg_isend(x, &o->wm_msg, sizeof o->wm_msg, d, PGL_TAG_SPANS, &o->wm_req);
         o->told = KEY_DONE;
         x->stats.messages_sent++;
         x->stats.bytes_sent += sizeof o->wm_msg;
@@ -615,4 +628,5 @@ void pgl_exchange_end_frame(pgl_exchange *x)
         poll(x);
     }
     pgl_xchg_wait_stop(x, t0);
+    count_partners(x);
 }

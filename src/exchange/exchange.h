@@ -60,6 +60,7 @@ typedef struct pgl_exchange_stats {
     uint64_t spans_local;       /* applied where they were made */
     uint64_t messages_sent;
     uint64_t bytes_sent;
+    uint32_t partners;          /* ranks this rank sent any message to */
     double wait_seconds;        /* blocked for credits, buffers or the frame's end */
     double apply_seconds;       /* in the apply and event callbacks */
 } pgl_exchange_stats;

@@ -65,6 +65,7 @@ struct pgl_exchange {
     size_t scratch_bytes;
     size_t buffer_bytes;        /* everything allocated for spans and messages */
     pgl_relay *relay;           /* two-step routing, else NULL */
+    uint8_t *talked;            /* per rank: sent it anything this frame */
     uint32_t known_segments, applied_segment;
     pgl_exchange_apply_fn apply;
     pgl_exchange_event_fn event;
@@ -75,6 +76,14 @@ struct pgl_exchange {
 static inline size_t message_bytes(uint32_t spans)
 {
     return sizeof(pgl_exchange_header) + (size_t)spans * sizeof(pgl_span);
+}
+
+/* Every message of the exchange goes out here, so the frame's partners are counted. */
+static inline int pgl_xchg_isend(pgl_exchange *x, const void *buf, size_t bytes, int dest,
+                                 int tag, pgl_comm_request *req)
+{
+    x->talked[dest] = 1;
+    return pgl_comm_isend(buf, bytes, dest, tag, req);
 }
 
 static inline uint64_t own_watermark(const pgl_exchange *x)

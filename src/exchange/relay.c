@@ -165,6 +165,58 @@ static int plan_links(const pgl_grid *g, int me, link_plan *plan)
     return n;
 }
 
+/* Over all ranks: the most ranks one sends to (its row's first hops, its column's
+ * relays), the most sources one relays for, the most sources one relays to one owner. */
+static int max_sizes(const pgl_grid *g, int *max_out, int *max_stages, int *max_src)
+{
+    const int p = g->p;
+    int *mark = malloc((size_t)p * sizeof *mark);
+    int *count = calloc((size_t)p, sizeof *count);
+    int *stages = calloc((size_t)p, sizeof *stages);
+    if (!mark || !count || !stages) {
+        free(mark);
+        free(count);
+        free(stages);
+        return -1;
+    }
+    for (int i = 0; i < p; i++)
+        mark[i] = -1;
+    for (int s = 0; s < p; s++) {
+        int out = 0;
+        for (int d = 0; d < p; d++) {
+            if (d == s)
+                continue;
+            int first = pgl_grid_first_hop(g, s, d), m = pgl_grid_relay(g, s, d);
+            if (mark[first] != s) {
+                mark[first] = s;
+                out++;
+            }
+            if (m != s && m != d && count[m] != s + 1) {
+                count[m] = s + 1;
+                stages[m]++;
+            }
+        }
+        if (out > *max_out)
+            *max_out = out;
+    }
+    for (int m = 0; m < p; m++)
+        if (stages[m] > *max_stages)
+            *max_stages = stages[m];
+    for (int d = 0; d < p; d++) {
+        memset(count, 0, (size_t)p * sizeof *count);
+        for (int s = 0; s < p; s++)
+            if (s != d)
+                count[pgl_grid_relay(g, s, d)]++;
+        for (int m = 0; m < p; m++)
+            if (m != d && count[m] > *max_src)
+                *max_src = count[m];
+    }
+    free(mark);
+    free(count);
+    free(stages);
+    return 0;
+}
+
 static void *counted(pgl_exchange *x, size_t bytes)
 {
     void *p = malloc(bytes ? bytes : 1);
@@ -188,21 +240,12 @@ int pgl_relay_create(pgl_exchange *x)
         return -1;
     }
 
-    /* The sizes every rank agrees on: the most links, sources and stages of any rank. */
+    /* The sizes every rank agrees on: the most links, sources and stages of any rank,
+     * counted in O(p^2) steps. */
     int max_out = 1, max_stages = 1, max_src = 1;
-    for (int me = 0; me < x->p; me++) {
-        plan_links(g, me, plan);
-        int out = 0, stages = 0;
-        for (int n = 0; n < x->p; n++) {
-            out += plan[n].sends_spans + plan[n].sends_relay;
-            stages += plan[n].relays_for_it;
-            if (plan[n].nsrc > max_src)
-                max_src = plan[n].nsrc;
-        }
-        if (out > max_out)
-            max_out = out;
-        if (stages > max_stages)
-            max_stages = stages;
+    if (max_sizes(g, &max_out, &max_stages, &max_src) != 0) {
+        free(plan);
+        return -1;
     }
     r->max_src = max_src;
 
@@ -369,7 +412,7 @@ static void send_spans(pgl_exchange *x, relay_link *lk)
     pgl_xchg_fill_header((pgl_exchange_header *)(void *)lk->buf[lk->cur], PGL_MSG_SPANS,
                          lk->fill, wm);
     size_t bytes = message_bytes(lk->fill);
-    pgl_comm_isend(lk->buf[lk->cur], bytes, lk->rank, PGL_TAG_SPANS, &lk->req[lk->cur]);
+    pgl_xchg_isend(x, lk->buf[lk->cur], bytes, lk->rank, PGL_TAG_SPANS, &lk->req[lk->cur]);
     lk->credit_in -= lk->fill_in;
     lk->credit_stage -= lk->fill_stage;
     lk->told = wm;
@@ -400,7 +443,7 @@ static void tell_spans(pgl_exchange *x, relay_link *lk)
     if (lk->told >= wm || wm == KEY_DONE || !pgl_comm_test(&lk->wm_req))
         return;
     pgl_xchg_fill_header(&lk->wm_msg, PGL_MSG_SPANS, 0, wm);
-    if (pgl_comm_isend(&lk->wm_msg, sizeof lk->wm_msg, lk->rank, PGL_TAG_SPANS, &lk->wm_req) ==
+    if (pgl_xchg_isend(x, &lk->wm_msg, sizeof lk->wm_msg, lk->rank, PGL_TAG_SPANS, &lk->wm_req) ==
         0) {
         lk->told = wm;
         lk->since_told = 0;
@@ -461,7 +504,7 @@ static int try_send_relay(pgl_exchange *x, relay_link *lk)
     memcpy(msg + head + (size_t)lk->fill * sizeof(pgl_span), lk->tags,
            (size_t)lk->fill * sizeof *lk->tags);
     size_t bytes = pgl_exchange_relay_bytes(lk->fill, (uint32_t)lk->nsrc);
-    pgl_comm_isend(msg, bytes, lk->rank, PGL_TAG_SPANS, &lk->req[lk->cur]);
+    pgl_xchg_isend(x, msg, bytes, lk->rank, PGL_TAG_SPANS, &lk->req[lk->cur]);
     lk->since_told = 0;
     x->stats.messages_sent++;
     x->stats.bytes_sent += bytes;
@@ -730,7 +773,7 @@ static void return_credits(pgl_exchange *x, int force)
             lk->stage_uncredited = 0;
         }
         if (n > 0)
-            pgl_comm_isend(lk->credit_msg, (size_t)n * sizeof *lk->credit_msg, lk->rank,
+            pgl_xchg_isend(x, lk->credit_msg, (size_t)n * sizeof *lk->credit_msg, lk->rank,
                            PGL_TAG_CREDIT, &lk->credit_req);
     }
 }
@@ -888,7 +931,7 @@ void pgl_relay_end_frame(pgl_exchange *x)
         while (!pgl_comm_test(&lk->wm_req))
             poll(x);
         pgl_xchg_fill_header(&lk->wm_msg, PGL_MSG_DONE, 0, KEY_DONE);
-        pgl_comm_isend(&lk->wm_msg, sizeof lk->wm_msg, lk->rank, PGL_TAG_SPANS, &lk->wm_req);
+        pgl_xchg_isend(x, &lk->wm_msg, sizeof lk->wm_msg, lk->rank, PGL_TAG_SPANS, &lk->wm_req);
         lk->told = KEY_DONE;
         x->stats.messages_sent++;
         x->stats.bytes_sent += sizeof lk->wm_msg;
