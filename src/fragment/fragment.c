@@ -139,40 +139,115 @@ enum shade { SHADE_FLAT, SHADE_LINEAR, SHADE_PERSPECTIVE };
 
 /* The common shape, for one depth function and one shading, both constants where it is
  * called so that each call site becomes a loop of its own with no test of the state per
- * pixel. A fragment that fails the depth test skips its colour: in a deep scene most do
- * (measured on the fill-bound scene: this is a quarter faster than computing every
- * colour and selecting, and than converting depth a vector at a time first). */
+ * pixel. This is one pixel of it; a fragment that fails the depth test skips its colour. */
+static inline void fast_pixel(const pgl_span *span, uint8_t *restrict color,
+                              uint32_t *restrict depth, uint32_t depth_max, int64_t i,
+                              int func, int write_depth, enum shade shade)
+{
+    size_t x = (size_t)(span->x + i);
+    if (func != PGL_DEPTH_ALWAYS || write_depth) {
+        uint32_t zf = depth_fixed(span->z + (float)i * span->dz, depth_max);
+        if (func == PGL_DEPTH_LESS && !(zf < depth[x]))
+            return;
+        if (func == PGL_DEPTH_LEQUAL && !(zf <= depth[x]))
+            return;
+        if (write_depth)
+            depth[x] = zf;
+    }
+    float w = shade == SHADE_PERSPECTIVE ? 1.0f / (span->q + (float)i * span->dq) : 1.0f;
+    uint8_t *p = color + x * 4;
+    for (int ch = 0; ch < 4; ch++) {
+        float v = shade == SHADE_FLAT ? span->c[ch]
+                : shade == SHADE_LINEAR ? span->c[ch] + (float)i * span->dc[ch]
+                                        : (span->c[ch] + (float)i * span->dc[ch]) * w;
+        p[ch] = color_ubyte(v);
+    }
+}
+
+#if defined(__SSE2__)
+/* Four pixels at a time with SSE2 (every x86-64 has it): the same operations as
+ * fast_pixel lane by lane, so the same bytes (IEEE arithmetic is exact per lane, the
+ * depth conversion runs in double two lanes at a time as the scalar one does, and maxps /
+ * maxpd return their second operand for NaN, which is the clamp's 0). In a deep scene
+ * most groups fail the depth test on all four pixels and cost a handful of instructions;
+ * the others compute four colours at once and blend them in by the test's mask. Pixel
+ * bytes are R, G, B, A in memory, so a 32-bit lane is R | G << 8 | B << 16 | A << 24. */
+#include <emmintrin.h>
+#define FAST_GROUP 4
+
+static inline __m128i channel_bytes(__m128 v)
+{
+    v = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    const __m128 magic = _mm_set1_ps(0x1.8p23f);
+    v = _mm_sub_ps(_mm_add_ps(_mm_mul_ps(v, _mm_set1_ps(255.0f)), magic), magic);
+    return _mm_cvttps_epi32(v);
+}
+
+/* Two depth values in double, clamped and rounded as depth_fixed does. */
+static inline __m128i depth_pair(__m128 z, __m128d dmax)
+{
+    const __m128d magic = _mm_set1_pd(0x1.8p52);
+    __m128d v = _mm_mul_pd(_mm_cvtps_pd(z), dmax);
+    v = _mm_min_pd(_mm_max_pd(v, _mm_setzero_pd()), dmax);
+    /* Depth buffers have at most 24 bits (OSMesaCreateContextExt): int32 holds them. */
+    return _mm_cvttpd_epi32(_mm_sub_pd(_mm_add_pd(v, magic), magic));
+}
+
+static inline void fast_group(const pgl_span *span, uint8_t *restrict color,
+                              uint32_t *restrict depth, uint32_t depth_max, int64_t i,
+                              int func, int write_depth, enum shade shade)
+{
+    const size_t x = (size_t)(span->x + i);
+    const int32_t i32 = (int32_t)i; /* spans have int32_t lengths */
+    const __m128 idx = _mm_cvtepi32_ps(_mm_setr_epi32(i32, i32 + 1, i32 + 2, i32 + 3));
+    __m128i pass = _mm_set1_epi32(-1);
+    if (func != PGL_DEPTH_ALWAYS || write_depth) {
+        const __m128 z = _mm_add_ps(_mm_set1_ps(span->z), _mm_mul_ps(idx, _mm_set1_ps(span->dz)));
+        const __m128d dmax = _mm_set1_pd((double)depth_max);
+        const __m128i zf = _mm_unpacklo_epi64(depth_pair(z, dmax),
+                                              depth_pair(_mm_movehl_ps(z, z), dmax));
+        __m128i *dst = (__m128i *)(void *)(depth + x);
+        const __m128i old = _mm_loadu_si128(dst);
+        /* Depths are below 2^31, so the signed compares order them as unsigned ones. */
+        if (func == PGL_DEPTH_LESS)
+            pass = _mm_cmplt_epi32(zf, old);
+        else if (func == PGL_DEPTH_LEQUAL)
+            pass = _mm_xor_si128(_mm_cmpgt_epi32(zf, old), _mm_set1_epi32(-1));
+        if (!_mm_movemask_epi8(pass))
+            return;
+        if (write_depth)
+            _mm_storeu_si128(dst, _mm_or_si128(_mm_and_si128(pass, zf),
+                                               _mm_andnot_si128(pass, old)));
+    }
+    __m128 w = _mm_set1_ps(1.0f);
+    if (shade == SHADE_PERSPECTIVE)
+        w = _mm_div_ps(w, _mm_add_ps(_mm_set1_ps(span->q), _mm_mul_ps(idx, _mm_set1_ps(span->dq))));
+    __m128i rgba = _mm_setzero_si128();
+    for (int ch = 0; ch < 4; ch++) {
+        __m128 v = _mm_set1_ps(span->c[ch]);
+        if (shade != SHADE_FLAT)
+            v = _mm_add_ps(v, _mm_mul_ps(idx, _mm_set1_ps(span->dc[ch])));
+        if (shade == SHADE_PERSPECTIVE)
+            v = _mm_mul_ps(v, w);
+        rgba = _mm_or_si128(rgba, _mm_sll_epi32(channel_bytes(v), _mm_cvtsi32_si128(8 * ch)));
+    }
+    __m128i *dst = (__m128i *)(void *)(color + x * 4);
+    const __m128i old = _mm_loadu_si128(dst);
+    _mm_storeu_si128(dst, _mm_or_si128(_mm_and_si128(pass, rgba), _mm_andnot_si128(pass, old)));
+}
+#else
+#define FAST_GROUP 1
+#define fast_group fast_pixel
+#endif
+
 static inline void apply_fast(const pgl_band *band, const pgl_span *span, const span_cut *cut,
                               int func, int write_depth, enum shade shade)
 {
-    uint8_t *restrict color = cut->color;
-    uint32_t *restrict depth = cut->depth;
-    const uint32_t depth_max = band->depth_max;
-    const float z0 = span->z, dz = span->dz, q0 = span->q, dq = span->dq;
-    const float c0[4] = {span->c[0], span->c[1], span->c[2], span->c[3]};
-    const float dc[4] = {span->dc[0], span->dc[1], span->dc[2], span->dc[3]};
-    const int64_t x0 = span->x;
-
-    for (int64_t i = cut->first; i < cut->end; i++) {
-        size_t x = (size_t)(x0 + i);
-        if (func != PGL_DEPTH_ALWAYS || write_depth) {
-            uint32_t zf = depth_fixed(z0 + (float)i * dz, depth_max);
-            if (func == PGL_DEPTH_LESS && !(zf < depth[x]))
-                continue;
-            if (func == PGL_DEPTH_LEQUAL && !(zf <= depth[x]))
-                continue;
-            if (write_depth)
-                depth[x] = zf;
-        }
-        float w = shade == SHADE_PERSPECTIVE ? 1.0f / (q0 + (float)i * dq) : 1.0f;
-        uint8_t *p = color + x * 4;
-        for (int ch = 0; ch < 4; ch++) {
-            float v = shade == SHADE_FLAT ? c0[ch]
-                    : shade == SHADE_LINEAR ? c0[ch] + (float)i * dc[ch]
-                                            : (c0[ch] + (float)i * dc[ch]) * w;
-            p[ch] = color_ubyte(v);
-        }
-    }
+    int64_t i = cut->first;
+    for (; i + FAST_GROUP <= cut->end; i += FAST_GROUP)
+        fast_group(span, cut->color, cut->depth, band->depth_max, i, func, write_depth, shade);
+    for (; i < cut->end; i++)
+        fast_pixel(span, cut->color, cut->depth, band->depth_max, i, func, write_depth, shade);
 }
 
 /* One loop per (depth function, shading) pair of the common shape. */
