@@ -35,3 +35,15 @@ add_test(NAME sample.plume_determinism
           -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
 set_tests_properties(sample.plume_determinism PROPERTIES LABELS "sample;parallel"
   TIMEOUT 180 ENVIRONMENT "${PLUME_TEST_ENV}")
+
+# PGL's picture against Mesa's, both made now from the same seed on one rank. Not in
+# sanitized builds: Mesa's driver under the sanitizers' slow unwinding deadlocks.
+if(TARGET plume_mesa AND NOT PGL_SANITIZE) # pixel_share: samples/triangles
+  add_test(NAME sample.plume_vs_mesa
+    COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DPGL_EXE=$<TARGET_FILE:plume>
+            -DMESA_EXE=$<TARGET_FILE:plume_mesa> -DSHARE=$<TARGET_FILE:pixel_share>
+            -DDIR=${CMAKE_CURRENT_BINARY_DIR}/vs_mesa
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/vs_mesa.cmake)
+  set_tests_properties(sample.plume_vs_mesa PROPERTIES LABELS sample TIMEOUT 120
+    ENVIRONMENT "${PLUME_TEST_ENV}")
+endif()
