@@ -6,6 +6,8 @@
 #   stream_e2e.sh MODE BIN_DIR WORK_DIR [RANKS] [CODEC]
 #     roundtrip  the job on RANKS ranks in CODEC streams to a headless viewer; the last
 #                frame the viewer decoded equals the job's own, byte for byte.
+#     resize     the job changes its frame size mid-stream (a new OSMesaMakeCurrent): the
+#                viewer takes the new size, and its last frame equals the job's.
 #     field      the same with spin's field scene, where every pixel of every frame
 #                changes, and every frame the viewer shows must equal the job's frame
 #                of that number (hashes): each difference frame is coded against the
@@ -21,6 +23,10 @@
 #                viewer keeps getting frames meanwhile, the missed frames are counted
 #                (PGL_STATS=1's stream lines), and the stalled viewer then gets whole
 #                frames again.
+#     listen     PGL_LISTEN's forms: PORT (loopback), HOST:PORT by name and by number,
+#                [::1]:PORT where the machine has IPv6 loopback; each serves a viewer.
+#                Refused forms: the job says so once and renders on without a stream;
+#                pglListen (spin --listen) returns -1.
 #     stats      PGL_STATS=1 prints the stream's share of each frame end and its counts,
 #                and a run summary that agrees with pglGetStreamStats (spin --stats).
 set -euo pipefail
@@ -86,17 +92,18 @@ same_image() { # differing pixels between two pictures, 0 when equal
 }
 
 case $mode in
-roundtrip|field)
+roundtrip|field|resize)
   # Still from frame 20 on: the viewer's 30th frame and the job's last one are the same.
   # The field scene never holds still: every frame the viewer shows is checked instead.
-  scene=spin still=20
+  scene=spin still=20 extra=""
   [ "$mode" = field ] && scene=field still=-1
-  start_job "--size 173 131 --scene $scene --still $still --frames 400 --sleep-ms 5 --ppm job.ppm --stats --hashes"
+  [ "$mode" = resize ] && extra="--resize 12 97 211"
+  start_job "--size 173 131 --scene $scene --still $still --frames 400 --sleep-ms 5 --ppm job.ppm --stats --hashes $extra"
   "$view" --headless -v --frames 30 --dump view.ppm --stats "127.0.0.1:$port" > view.out 2> view.err ||
     fail "viewer failed"
   finish_job
   [ "$mode" = field ] || cmp job.ppm view.ppm || fail "the viewer's frame differs from the job's"
-  if [ "$mode" = field ]; then
+  if [ "$mode" != roundtrip ]; then
     checked=0
     while read -r _ n _ _ h; do
       grep -qx "hash $n $h" job.out || fail "the viewer's frame $n differs from the job's"
@@ -104,6 +111,10 @@ roundtrip|field)
     done < <(grep '^frame ' view.out)
     [ "$checked" = 30 ] || fail "checked $checked frames, not 30"
     echo "all $checked frames shown equal the job's"
+  fi
+  if [ "$mode" = resize ]; then
+    grep -q '^frame [0-9]* 97x211 ' view.out || fail "the viewer never took the new size"
+    echo "the viewer went from $(grep -m1 -o ' [0-9]*x[0-9]* ' view.out) to 97x211"
   fi
   sed -i '/^frame \|^hash /d' view.out job.out
   grep -q "rejected 0" job.out || fail "the job rejected a viewer"
@@ -193,7 +204,9 @@ hostile)
   ;;
 slow)
   export PGL_STATS=1
-  start_job "--size 320 240 --frames 3000 --sleep-ms 5 --stats"
+  # Frames of about 0.5 MB (every pixel changes): the kernel's socket buffers, which
+  # grow to a few MiB on loopback, fill within the stall.
+  start_job "--size 640 480 --scene field --frames 3000 --sleep-ms 5 --stats"
   "$tools/stream_garbage_client" "$port" stall > stall.out 2>&1 &
   stall=$!
   pids+=("$stall")
@@ -211,6 +224,41 @@ slow)
   [ "${dropped:-0}" -gt 0 ] || fail "no dropped frames counted while a viewer stalled"
   echo "frames dropped for the stalled viewer: $dropped"
   kill -9 "$job_pid" 2>/dev/null || true
+  ;;
+listen)
+  forms="0=127.0.0.1 localhost:0=localhost 127.0.0.1:0=127.0.0.1"
+  grep -qi '^0\{31\}1 ' /proc/net/if_inet6 2>/dev/null && forms="$forms [::1]:0=[::1]"
+  for f in $forms; do
+    addr=${f%%=*} host=${f#*=}
+    rm -f job.err
+    PGL_LISTEN=$addr mpirun --oversubscribe -np "$ranks" "$spin" --size 64 48 --frames 3000 \
+      --sleep-ms 5 > job.out 2> job.err &
+    job_pid=$!
+    pids+=("$job_pid")
+    wait_for "grep -q 'listening for viewers' job.err" 60 || fail "PGL_LISTEN=$addr: the job never listened"
+    port=$(sed -n 's/.*listening for viewers on .*:\([0-9][0-9]*\)$/\1/p' job.err | head -1)
+    timeout 30 "$view" --headless --frames 3 --stats "$host:$port" > view.out 2> view.err ||
+      fail "PGL_LISTEN=$addr: no frames at $host:$port"
+    echo "PGL_LISTEN=$addr: $(grep -o 'listening.*' job.err), viewer at $host:$port got $(cat view.out)"
+    kill -9 "$job_pid" 2>/dev/null || true
+    wait "$job_pid" 2>/dev/null || true
+  done
+  for addr in 70000 "127.0.0.1:" "host:port" ":5"; do
+    rc=0
+    PGL_LISTEN=$addr timeout 60 mpirun --oversubscribe -np "$ranks" "$spin" --size 64 48 \
+      --frames 5 > job.out 2> job.err || rc=$?
+    [ "$rc" = 0 ] || fail "PGL_LISTEN='$addr': the job exited with $rc"
+    [ "$(grep -c "PGL_LISTEN '$addr' is not PORT or HOST:PORT" job.err)" = 1 ] ||
+      fail "PGL_LISTEN='$addr' was not refused once: $(cat job.err)"
+    grep -q 'listening for viewers' job.err && fail "PGL_LISTEN='$addr' listened"
+    [ "$(grep -c 'ended at frame 5' job.out)" = "$ranks" ] || fail "PGL_LISTEN='$addr': not every rank rendered on"
+    rc=0
+    timeout 60 mpirun --oversubscribe -np "$ranks" "$spin" --size 64 48 --frames 5 \
+      --listen "$addr" > job.out 2> job.err || rc=$?
+    [ "$rc" = 2 ] && grep -q "bad --listen address" job.err ||
+      fail "pglListen('$addr') was not refused (exit $rc)"
+    echo "'$addr' refused by PGL_LISTEN and pglListen"
+  done
   ;;
 stats)
   export PGL_STATS=1

@@ -6,7 +6,7 @@
  *
  *   mpirun -np 2 spin [--listen ADDR] [--size W H] [--frames N] [--still K]
  *                     [--sleep-ms MS] [--codec rle|zlib|lz4] [--ppm FILE] [--log] [--stats]
- *                     [--scene spin|field] [--hashes]
+ *                     [--scene spin|field] [--hashes] [--resize K W H]
  *   pgl-view 127.0.0.1:PORT              (the port spin prints, or the one given)
  *
  * An unchanged GL + OSMesa program, plus GL/pgl.h for the stream: every rank makes the
@@ -15,7 +15,9 @@
  * run after N frames (0: only Q ends it); --still K stops the turning after frame K;
  * --ppm writes rank 0's last frame; --log prints every event each rank receives, with
  * its frame; --stats prints the stream's figures at the end; --hashes prints, on rank 0,
- * "hash N H" for every frame N (H as pgl-view -v prints it: FNV-1a of the RGBA rows). --scene field draws, instead
+ * "hash N H" for every frame N (H as pgl-view -v prints it: FNV-1a of the RGBA rows);
+ * --resize K W H renders at W x H from frame K on (a new buffer bound with
+ * OSMesaMakeCurrent: the stream, and a viewer's window, take the new size). --scene field draws, instead
  * of the lit scene, one smooth-shaded quad over the whole window whose colours change
  * every frame: nearly free to render, while every pixel of every frame changes, so the
  * stream (coding, socket, viewer) is the limit; the benchmark measures both. */
@@ -208,7 +210,8 @@ int main(int argc, char **argv)
     int w = 640, h = 480, log = 0, stats = 0;
     long frames = 0, still = -1, sleep_ms = 0;
     const char *listen = NULL, *ppm = NULL, *codec = NULL;
-    int field = 0, hashes = 0;
+    int field = 0, hashes = 0, resize_w = 0, resize_h = 0;
+    long resize_at = -1;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--size") && i + 2 < argc) {
             w = atoi(argv[++i]);
@@ -228,6 +231,12 @@ int main(int argc, char **argv)
         } else if (!strcmp(argv[i], "--scene") && i + 1 < argc &&
                    (!strcmp(argv[i + 1], "spin") || !strcmp(argv[i + 1], "field"))) {
             field = !strcmp(argv[++i], "field");
+        } else if (!strcmp(argv[i], "--resize") && i + 3 < argc) {
+            resize_at = atol(argv[++i]);
+            resize_w = atoi(argv[++i]);
+            resize_h = atoi(argv[++i]);
+            if (resize_w <= 0 || resize_h <= 0)
+                return 2;
         } else if (!strcmp(argv[i], "--hashes")) {
             hashes = 1;
         } else if (!strcmp(argv[i], "--log")) {
@@ -264,6 +273,16 @@ int main(int argc, char **argv)
     int quit = 0;
     long f = 0;
     for (; !quit && (frames == 0 || f < frames); f++) {
+        if (f == resize_at) {
+            unsigned char *b = realloc(buf, (size_t)resize_w * resize_h * 4);
+            if (!b || !OSMesaMakeCurrent(ctx, b, GL_UNSIGNED_BYTE, resize_w, resize_h)) {
+                fprintf(stderr, "spin: cannot resize to %dx%d\n", resize_w, resize_h);
+                return 1;
+            }
+            buf = b;
+            w = resize_w;
+            h = resize_h;
+        }
         if (field)
             draw_field(still >= 0 && f > still ? still : f, w, h); /* --still holds it too */
         else
