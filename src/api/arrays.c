@@ -256,7 +256,7 @@ static void draw_call(GLenum mode, GLint first, GLsizei count, GLenum type, cons
         return;
     if (ctx->lists.building) {
         if (error != GL_NO_ERROR) {
-            if (!pgl_list_save_error(ctx, error))
+            if (!pgl_list_save_error(ctx, error, 1))
                 return;
         } else {
             /* Under GL_COMPILE_AND_EXECUTE these calls also execute. */

@@ -25,9 +25,9 @@
 
 #include "api/enable.h"
 #include "api/lighting.h"
+#include "api/state_ops.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
-#include "record/list.h"
 
 typedef struct attrib_group {
     GLbitfield bit;
@@ -92,29 +92,27 @@ static void restore_enables(pgl_context *ctx, const pgl_gl_state *saved)
     }
 }
 
+GLenum pgl_apply_push_attrib(pgl_context *ctx, const pgl_list_arg *a)
+{
+    if (ctx->attrib_depth >= PGL_MAX_ATTRIB_DEPTH)
+        return GL_STACK_OVERFLOW;
+    pgl_attrib_level *level = &ctx->attrib_stack[ctx->attrib_depth++];
+    level->mask = a[0].u;
+    level->saved = ctx->gl;
+    return GL_NO_ERROR;
+}
+
 PGL_API void glPushAttrib(GLbitfield mask)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_PUSH_ATTRIB, PGL_LU(mask));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    if (ctx->attrib_depth >= PGL_MAX_ATTRIB_DEPTH) {
-        pgl_error(ctx, GL_STACK_OVERFLOW);
-        return;
-    }
-    pgl_attrib_level *level = &ctx->attrib_stack[ctx->attrib_depth++];
-    level->mask = mask;
-    level->saved = ctx->gl;
+    PGL_STATE_CALL(ctx, PGL_LOP_PUSH_ATTRIB, PGL_LU(mask));
 }
 
-PGL_API void glPopAttrib(void)
+GLenum pgl_apply_pop_attrib(pgl_context *ctx, const pgl_list_arg *a)
 {
-    PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE0(ctx, PGL_LOP_POP_ATTRIB);
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    if (ctx->attrib_depth <= 0) {
-        pgl_error(ctx, GL_STACK_UNDERFLOW);
-        return;
-    }
+    (void)a;
+    if (ctx->attrib_depth <= 0)
+        return GL_STACK_UNDERFLOW;
     const pgl_attrib_level *level = &ctx->attrib_stack[--ctx->attrib_depth];
     unsigned char *to = (unsigned char *)&ctx->gl;
     const unsigned char *from = (const unsigned char *)&level->saved;
@@ -124,6 +122,13 @@ PGL_API void glPopAttrib(void)
     if (level->mask & GL_ENABLE_BIT)
         restore_enables(ctx, &level->saved);
     pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
+}
+
+PGL_API void glPopAttrib(void)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_STATE_CALL0(ctx, PGL_LOP_POP_ATTRIB);
 }
 
 PGL_API void glPushClientAttrib(GLbitfield mask)

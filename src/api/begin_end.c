@@ -8,42 +8,44 @@
 
 #include <limits.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "api/lighting.h"
+#include "api/state_ops.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
-#include "record/list.h"
 #include "record/record.h"
 
-static int mode_valid(GLenum mode)
+GLenum pgl_check_begin(const pgl_list_arg *a)
 {
-    return mode <= GL_POLYGON; /* GL_POINTS (0) through GL_POLYGON (9) */
+    /* GL_POINTS (0) through GL_POLYGON (9) */
+    return a[0].u <= GL_POLYGON ? GL_NO_ERROR : GL_INVALID_ENUM;
+}
+
+GLenum pgl_apply_begin(pgl_context *ctx, const pgl_list_arg *a)
+{
+    ctx->begin_mode = a[0].u;
+    ctx->begin_count = 0;
+    pgl_lighting_begin(ctx);
+    return GL_NO_ERROR;
 }
 
 PGL_API void glBegin(GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
-    if (ctx->lists.building && !pgl_list_save_begin(ctx, mode))
+    const pgl_list_arg a[1] = {PGL_LU(mode)};
+    GLenum error = pgl_state_check(ctx, PGL_LOP_BEGIN, a);
+    /* A list compiles glBegin its own way: with its vertices, as one primitive. */
+    if (ctx->lists.building && !pgl_list_save_begin(ctx, mode, error))
         return;
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    if (!mode_valid(mode)) {
-        pgl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    ctx->begin_mode = mode;
-    ctx->begin_count = 0;
-    pgl_lighting_begin(ctx);
+    pgl_state_execute(ctx, PGL_LOP_BEGIN, a, error);
 }
 
-PGL_API void glEnd(void)
+GLenum pgl_apply_end(pgl_context *ctx, const pgl_list_arg *a)
 {
-    PGL_GET_CONTEXT(ctx);
-    if (ctx->lists.building && !pgl_list_save_end(ctx))
-        return;
-    if (ctx->begin_mode == PGL_NO_PRIMITIVE) {
-        pgl_error(ctx, GL_INVALID_OPERATION);
-        return;
-    }
+    (void)a;
+    if (ctx->begin_mode == PGL_NO_PRIMITIVE)
+        return GL_INVALID_OPERATION;
     GLenum mode = ctx->begin_mode;
     ctx->begin_mode = PGL_NO_PRIMITIVE;
     pgl_record_primitive(ctx, mode, ctx->begin_vertices, ctx->begin_count);
@@ -57,6 +59,15 @@ PGL_API void glEnd(void)
         ctx->begin_vertices = NULL;
         ctx->begin_capacity = 0;
     }
+    return GL_NO_ERROR;
+}
+
+PGL_API void glEnd(void)
+{
+    PGL_GET_CONTEXT(ctx);
+    if (ctx->lists.building && !pgl_list_save_end(ctx))
+        return;
+    pgl_state_execute(ctx, PGL_LOP_END, NULL, GL_NO_ERROR);
 }
 
 static int grow(pgl_context *ctx)
@@ -109,44 +120,54 @@ static float b_to_float(GLbyte c) { return (2.0f * (float)c + 1.0f) / 255.0f; }
 static float s_to_float(GLshort c) { return (2.0f * (float)c + 1.0f) / 65535.0f; }
 static float i_to_float(GLint c) { return (float)((2.0 * (double)c + 1.0) / 4294967295.0); }
 
+/* The current attributes: the entry points below, and a list's SET_CURRENT. */
+void pgl_current_color(pgl_context *ctx, const float c[4])
+{
+    memcpy(ctx->gl.current.color, c, 4 * sizeof *c);
+    if (ctx->gl.lighting.color_material)
+        pgl_lighting_track_color(ctx);
+}
+
+void pgl_current_normal(pgl_context *ctx, const float n[3])
+{
+    memcpy(ctx->gl.current.normal, n, 3 * sizeof *n);
+}
+
+void pgl_current_texcoord(pgl_context *ctx, const float t[4])
+{
+    memcpy(ctx->gl.current.texcoord, t, 4 * sizeof *t);
+}
+
+void pgl_current_edge(pgl_context *ctx, GLboolean flag)
+{
+    ctx->gl.current.edge_flag = flag ? GL_TRUE : GL_FALSE;
+}
+
 static void color4(float r, float g, float b, float a)
 {
     PGL_GET_CONTEXT(ctx);
-    if (ctx->lists.building &&
-        !pgl_list_save_attr(ctx, PGL_VATTR_COLOR, (const float[4]){r, g, b, a}))
+    const float c[4] = {r, g, b, a};
+    if (ctx->lists.building && !pgl_list_save_attr(ctx, PGL_VATTR_COLOR, c))
         return;
-    float *c = ctx->gl.current.color;
-    c[0] = r;
-    c[1] = g;
-    c[2] = b;
-    c[3] = a;
-    if (ctx->gl.lighting.color_material)
-        pgl_lighting_track_color(ctx);
+    pgl_current_color(ctx, c);
 }
 
 static void normal3(float x, float y, float z)
 {
     PGL_GET_CONTEXT(ctx);
-    if (ctx->lists.building &&
-        !pgl_list_save_attr(ctx, PGL_VATTR_NORMAL, (const float[3]){x, y, z}))
+    const float n[3] = {x, y, z};
+    if (ctx->lists.building && !pgl_list_save_attr(ctx, PGL_VATTR_NORMAL, n))
         return;
-    float *n = ctx->gl.current.normal;
-    n[0] = x;
-    n[1] = y;
-    n[2] = z;
+    pgl_current_normal(ctx, n);
 }
 
 static void texcoord4(float s, float t, float r, float q)
 {
     PGL_GET_CONTEXT(ctx);
-    if (ctx->lists.building &&
-        !pgl_list_save_attr(ctx, PGL_VATTR_TEXCOORD, (const float[4]){s, t, r, q}))
+    const float tc[4] = {s, t, r, q};
+    if (ctx->lists.building && !pgl_list_save_attr(ctx, PGL_VATTR_TEXCOORD, tc))
         return;
-    float *tc = ctx->gl.current.texcoord;
-    tc[0] = s;
-    tc[1] = t;
-    tc[2] = r;
-    tc[3] = q;
+    pgl_current_texcoord(ctx, tc);
 }
 
 /* glVertex{234}{sifd}[v] */
@@ -220,7 +241,7 @@ PGL_API void glEdgeFlag(GLboolean flag)
     if (ctx->lists.building &&
         !pgl_list_save_attr(ctx, PGL_VATTR_EDGE, (const float[1]){flag ? 1.0f : 0.0f}))
         return;
-    ctx->gl.current.edge_flag = flag ? GL_TRUE : GL_FALSE;
+    pgl_current_edge(ctx, flag);
 }
 
 PGL_API void glEdgeFlagv(const GLboolean *flag)

@@ -8,24 +8,25 @@
 #include "api/arrays.h"
 
 #include "api/lighting.h"
+#include "api/state_ops.h"
 #include "pgl_visibility.h"
-#include "record/list.h"
 
-GLboolean *pgl_enable_flag(pgl_context *ctx, GLenum cap, unsigned *clip_bit)
+/* The flag of cap in gl (see pgl_enable_flag). */
+static GLboolean *state_flag(pgl_gl_state *gl, GLenum cap, unsigned *clip_bit)
 {
     *clip_bit = 0;
     switch (cap) {
-    case GL_DEPTH_TEST: return &ctx->gl.depth.test;
-    case GL_CULL_FACE: return &ctx->gl.polygon.cull_enabled;
-    case GL_SCISSOR_TEST: return &ctx->gl.scissor.enabled;
-    case GL_DITHER: return &ctx->gl.color.dither;
-    case GL_LIGHTING: return &ctx->gl.lighting.enabled;
+    case GL_DEPTH_TEST: return &gl->depth.test;
+    case GL_CULL_FACE: return &gl->polygon.cull_enabled;
+    case GL_SCISSOR_TEST: return &gl->scissor.enabled;
+    case GL_DITHER: return &gl->color.dither;
+    case GL_LIGHTING: return &gl->lighting.enabled;
     case GL_LIGHT0: case GL_LIGHT1: case GL_LIGHT2: case GL_LIGHT3:
     case GL_LIGHT4: case GL_LIGHT5: case GL_LIGHT6: case GL_LIGHT7:
-        return &ctx->gl.lighting.light[cap - GL_LIGHT0].enabled;
-    case GL_NORMALIZE: return &ctx->gl.transform.normalize;
-    case GL_COLOR_MATERIAL: return &ctx->gl.lighting.color_material;
-    case GL_FOG: return &ctx->gl.fog.enabled;
+        return &gl->lighting.light[cap - GL_LIGHT0].enabled;
+    case GL_NORMALIZE: return &gl->transform.normalize;
+    case GL_COLOR_MATERIAL: return &gl->lighting.color_material;
+    case GL_FOG: return &gl->fog.enabled;
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
     case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
         *clip_bit = 1u << (cap - GL_CLIP_PLANE0);
@@ -33,6 +34,11 @@ GLboolean *pgl_enable_flag(pgl_context *ctx, GLenum cap, unsigned *clip_bit)
     default:
         return NULL;
     }
+}
+
+GLboolean *pgl_enable_flag(pgl_context *ctx, GLenum cap, unsigned *clip_bit)
+{
+    return state_flag(&ctx->gl, cap, clip_bit);
 }
 
 int pgl_enable_get(pgl_context *ctx, GLenum cap, GLboolean *enabled)
@@ -72,24 +78,35 @@ GLenum pgl_enable_set(pgl_context *ctx, GLenum cap, GLboolean enabled)
     return GL_NO_ERROR;
 }
 
-static void enable(GLenum cap, GLboolean value)
+/* glEnable, glDisable: the cap. Whether a cap is known does not depend on the state:
+ * the flag's address in any state answers it (nothing is read there). */
+GLenum pgl_check_enable(const pgl_list_arg *a)
 {
-    PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, value ? PGL_LOP_ENABLE : PGL_LOP_DISABLE, PGL_LU(cap));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    GLenum error = pgl_enable_set(ctx, cap, value);
-    if (error != GL_NO_ERROR)
-        pgl_error(ctx, error);
+    pgl_gl_state any;
+    unsigned clip_bit;
+    return state_flag(&any, a[0].u, &clip_bit) || clip_bit ? GL_NO_ERROR : GL_INVALID_ENUM;
+}
+
+GLenum pgl_apply_enable(pgl_context *ctx, const pgl_list_arg *a)
+{
+    return pgl_enable_set(ctx, a[0].u, GL_TRUE);
+}
+
+GLenum pgl_apply_disable(pgl_context *ctx, const pgl_list_arg *a)
+{
+    return pgl_enable_set(ctx, a[0].u, GL_FALSE);
 }
 
 PGL_API void glEnable(GLenum cap)
 {
-    enable(cap, GL_TRUE);
+    PGL_GET_CONTEXT(ctx);
+    PGL_STATE_CALL(ctx, PGL_LOP_ENABLE, PGL_LU(cap));
 }
 
 PGL_API void glDisable(GLenum cap)
 {
-    enable(cap, GL_FALSE);
+    PGL_GET_CONTEXT(ctx);
+    PGL_STATE_CALL(ctx, PGL_LOP_DISABLE, PGL_LU(cap));
 }
 
 PGL_API GLboolean glIsEnabled(GLenum cap)

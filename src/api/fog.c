@@ -6,12 +6,12 @@
  * hints in api/get.c: PGL evaluates fog per fragment whatever the hint says.
  *
  * glFog is compiled into display lists (GL 1.1 section 5.4) with its values as floats,
- * and checked when the list runs. */
+ * checked when compiled; an error found then is generated when the list runs. */
 #include <GL/gl.h>
 
+#include "api/state_ops.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
-#include "record/list.h"
 
 static float clampf01(float v)
 {
@@ -38,47 +38,52 @@ static int fog_count(GLenum pname)
     }
 }
 
-/* params: the float values; mode: the GL_FOG_MODE value as the caller's type gave it. */
-static void fog(GLenum pname, const GLfloat *params)
+/* glFog: pname, then four floats. */
+GLenum pgl_check_fog(const pgl_list_arg *a)
 {
-    PGL_GET_CONTEXT(ctx);
-    if (ctx->lists.building &&
-        !pgl_list_save_fv(ctx, PGL_LOP_FOG, 1, pname, 0, params, fog_count(pname)))
-        return;
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    pgl_fog_state *f = &ctx->gl.fog;
-    switch (pname) {
+    switch (a[0].u) {
     case GL_FOG_MODE: {
-        GLenum mode = (GLenum)(GLint)params[0];
-        if ((GLfloat)mode != params[0] ||
-            (mode != GL_LINEAR && mode != GL_EXP && mode != GL_EXP2)) {
-            pgl_error(ctx, GL_INVALID_ENUM);
-            return;
-        }
+        GLenum mode = (GLenum)(GLint)a[1].f;
+        if ((GLfloat)mode != a[1].f || (mode != GL_LINEAR && mode != GL_EXP && mode != GL_EXP2))
+            return GL_INVALID_ENUM;
+        return GL_NO_ERROR;
+    }
+    case GL_FOG_DENSITY: return a[1].f >= 0.0f ? GL_NO_ERROR : GL_INVALID_VALUE;
+    case GL_FOG_START: case GL_FOG_END: case GL_FOG_INDEX: case GL_FOG_COLOR:
+        return GL_NO_ERROR;
+    default: return GL_INVALID_ENUM;
+    }
+}
+
+GLenum pgl_apply_fog(pgl_context *ctx, const pgl_list_arg *a)
+{
+    pgl_fog_state *f = &ctx->gl.fog;
+    switch (a[0].u) {
+    case GL_FOG_MODE: {
+        GLenum mode = (GLenum)(GLint)a[1].f;
         if (f->mode != mode) {
             f->mode = mode;
             pgl_draw_state_changed(ctx);
         }
         break;
     }
-    case GL_FOG_DENSITY:
-        if (!(params[0] >= 0.0f)) {
-            pgl_error(ctx, GL_INVALID_VALUE);
-            return;
-        }
-        set_float(ctx, &f->density, params[0]);
-        break;
-    case GL_FOG_START: set_float(ctx, &f->start, params[0]); break;
-    case GL_FOG_END: set_float(ctx, &f->end, params[0]); break;
-    case GL_FOG_INDEX: set_float(ctx, &f->index, params[0]); break;
-    case GL_FOG_COLOR:
+    case GL_FOG_DENSITY: set_float(ctx, &f->density, a[1].f); break;
+    case GL_FOG_START: set_float(ctx, &f->start, a[1].f); break;
+    case GL_FOG_END: set_float(ctx, &f->end, a[1].f); break;
+    case GL_FOG_INDEX: set_float(ctx, &f->index, a[1].f); break;
+    default: /* GL_FOG_COLOR */
         for (int i = 0; i < 4; i++)
-            set_float(ctx, &f->color[i], clampf01(params[i]));
+            set_float(ctx, &f->color[i], clampf01(a[1 + i].f));
         break;
-    default:
-        pgl_error(ctx, GL_INVALID_ENUM);
-        return;
     }
+    return GL_NO_ERROR;
+}
+
+/* params: the float values (as many as pname takes). */
+static void fog(GLenum pname, const GLfloat *params)
+{
+    PGL_GET_CONTEXT(ctx);
+    pgl_state_call_fv(ctx, PGL_LOP_FOG, 1, pname, 0, params, fog_count(pname));
 }
 
 PGL_API void glFogfv(GLenum pname, const GLfloat *params)

@@ -2,9 +2,9 @@
  * clears; and the calls that end a frame (chapter 5: glFlush, glFinish). */
 #include <GL/gl.h>
 
+#include "api/state_ops.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
-#include "record/list.h"
 #include "record/record.h"
 
 static float clampf01(float v)
@@ -12,94 +12,122 @@ static float clampf01(float v)
     return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
 }
 
+GLenum pgl_check_scissor(const pgl_list_arg *a)
+{
+    return a[2].i < 0 || a[3].i < 0 ? GL_INVALID_VALUE : GL_NO_ERROR;
+}
+
+GLenum pgl_apply_scissor(pgl_context *ctx, const pgl_list_arg *a)
+{
+    pgl_scissor_state *s = &ctx->gl.scissor;
+    s->x = a[0].i;
+    s->y = a[1].i;
+    s->width = a[2].i;
+    s->height = a[3].i;
+    pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
+}
+
 PGL_API void glScissor(GLint x, GLint y, GLsizei width, GLsizei height)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_SCISSOR, PGL_LI(x), PGL_LI(y), PGL_LI(width), PGL_LI(height));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    if (width < 0 || height < 0) {
-        pgl_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
-    pgl_scissor_state *s = &ctx->gl.scissor;
-    s->x = x;
-    s->y = y;
-    s->width = width;
-    s->height = height;
+    PGL_STATE_CALL(ctx, PGL_LOP_SCISSOR, PGL_LI(x), PGL_LI(y), PGL_LI(width), PGL_LI(height));
+}
+
+GLenum pgl_check_depth_func(const pgl_list_arg *a)
+{
+    return a[0].u < GL_NEVER || a[0].u > GL_ALWAYS ? GL_INVALID_ENUM : GL_NO_ERROR;
+}
+
+GLenum pgl_apply_depth_func(pgl_context *ctx, const pgl_list_arg *a)
+{
+    ctx->gl.depth.func = a[0].u;
     pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
 }
 
 PGL_API void glDepthFunc(GLenum func)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_DEPTH_FUNC, PGL_LU(func));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    if (func < GL_NEVER || func > GL_ALWAYS) {
-        pgl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    ctx->gl.depth.func = func;
+    PGL_STATE_CALL(ctx, PGL_LOP_DEPTH_FUNC, PGL_LU(func));
+}
+
+GLenum pgl_apply_depth_mask(pgl_context *ctx, const pgl_list_arg *a)
+{
+    ctx->gl.depth.mask = a[0].u ? GL_TRUE : GL_FALSE;
     pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
 }
 
 PGL_API void glDepthMask(GLboolean flag)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_DEPTH_MASK, PGL_LU(flag));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    ctx->gl.depth.mask = flag ? GL_TRUE : GL_FALSE;
+    PGL_STATE_CALL(ctx, PGL_LOP_DEPTH_MASK, PGL_LU(flag));
+}
+
+GLenum pgl_apply_color_mask(pgl_context *ctx, const pgl_list_arg *a)
+{
+    for (int i = 0; i < 4; i++)
+        ctx->gl.color.mask[i] = a[i].u ? GL_TRUE : GL_FALSE;
     pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
 }
 
 PGL_API void glColorMask(GLboolean red, GLboolean green, GLboolean blue, GLboolean alpha)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_COLOR_MASK, PGL_LU(red), PGL_LU(green), PGL_LU(blue), PGL_LU(alpha));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    GLboolean *m = ctx->gl.color.mask;
-    m[0] = red ? GL_TRUE : GL_FALSE;
-    m[1] = green ? GL_TRUE : GL_FALSE;
-    m[2] = blue ? GL_TRUE : GL_FALSE;
-    m[3] = alpha ? GL_TRUE : GL_FALSE;
-    pgl_draw_state_changed(ctx);
+    PGL_STATE_CALL(ctx, PGL_LOP_COLOR_MASK, PGL_LU(red), PGL_LU(green), PGL_LU(blue),
+                   PGL_LU(alpha));
+}
+
+GLenum pgl_apply_clear_color(pgl_context *ctx, const pgl_list_arg *a)
+{
+    for (int i = 0; i < 4; i++)
+        ctx->gl.color.clear[i] = clampf01(a[i].f);
+    return GL_NO_ERROR;
 }
 
 PGL_API void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_CLEAR_COLOR, PGL_LF(red), PGL_LF(green), PGL_LF(blue), PGL_LF(alpha));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    float *c = ctx->gl.color.clear;
-    c[0] = clampf01(red);
-    c[1] = clampf01(green);
-    c[2] = clampf01(blue);
-    c[3] = clampf01(alpha);
+    PGL_STATE_CALL(ctx, PGL_LOP_CLEAR_COLOR, PGL_LF(red), PGL_LF(green), PGL_LF(blue),
+                   PGL_LF(alpha));
+}
+
+GLenum pgl_apply_clear_depth(pgl_context *ctx, const pgl_list_arg *a)
+{
+    double depth = a[0].d;
+    ctx->gl.depth.clear = depth > 0.0 ? (depth < 1.0 ? depth : 1.0) : 0.0;
+    return GL_NO_ERROR;
 }
 
 PGL_API void glClearDepth(GLclampd depth)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_CLEAR_DEPTH, PGL_LD(depth));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    ctx->gl.depth.clear = depth > 0.0 ? (depth < 1.0 ? depth : 1.0) : 0.0;
+    PGL_STATE_CALL(ctx, PGL_LOP_CLEAR_DEPTH, PGL_LD(depth));
+}
+
+GLenum pgl_check_clear(const pgl_list_arg *a)
+{
+    const GLbitfield known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT |
+                             GL_ACCUM_BUFFER_BIT;
+    return a[0].u & ~known ? GL_INVALID_VALUE : GL_NO_ERROR;
+}
+
+GLenum pgl_apply_clear(pgl_context *ctx, const pgl_list_arg *a)
+{
+    /* Stencil and accumulation buffers do not exist in PGL yet; clearing them is a
+     * no-op as GL specifies for absent buffers. */
+    GLbitfield mask = a[0].u & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (mask)
+        pgl_record_clear(ctx, mask);
+    return GL_NO_ERROR;
 }
 
 PGL_API void glClear(GLbitfield mask)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_CLEAR, PGL_LU(mask));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    const GLbitfield known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT |
-                             GL_ACCUM_BUFFER_BIT;
-    if (mask & ~known) {
-        pgl_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
-    /* Stencil and accumulation buffers do not exist in PGL yet; clearing them is a
-     * no-op as GL specifies for absent buffers. */
-    mask &= GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT;
-    if (mask)
-        pgl_record_clear(ctx, mask);
+    PGL_STATE_CALL(ctx, PGL_LOP_CLEAR, PGL_LU(mask));
 }
 
 PGL_API void glFlush(void)

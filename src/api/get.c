@@ -21,6 +21,7 @@
 #include <stdint.h>
 
 #include "api/enable.h"
+#include "api/state_ops.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
 #include "record/list.h"
@@ -409,32 +410,45 @@ PGL_API const GLubyte *glGetString(GLenum name)
     }
 }
 
+/* The hint glHint's target names, or NULL for a target it rejects. */
+static GLenum *hint_of(pgl_hint_state *h, GLenum target)
+{
+    switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: return &h->perspective_correction;
+    case GL_POINT_SMOOTH_HINT: return &h->point_smooth;
+    case GL_LINE_SMOOTH_HINT: return &h->line_smooth;
+    case GL_POLYGON_SMOOTH_HINT: return &h->polygon_smooth;
+    case GL_FOG_HINT: return &h->fog;
+    default: return NULL;
+    }
+}
+
+/* glHint: target, mode. */
+GLenum pgl_check_hint(const pgl_list_arg *a)
+{
+    pgl_hint_state any;
+    if (!hint_of(&any, a[0].u))
+        return GL_INVALID_ENUM;
+    switch (a[1].u) {
+    case GL_FASTEST: case GL_NICEST: case GL_DONT_CARE: return GL_NO_ERROR;
+    default: return GL_INVALID_ENUM;
+    }
+}
+
+GLenum pgl_apply_hint(pgl_context *ctx, const pgl_list_arg *a)
+{
+    GLenum *hint = hint_of(&ctx->gl.hint, a[0].u);
+    if (*hint == a[1].u)
+        return GL_NO_ERROR;
+    *hint = a[1].u;
+    /* Primitives carry the perspective hint; the others change no pixel in PGL. */
+    if (a[0].u == GL_PERSPECTIVE_CORRECTION_HINT)
+        pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
+}
+
 PGL_API void glHint(GLenum target, GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_HINT, PGL_LU(target), PGL_LU(mode));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    GLenum *hint;
-    switch (target) {
-    case GL_PERSPECTIVE_CORRECTION_HINT: hint = &ctx->gl.hint.perspective_correction; break;
-    case GL_POINT_SMOOTH_HINT: hint = &ctx->gl.hint.point_smooth; break;
-    case GL_LINE_SMOOTH_HINT: hint = &ctx->gl.hint.line_smooth; break;
-    case GL_POLYGON_SMOOTH_HINT: hint = &ctx->gl.hint.polygon_smooth; break;
-    case GL_FOG_HINT: hint = &ctx->gl.hint.fog; break;
-    default:
-        pgl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    switch (mode) {
-    case GL_FASTEST: case GL_NICEST: case GL_DONT_CARE: break;
-    default:
-        pgl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    if (*hint == mode)
-        return;
-    *hint = mode;
-    /* Primitives carry the perspective hint; the others change no pixel in PGL. */
-    if (target == GL_PERSPECTIVE_CORRECTION_HINT)
-        pgl_draw_state_changed(ctx);
+    PGL_STATE_CALL(ctx, PGL_LOP_HINT, PGL_LU(target), PGL_LU(mode));
 }

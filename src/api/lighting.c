@@ -16,9 +16,10 @@
  * glMaterial leaves them alone then, as Mesa does (its vbo_Materialfv masks them out).
  *
  * Display lists: glLight, glLightModel, glMaterial and glColorMaterial are compiled
- * (GL 1.1 section 5.4), as one op each with the values converted to float, and checked
- * when the list runs, so that their errors are generated then; a light position or
- * spot direction is transformed by the modelview matrix current at execution. A
+ * (GL 1.1 section 5.4), as one op each with the values converted to float, checked
+ * once when compiled (api/state_ops.h; an error found then is generated when the list
+ * runs); a light position or spot direction is transformed by the modelview matrix
+ * current at execution. A
  * glMaterial between a compiled glBegin and glEnd splits the list's primitive there
  * (record/list_ops.c gives the vertices after it the new material).
  *
@@ -33,9 +34,9 @@
 #include <string.h>
 
 #include "api/lighting.h"
+#include "api/state_ops.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
-#include "record/list.h"
 #include "record/record.h"
 
 /* Material parameters as bits, front face in the low byte, back face in the next. */
@@ -234,43 +235,53 @@ static int light_model_count(GLenum pname)
     }
 }
 
-static void material(GLenum face, GLenum pname, const GLfloat *params)
+/* The parameter bits of glMaterial's pname, 0 for a pname it rejects. */
+static unsigned material_bits(GLenum pname)
 {
-    PGL_GET_CONTEXT(ctx);
-    if (ctx->lists.building &&
-        !pgl_list_save_fv(ctx, PGL_LOP_MATERIAL, 2, face, pname, params, material_count(pname)))
-        return;
-    unsigned bits;
     switch (pname) {
-    case GL_AMBIENT: bits = MAT_AMBIENT; break;
-    case GL_DIFFUSE: bits = MAT_DIFFUSE; break;
-    case GL_SPECULAR: bits = MAT_SPECULAR; break;
-    case GL_EMISSION: bits = MAT_EMISSION; break;
-    case GL_SHININESS: bits = MAT_SHININESS; break;
-    case GL_AMBIENT_AND_DIFFUSE: bits = MAT_AMBIENT | MAT_DIFFUSE; break;
-    case GL_COLOR_INDEXES: bits = MAT_INDEXES; break;
-    default: bits = 0; break;
+    case GL_AMBIENT: return MAT_AMBIENT;
+    case GL_DIFFUSE: return MAT_DIFFUSE;
+    case GL_SPECULAR: return MAT_SPECULAR;
+    case GL_EMISSION: return MAT_EMISSION;
+    case GL_SHININESS: return MAT_SHININESS;
+    case GL_AMBIENT_AND_DIFFUSE: return MAT_AMBIENT | MAT_DIFFUSE;
+    case GL_COLOR_INDEXES: return MAT_INDEXES;
+    default: return 0;
     }
-    bits = face_bits(face, bits);
-    if (!bits) {
-        pgl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    if (pname == GL_SHININESS && !(params[0] >= 0.0f && params[0] <= 128.0f)) {
-        pgl_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
+}
+
+/* glMaterial: face, pname, then four floats. */
+GLenum pgl_check_material(const pgl_list_arg *a)
+{
+    if (!face_bits(a[0].u, material_bits(a[1].u)))
+        return GL_INVALID_ENUM;
+    if (a[1].u == GL_SHININESS && !(a[2].f >= 0.0f && a[2].f <= 128.0f))
+        return GL_INVALID_VALUE;
+    return GL_NO_ERROR;
+}
+
+GLenum pgl_apply_material(pgl_context *ctx, const pgl_list_arg *a)
+{
+    const float params[4] = {a[2].f, a[3].f, a[4].f, a[5].f};
+    unsigned bits = face_bits(a[0].u, material_bits(a[1].u));
     bits &= ~tracked_bits(&ctx->gl.lighting);
     pgl_material updated[2];
     memcpy(updated, ctx->gl.lighting.material, sizeof updated);
     if (!set_material(updated, bits, params))
-        return;
+        return GL_NO_ERROR;
     if (ctx->begin_mode != PGL_NO_PRIMITIVE) {
         material_in_begin(ctx, updated);
-        return;
+        return GL_NO_ERROR;
     }
     memcpy(ctx->gl.lighting.material, updated, sizeof updated);
     pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
+}
+
+static void material(GLenum face, GLenum pname, const GLfloat *params)
+{
+    PGL_GET_CONTEXT(ctx);
+    pgl_state_call_fv(ctx, PGL_LOP_MATERIAL, 2, face, pname, params, material_count(pname));
 }
 
 PGL_API void glMaterialfv(GLenum face, GLenum pname, const GLfloat *params)
@@ -359,46 +370,73 @@ PGL_API void glGetMaterialiv(GLenum face, GLenum pname, GLint *params)
         params[i] = n == 4 ? float_to_int(v[i]) : round_to_int(v[i]);
 }
 
+/* glColorMaterial: face, mode. */
+GLenum pgl_check_color_material(const pgl_list_arg *a)
+{
+    return face_bits(a[0].u, color_mode_bits(a[1].u)) ? GL_NO_ERROR : GL_INVALID_ENUM;
+}
+
+GLenum pgl_apply_color_material(pgl_context *ctx, const pgl_list_arg *a)
+{
+    pgl_lighting_state *l = &ctx->gl.lighting;
+    if (l->color_material_face == a[0].u && l->color_material_mode == a[1].u)
+        return GL_NO_ERROR;
+    l->color_material_face = a[0].u;
+    l->color_material_mode = a[1].u;
+    pgl_lighting_track_color(ctx);
+    pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
+}
+
 PGL_API void glColorMaterial(GLenum face, GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_COLOR_MATERIAL, PGL_LU(face), PGL_LU(mode));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    if (!face_bits(face, color_mode_bits(mode))) {
-        pgl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    pgl_lighting_state *l = &ctx->gl.lighting;
-    if (l->color_material_face == face && l->color_material_mode == mode)
-        return;
-    l->color_material_face = face;
-    l->color_material_mode = mode;
-    pgl_lighting_track_color(ctx);
-    pgl_draw_state_changed(ctx);
+    PGL_STATE_CALL(ctx, PGL_LOP_COLOR_MATERIAL, PGL_LU(face), PGL_LU(mode));
 }
 
 /* Lights */
 
-/* The light glLight and glGetLight name, or NULL (GL_INVALID_ENUM). */
+static int light_valid(GLenum light)
+{
+    return light >= GL_LIGHT0 && light < GL_LIGHT0 + PGL_MAX_LIGHTS;
+}
+
+/* The light glGetLight names, or NULL (GL_INVALID_ENUM). */
 static pgl_light *light_of(pgl_context *ctx, GLenum light)
 {
-    if (light < GL_LIGHT0 || light >= GL_LIGHT0 + PGL_MAX_LIGHTS) {
+    if (!light_valid(light)) {
         pgl_error(ctx, GL_INVALID_ENUM);
         return NULL;
     }
     return &ctx->gl.lighting.light[light - GL_LIGHT0];
 }
 
-static void light(GLenum which, GLenum pname, const GLfloat *params)
+/* glLight: light, pname, then four floats. */
+GLenum pgl_check_light(const pgl_list_arg *a)
 {
-    PGL_GET_CONTEXT(ctx);
-    if (ctx->lists.building &&
-        !pgl_list_save_fv(ctx, PGL_LOP_LIGHT, 2, which, pname, params, light_count(pname)))
-        return;
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    pgl_light *l = light_of(ctx, which);
-    if (!l)
-        return;
+    if (!light_valid(a[0].u))
+        return GL_INVALID_ENUM;
+    float v = a[2].f;
+    switch (a[1].u) {
+    case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_POSITION:
+    case GL_SPOT_DIRECTION:
+        return GL_NO_ERROR;
+    case GL_SPOT_EXPONENT:
+        return v >= 0.0f && v <= 128.0f ? GL_NO_ERROR : GL_INVALID_VALUE;
+    case GL_SPOT_CUTOFF:
+        return (v >= 0.0f && v <= 90.0f) || v == 180.0f ? GL_NO_ERROR : GL_INVALID_VALUE;
+    case GL_CONSTANT_ATTENUATION: case GL_LINEAR_ATTENUATION: case GL_QUADRATIC_ATTENUATION:
+        return v >= 0.0f ? GL_NO_ERROR : GL_INVALID_VALUE;
+    default:
+        return GL_INVALID_ENUM;
+    }
+}
+
+GLenum pgl_apply_light(pgl_context *ctx, const pgl_list_arg *a)
+{
+    GLenum pname = a[1].u;
+    pgl_light *l = &ctx->gl.lighting.light[a[0].u - GL_LIGHT0];
+    const float params[4] = {a[2].f, a[3].f, a[4].f, a[5].f};
     const float *m = pgl_stack_top(&ctx->modelview);
     float v[4] = {params[0], 0.0f, 0.0f, 0.0f};
     float *dst;
@@ -422,37 +460,23 @@ static void light(GLenum which, GLenum pname, const GLfloat *params)
         dst = l->spot_direction;
         n = 3;
         break;
-    case GL_SPOT_EXPONENT:
-        if (!(v[0] >= 0.0f && v[0] <= 128.0f)) {
-            pgl_error(ctx, GL_INVALID_VALUE);
-            return;
-        }
-        dst = &l->spot_exponent;
-        break;
-    case GL_SPOT_CUTOFF:
-        if (!((v[0] >= 0.0f && v[0] <= 90.0f) || v[0] == 180.0f)) {
-            pgl_error(ctx, GL_INVALID_VALUE);
-            return;
-        }
-        dst = &l->spot_cutoff;
-        break;
-    case GL_CONSTANT_ATTENUATION:
-    case GL_LINEAR_ATTENUATION:
-    case GL_QUADRATIC_ATTENUATION:
-        if (!(v[0] >= 0.0f)) {
-            pgl_error(ctx, GL_INVALID_VALUE);
-            return;
-        }
+    case GL_SPOT_EXPONENT: dst = &l->spot_exponent; break;
+    case GL_SPOT_CUTOFF: dst = &l->spot_cutoff; break;
+    default: /* the attenuations */
         dst = &l->attenuation[pname - GL_CONSTANT_ATTENUATION];
         break;
-    default:
-        pgl_error(ctx, GL_INVALID_ENUM);
-        return;
     }
     if (memcmp(dst, v, (size_t)n * sizeof *v) == 0)
-        return;
+        return GL_NO_ERROR;
     memcpy(dst, v, (size_t)n * sizeof *v);
     pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
+}
+
+static void light(GLenum which, GLenum pname, const GLfloat *params)
+{
+    PGL_GET_CONTEXT(ctx);
+    pgl_state_call_fv(ctx, PGL_LOP_LIGHT, 2, which, pname, params, light_count(pname));
 }
 
 PGL_API void glLightfv(GLenum which, GLenum pname, const GLfloat *params)
@@ -548,35 +572,35 @@ PGL_API void glGetLightiv(GLenum which, GLenum pname, GLint *params)
 
 /* The light model */
 
+/* glLightModel: pname, then four floats. */
+GLenum pgl_check_light_model(const pgl_list_arg *a)
+{
+    return light_model_count(a[0].u) ? GL_NO_ERROR : GL_INVALID_ENUM;
+}
+
+GLenum pgl_apply_light_model(pgl_context *ctx, const pgl_list_arg *a)
+{
+    pgl_lighting_state *l = &ctx->gl.lighting;
+    if (a[0].u == GL_LIGHT_MODEL_AMBIENT) {
+        const float v[4] = {a[1].f, a[2].f, a[3].f, a[4].f};
+        if (memcmp(l->model_ambient, v, sizeof l->model_ambient) == 0)
+            return GL_NO_ERROR;
+        memcpy(l->model_ambient, v, sizeof l->model_ambient);
+    } else {
+        GLboolean *flag = a[0].u == GL_LIGHT_MODEL_TWO_SIDE ? &l->two_side : &l->local_viewer;
+        GLboolean value = a[1].f != 0.0f ? GL_TRUE : GL_FALSE;
+        if (*flag == value)
+            return GL_NO_ERROR;
+        *flag = value;
+    }
+    pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
+}
+
 static void light_model(GLenum pname, const GLfloat *params)
 {
     PGL_GET_CONTEXT(ctx);
-    if (ctx->lists.building &&
-        !pgl_list_save_fv(ctx, PGL_LOP_LIGHT_MODEL, 1, pname, 0, params,
-                          light_model_count(pname)))
-        return;
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    pgl_lighting_state *l = &ctx->gl.lighting;
-    switch (pname) {
-    case GL_LIGHT_MODEL_AMBIENT:
-        if (memcmp(l->model_ambient, params, sizeof l->model_ambient) == 0)
-            return;
-        memcpy(l->model_ambient, params, sizeof l->model_ambient);
-        break;
-    case GL_LIGHT_MODEL_LOCAL_VIEWER:
-    case GL_LIGHT_MODEL_TWO_SIDE: {
-        GLboolean *flag = pname == GL_LIGHT_MODEL_TWO_SIDE ? &l->two_side : &l->local_viewer;
-        GLboolean value = params[0] != 0.0f ? GL_TRUE : GL_FALSE;
-        if (*flag == value)
-            return;
-        *flag = value;
-        break;
-    }
-    default:
-        pgl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    pgl_draw_state_changed(ctx);
+    pgl_state_call_fv(ctx, PGL_LOP_LIGHT_MODEL, 1, pname, 0, params, light_model_count(pname));
 }
 
 PGL_API void glLightModelfv(GLenum pname, const GLfloat *params)

@@ -10,9 +10,9 @@
 #include <limits.h>
 #include <stdlib.h>
 
+#include "api/state_ops.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
-#include "record/list.h"
 
 PGL_API void glNewList(GLuint list, GLenum mode)
 {
@@ -106,7 +106,7 @@ PGL_API void glCallLists(GLsizei n, GLenum type, const GLvoid *lists)
     if (ctx->lists.building) {
         int go_on;
         if (error != GL_NO_ERROR || !lists || n == 0) {
-            go_on = error != GL_NO_ERROR ? pgl_list_save_error(ctx, error)
+            go_on = error != GL_NO_ERROR ? pgl_list_save_error(ctx, error, 0)
                                          : pgl_list_save(ctx, PGL_LOP_CALL_LISTS, NULL, 0);
         } else {
             /* The names are taken now; the base is added at execution. */
@@ -133,12 +133,16 @@ PGL_API void glCallLists(GLsizei n, GLenum type, const GLvoid *lists)
         pgl_list_execute(ctx, ctx->gl.list.base + list_offset(type, lists, i));
 }
 
+GLenum pgl_apply_list_base(pgl_context *ctx, const pgl_list_arg *a)
+{
+    ctx->gl.list.base = a[0].u;
+    return GL_NO_ERROR;
+}
+
 PGL_API void glListBase(GLuint base)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_LIST_BASE, PGL_LU(base));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    ctx->gl.list.base = base;
+    PGL_STATE_CALL(ctx, PGL_LOP_LIST_BASE, PGL_LU(base));
 }
 
 /* The first of range consecutive unused names: after the largest name in use when

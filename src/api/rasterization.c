@@ -1,81 +1,111 @@
 /* Rasterization state (GL 1.1 chapter 3): point size, line width, polygon culling and
- * polygon mode. Values are checked here and take effect for primitives specified after
- * the call. */
+ * polygon mode. Values are checked here (api/state_ops.h: once, also for a list) and take
+ * effect for primitives specified after the call. */
 #include <GL/gl.h>
 
+#include "api/state_ops.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
-#include "record/list.h"
+
+/* glPointSize, glLineWidth: the size must be positive. */
+GLenum pgl_check_positive_size(const pgl_list_arg *a)
+{
+    return a[0].f > 0.0f ? GL_NO_ERROR : GL_INVALID_VALUE;
+}
+
+GLenum pgl_apply_point_size(pgl_context *ctx, const pgl_list_arg *a)
+{
+    if (ctx->gl.point.size == a[0].f)
+        return GL_NO_ERROR;
+    ctx->gl.point.size = a[0].f;
+    pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
+}
 
 PGL_API void glPointSize(GLfloat size)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_POINT_SIZE, PGL_LF(size));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    if (!(size > 0.0f)) {
-        pgl_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
-    if (ctx->gl.point.size == size)
-        return;
-    ctx->gl.point.size = size;
+    PGL_STATE_CALL(ctx, PGL_LOP_POINT_SIZE, PGL_LF(size));
+}
+
+GLenum pgl_apply_line_width(pgl_context *ctx, const pgl_list_arg *a)
+{
+    if (ctx->gl.line.width == a[0].f)
+        return GL_NO_ERROR;
+    ctx->gl.line.width = a[0].f;
     pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
 }
 
 PGL_API void glLineWidth(GLfloat width)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_LINE_WIDTH, PGL_LF(width));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    if (!(width > 0.0f)) {
-        pgl_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
-    if (ctx->gl.line.width == width)
-        return;
-    ctx->gl.line.width = width;
+    PGL_STATE_CALL(ctx, PGL_LOP_LINE_WIDTH, PGL_LF(width));
+}
+
+static int face_valid(GLenum face)
+{
+    return face == GL_FRONT || face == GL_BACK || face == GL_FRONT_AND_BACK;
+}
+
+GLenum pgl_check_cull_face(const pgl_list_arg *a)
+{
+    return face_valid(a[0].u) ? GL_NO_ERROR : GL_INVALID_ENUM;
+}
+
+GLenum pgl_apply_cull_face(pgl_context *ctx, const pgl_list_arg *a)
+{
+    ctx->gl.polygon.cull_face = a[0].u;
     pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
 }
 
 PGL_API void glCullFace(GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_CULL_FACE, PGL_LU(mode));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) {
-        pgl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    ctx->gl.polygon.cull_face = mode;
+    PGL_STATE_CALL(ctx, PGL_LOP_CULL_FACE, PGL_LU(mode));
+}
+
+GLenum pgl_check_front_face(const pgl_list_arg *a)
+{
+    return a[0].u == GL_CW || a[0].u == GL_CCW ? GL_NO_ERROR : GL_INVALID_ENUM;
+}
+
+GLenum pgl_apply_front_face(pgl_context *ctx, const pgl_list_arg *a)
+{
+    ctx->gl.polygon.front_face = a[0].u;
     pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
 }
 
 PGL_API void glFrontFace(GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_FRONT_FACE, PGL_LU(mode));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    if (mode != GL_CW && mode != GL_CCW) {
-        pgl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    ctx->gl.polygon.front_face = mode;
-    pgl_draw_state_changed(ctx);
+    PGL_STATE_CALL(ctx, PGL_LOP_FRONT_FACE, PGL_LU(mode));
 }
 
-PGL_API void glPolygonMode(GLenum face, GLenum mode)
+/* glPolygonMode: face, mode. */
+GLenum pgl_check_polygon_mode(const pgl_list_arg *a)
 {
-    PGL_GET_CONTEXT(ctx);
-    PGL_LIST_SAVE(ctx, PGL_LOP_POLYGON_MODE, PGL_LU(face), PGL_LU(mode));
-    PGL_OUTSIDE_BEGIN_END(ctx);
-    if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
-        (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL)) {
-        pgl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
+    GLenum mode = a[1].u;
+    if (!face_valid(a[0].u) || (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL))
+        return GL_INVALID_ENUM;
+    return GL_NO_ERROR;
+}
+
+GLenum pgl_apply_polygon_mode(pgl_context *ctx, const pgl_list_arg *a)
+{
+    GLenum face = a[0].u, mode = a[1].u;
     if (face != GL_BACK)
         ctx->gl.polygon.mode_front = mode;
     if (face != GL_FRONT)
         ctx->gl.polygon.mode_back = mode;
     pgl_draw_state_changed(ctx);
+    return GL_NO_ERROR;
+}
+
+PGL_API void glPolygonMode(GLenum face, GLenum mode)
+{
+    PGL_GET_CONTEXT(ctx);
+    PGL_STATE_CALL(ctx, PGL_LOP_POLYGON_MODE, PGL_LU(face), PGL_LU(mode));
 }

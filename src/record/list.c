@@ -272,22 +272,10 @@ int pgl_list_save(pgl_context *ctx, pgl_list_opcode code, const pgl_list_arg *ar
     return executes(ctx);
 }
 
-int pgl_list_save_fv(pgl_context *ctx, pgl_list_opcode code, int n_enums, GLenum e0,
-                     GLenum e1, const GLfloat *v, int count)
+int pgl_list_save_error(pgl_context *ctx, GLenum error, int outside_only)
 {
-    pgl_list_arg a[6];
-    memset(a, 0, sizeof a);
-    a[0].u = e0;
-    a[1].u = e1;
-    for (int i = 0; i < count && i < 4; i++)
-        a[n_enums + i].f = v[i];
-    return pgl_list_save(ctx, code, a, (uint32_t)n_enums + 4);
-}
-
-int pgl_list_save_error(pgl_context *ctx, GLenum error)
-{
-    const pgl_list_arg a[1] = {{.u = error}};
-    return pgl_list_save(ctx, PGL_LOP_ERROR, a, 1);
+    const pgl_list_arg a[2] = {{.u = error}, {.u = outside_only ? 1u : 0u}};
+    return pgl_list_save(ctx, PGL_LOP_ERROR, a, 2);
 }
 
 int pgl_list_save_attr(pgl_context *ctx, int attr, const float *value)
@@ -342,13 +330,15 @@ int pgl_list_save_vertex(pgl_context *ctx, const float obj[4])
     return executes(ctx);
 }
 
-int pgl_list_save_begin(pgl_context *ctx, GLenum mode)
+int pgl_list_save_begin(pgl_context *ctx, GLenum mode, GLenum error)
 {
     pgl_list_compile *c = &ctx->lists.compile;
     if (c->open == 2)
         flush_run(ctx);
-    if (c->open || mode > GL_POLYGON) {
-        /* glBegin inside glBegin, or a bad mode: its error belongs to execution. */
+    if (error != GL_NO_ERROR)
+        return pgl_list_save_error(ctx, error, 1);
+    if (c->open) {
+        /* glBegin inside glBegin: its GL_INVALID_OPERATION belongs to execution. */
         const pgl_list_arg a[1] = {{.u = mode}};
         return pgl_list_save(ctx, PGL_LOP_BEGIN, a, 1);
     }

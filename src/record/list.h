@@ -2,12 +2,16 @@
  *
  * A list is a compact sequence of operations, each an opcode with its arguments as the
  * application gave them, plus one vertex array that the list owns. Calling the list
- * runs the operations in order with the state current at the call: state-setting
- * operations go through the GL entry points themselves (so their errors are generated
- * at execution, as Mesa does for a GL_COMPILE list, and COMPILE_AND_EXECUTE shares one
- * code path); a glBegin/glEnd compiled whole becomes one PRIMITIVE operation whose
- * stream command points at the list's vertices, so a list called a thousand times
- * under a thousand transforms holds its geometry once.
+ * runs the operations in order with the state current at the call. A state call is
+ * checked once, when it is compiled (api/state_ops.h): the list keeps either the call,
+ * which replay hands straight to the same apply function an immediate call ends in, or
+ * the error its check found, an ERROR op that generates it at execution (GL 1.1
+ * section 5.4: a compiled command's errors belong to its execution; a glEnable of a
+ * bad cap in a GL_COMPILE list gives GL_INVALID_ENUM at each glCallList). Only what
+ * depends on the state at execution is found then: glBegin/glEnd, stack depths. A
+ * glBegin/glEnd compiled whole becomes one PRIMITIVE operation whose stream command
+ * points at the list's vertices, so a list called a thousand times under a thousand
+ * transforms holds its geometry once.
  *
  * Current attributes: a vertex of a list carries the colour (normal, ...) that the list
  * set before it; a vertex before the list's first glColor takes the colour current at
@@ -42,12 +46,15 @@ typedef union pgl_list_arg {
     GLuint u;
 } pgl_list_arg;
 
-/* Opcodes; list_ops.c holds the replay function of each. */
+/* Opcodes; list_ops.c holds the replay function of each, api/state_call.c the check
+ * and apply functions of the state calls. */
 typedef enum pgl_list_opcode {
-    PGL_LOP_ERROR,          /* u: an error generated at execution */
+    PGL_LOP_ERROR,          /* error, outside_only: an error generated at execution;
+                             * GL_INVALID_OPERATION instead between glBegin and glEnd
+                             * when the command it stands for is outside_only */
     PGL_LOP_SET_CURRENT,    /* u mask (bits 1 << PGL_VATTR_*), then the values */
     PGL_LOP_PRIMITIVE,      /* mode, first vertex, count, inherit[4] */
-    PGL_LOP_BEGIN,          /* mode (a glBegin whose glEnd is not in the same run) */
+    PGL_LOP_BEGIN,          /* mode (a valid glBegin whose glEnd is not in the same run) */
     PGL_LOP_VERTICES,       /* first, count, inherit[4]: appended to the open primitive */
     PGL_LOP_END,
     PGL_LOP_CALL_LIST,      /* u */
@@ -63,7 +70,7 @@ typedef enum pgl_list_opcode {
     PGL_LOP_CLEAR, PGL_LOP_CLEAR_COLOR, PGL_LOP_CLEAR_DEPTH,
     PGL_LOP_HINT, PGL_LOP_ENABLE, PGL_LOP_DISABLE,
     PGL_LOP_PUSH_ATTRIB, PGL_LOP_POP_ATTRIB,
-    /* Lighting and fog: the enums, then four floats (pgl_list_save_fv). */
+    /* Lighting and fog: the enums, then four floats (pgl_state_call_fv). */
     PGL_LOP_LIGHT,          /* light, pname, v[4] */
     PGL_LOP_LIGHT_MODEL,    /* pname, v[4] */
     PGL_LOP_MATERIAL,       /* face, pname, v[4] */
@@ -117,6 +124,7 @@ typedef struct pgl_lists {
      * list called under GL_COMPILE_AND_EXECUTE is run, not recorded again). */
     pgl_list *building;
     int depth;                  /* execution nesting */
+    uint64_t checks;            /* state-call checks run (api/state_ops.h); tests read it */
 } pgl_lists;
 
 /* Name table. */
@@ -138,18 +146,13 @@ int pgl_list_save(pgl_list_context *ctx, pgl_list_opcode code, const pgl_list_ar
                   uint32_t n);
 int pgl_list_save_attr(pgl_list_context *ctx, int attr, const float *value);
 int pgl_list_save_vertex(pgl_list_context *ctx, const float obj[4]);
-int pgl_list_save_begin(pgl_list_context *ctx, GLenum mode);
+/* A glBegin whose check found error (GL_NO_ERROR or GL_INVALID_ENUM). */
+int pgl_list_save_begin(pgl_list_context *ctx, GLenum mode, GLenum error);
 int pgl_list_save_end(pgl_list_context *ctx);
-/* Records a call of n_enums (1 or 2) enums e0, e1 and count (at most 4) float values,
- * stored as four (the rest zero) so that replay passes a full vector whatever the
- * parameter: the vector forms of glLight, glLightModel, glMaterial and glFog. Integer
- * forms convert their values as the specification says and are saved as the float
- * call. Only count values are read from v: a scalar parameter may come from a pointer
- * to one value. */
-int pgl_list_save_fv(pgl_list_context *ctx, pgl_list_opcode code, int n_enums, GLenum e0,
-                     GLenum e1, const GLfloat *v, int count);
-/* Records a call that generates error at execution. */
-int pgl_list_save_error(pgl_list_context *ctx, GLenum error);
+/* Records a call whose check found error, to be generated at execution; outside_only:
+ * the command may not be executed between glBegin and glEnd (GL_INVALID_OPERATION
+ * then, as the command itself would answer first). */
+int pgl_list_save_error(pgl_list_context *ctx, GLenum error, int outside_only);
 /* Ends the list being built: flushes what is pending. */
 void pgl_list_finish(pgl_list_context *ctx);
 
@@ -157,9 +160,10 @@ void pgl_list_finish(pgl_list_context *ctx);
  * limit, as GL 1.1 section 5.4 says. */
 void pgl_list_execute(pgl_list_context *ctx, GLuint name);
 
-/* In an entry point, right after PGL_GET_CONTEXT: while a list is built, records the
- * call and returns unless the list is GL_COMPILE_AND_EXECUTE. Arguments are
- * pgl_list_arg initialisers: PGL_LF(x), PGL_LD(x), PGL_LI(x), PGL_LU(x). */
+/* In an entry point that is not a state call (glCallList), right after
+ * PGL_GET_CONTEXT: while a list is built, records the call and returns unless the list
+ * is GL_COMPILE_AND_EXECUTE. Arguments are pgl_list_arg initialisers: PGL_LF(x),
+ * PGL_LD(x), PGL_LI(x), PGL_LU(x). */
 #define PGL_LF(x) { .f = (GLfloat)(x) }
 #define PGL_LD(x) { .d = (GLdouble)(x) }
 #define PGL_LI(x) { .i = (GLint)(x) }
@@ -172,11 +176,6 @@ void pgl_list_execute(pgl_list_context *ctx, GLuint name);
                                (uint32_t)(sizeof list_args_ / sizeof list_args_[0]))) \
                 return;                                                              \
         }                                                                            \
-    } while (0)
-#define PGL_LIST_SAVE0(ctx, code)                                                    \
-    do {                                                                             \
-        if ((ctx)->lists.building && !pgl_list_save((ctx), (code), NULL, 0))         \
-            return;                                                                  \
     } while (0)
 
 #endif
