@@ -21,7 +21,8 @@
 # Prints on stdout two Markdown tables: PGL ms against Mesa ms, then table 1 (median ms
 # per step of simulation, modelling, rendering, display, whole step; and the last round's
 # cumulative seconds). Progress goes to stderr; every run's plume_bench line is kept in
-# OUT_DIR/runs.txt.
+# OUT_DIR/runs.txt. With 1 among the ranks, the share of identical pixels between PGL's
+# and Mesa's final pictures follows the first table (same seed: the same particles).
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -110,6 +111,12 @@ for p in $ranks; do
   ratio=$(awk -v m="$mesa_ms" -v g="$pgl_ms" 'BEGIN { printf "%.2f", m / g }')
   echo "| plume, $particles particles | ${width}x${height} | $p | $pgl_ms | $mesa_ms | $ratio |"
 done
+# Same seed, one rank: both builds simulate the same particles, so the pictures match.
+share="$bin/../triangles/pixel_share"
+if [ -x "$share" ] && [ -f "$out/pgl-p1.png" ]; then
+  echo
+  echo "Final pictures, PGL at 1 rank against Mesa: $("$share" "$out/pgl-p1.png" "$out/mesa.png")"
+fi
 echo
 echo "Table 1 per step (median ms at the full population; total s: the last round's run of" \
      "$steps steps, filling included)"

@@ -1,7 +1,7 @@
 /* draw.c: particles as GL_POINTS coloured by speed, plus the box (see draw.h).
  *
  * The particles go through one glDrawArrays over a float position array and an
- * unsigned-byte colour array: a few calls a frame however many particles there are,
+ * RGBA unsigned-byte colour array: a few calls a frame however many particles there are,
  * which is what a simulation handing its data to a GL would do. The colour ramp runs
  * from deep blue (0.3 times the jet speed and below: gas slowed by collisions and walls)
  * through cyan, green and yellow to red (1.6 times the jet speed), so the core, the
@@ -52,16 +52,17 @@ static int fill_arrays(const plume_sim *s, plume_arrays *a)
         if (!xyz)
             return -1;
         a->xyz = xyz;
-        unsigned char *rgb = realloc(a->rgb, cap * 3);
-        if (!rgb)
+        unsigned char *rgba = realloc(a->rgba, cap * 4);
+        if (!rgba)
             return -1;
-        a->rgb = rgb;
+        a->rgba = rgba;
         a->cap = cap;
     }
     for (size_t i = 0; i < s->n; i++) {
         for (int k = 0; k < 3; k++)
             a->xyz[3 * i + k] = (float)s->p[i].x[k];
-        speed_colour(s->p[i].v, a->rgb + 3 * i);
+        speed_colour(s->p[i].v, a->rgba + 4 * i);
+        a->rgba[4 * i + 3] = 255;
     }
     return 0;
 }
@@ -118,7 +119,7 @@ int plume_draw(const plume_sim *s, plume_arrays *a, const plume_view *v, int ran
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_COLOR_ARRAY);
         glVertexPointer(3, GL_FLOAT, 0, a->xyz);
-        glColorPointer(3, GL_UNSIGNED_BYTE, 0, a->rgb);
+        glColorPointer(4, GL_UNSIGNED_BYTE, 0, a->rgba);
         glDrawArrays(GL_POINTS, 0, (GLsizei)s->n);
         glDisableClientState(GL_COLOR_ARRAY);
         glDisableClientState(GL_VERTEX_ARRAY);
@@ -129,8 +130,8 @@ int plume_draw(const plume_sim *s, plume_arrays *a, const plume_view *v, int ran
 void plume_arrays_free(plume_arrays *a)
 {
     free(a->xyz);
-    free(a->rgb);
+    free(a->rgba);
     a->xyz = NULL;
-    a->rgb = NULL;
+    a->rgba = NULL;
     a->cap = 0;
 }

@@ -20,7 +20,7 @@ void plume_view_reset(plume_view *v);
 /* Vertex and colour arrays for the particles, reused from step to step. */
 typedef struct plume_arrays {
     float *xyz;
-    unsigned char *rgb;
+    unsigned char *rgba;  /* 4 bytes a particle: a vertex format every GL fetches natively */
     size_t cap;
 } plume_arrays;
 

@@ -167,6 +167,11 @@ int main(int argc, char **argv)
             fprintf(stderr, "plume: no context or no memory for %dx%d\n", o.width, o.height);
         MPI_Abort(comm, 1);
     }
+#ifdef PGL_H
+    /* The vertex arrays stay untouched until the frame has ended (draw.c refills them
+     * only at the next step), so PGL may keep references instead of copies. */
+    pglArraysStable(GL_TRUE);
+#endif
     if (plume_display_setup(&o.display, rank) != 0) {
         OSMesaDestroyContext(ctx);
         MPI_Finalize();
