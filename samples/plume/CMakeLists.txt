@@ -47,3 +47,12 @@ if(TARGET plume_mesa AND NOT PGL_SANITIZE) # pixel_share: samples/triangles
   set_tests_properties(sample.plume_vs_mesa PROPERTIES LABELS sample TIMEOUT 120
     ENVIRONMENT "${PLUME_TEST_ENV}")
 endif()
+
+# Streaming: a headless pgl-view attaches to a 2-rank run and ends it with Q.
+if(TARGET pgl-view)
+  add_test(NAME sample.plume_stream
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stream_test.sh ${MPIEXEC_EXECUTABLE}
+            $<TARGET_FILE:plume> $<TARGET_FILE:pgl-view> ${CMAKE_CURRENT_BINARY_DIR}/stream)
+  set_tests_properties(sample.plume_stream PROPERTIES LABELS "sample;parallel;stream"
+    TIMEOUT 180 ENVIRONMENT "${PLUME_TEST_ENV}")
+endif()
