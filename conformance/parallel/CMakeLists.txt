@@ -120,3 +120,8 @@ pgl_parallel_test(two_step_edges_9 9 edges empty_rank one_band tiny TIMEOUT 90
 pgl_parallel_compare(two_step_partitioned partitioned split
   1 5,PGL_ROUTING=two-step,PGL_MESSAGE_SPANS=1,PGL_EXCHANGE_BYTES=4096
   8,PGL_ROUTING=two-step,PGL_ROWS=strips 6,PGL_ROUTING=two-step,PGL_MESSAGE_SPANS=2)
+# A serial program calling a GL/pgl.h setter before its first OSMesaCreateContext still
+# gets replicated streams: every rank's buffer holds the image.
+add_executable(par_setter_first setter_first.c)
+target_link_libraries(par_setter_first PRIVATE pgl)
+pgl_parallel_test(setter_first 3 setter_first TIMEOUT 60)

@@ -20,8 +20,9 @@ enum {
  * selects the communicator. Safe to call more than once. Returns 0 on success. */
 int pgl_comm_init(void);
 
-/* Whether PGL called MPI_Init itself (the application never did). */
-int pgl_comm_initialised_by_pgl(void);
+/* Whether the application initialised MPI itself (MPI is up and PGL did not start it).
+ * False before MPI_Init in a program that leaves MPI to PGL. */
+int pgl_comm_initialised_by_application(void);
 
 /* This process's rank and the number of ranks; 0 and 1 before pgl_comm_init. */
 int pgl_comm_rank(void);

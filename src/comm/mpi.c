@@ -82,9 +82,11 @@ PGL_API int pglSize(void)
     return comm_size;
 }
 
-int pgl_comm_initialised_by_pgl(void)
+int pgl_comm_initialised_by_application(void)
 {
-    return initialised_by_pgl;
+    int initialized = 0;
+    MPI_Initialized(&initialized);
+    return initialized && !initialised_by_pgl;
 }
 
 double pgl_comm_time(void)

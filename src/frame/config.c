@@ -49,9 +49,10 @@ pgl_config *pgl_config_get(void)
     if (loaded)
         return &config;
     loaded = 1;
-    /* A program that never touched MPI is a serial program run on every rank:
-     * replicated streams. One that initialised MPI itself is SPMD: partitioned. */
-    GLenum streams = pgl_comm_initialised_by_pgl() ? PGL_REPLICATED : PGL_PARTITIONED;
+    /* A program that initialised MPI itself is SPMD: partitioned streams. Any other is a
+     * serial program run on every rank: replicated, also when a GL/pgl.h setter loads
+     * the settings before OSMesaCreateContext has started MPI. */
+    GLenum streams = pgl_comm_initialised_by_application() ? PGL_PARTITIONED : PGL_REPLICATED;
     config.streams = env_choice("PGL_STREAMS", streams, "replicated", PGL_REPLICATED,
                                 "partitioned", PGL_PARTITIONED);
     config.rows = env_choice("PGL_ROWS", PGL_INTERLEAVED, "interleaved", PGL_INTERLEAVED,
