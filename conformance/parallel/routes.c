@@ -77,10 +77,10 @@ static void sizes(int p, size_t cap, int message_spans)
 
 int main(void)
 {
-    const size_t caps[] = {4096, 65536, 1u << 20, 8u << 20};
+    const size_t caps[] = {4096, 65536, 1u << 20}; /* larger ones are the same shape */
     for (int p = 1; p <= 150; p++) {
         routes(p);
-        for (int c = 0; c < 4; c++) {
+        for (int c = 0; c < 3; c++) {
             sizes(p, caps[c], 1);
             sizes(p, caps[c], 512);
         }

@@ -802,7 +802,10 @@ static void wait_step(pgl_exchange *x)
             if (lk->fill > 0 && spans_sendable(x, lk))
                 send_spans(x, lk);
             tell_spans(x, lk);
-        } else if (lk->sends_relay && relay_has_news(x, lk)) {
+        } else if (lk->sends_relay && (lk->fill > 0 || ++lk->since_told >= TELL_EVERY) &&
+                   relay_has_news(x, lk)) {
+            /* Spans go at once; bare watermarks every few steps: the sources' marks move
+             * all the time while we wait, and each would otherwise be a message. */
             try_send_relay(x, lk);
         }
     }
