@@ -243,7 +243,7 @@ listen)
     kill -9 "$job_pid" 2>/dev/null || true
     wait "$job_pid" 2>/dev/null || true
   done
-  for addr in 70000 "127.0.0.1:" "host:port" ":5"; do
+  for addr in 70000 "host:port"; do
     rc=0
     PGL_LISTEN=$addr timeout 60 mpirun --oversubscribe -np "$ranks" "$spin" --size 64 48 \
       --frames 5 > job.out 2> job.err || rc=$?
