@@ -53,6 +53,17 @@ set(PGL_EXCHANGE_VARIANTS default PGL_MESSAGE_SPANS=1 PGL_MESSAGE_SPANS=16777216
 pgl_add_scene(exchange_settings_depth SOURCE depth_funcs.c VARIANTS ${PGL_EXCHANGE_VARIANTS})
 pgl_add_scene(exchange_settings_smooth SOURCE shading.c ARGS smooth COMPARE ${SMOOTH_COLOURS}
               VARIANTS ${PGL_EXCHANGE_VARIANTS})
+# Replicated streams: a rank keeps only the vertices of its own batches of a primitive
+# (src/record/share.h). Batches of 1 and 2 units cut every primitive between the ranks,
+# within a glBegin/glEnd and across them (points, lines, triangles, quads; strips and fans
+# kept whole; glMaterial per vertex; display lists; vertex arrays): byte for byte the same.
+set(PGL_BATCH_VARIANTS default PGL_BATCH=1 PGL_BATCH=2)
+pgl_add_scene(batches_primitives SOURCE primitives.c VARIANTS ${PGL_BATCH_VARIANTS})
+pgl_add_scene(batches_points_lines SOURCE points_lines.c VARIANTS ${PGL_BATCH_VARIANTS})
+pgl_add_scene(batches_material SOURCE lighting.c ARGS material_begin_end
+              COMPARE ${SMOOTH_COLOURS} VARIANTS ${PGL_BATCH_VARIANTS})
+pgl_add_scene(batches_lists SOURCE lists.c ARGS types VARIANTS ${PGL_BATCH_VARIANTS})
+pgl_add_scene(batches_arrays SOURCE arrays.c ARGS types VARIANTS ${PGL_BATCH_VARIANTS})
 # Display lists, vertex arrays, attribute stacks (flat shading: strict).
 foreach(variant nested execute regen types)
   pgl_add_scene(lists_${variant} SOURCE lists.c ARGS ${variant})

@@ -10,10 +10,11 @@
  * Several ranks: spans go through the exchange to the owners of their rows, which apply
  * them in (segment, order) order (exchange/exchange.h). The order key says which share of
  * the frame a primitive belongs to:
- *   replicated streams: every rank holds the same stream; its primitives are cut into
+ *   replicated streams: every rank records the same stream; its primitives are cut into
  *     batches of a fixed number of units (triangles, segments, points...), numbered in
- *     stream order, and batch b is drawn by rank b mod p with order b + 1. The order of
- *     application is then exactly the one-rank order: the image does not depend on p.
+ *     stream order, and batch b is drawn by rank b mod p with order b + 1 (record/share.h
+ *     says it for recording and replay alike). The order of application is then exactly
+ *     the one-rank order: the image does not depend on p.
  *   partitioned streams: each rank draws all of its own primitives; command c of rank r
  *     has order c * p + r + 1. The image does not depend on timing, only on the data. */
 #include "frame/frame.h"
@@ -28,6 +29,7 @@
 #include "geometry/geometry.h"
 #include "output/output.h"
 #include "pgl_visibility.h"
+#include "record/share.h"
 #include "record/vsource.h"
 #include "stream/stream.h"
 
@@ -227,7 +229,8 @@ static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, PGLframestats 
     const pgl_band *band = &ctx->band;
     const int p = pgl_comm_size(), rank = pgl_comm_rank();
     const int replicated = cfg->streams == PGL_REPLICATED;
-    const uint32_t batch = (uint32_t)cfg->batch_units;
+    pgl_share share; /* which batches are this rank's; the cut is each primitive's own */
+    pgl_share_current(&share);
     pgl_exchange *x = fd->exchange;
     owner_ctx owner = {.band = band, .segments = &fd->segments};
     pgl_exchange_begin_frame(x, owner_apply, owner_event, &owner);
@@ -236,8 +239,7 @@ static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, PGLframestats 
     const pgl_draw_state *state = NULL;
     pgl_segment_cursor cursor = {0};
     uint32_t segment = 0;
-    uint64_t next_batch = 0; /* replicated: batches numbered over the whole frame */
-    uint64_t command = 0;    /* partitioned: this rank's primitive commands */
+    uint64_t command = 0; /* partitioned: this rank's primitive commands */
 
     for (const pgl_cmd *cmd = ctx->stream.head; cmd; cmd = cmd->next) {
         uint32_t k = pgl_segment_cursor_step(&cursor, cmd, band);
@@ -255,13 +257,20 @@ static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, PGLframestats 
         const pgl_cmd_primitive *prim = (const pgl_cmd_primitive *)cmd;
         uint32_t units = pgl_geometry_units(prim->mode, prim->count);
         if (replicated) {
-            for (uint32_t first = 0; first < units; first += batch, next_batch++) {
-                uint32_t order = (uint32_t)(next_batch + 1);
+            /* The batches recording numbered (record/share.h); a primitive that kept
+             * only this rank's batches holds them one after the other. */
+            const uint32_t batch = prim->batch;
+            for (uint32_t first = 0, j = 0; first < prim->units; first += batch, j++) {
+                const uint64_t b = prim->first_batch + j;
+                uint32_t order = (uint32_t)(b + 1);
                 pgl_exchange_progress(x, segment, order);
-                if (next_batch % (uint64_t)p != (uint64_t)rank)
+                if (!pgl_share_mine(&share, b))
                     continue;
-                uint32_t n = units - first < batch ? units - first : batch;
-                draw_units(ctx, &setup, prim, first, n, segment, order, pgl_exchange_send, x);
+                uint32_t n = prim->units - first < batch ? prim->units - first : batch;
+                uint32_t at = prim->mine_only
+                                  ? pgl_share_mine_before(&share, prim->first_batch, j) * batch
+                                  : first;
+                draw_units(ctx, &setup, prim, at, n, segment, order, pgl_exchange_send, x);
                 st->primitives += n;
             }
         } else {

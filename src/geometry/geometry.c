@@ -359,6 +359,17 @@ uint32_t pgl_geometry_units(GLenum mode, uint32_t count)
     }
 }
 
+uint32_t pgl_geometry_unit_vertices(GLenum mode)
+{
+    switch (mode) {
+    case GL_POINTS: return 1;
+    case GL_LINES: return 2;
+    case GL_TRIANGLES: return 3;
+    case GL_QUADS: return 4;
+    default: return 0;
+    }
+}
+
 void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
                             const pgl_rvertex *rv, uint32_t count, uint32_t first_unit,
                             uint32_t unit_count, uint32_t segment, uint32_t order,

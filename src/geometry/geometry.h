@@ -40,6 +40,11 @@ void pgl_geometry_setup_init(pgl_geometry_setup *setup, const pgl_draw_state *st
  * one included), triangles, quads, or one whole polygon. The number of them. */
 uint32_t pgl_geometry_units(GLenum mode, uint32_t count);
 
+/* Vertices per unit of an independent primitive type (points, lines, triangles, quads:
+ * unit i is vertices [i * k, i * k + k)), 0 for connected ones (strips, fans, loops,
+ * polygons), whose units share vertices. */
+uint32_t pgl_geometry_unit_vertices(GLenum mode);
+
 /* Draws units [first_unit, first_unit + unit_count) of one recorded primitive (a share
  * of a large primitive can go to each rank); every span carries (segment, order). */
 void pgl_geometry_primitive(const pgl_geometry_setup *setup, GLenum mode,

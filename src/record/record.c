@@ -3,6 +3,8 @@
 
 #include <string.h>
 
+#include "geometry/geometry.h"
+
 static void capture(const pgl_context *ctx, pgl_draw_state *d)
 {
     const pgl_gl_state *gl = &ctx->gl;
@@ -80,6 +82,26 @@ void pgl_record_cooperative(pgl_context *ctx)
     pgl_record_draw_state(ctx);
 }
 
+void pgl_record_number_batches(pgl_context *ctx, pgl_cmd_primitive *cmd,
+                               const pgl_share *share)
+{
+    cmd->units = pgl_geometry_units(cmd->mode, cmd->count);
+    cmd->batch = share->batch;
+    cmd->first_batch = ctx->stream.next_batch;
+    ctx->stream.next_batch += pgl_share_batches(share, cmd->units);
+}
+
+/* Vertices of this rank's batches of a primitive of units units, k vertices each. */
+static size_t mine_vertices(const pgl_share *share, uint64_t first_batch, uint32_t units,
+                            uint32_t k)
+{
+    size_t n = 0;
+    for (uint32_t u = 0, j = 0; u < units; u += share->batch, j++)
+        if (pgl_share_mine(share, first_batch + j))
+            n += (size_t)(units - u < share->batch ? units - u : share->batch) * k;
+    return n;
+}
+
 void pgl_record_primitive(pgl_context *ctx, GLenum mode, const pgl_rvertex *vertices,
                           size_t count)
 {
@@ -88,16 +110,45 @@ void pgl_record_primitive(pgl_context *ctx, GLenum mode, const pgl_rvertex *vert
     if (pgl_record_draw_state(ctx) != 0)
         return;
     pgl_cmd_primitive *cmd = pgl_stream_alloc(&ctx->stream, sizeof *cmd);
-    pgl_rvertex *copy = cmd ? pgl_stream_alloc(&ctx->stream, count * sizeof *copy) : NULL;
-    if (!copy) {
+    if (!cmd) {
         out_of_memory(ctx);
         return;
     }
-    memcpy(copy, vertices, count * sizeof *copy);
+    pgl_share share;
+    pgl_share_current(&share);
     cmd->mode = mode;
     cmd->count = (uint32_t)count;
-    cmd->vertices = copy;
     cmd->source = NULL;
+    /* Numbered only once it is sure to be appended: the replay numbers what it finds. */
+    const uint64_t next = ctx->stream.next_batch;
+    pgl_record_number_batches(ctx, cmd, &share);
+
+    /* Other ranks draw most of a shared primitive: keep only this rank's batches, in
+     * order, when its units do not share vertices (strips and fans are kept whole). */
+    const uint32_t k = pgl_geometry_unit_vertices(mode);
+    cmd->mine_only = share.size > 1 && k > 0;
+    const size_t kept = cmd->mine_only ? mine_vertices(&share, cmd->first_batch, cmd->units, k)
+                                       : count;
+    pgl_rvertex *copy = kept ? pgl_stream_alloc(&ctx->stream, kept * sizeof *copy) : NULL;
+    if (kept && !copy) {
+        ctx->stream.next_batch = next;
+        out_of_memory(ctx);
+        return;
+    }
+    if (!cmd->mine_only) {
+        memcpy(copy, vertices, count * sizeof *copy);
+    } else {
+        size_t at = 0;
+        for (uint32_t u = 0, j = 0; u < cmd->units; u += share.batch, j++) {
+            if (!pgl_share_mine(&share, cmd->first_batch + j))
+                continue;
+            size_t n = (size_t)(cmd->units - u < share.batch ? cmd->units - u : share.batch) * k;
+            memcpy(copy + at, vertices + (size_t)u * k, n * sizeof *copy);
+            at += n;
+        }
+    }
+    cmd->count = (uint32_t)kept;
+    cmd->vertices = copy;
     pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_PRIMITIVE);
 }
 

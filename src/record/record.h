@@ -3,6 +3,7 @@
 #define PGL_RECORD_H
 
 #include "context/context.h"
+#include "record/share.h"
 
 /* Appends a PGL_CMD_STATE when draw state changed since the last one. Returns 0, or -1
  * when out of memory (GL_OUT_OF_MEMORY recorded, the command is dropped). */
@@ -17,9 +18,17 @@ int pgl_record_draw_state(pgl_context *ctx);
  * its peers show: the ranks would seem to disagree. */
 void pgl_record_cooperative(pgl_context *ctx);
 
-/* Appends a primitive made of count vertices. */
+/* Appends a primitive made of count vertices. With replicated streams on several ranks
+ * the stream keeps only the vertices of this rank's batches (record/share.h) when the
+ * primitive's units are independent (points, lines, triangles, quads); the current
+ * attributes the primitive leaves behind are the context's, whatever is kept. */
 void pgl_record_primitive(pgl_context *ctx, GLenum mode, const pgl_rvertex *vertices,
                           size_t count);
+
+/* Gives cmd (mode and count set, not yet appended) its batches: the frame's next ones,
+ * cut with the share in force. */
+void pgl_record_number_batches(pgl_context *ctx, pgl_cmd_primitive *cmd,
+                               const pgl_share *share);
 
 /* Appends a primitive without copying: vertices (which must stay valid until the
  * frame ends, e.g. a display list's) or, when src is not NULL, a copy of *src (which

@@ -24,5 +24,11 @@ void pgl_record_primitive_ref(pgl_context *ctx, GLenum mode, const pgl_rvertex *
     cmd->count = (uint32_t)count;
     cmd->vertices = vertices;
     cmd->source = copy;
+    /* Shared vertices or the application's arrays: nothing to leave out, only the
+     * batches to number (record/share.h), as for a copied primitive. */
+    pgl_share share;
+    pgl_share_current(&share);
+    pgl_record_number_batches(ctx, cmd, &share);
+    cmd->mine_only = 0;
     pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_PRIMITIVE);
 }

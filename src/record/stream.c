@@ -71,6 +71,7 @@ void pgl_stream_reset(pgl_stream *stream)
     stream->commands = 0;
     stream->bytes = 0;
     stream->out_of_memory = 0;
+    stream->next_batch = 0;
 }
 
 void *pgl_stream_alloc(pgl_stream *stream, size_t bytes)

@@ -66,7 +66,13 @@ typedef struct pgl_cmd_state {
 
 /* vertices: count recorded vertices (the stream's copy, or a display list's array that
  * outlives the frame); or, when source is not NULL, the vertices come from there
- * (record/vsource.h: list vertices with inherited attributes, vertex arrays). */
+ * (record/vsource.h: list vertices with inherited attributes, vertex arrays).
+ *
+ * Replicated streams (record/share.h): the primitive's batches are first_batch,
+ * first_batch + 1, ... of batch units each, cut from its units (pgl_geometry_units of
+ * the mode and the vertex count the application gave). With mine_only, vertices holds
+ * only this rank's batches, one after the other (count is then what was kept): a rank
+ * does not keep what other ranks draw. */
 struct pgl_vsource;
 typedef struct pgl_cmd_primitive {
     pgl_cmd hdr;
@@ -74,6 +80,10 @@ typedef struct pgl_cmd_primitive {
     uint32_t count;
     const pgl_rvertex *vertices;
     const struct pgl_vsource *source;
+    uint64_t first_batch;
+    uint32_t units;
+    uint32_t batch;
+    int mine_only;
 } pgl_cmd_primitive;
 
 typedef struct pgl_cmd_clear {
@@ -109,6 +119,8 @@ typedef struct pgl_stream {
     const pgl_cmd_state *last_state;
     pgl_draw_state start;
     int has_start;
+    /* Replicated streams: batches numbered so far this frame (record/share.h). */
+    uint64_t next_batch;
 } pgl_stream;
 
 void pgl_stream_init(pgl_stream *stream);

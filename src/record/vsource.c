@@ -214,19 +214,6 @@ static pgl_rvertex *scratch_for(pgl_vscratch *s, size_t n)
     return v;
 }
 
-/* Vertices per unit of an independent primitive type (points, lines, triangles,
- * quads), 0 for connected ones (strips, fans, loops, polygons). */
-static uint32_t unit_vertices(GLenum mode)
-{
-    switch (mode) {
-    case GL_POINTS: return 1;
-    case GL_LINES: return 2;
-    case GL_TRIANGLES: return 3;
-    case GL_QUADS: return 4;
-    default: return 0;
-    }
-}
-
 void pgl_vsource_draw(pgl_vscratch *scratch, const pgl_geometry_setup *setup,
                       const pgl_cmd_primitive *prim, uint32_t first_unit, uint32_t unit_count,
                       uint32_t segment, uint32_t order, pgl_span_sink sink, void *user)
@@ -241,7 +228,7 @@ void pgl_vsource_draw(pgl_vscratch *scratch, const pgl_geometry_setup *setup,
     const uint32_t end = first_unit < units && unit_count < units - first_unit
                              ? first_unit + unit_count
                              : units;
-    const uint32_t k = unit_vertices(prim->mode);
+    const uint32_t k = pgl_geometry_unit_vertices(prim->mode);
     if (k == 0) {
         /* Connected: the units need their neighbours; convert the whole primitive. */
         pgl_rvertex *v = scratch_for(scratch, prim->count);
