@@ -66,16 +66,14 @@ static double plane_dist(const plane_env *e, int plane, const pgl_cvertex *v)
     }
 }
 
-unsigned pgl_clip_outcode(const pgl_clip_config *cfg, const pgl_cvertex *v)
+unsigned pgl_clip_user_outcode(const pgl_clip_config *cfg, const pgl_cvertex *v)
 {
     const plane_env e = make_env(cfg);
     unsigned code = 0;
 
-    for (int p = 0; p < PGL_CLIP_PLANES; p++)
+    for (int p = 6; p < PGL_CLIP_PLANES; p++)
         if (plane_enabled(&e, p) && !(plane_dist(&e, p, v) >= 0.0))
             code |= 1u << p;
-    if (!(v->clip[3] > 0.0f))
-        code |= PGL_CLIP_W;
     return code;
 }
 

@@ -53,10 +53,34 @@ typedef struct pgl_clip_config {
     float guard_band;           /* g; values below 1 (a zeroed config) mean 1 */
 } pgl_clip_config;
 
+/* The user-plane bits of pgl_clip_outcode (bit PGL_CLIP_USER0 << i for plane i). */
+unsigned pgl_clip_user_outcode(const pgl_clip_config *cfg, const pgl_cvertex *v);
+
 /* Bitmask of the planes v violates (PGL_CLIP_*), plus PGL_CLIP_W when w <= 0. A NaN
  * coordinate violates every plane that reads it. Disabled user planes are never
- * reported. */
-unsigned pgl_clip_outcode(const pgl_clip_config *cfg, const pgl_cvertex *v);
+ * reported.
+ *
+ * Every vertex of every triangle comes here (about a tenth of a frame as a loop over the
+ * planes), so the view volume is tested inline, without the loop, and the user planes
+ * only when one is enabled. The distances are the clipper's own, in double (clip.c
+ * plane_dist: g w - x and so on), so the decisions are bit for bit the clipper's;
+ * conformance/unit/geometry/test_clip.c checks the two against each other. */
+static inline unsigned pgl_clip_outcode(const pgl_clip_config *cfg, const pgl_cvertex *v)
+{
+    const double x = v->clip[0], y = v->clip[1], z = v->clip[2], w = v->clip[3];
+    const float gf = cfg->guard_band;
+    const double gw = (gf > 1.0f && gf <= 1e30f ? (double)gf : 1.0) * w;
+    unsigned code = (!(gw - x >= 0.0) ? PGL_CLIP_RIGHT : 0u) |
+                    (!(gw + x >= 0.0) ? PGL_CLIP_LEFT : 0u) |
+                    (!(gw - y >= 0.0) ? PGL_CLIP_TOP : 0u) |
+                    (!(gw + y >= 0.0) ? PGL_CLIP_BOTTOM : 0u) |
+                    (!(w - z >= 0.0) ? PGL_CLIP_FAR : 0u) |
+                    (!(w + z >= 0.0) ? PGL_CLIP_NEAR : 0u) |
+                    (!(v->clip[3] > 0.0f) ? PGL_CLIP_W : 0u);
+    if (cfg->user_enabled)
+        code |= pgl_clip_user_outcode(cfg, v);
+    return code;
+}
 
 /* Clips the convex polygon in[0..n-1] (3 <= n <= PGL_CLIP_MAX_INPUT, in GL vertex
  * order) and writes the result to out, which has room for PGL_CLIP_MAX_VERTS vertices.

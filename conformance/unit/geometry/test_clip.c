@@ -430,6 +430,67 @@ static void test_fuzz(void)
     CHECK(kept > 1000, "fuzz kept only %d triangles: test too weak", kept);
 }
 
+/* The outcode as GL 1.1 section 2.11 states it, one plane at a time: inside when the
+ * distance (in double, as the clipper computes it) is >= 0. pgl_clip_outcode is an
+ * unrolled fast path of this; the two must agree on every bit, or triangles would be
+ * accepted whole that the clipper would cut. */
+static unsigned reference_outcode(const pgl_clip_config *cfg, const pgl_cvertex *v)
+{
+    const double g = cfg->guard_band > 1.0f && cfg->guard_band <= 1e30f ? cfg->guard_band
+                                                                          : 1.0;
+    const double x = v->clip[0], y = v->clip[1], z = v->clip[2], w = v->clip[3];
+    const double d[6] = {g * w - x, g * w + x, g * w - y, g * w + y, w - z, w + z};
+    unsigned code = 0;
+    for (int p = 0; p < 6; p++)
+        if (!(d[p] >= 0.0))
+            code |= 1u << p;
+    for (int p = 0; p < PGL_CLIP_MAX_USER_PLANES; p++) {
+        if (!(cfg->user_enabled >> p & 1u))
+            continue;
+        const float *a = cfg->user_plane[p];
+        double du = 0.0;
+        for (int k = 0; k < 4; k++)
+            du += (double)a[k] * v->eye[k];
+        if (!(du >= 0.0))
+            code |= PGL_CLIP_USER0 << p;
+    }
+    if (!(v->clip[3] > 0.0f))
+        code |= PGL_CLIP_W;
+    return code;
+}
+
+/* Random, boundary and hostile vertices under every kind of guard band and plane set. */
+static void test_outcode_fast_path(void)
+{
+    const float special[] = {0.0f, -0.0f, 1.0f, -1.0f, 2.5f, -2.5f, 1e-30f, 1e30f,
+                             INFINITY, -INFINITY, NAN};
+    const float bands[] = {0.0f, 1.0f, 2.5f, 0.5f, 1e31f, INFINITY, NAN};
+    const int nspecial = (int)(sizeof special / sizeof special[0]);
+    pgl_clip_config cfg = { 0 };
+    for (int p = 0; p < 6; p++)
+        for (int k = 0; k < 4; k++)
+            cfg.user_plane[p][k] = (float)check_rand(-1, 1);
+    int mismatches = 0, clipped = 0;
+    for (int t = 0; t < 60000; t++) {
+        float c[4];
+        for (int i = 0; i < 4; i++)
+            c[i] = t % 5 == 0 ? special[(t / 5 + 3 * i) % nspecial]
+                              : (float)check_rand(-3.0, 3.0);
+        if (t % 7 == 1) /* exactly on a plane */
+            c[t % 3] = t % 2 ? c[3] : -c[3];
+        pgl_cvertex v = vtx(c[0], c[1], c[2], c[3]);
+        cfg.guard_band = bands[t % (int)(sizeof bands / sizeof bands[0])];
+        cfg.user_enabled = t % 3 == 0 ? 0u : (unsigned)(t % 64);
+        const unsigned want = reference_outcode(&cfg, &v), got = pgl_clip_outcode(&cfg, &v);
+        if (want != got && mismatches++ < 10)
+            CHECK(want == got, "outcode of (%g %g %g %g), band %g, planes %x: %x, want %x",
+                  c[0], c[1], c[2], c[3], cfg.guard_band, cfg.user_enabled, got, want);
+        clipped += want != 0;
+    }
+    CHECK(mismatches == 0, "%d outcode mismatches", mismatches);
+    CHECK(clipped > 1000 && clipped < 59000, "%d of 60000 outside: test too weak", clipped);
+}
+
 static int cmp_vertex(const void *a, const void *b)
 {
     return memcmp(((const pgl_cvertex *)a)->clip, ((const pgl_cvertex *)b)->clip,
@@ -522,6 +583,7 @@ int main(void)
     test_hostile();
     test_lines();
     test_fuzz();
+    test_outcode_fast_path();
     test_shared_edges();
     return check_result("test_clip");
 }
