@@ -5,7 +5,12 @@
 
 #include <string.h>
 
-static _Thread_local pgl_context *current_context;
+/* Every GL call reads it first, a million times a frame in immediate mode: the
+ * initial-exec model makes that one load from the thread pointer instead of a call to
+ * __tls_get_addr, which the default model for a shared library needs. It assumes
+ * libpgl is loaded with the program (linked, as a GL library is), not dlopen'ed late;
+ * glibc keeps static TLS room for a few such variables even then. */
+static _Thread_local pgl_context *current_context __attribute__((tls_model("initial-exec")));
 
 pgl_context *pgl_current_context(void)
 {
