@@ -40,10 +40,13 @@ done
 [ -n "$build" ] || build="$(cd "$here/../.." && pwd)"
 tri="$build/samples/triangles"
 loc="$build/samples/localized"
+gears="$build/samples/gears"
+viewer="$build/samples/viewer"
 for prog in "$tri/triangles_pgl" "$tri/triangles_mesa" "$tri/pixel_share" \
             "$loc/localized_pgl" "$loc/localized_mesa" \
             "$build/samples/lit_triangles/lit_triangles_pgl" \
-            "$build/samples/lit_triangles/lit_triangles_mesa"; do
+            "$build/samples/lit_triangles/lit_triangles_mesa" \
+            "$gears/gears_pgl" "$gears/gears_mesa" "$viewer/viewer" "$viewer/viewer_mesa"; do
   if [ ! -x "$prog" ]; then
     echo "run.sh: no $prog; build first or pass -b BUILD_DIR" >&2
     exit 1
@@ -64,10 +67,11 @@ unset PGL_MESSAGE_SPANS PGL_ROWS PGL_EXCHANGE_BYTES PGL_BATCH PGL_STATS PGL_STRE
 
 if ((quick)); then
   size=128 count=2000 frames=2 big_count=20000 lengths="1 16 max" sizes="128" fill_count=20
+  gear_frames=2 viewer_obj="$viewer/wing_small.obj" viewer_size="160 128"
   loc_args=(--size 128 --layers 2 --grid 16)
 else
   size=1024 count=100000 frames=5 big_count=1000000 lengths="1 4 16 64 256 1024 4096 max"
-  fill_count=400
+  fill_count=400 gear_frames=30 viewer_obj="$viewer/wing.obj" viewer_size="800 640"
   sizes="512 1024 2048"
   loc_args=(--size 1024)
 fi
@@ -352,7 +356,9 @@ lit="$build/samples/lit_triangles"
 scenes=("fill-bound: $fill_count large triangles (legs half the cube)|${size}x$size|$tri/triangles_pgl --size $size --count $fill_count --leg 0.5 --frames $frames|$tri/triangles_mesa --size $size --count $fill_count --leg 0.5 --frames $frames"
         "lit: $count triangles, 2 lights, two-sided|${size}x$size|$lit/lit_triangles_pgl --size $size --count $count --frames $frames|$lit/lit_triangles_mesa --size $size --count $count --frames $frames"
         "fig. 7 by glDrawArrays|${size}x$size|$tri/triangles_pgl --size $size ${targs[*]} --mode arrays|$tri/triangles_mesa --size $size ${targs[*]} --mode arrays"
-        "fig. 7 from a display list|${size}x$size|$tri/triangles_pgl --size $size ${targs[*]} --mode list|$tri/triangles_mesa --size $size ${targs[*]} --mode list")
+        "fig. 7 from a display list|${size}x$size|$tri/triangles_pgl --size $size ${targs[*]} --mode list|$tri/triangles_mesa --size $size ${targs[*]} --mode list"
+        "gears: three lit gears from display lists|${size}x$size|$gears/gears_pgl --size $size --frames $gear_frames|$gears/gears_mesa --size $size --frames $gear_frames"
+        "viewer: wing-and-body OBJ mesh (@TRIANGLES@ triangles), partitioned|${viewer_size/ /x}|$viewer/viewer --obj $viewer_obj --size $viewer_size --frames $frames|$viewer/viewer_mesa --obj $viewer_obj --size $viewer_size --frames $frames")
 configs=()
 for ((k = 0; k < ${#scenes[@]}; k++)); do
   IFS='|' read -r _ _ pgl_cmd mesa_cmd <<<"${scenes[k]}"
@@ -380,6 +386,9 @@ for l in loc_p1 loc_p2_interleaved loc_p4_interleaved; do
 done
 for ((k = 0; k < ${#scenes[@]}; k++)); do
   IFS='|' read -r name res _ _ <<<"${scenes[k]}"
+  # Scenes that count their own triangles say so in the name (the viewer's mesh).
+  tris=$(sed -n 's/.* triangles=\([0-9]*\).*/\1/p' "$out/raw/sc${k}_mesa.r1" | head -1)
+  name=${name/@TRIANGLES@/$tris}
   m=$(med "sc${k}_mesa")
   for p in 1 2 4; do
     all_md+="
