@@ -7,7 +7,9 @@
  * well-formed ones accepted. Then a seeded random loop mutates valid messages (flipped
  * bits, overwritten bytes, truncation and extension, header fields set to edge values)
  * and compares the checker's verdict with an independent statement of the rule; a crash
- * (the test runs under ASan in the sanitized build) or a wrong verdict fails. No MPI. */
+ * (the test runs under ASan in the sanitized build) or a wrong verdict fails. Forwarded
+ * messages of two-step routing go through pgl_exchange_check_relay the same way (hand-made
+ * cases: limits on spans and sources, sizes, kind, the header's unused watermark). No MPI. */
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -189,10 +191,52 @@ static void fuzz(unsigned long iterations, uint64_t seed)
     free(buf);
 }
 
+/* Forwarded messages (two-step routing): header, source marks, spans, one tag a span. */
+static size_t make_relay(unsigned char *buf, uint32_t count, uint32_t sources)
+{
+    pgl_exchange_header h = {PGL_EXCHANGE_MAGIC, PGL_EXCHANGE_VERSION, PGL_MSG_RELAY, count,
+                             0, 0, sources};
+    memcpy(buf, &h, sizeof h);
+    size_t n = pgl_exchange_relay_bytes(count, sources);
+    for (size_t i = sizeof h; i < n; i++)
+        buf[i] = (unsigned char)(i * 13 + 1);
+    return n;
+}
+
+static void relay_messages(void)
+{
+    static unsigned char buf[4096];
+    const size_t hs = sizeof(pgl_exchange_header);
+    size_t n = make_relay(buf, 5, 3);
+    EXPECT(n == hs + 3 * sizeof(pgl_exchange_relay_mark) + 5 * (sizeof(pgl_span) + 4),
+           "relay size %zu", n);
+    EXPECT(pgl_exchange_check_relay(buf, n, 8, 4) == 0, "5 spans of 3 sources refused");
+    EXPECT(pgl_exchange_check_message(buf, n, 8) != 0, "a relay message taken as spans");
+    EXPECT(pgl_exchange_check_relay(buf, n, 4, 4) != 0, "5 spans over a limit of 4");
+    EXPECT(pgl_exchange_check_relay(buf, n, 8, 2) != 0, "3 sources over a limit of 2");
+    EXPECT(pgl_exchange_check_relay(buf, n - 1, 8, 4) != 0, "truncated relay accepted");
+    EXPECT(pgl_exchange_check_relay(buf, n + 4, 8, 4) != 0, "extended relay accepted");
+    EXPECT(pgl_exchange_check_relay(buf, hs - 1, 8, 4) != 0, "short header accepted");
+    n = make_relay(buf, 0, 2);
+    EXPECT(pgl_exchange_check_relay(buf, n, 8, 4) == 0, "bare marks refused");
+    uint32_t v = 1;
+    set_field(buf, offsetof(pgl_exchange_header, wm_order), &v, sizeof v);
+    EXPECT(pgl_exchange_check_relay(buf, n, 8, 4) != 0, "relay with a header watermark");
+    n = make_relay(buf, 2, 1);
+    uint16_t k = PGL_MSG_SPANS;
+    set_field(buf, offsetof(pgl_exchange_header, kind), &k, sizeof k);
+    EXPECT(pgl_exchange_check_relay(buf, n, 8, 4) != 0, "spans kind taken as relay");
+    n = make_relay(buf, 2, 1);
+    v = UINT32_MAX;
+    set_field(buf, offsetof(pgl_exchange_header, reserved), &v, sizeof v);
+    EXPECT(pgl_exchange_check_relay(buf, n, 8, INT32_MAX) != 0, "2^32 - 1 sources accepted");
+}
+
 int main(int argc, char **argv)
 {
     unsigned long iterations = argc > 1 ? strtoul(argv[1], NULL, 10) : 300000;
     malformed();
+    relay_messages();
     fuzz(iterations, 0x5EED5EED12345678ull);
     printf("%s: %d failure(s)\n", failures ? "FAIL" : "PASS", failures);
     return failures ? 1 : 0;
