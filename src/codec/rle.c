@@ -91,8 +91,14 @@ size_t pgl_rle_encode_row(const uint8_t *row, const uint8_t *prev, int32_t width
 {
     size_t o = 0;
     int32_t x = 0;
-    if (prev && same_length(row, prev, 0, width) == width)
-        return 0;
+    if (prev) {
+        /* The unchanged start of the row, scanned once: it is the first skip. */
+        x = same_length(row, prev, 0, width);
+        if (x == width)
+            return 0;
+        if (x > 0)
+            o += put_op(out, OP_SKIP, (uint32_t)x);
+    }
     while (x < width) {
         if (prev) {
             int32_t s = same_length(row, prev, x, width);
