@@ -13,7 +13,10 @@
 #   4. where the time goes: stage times per rank (PGL's own clocks, pglGetFrameStats)
 #   5. peak memory per rank (getrusage) beside PGL's accounting, up to 1,000,000 triangles
 #   6. every scene against Mesa at 1, 2 and 4 ranks: scene, resolution, ranks, PGL ms,
-#      Mesa ms, ratio (figure 7, localized, fill-bound, lit, arrays, display list)
+#      Mesa ms, ratio (figure 7, localized, fill-bound, lit, arrays, display list, gears,
+#      the OBJ viewer)
+#   7. the plume at the paper's 176,712 particles, 800x640, and its table 1
+#      (samples/plume/bench.sh)
 #
 # Noise: these machines are shared. Each round runs every configuration once, in an
 # order reversed from one round to the next, so that a drift in load hits all of them
@@ -46,7 +49,8 @@ for prog in "$tri/triangles_pgl" "$tri/triangles_mesa" "$tri/pixel_share" \
             "$loc/localized_pgl" "$loc/localized_mesa" \
             "$build/samples/lit_triangles/lit_triangles_pgl" \
             "$build/samples/lit_triangles/lit_triangles_mesa" \
-            "$gears/gears_pgl" "$gears/gears_mesa" "$viewer/viewer" "$viewer/viewer_mesa"; do
+            "$gears/gears_pgl" "$gears/gears_mesa" "$viewer/viewer" "$viewer/viewer_mesa" \
+            "$build/samples/plume/plume" "$build/samples/plume/plume_mesa"; do
   if [ ! -x "$prog" ]; then
     echo "run.sh: no $prog; build first or pass -b BUILD_DIR" >&2
     exit 1
@@ -397,6 +401,17 @@ for ((k = 0; k < ${#scenes[@]}; k++)); do
 done
 
 # ---------------------------------------------------------------------------------------
+echo "7. the plume (paper section 5.1, table 1)" >&2
+# samples/plume/bench.sh alternates Mesa and PGL runs itself and prints two Markdown
+# tables (PGL ms against Mesa ms; table 1); they go into the report as they are.
+if ((quick)); then
+  plume_args=(-n 2000 -W 160 -H 128 -s 4 -f 2 -r 1 -p "1 2")
+else
+  plume_args=(-r "$rounds" -p "1 2 4")
+fi
+plume_md=$(bash "$build/samples/plume/bench.sh" -b "$build" -o "$out/plume" "${plume_args[@]}")
+
+# ---------------------------------------------------------------------------------------
 # Plots (gnuplot, when installed; scripts/install-deps.sh installs gnuplot-nox).
 plots=""
 if command -v gnuplot >/dev/null; then
@@ -522,6 +537,14 @@ many times, so that nearly all the time goes to applying fragments, where llvmpi
 vectorized, JIT-compiled shading is strongest.
 
 $all_md
+
+## 7. The plume (paper section 5.1) and its table 1
+
+Partitioned streams: each rank simulates and draws the particles of its own slab of the
+box as points, every step; Mesa draws them all on one rank. Details and options:
+samples/plume/README.md (\`samples/plume/bench.sh\`, which this section runs).
+
+$plume_md
 
 ## Plots
 
