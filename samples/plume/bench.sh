@@ -4,16 +4,18 @@
 #
 #   bench.sh [-b BUILD_DIR] [-n PARTICLES] [-W WIDTH] [-H HEIGHT] [-s STEPS] [-f FILL]
 #            [-r ROUNDS] [-p "RANKS..."] [-o OUT_DIR]
-#   defaults: 176712 particles, 800x640, 30 steps of which the first 10 fill the box,
-#             3 rounds, PGL ranks "1 2", files in ./plume-bench
+#   defaults: 176712 particles, 800x640, 100 steps (the paper's run) of which the first
+#             40 fill the box, 3 rounds, PGL ranks "1 2", files in ./plume-bench
 #
 # BUILD_DIR is the CMake build tree; without it the programs are looked for next to this
 # script (the build tree holds a copy of it in samples/plume/). Each round runs plume_mesa
 # once (one MPI rank, Mesa's OSMesa) and plume once per rank count, one after the other,
 # so that drifts in machine load hit both sides alike. A run's figures are medians over
 # its steps with the full population (the steady state); the tables show the median over
-# rounds. "ms" is the graphics of a step: modelling (the GL calls) plus rendering (the
-# frame end until the image is in rank 0's buffer), the slowest rank's. PGL's runs write
+# rounds. The jet enters rank 0's slab: the ranks share the particles evenly only once
+# the plume fills the box, hence the 100 steps. "ms" is the graphics of a step:
+# modelling (the GL calls) plus rendering (the frame end until the image is in rank 0's
+# buffer), the slowest rank's. PGL's runs write
 # every frame as a PNG (that is their display time); Mesa's write the final PNG only.
 # Mesa keeps its default thread count (LP_NUM_THREADS is removed from the environment)
 # and is not bound to one core (mpirun --bind-to none).
@@ -27,7 +29,7 @@ set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
 bin=""
-particles=176712 width=800 height=640 steps=30 fill=10 rounds=3 ranks="1 2"
+particles=176712 width=800 height=640 steps=100 fill=40 rounds=3 ranks="1 2"
 out="$PWD/plume-bench"
 while getopts "b:n:W:H:s:f:r:p:o:h" opt; do
   case $opt in

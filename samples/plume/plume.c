@@ -243,6 +243,18 @@ int main(int argc, char **argv)
     plume_run_info run = {plume_gl_name(), size, o.width, o.height, o.particles,
                           all[0], all[1], slowest_wall};
     plume_table1_report(&tb, &run, comm);
+    /* The slabs' shares: the jet enters rank 0's slab, so the split is uneven until
+     * the plume has filled the box. */
+    long long mine_n = (long long)sim.n;
+    long long *per_rank = rank == 0 ? malloc(sizeof(long long) * (size_t)size) : NULL;
+    MPI_Gather(&mine_n, 1, MPI_LONG_LONG, per_rank, 1, MPI_LONG_LONG, 0, comm);
+    if (rank == 0 && per_rank) {
+        printf("plume: particles per rank at the last step:");
+        for (int r = 0; r < size; r++)
+            printf(" %lld", per_rank[r]);
+        printf("\n");
+    }
+    free(per_rank);
     if (rank == 0 && o.png && !png_failed && s == o.steps)
         printf("plume: wrote %s\n", o.png);
 
