@@ -130,7 +130,11 @@ window)
   pids+=("$v1")
   wait_for "[ -f view1.out ] && [ \$(wc -l < view1.out) -ge 15 ]" 150 || fail "viewer 1 shows no frames"
   wid=$(viewer_window) || fail "no viewer window titled with its frame number"
-  xdotool getwindowname "$wid"
+  title=$(xdotool getwindowname "$wid")
+  echo "$title"
+  # The title has the frame number, the rate and the stream's size.
+  grep -Eq "^pgl-view 127\.0\.0\.1:$port frame [0-9]+ [0-9]+\.[0-9] fps 200x150$" <<<"$title" ||
+    fail "the window's title '$title' lacks the frame number, rate or size"
   import -window "$wid" shot1.ppm
   # A key pressed in the window goes to rank 0 and from there to every rank.
   xdotool key --window "$wid" a
