@@ -1,5 +1,7 @@
 # Test driver of one error probe: cmake -DNAME= -DOUT_DIR= -DREF_EXE= [-DCAND_EXE=]
-# -P run_probe.cmake. Runs both sides and requires the same stdout.
+# [-DMPIEXEC= -DRANKS=2|3] -P run_probe.cmake. Runs both sides and requires the same
+# stdout; with RANKS, the PGL side also runs under MPIEXEC at each of those rank counts,
+# and every rank must print what Mesa printed.
 file(REMOVE_RECURSE ${OUT_DIR})
 file(MAKE_DIRECTORY ${OUT_DIR})
 
@@ -33,4 +35,25 @@ if(NOT same EQUAL 0)
   endif()
   message(FATAL_ERROR "${NAME}: PGL's answers differ from Mesa's:\n${d}")
 endif()
+string(REPLACE "|" ";" RANKS "${RANKS}")
+foreach(n ${RANKS})
+  set(dir ${OUT_DIR}/np${n})
+  execute_process(COMMAND ${MPIEXEC} --oversubscribe -np ${n} --output-filename ${dir} ${CAND_EXE}
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err TIMEOUT 120)
+  if(NOT rc STREQUAL "0")
+    message(FATAL_ERROR "${NAME}: PGL at ${n} ranks failed (${rc}):\n${err}")
+  endif()
+  math(EXPR last "${n} - 1")
+  foreach(r RANGE ${last})
+    file(GLOB out ${dir}/*/rank.${r}/stdout)
+    if(NOT out)
+      message(FATAL_ERROR "${NAME}: no output of rank ${r} of ${n} in ${dir}")
+    endif()
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT_DIR}/mesa.txt ${out}
+                    RESULT_VARIABLE same)
+    if(NOT same EQUAL 0)
+      message(FATAL_ERROR "${NAME}: rank ${r} of ${n} answers differently from Mesa: ${out}")
+    endif()
+  endforeach()
+endforeach()
 message(STATUS "${NAME}: outputs identical")
