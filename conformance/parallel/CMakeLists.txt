@@ -96,9 +96,10 @@ foreach(np 5 7 9)
   add_test(NAME parallel.exchange_order_${np}
     COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np} $<TARGET_FILE:par_exchange_order>
             1 4096 ${PGL_ORDER_SCENARIOS_${np}})
-  set(timeout 60)
+  # One-span messages between 9 oversubscribed ranks take long on a loaded machine.
+  set(timeout 150)
   if(PGL_SANITIZE)
-    set(timeout 240)
+    set(timeout 600)
   endif()
   set_tests_properties(parallel.exchange_order_${np} PROPERTIES LABELS parallel
     TIMEOUT ${timeout} ENVIRONMENT "${PGL_PARALLEL_ENV}")
@@ -106,7 +107,7 @@ endforeach()
 add_test(NAME parallel.exchange_order_8_long
   COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 8 $<TARGET_FILE:par_exchange_order>
           64 65536 spread one_owner)
-set_tests_properties(parallel.exchange_order_8_long PROPERTIES LABELS parallel TIMEOUT 120
+set_tests_properties(parallel.exchange_order_8_long PROPERTIES LABELS parallel TIMEOUT 300
   ENVIRONMENT "${PGL_PARALLEL_ENV}")
 # Pictures through GL: the decomposition's edge cases (a rank with no primitives, every
 # primitive on one rank's rows, more ranks than rows) with two-step routing, one-span

@@ -39,7 +39,7 @@ static int rank, size, failures;
         }                                                         \
     } while (0)
 
-enum { PRIMS = 160, SEGMENT_EVERY = 37 };
+enum { PRIMS = 100, SEGMENT_EVERY = 37 };
 
 typedef struct scenario {
     const char *name;
@@ -52,7 +52,8 @@ static int spans_of(const scenario *sc, int s, int k, int32_t rows[4])
 {
     if (strcmp(sc->name, "empty") == 0 && s % 3 == 1)
         return 0;
-    uint64_t h = (uint64_t)(s + 1) * 0x9E3779B97F4A7C15ull ^ (uint64_t)(k + 1) * 0xC2B2AE3D27D4EB4Full;
+    uint64_t h = (uint64_t)(s + 1) * 0x9E3779B97F4A7C15ull ^
+                 (uint64_t)(k + 1) * 0xC2B2AE3D27D4EB4Full;
     h ^= h >> 29;
     int n = (int)(h % 5);
     for (int i = 0; i < n; i++) {

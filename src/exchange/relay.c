@@ -32,377 +32,26 @@
  * it is finished as owner, its stages are empty, its credits are all back and every
  * message it sent has completed.
  *
- * Memory (all allocated at creation, counted in x->buffer_bytes): half the cap for the
- * p inboxes, a quarter for the stages, a quarter for the send buffers and the receive
- * buffer. A rank's message length is the same on every rank (each rank checks what it
- * receives against it). */
+ * Set-up and sizes: relay_setup.c. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "exchange/exchange_impl.h"
-#include "exchange/route.h"
-
-#define STAGE_ID UINT32_MAX /* in a credit message: credits for the sender's stage */
-
-typedef struct credit_entry {
-    uint32_t id;                /* a source rank (its inbox), or STAGE_ID */
-    uint32_t count;
-} credit_entry;
-
-typedef struct relay_link {
-    int rank;
-    /* Sending: either our own spans (SPANS) or forwarded ones (RELAY), never both. */
-    int sends_spans, sends_relay;
-    unsigned char **buf;        /* nbuf message buffers, used in turn */
-    pgl_comm_request *req;
-    int cur;
-    uint32_t fill;              /* spans in buf[cur] */
-    int since_told;
-    /* SPANS: spans in buf[cur] for the link's inbox and for its stage, the credits we
-     * hold for each, a header-only buffer for bare watermarks and DONE. */
-    uint32_t fill_in, fill_stage;
-    int64_t credit_in, credit_stage;
-    pgl_exchange_header wm_msg;
-    pgl_comm_request wm_req;
-    uint64_t told;
-    /* RELAY: the sources whose spans we forward to the link, the credits we hold for
-     * its inbox of each, the watermark last told for each, and the source of each span
-     * in buf[cur]. */
-    int nsrc;
-    int *src;
-    int64_t *credit;
-    uint64_t *told_src;
-    uint32_t *tags;
-    /* Receiving: the link's spans we forward (its stage), and the sources whose spans
-     * reach us through it (credits for their inboxes go back to it). */
-    int gets_spans, gets_relay;
-    pgl_span *stage;
-    uint32_t stage_head, stage_count, stage_uncredited;
-    int nin;
-    int *in_src;
-    credit_entry *credit_msg;
-    pgl_comm_request credit_req;
-} relay_link;
-
-struct pgl_relay {
-    pgl_grid grid;
-    int nlinks;
-    relay_link *links;
-    int *link_of;               /* rank -> index in links, or -1 */
-    uint32_t Q1;                /* spans in a stage */
-    int max_src;                /* the most sources any relay forwards to one owner */
-    uint32_t *counts;           /* scratch: spans per source of one received message */
-};
+#include "exchange/relay_impl.h"
 
 static int next_buffer(const pgl_exchange *x, int b)
 {
     return b + 1 == x->nbuf ? 0 : b + 1;
 }
 
-static relay_link *link_to(const pgl_exchange *x, int rank)
-{
-    int i = rank >= 0 && rank < x->p ? x->relay->link_of[rank] : -1;
-    return i < 0 ? NULL : &x->relay->links[i];
-}
-
-static int index_of(const int *list, int n, int v)
-{
-    for (int i = 0; i < n; i++)
-        if (list[i] == v)
-            return i;
-    return -1;
-}
-
-/* ---- Creation: who talks to whom, and how big everything is ---- */
-
-typedef struct link_plan {
-    int sends_spans, sends_relay, gets_spans, gets_relay, relays_for_it, nsrc, nin;
-} link_plan;
-
-/* The links of rank me (plan[n] for every rank n). Returns the number of links. */
-static int plan_links(const pgl_grid *g, int me, link_plan *plan)
-{
-    memset(plan, 0, (size_t)g->p * sizeof *plan);
-    for (int d = 0; d < g->p; d++) {
-        if (d == me)
-            continue;
-        int first = pgl_grid_first_hop(g, me, d);
-        if (pgl_grid_relay(g, me, d) == me)
-            plan[first].sends_relay = 1;
-        else
-            plan[first].sends_spans = 1;
-    }
-    for (int s = 0; s < g->p; s++) {
-        for (int d = 0; d < g->p; d++) {
-            if (s == d)
-                continue;
-            int m = pgl_grid_relay(g, s, d);
-            /* We forward s's spans to d. */
-            if (m == me && d != me)
-                plan[d].nsrc++;
-            /* s's spans for d pass through us: s sends us SPANS. */
-            if (m == me && s != me && d != me)
-                plan[s].relays_for_it = 1;
-            /* Spans for us: from their last hop. */
-            if (d == me) {
-                int last = pgl_grid_last_hop(g, s, d);
-                plan[last].nin++;
-                if (last == s && m == me)
-                    plan[s].gets_spans = 1;
-                else
-                    plan[last].gets_relay = 1;
-            }
-            if (m == me && s != me && d != me)
-                plan[s].gets_spans = 1;
-        }
-    }
-    int n = 0;
-    for (int r = 0; r < g->p; r++)
-        if (r != me && (plan[r].sends_spans || plan[r].sends_relay || plan[r].gets_spans ||
-                        plan[r].gets_relay))
-            n++;
-    return n;
-}
-
-/* Over all ranks: the most ranks one sends to (its row's first hops, its column's
- * relays), the most sources one relays for, the most sources one relays to one owner. */
-static int max_sizes(const pgl_grid *g, int *max_out, int *max_stages, int *max_src)
-{
-    const int p = g->p;
-    int *mark = malloc((size_t)p * sizeof *mark);
-    int *count = calloc((size_t)p, sizeof *count);
-    int *stages = calloc((size_t)p, sizeof *stages);
-    if (!mark || !count || !stages) {
-        free(mark);
-        free(count);
-        free(stages);
-        return -1;
-    }
-    for (int i = 0; i < p; i++)
-        mark[i] = -1;
-    for (int s = 0; s < p; s++) {
-        int out = 0;
-        for (int d = 0; d < p; d++) {
-            if (d == s)
-                continue;
-            int first = pgl_grid_first_hop(g, s, d), m = pgl_grid_relay(g, s, d);
-            if (mark[first] != s) {
-                mark[first] = s;
-                out++;
-            }
-            if (m != s && m != d && count[m] != s + 1) {
-                count[m] = s + 1;
-                stages[m]++;
-            }
-        }
-        if (out > *max_out)
-            *max_out = out;
-    }
-    for (int m = 0; m < p; m++)
-        if (stages[m] > *max_stages)
-            *max_stages = stages[m];
-    for (int d = 0; d < p; d++) {
-        memset(count, 0, (size_t)p * sizeof *count);
-        for (int s = 0; s < p; s++)
-            if (s != d)
-                count[pgl_grid_relay(g, s, d)]++;
-        for (int m = 0; m < p; m++)
-            if (m != d && count[m] > *max_src)
-                *max_src = count[m];
-    }
-    free(mark);
-    free(count);
-    free(stages);
-    return 0;
-}
-
-static void *counted(pgl_exchange *x, size_t bytes)
-{
-    void *p = malloc(bytes ? bytes : 1);
-    if (p)
-        x->buffer_bytes += bytes;
-    return p;
-}
-
-int pgl_relay_create(pgl_exchange *x)
-{
-    pgl_relay *r = calloc(1, sizeof *r);
-    if (!r)
-        return -1;
-    x->relay = r;
-    pgl_grid_init(&r->grid, x->p);
-    const pgl_grid *g = &r->grid;
-    link_plan *plan = calloc((size_t)x->p, sizeof *plan);
-    r->link_of = malloc((size_t)x->p * sizeof *r->link_of);
-    if (!plan || !r->link_of) {
-        free(plan);
-        return -1;
-    }
-
-    /* The sizes every rank agrees on: the most links, sources and stages of any rank,
-     * counted in O(p^2) steps. */
-    int max_out = 1, max_stages = 1, max_src = 1;
-    if (max_sizes(g, &max_out, &max_stages, &max_src) != 0) {
-        free(plan);
-        return -1;
-    }
-    r->max_src = max_src;
-
-    const size_t span = sizeof(pgl_span);
-    const size_t cap = x->cfg.memory_bytes;
-    size_t q = cap / 2 / ((size_t)x->p * span);
-    size_t q1 = cap / 4 / ((size_t)max_stages * span);
-    /* Per link a quarter of the cap shared by max_out links plus room for the receive
-     * buffer; at least two buffers of L spans (and their source tags) each. */
-    size_t per_link = cap / 4 / ((size_t)max_out + 2);
-    size_t fixed = pgl_exchange_relay_bytes(0, (uint32_t)max_src);
-    size_t per_span = span + sizeof(uint32_t) * 2; /* the span, its tag, and its tag's copy */
-    size_t l = per_link / 2 > fixed ? (per_link / 2 - fixed) / per_span : 0;
-    if (x->cfg.message_spans > 0 && (size_t)x->cfg.message_spans < l)
-        l = (size_t)x->cfg.message_spans;
-    /* A sender waits for credits covering a whole message: keep a message to half a
-     * queue, so the credits handed back at a quarter always cover it. */
-    if (l > q / 2)
-        l = q / 2;
-    if (l > q1 / 2)
-        l = q1 / 2;
-    x->Q = q > 0 ? (q > UINT32_MAX / 2 ? UINT32_MAX / 2 : (uint32_t)q) : 1;
-    r->Q1 = q1 > 0 ? (q1 > UINT32_MAX / 2 ? UINT32_MAX / 2 : (uint32_t)q1) : 1;
-    x->L = l > 0 ? (l > UINT32_MAX / 4 ? UINT32_MAX / 4 : (uint32_t)l) : 1;
-    size_t buf_bytes = pgl_exchange_relay_bytes(x->L, (uint32_t)max_src);
-    if (message_bytes(x->L) > buf_bytes)
-        buf_bytes = message_bytes(x->L);
-    size_t nb = per_link / (buf_bytes + x->L * sizeof(uint32_t));
-    x->nbuf = nb < 2 ? 2 : (nb > 64 ? 64 : (int)nb);
-
-    x->in = calloc((size_t)x->p, sizeof *x->in);
-    x->scratch_bytes = buf_bytes;
-    x->scratch = counted(x, buf_bytes);
-    r->counts = calloc((size_t)max_src + 1, sizeof *r->counts);
-    if (!x->in || !x->scratch || !r->counts)
-        goto fail;
-    for (int s = 0; s < x->p; s++) {
-        x->in[s].ring = counted(x, (size_t)x->Q * span);
-        if (!x->in[s].ring)
-            goto fail;
-    }
-
-    r->nlinks = plan_links(g, x->rank, plan);
-    r->links = calloc((size_t)(r->nlinks > 0 ? r->nlinks : 1), sizeof *r->links);
-    if (!r->links)
-        goto fail;
-    int k = 0;
-    for (int n = 0; n < x->p; n++) {
-        r->link_of[n] = -1;
-        const link_plan *pl = &plan[n];
-        if (n == x->rank ||
-            !(pl->sends_spans || pl->sends_relay || pl->gets_spans || pl->gets_relay))
-            continue;
-        r->link_of[n] = k;
-        relay_link *lk = &r->links[k++];
-        lk->rank = n;
-        lk->sends_spans = pl->sends_spans;
-        lk->sends_relay = pl->sends_relay;
-        lk->gets_spans = pl->gets_spans;
-        lk->gets_relay = pl->gets_relay;
-        if (lk->sends_spans || lk->sends_relay) {
-            lk->buf = calloc((size_t)x->nbuf, sizeof *lk->buf);
-            lk->req = calloc((size_t)x->nbuf, sizeof *lk->req);
-            if (!lk->buf || !lk->req)
-                goto fail;
-            for (int b = 0; b < x->nbuf; b++)
-                if (!(lk->buf[b] = counted(x, buf_bytes)))
-                    goto fail;
-        }
-        if (lk->sends_relay) {
-            lk->nsrc = pl->nsrc;
-            lk->src = malloc((size_t)lk->nsrc * sizeof *lk->src);
-            lk->credit = malloc((size_t)lk->nsrc * sizeof *lk->credit);
-            lk->told_src = malloc((size_t)lk->nsrc * sizeof *lk->told_src);
-            lk->tags = counted(x, (size_t)x->L * sizeof *lk->tags);
-            if (!lk->src || !lk->credit || !lk->told_src || !lk->tags)
-                goto fail;
-            int j = 0;
-            for (int s = 0; s < x->p; s++)
-                if (s != n && pgl_grid_relay(g, s, n) == x->rank)
-                    lk->src[j++] = s;
-        }
-        if (pl->relays_for_it) {
-            lk->stage = counted(x, (size_t)r->Q1 * span);
-            if (!lk->stage)
-                goto fail;
-        }
-        lk->nin = pl->nin;
-        lk->in_src = malloc((size_t)(lk->nin > 0 ? lk->nin : 1) * sizeof *lk->in_src);
-        lk->credit_msg = malloc((size_t)(lk->nin + 1) * sizeof *lk->credit_msg);
-        if (!lk->in_src || !lk->credit_msg)
-            goto fail;
-        int j = 0;
-        for (int s = 0; s < x->p; s++)
-            if (s != x->rank && pgl_grid_last_hop(g, s, x->rank) == n)
-                lk->in_src[j++] = s;
-    }
-    free(plan);
-    return 0;
-fail:
-    free(plan);
-    return -1;
-}
-
-void pgl_relay_destroy(pgl_exchange *x)
-{
-    pgl_relay *r = x->relay;
-    if (!r)
-        return;
-    for (int i = 0; r->links && i < r->nlinks; i++) {
-        relay_link *lk = &r->links[i];
-        for (int b = 0; lk->buf && b < x->nbuf; b++)
-            free(lk->buf[b]);
-        free(lk->buf);
-        free(lk->req);
-        free(lk->src);
-        free(lk->credit);
-        free(lk->told_src);
-        free(lk->tags);
-        free(lk->stage);
-        free(lk->in_src);
-        free(lk->credit_msg);
-    }
-    free(r->links);
-    free(r->link_of);
-    free(r->counts);
-    free(r);
-    x->relay = NULL;
-}
-
-void pgl_relay_begin_frame(pgl_exchange *x)
-{
-    pgl_relay *r = x->relay;
-    for (int i = 0; i < r->nlinks; i++) {
-        relay_link *lk = &r->links[i];
-        lk->cur = 0;
-        lk->fill = lk->fill_in = lk->fill_stage = 0;
-        lk->since_told = 0;
-        lk->credit_in = x->Q;
-        lk->credit_stage = r->Q1;
-        lk->told = 0;
-        for (int j = 0; j < lk->nsrc; j++) {
-            lk->credit[j] = x->Q;
-            lk->told_src[j] = 0;
-        }
-        lk->stage_head = lk->stage_count = lk->stage_uncredited = 0;
-    }
-}
-
 /* ---- Sending our own spans along the row (SPANS) ---- */
 
-static pgl_span *slots(const relay_link *lk, const pgl_exchange *x)
+/* The spans of the buffer being filled: after the header (and the marks, forwarding). */
+static pgl_span *slots(const relay_link *lk)
 {
     size_t offset = lk->sends_relay
                         ? pgl_exchange_relay_bytes(0, (uint32_t)lk->nsrc)
                         : sizeof(pgl_exchange_header);
-    (void)x;
     return (pgl_span *)(void *)(lk->buf[lk->cur] + offset);
 }
 
@@ -436,7 +85,7 @@ static void tell_spans(pgl_exchange *x, relay_link *lk)
 {
     uint64_t wm = own_watermark(x);
     if (lk->fill > 0) {
-        uint64_t k = span_key(&slots(lk, x)[0]);
+        uint64_t k = span_key(&slots(lk)[0]);
         if (k < wm)
             wm = k;
     }
@@ -461,7 +110,7 @@ static uint64_t relayed_watermark(const pgl_exchange *x, int s)
     if (s == x->rank)
         return own_watermark(x);
     uint64_t wm = x->in[s].watermark;
-    const relay_link *from = link_to(x, s);
+    const relay_link *from = pgl_relay_link_to(x, s);
     if (from && from->stage_count > 0) {
         uint64_t k = span_key(&from->stage[from->stage_head]);
         if (k < wm)
@@ -522,7 +171,7 @@ static int relay_put(pgl_exchange *x, relay_link *lk, int j, const pgl_span *spa
         return 0;
     if (lk->fill == x->L && !try_send_relay(x, lk))
         return 0;
-    slots(lk, x)[lk->fill] = *span;
+    slots(lk)[lk->fill] = *span;
     lk->tags[lk->fill] = (uint32_t)lk->src[j];
     lk->fill++;
     lk->credit[j]--;
@@ -539,8 +188,8 @@ static void pump(pgl_exchange *x)
         relay_link *from = &r->links[i];
         while (from->stage_count > 0) {
             const pgl_span *s = &from->stage[from->stage_head];
-            relay_link *to = link_to(x, pgl_exchange_owner(x, s->y));
-            int j = to && to->sends_relay ? index_of(to->src, to->nsrc, from->rank) : -1;
+            relay_link *to = pgl_relay_link_to(x, pgl_exchange_owner(x, s->y));
+            int j = to && to->sends_relay ? pgl_relay_index_of(to->src, to->nsrc, from->rank) : -1;
             if (j < 0) {
                 /* Checked on receipt; cannot happen. Drop it rather than stall. */
                 from->stage_head = from->stage_head + 1 == r->Q1 ? 0 : from->stage_head + 1;
@@ -638,7 +287,7 @@ static void receive_relay_msg(pgl_exchange *x, relay_link *lk, const unsigned ch
     for (uint32_t i = 0; i < h.reserved; i++) {
         pgl_exchange_relay_mark m;
         memcpy(&m, p + i * sizeof m, sizeof m);
-        if (index_of(lk->in_src, lk->nin, (int)m.source) < 0) {
+        if (pgl_relay_index_of(lk->in_src, lk->nin, (int)m.source) < 0) {
             drop(x, lk->rank, "source");
             return;
         }
@@ -646,7 +295,7 @@ static void receive_relay_msg(pgl_exchange *x, relay_link *lk, const unsigned ch
     for (uint32_t i = 0; i < h.count; i++) {
         uint32_t s;
         memcpy(&s, tags + i * sizeof s, sizeof s);
-        int j = s < (uint32_t)x->p ? index_of(lk->in_src, lk->nin, (int)s) : -1;
+        int j = s < (uint32_t)x->p ? pgl_relay_index_of(lk->in_src, lk->nin, (int)s) : -1;
         if (j < 0 || spans[i].y < 0 || spans[i].y >= x->cfg.height ||
             pgl_exchange_owner(x, spans[i].y) != x->rank) {
             drop(x, lk->rank, "span");
@@ -676,7 +325,7 @@ static void receive_relay_msg(pgl_exchange *x, relay_link *lk, const unsigned ch
 
 static void receive_message(pgl_exchange *x, int source, size_t bytes)
 {
-    relay_link *lk = link_to(x, source);
+    relay_link *lk = pgl_relay_link_to(x, source);
     unsigned char *buf = x->scratch;
     unsigned char *big = NULL;
     if (bytes > x->scratch_bytes) {
@@ -705,7 +354,7 @@ static void receive_message(pgl_exchange *x, int source, size_t bytes)
 
 static void receive_credit(pgl_exchange *x, int source, size_t bytes)
 {
-    relay_link *lk = link_to(x, source);
+    relay_link *lk = pgl_relay_link_to(x, source);
     credit_entry e[64];
     size_t cap = sizeof e;
     unsigned char *junk = NULL;
@@ -733,7 +382,7 @@ static void receive_credit(pgl_exchange *x, int source, size_t bytes)
         else if (c.id == (uint32_t)x->rank && lk->sends_spans)
             lk->credit_in += c.count;
         else if (lk->sends_relay && c.id < (uint32_t)x->p &&
-                 (j = index_of(lk->src, lk->nsrc, (int)c.id)) >= 0)
+                 (j = pgl_relay_index_of(lk->src, lk->nsrc, (int)c.id)) >= 0)
             lk->credit[j] += c.count;
         else
             drop(x, source, "credit entry");
@@ -851,8 +500,8 @@ void pgl_relay_send(pgl_exchange *x, const pgl_span *span)
     }
     if (pgl_grid_relay(&r->grid, x->rank, dest) == x->rank) {
         /* Down our own column: we are our own relay. */
-        relay_link *lk = link_to(x, dest);
-        int j = index_of(lk->src, lk->nsrc, x->rank);
+        relay_link *lk = pgl_relay_link_to(x, dest);
+        int j = pgl_relay_index_of(lk->src, lk->nsrc, x->rank);
         if (!relay_put(x, lk, j, span)) {
             double t0 = pgl_xchg_wait_start(x);
             do
@@ -862,8 +511,8 @@ void pgl_relay_send(pgl_exchange *x, const pgl_span *span)
         }
         return;
     }
-    relay_link *lk = link_to(x, pgl_grid_first_hop(&r->grid, x->rank, dest));
-    slots(lk, x)[lk->fill++] = *span;
+    relay_link *lk = pgl_relay_link_to(x, pgl_grid_first_hop(&r->grid, x->rank, dest));
+    slots(lk)[lk->fill++] = *span;
     if (lk->rank == dest)
         lk->fill_in++;
     else
