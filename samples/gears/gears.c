@@ -39,6 +39,7 @@
 #include <GL/pgl.h>
 #endif
 #include "rank_report.h"
+#include "sample_util.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -184,46 +185,6 @@ static void draw_frame(const gear g[3], const double centre[2], double angle)
     glFinish();
 }
 
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static int write_png(const char *path, const GLubyte *rgba, int width, int height)
-{
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        perror(path);
-        return -1;
-    }
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-    png_infop info = png ? png_create_info_struct(png) : NULL;
-    if (!info || setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        fclose(f);
-        fprintf(stderr, "gears: %s: PNG encoding failed\n", path);
-        return -1;
-    }
-    png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8, PNG_COLOR_TYPE_RGBA,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    /* OSMesa's row 0 is the bottom of the picture; PNG starts at the top. */
-    for (int y = height - 1; y >= 0; y--)
-        png_write_row(png, (png_const_bytep)(rgba + (size_t)y * (size_t)width * 4));
-    png_write_end(png, NULL);
-    png_destroy_write_struct(&png, &info);
-    return fclose(f) == 0 ? 0 : -1;
-}
-
 static int usage(const char *prog)
 {
     fprintf(stderr,
@@ -314,17 +275,17 @@ int main(int argc, char **argv)
     draw_frame(g, centre, angle); /* warm-up: first touch of buffers, Mesa's JIT */
     for (long f = 0; f < frames; f++) {
         angle += step;
-        double t0 = now_ms();
+        double t0 = sample_now_ms();
         draw_frame(g, centre, angle);
-        times[f] = now_ms() - t0;
+        times[f] = sample_now_ms() - t0;
         rank_report_frame(&rr, f);
         if (every && rank0) {
             snprintf(name, strlen(every) + 32, "%s%04ld.png", every, f);
-            if (write_png(name, pixels, (int)width, (int)height) != 0)
+            if (sample_write_png(name, pixels, (int)width, (int)height) != 0)
                 status = 1;
         }
     }
-    qsort(times, (size_t)frames, sizeof *times, cmp_double);
+    qsort(times, (size_t)frames, sizeof *times, sample_cmp_double);
     double median = frames % 2 ? times[frames / 2]
                                : 0.5 * (times[frames / 2 - 1] + times[frames / 2]);
 
@@ -341,7 +302,7 @@ int main(int argc, char **argv)
                (const char *)glGetString(GL_RENDERER), width, height, teeth, frames, median,
                times[0], times[frames - 1], ru.ru_maxrss);
         fflush(stdout);
-        if (out && write_png(out, pixels, (int)width, (int)height) != 0)
+        if (out && sample_write_png(out, pixels, (int)width, (int)height) != 0)
             status = 1;
     }
     if (report)

@@ -10,6 +10,7 @@
  * The same source builds against Mesa's OSMesa and against PGL. Under mpirun every rank
  * runs this whole program (PGL then renders the frame with all of them); only rank 0
  * writes the file, and that is the single place the program knows which library it got. */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime, in samples/common/sample_util.h */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,6 +24,8 @@
 #ifdef PGL_GL_H
 #include <GL/pgl.h>
 #endif
+
+#include "sample_util.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -178,33 +181,6 @@ static void draw_orbits(void)
     glPopMatrix();
 }
 
-static int write_png(const char *path, const GLubyte *rgba, int width, int height)
-{
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        perror(path);
-        return -1;
-    }
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-    png_infop info = png ? png_create_info_struct(png) : NULL;
-    if (!info || setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        fclose(f);
-        fprintf(stderr, "%s: PNG encoding failed\n", path);
-        return -1;
-    }
-    png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8, PNG_COLOR_TYPE_RGBA,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    /* OSMesa's row 0 is the bottom of the picture (OSMESA_Y_UP); PNG starts at the top. */
-    for (int y = height - 1; y >= 0; y--)
-        png_write_row(png, (png_const_bytep)(rgba + (size_t)y * (size_t)width * 4));
-    png_write_end(png, NULL);
-    png_destroy_write_struct(&png, &info);
-    return fclose(f) == 0 ? 0 : -1;
-}
-
 int main(int argc, char **argv)
 {
     const char *path = argc > 1 ? argv[1] : "hello.png";
@@ -254,7 +230,7 @@ int main(int argc, char **argv)
 #endif
     int status = err == GL_NO_ERROR ? 0 : 1;
     if (writer) {
-        if (write_png(path, pixels, width, height) != 0)
+        if (sample_write_png(path, pixels, width, height) != 0)
             status = 1;
         else
             printf("hello: wrote %s (%dx%d)\n", path, width, height);

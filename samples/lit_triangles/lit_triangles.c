@@ -26,6 +26,7 @@
 #include <time.h>
 
 #include "rank_report.h"
+#include "sample_util.h"
 
 typedef struct tri {
     float pos[3][3];
@@ -100,19 +101,6 @@ static void setup_lighting(void)
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 16.0f);
 }
 
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
-
 int main(int argc, char **argv)
 {
     int size = 1024, frames = 5, report = 0;
@@ -159,7 +147,7 @@ int main(int argc, char **argv)
     setup_lighting();
     double ms[1001];
     for (int f = 0; f <= frames; f++) {
-        double t0 = now_ms();
+        double t0 = sample_now_ms();
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glBegin(GL_TRIANGLES);
         for (long i = 0; i < count; i++) {
@@ -171,11 +159,11 @@ int main(int argc, char **argv)
         }
         glEnd();
         glFinish();
-        ms[f] = now_ms() - t0;
+        ms[f] = sample_now_ms() - t0;
         if (f > 0)
             rank_report_frame(&rr, f - 1);
     }
-    qsort(ms + 1, (size_t)frames, sizeof ms[0], cmp_double);
+    qsort(ms + 1, (size_t)frames, sizeof ms[0], sample_cmp_double);
     int rank0 = 1;
 #ifdef PGL_H
     rank0 = pglRank() == 0; /* under mpirun every rank runs this; one prints */

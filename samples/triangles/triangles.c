@@ -47,6 +47,7 @@
 #include <GL/pgl.h>
 #endif
 #include "rank_report.h"
+#include "sample_util.h"
 
 /* The cube is [-1, 1]^3 (edge 2). The legs are 1/50 of the edge: seen from the chosen
  * view a triangle then covers some 60 pixels on average at 1024x1024 (the legs project
@@ -180,46 +181,6 @@ static int make_arrays(const triangle *tris, long count, float **pos, GLubyte **
     return 0;
 }
 
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static int write_png(const char *path, const GLubyte *rgba, int width, int height)
-{
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        perror(path);
-        return -1;
-    }
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-    png_infop info = png ? png_create_info_struct(png) : NULL;
-    if (!info || setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        fclose(f);
-        fprintf(stderr, "%s: PNG encoding failed\n", path);
-        return -1;
-    }
-    png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8, PNG_COLOR_TYPE_RGBA,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    /* OSMesa's row 0 is the bottom of the picture (OSMESA_Y_UP); PNG starts at the top. */
-    for (int y = height - 1; y >= 0; y--)
-        png_write_row(png, (png_const_bytep)(rgba + (size_t)y * (size_t)width * 4));
-    png_write_end(png, NULL);
-    png_destroy_write_struct(&png, &info);
-    return fclose(f) == 0 ? 0 : -1;
-}
-
 /* A leg length as a fraction of the cube's edge: (0, 2]. */
 static int parse_fraction(const char *val, double *out)
 {
@@ -350,12 +311,12 @@ int main(int argc, char **argv)
     draw_frame(tris, count, mode, list); /* warm-up: first-touch of buffers, JIT */
     /* Under PGL glFinish is collective, so rank 0's clock measures the whole frame. */
     for (long f = 0; f < frames; f++) {
-        double t0 = now_ms();
+        double t0 = sample_now_ms();
         draw_frame(tris, count, mode, list);
-        times[f] = now_ms() - t0;
+        times[f] = sample_now_ms() - t0;
         rank_report_frame(&rr, f);
     }
-    qsort(times, (size_t)frames, sizeof *times, cmp_double);
+    qsort(times, (size_t)frames, sizeof *times, sample_cmp_double);
     double median = frames % 2 ? times[frames / 2]
                                : 0.5 * (times[frames / 2 - 1] + times[frames / 2]);
 
@@ -374,7 +335,7 @@ int main(int argc, char **argv)
                "median_ms=%.3f min_ms=%.3f max_ms=%.3f maxrss_kb=%ld\n",
                (const char *)glGetString(GL_RENDERER), width, height, count, leg_fraction, frames,
                names[mode], nocopy, median, times[0], times[frames - 1], ru.ru_maxrss);
-        if (out && write_png(out, pixels, (int)width, (int)height) != 0)
+        if (out && sample_write_png(out, pixels, (int)width, (int)height) != 0)
             status = 1;
     }
 

@@ -43,6 +43,7 @@
 #endif
 #include "obj_mesh.h"
 #include "rank_report.h"
+#include "sample_util.h"
 
 #ifndef VIEWER_DEFAULT_OBJ
 #define VIEWER_DEFAULT_OBJ "wing.obj"
@@ -62,46 +63,6 @@ typedef struct scene {
     float *vertices;   /* the share as GL_N3F_V3F, kept with --arrays */
     size_t share;      /* triangles this rank draws */
 } scene;
-
-static double now_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static int write_png(const char *path, const GLubyte *rgba, int width, int height)
-{
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        perror(path);
-        return -1;
-    }
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-    png_infop info = png ? png_create_info_struct(png) : NULL;
-    if (!info || setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        fclose(f);
-        fprintf(stderr, "viewer: %s: PNG encoding failed\n", path);
-        return -1;
-    }
-    png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8, PNG_COLOR_TYPE_RGBA,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    /* OSMesa's row 0 is the bottom of the picture; PNG starts at the top. */
-    for (int y = height - 1; y >= 0; y--)
-        png_write_row(png, (png_const_bytep)(rgba + (size_t)y * (size_t)width * 4));
-    png_write_end(png, NULL);
-    png_destroy_write_struct(&png, &info);
-    return fclose(f) == 0 ? 0 : -1;
-}
 
 /* Rank r of p draws triangles [r n / p, (r + 1) n / p): contiguous, like the blocks of
  * an application's own data decomposition, and equal in count to within one. */
@@ -299,12 +260,12 @@ int main(int argc, char **argv)
      * file fails the same way on every rank, before any collective call. */
     obj_mesh mesh;
     char err[512];
-    double t_load = now_ms();
+    double t_load = sample_now_ms();
     if (obj_mesh_load(obj, &mesh, err, sizeof err) != 0) {
         fprintf(stderr, "viewer: %s\n", err);
         return 1;
     }
-    t_load = now_ms() - t_load;
+    t_load = sample_now_ms() - t_load;
 
     GLubyte *pixels = malloc((size_t)w * (size_t)h * 4);
     long timed = frames > 0 ? frames : 1000; /* an open-ended run times its first 1000 */
@@ -349,11 +310,11 @@ int main(int argc, char **argv)
     int quit = 0, status = 0;
     long f = 0, n_timed = 0;
     for (; !quit && (frames == 0 || f < frames); f++) {
-        double t0 = now_ms();
+        double t0 = sample_now_ms();
         draw(&s, &v, (int)w, (int)h);
         glFinish(); /* collective: every rank; the stream goes out, events come in */
         if (n_timed < timed) {
-            times[n_timed] = now_ms() - t0;
+            times[n_timed] = sample_now_ms() - t0;
             rank_report_frame(&rr, n_timed);
             n_timed++;
         }
@@ -371,7 +332,7 @@ int main(int argc, char **argv)
         status = 1;
     }
     if (rank == 0) {
-        qsort(times, (size_t)n_timed, sizeof *times, cmp_double);
+        qsort(times, (size_t)n_timed, sizeof *times, sample_cmp_double);
         double median = n_timed == 0 ? 0.0
                         : n_timed % 2 ? times[n_timed / 2]
                                       : 0.5 * (times[n_timed / 2 - 1] + times[n_timed / 2]);
@@ -382,7 +343,7 @@ int main(int argc, char **argv)
                n_timed ? times[n_timed - 1] : 0.0, quit ? " quit=viewer" : "");
         fflush(stdout);
         /* Partitioned streams: rank 0's buffer receives the image. */
-        if (out && write_png(out, pixels, (int)w, (int)h) != 0)
+        if (out && sample_write_png(out, pixels, (int)w, (int)h) != 0)
             status = 1;
     }
     rr.frames = n_timed;
