@@ -49,16 +49,12 @@ GLenum pgl_apply_end(pgl_context *ctx, const pgl_list_arg *a)
     GLenum mode = ctx->begin_mode;
     ctx->begin_mode = PGL_NO_PRIMITIVE;
     pgl_record_primitive(ctx, mode, ctx->begin_vertices, ctx->begin_count);
+    /* The buffer stays for the next glBegin; the frame's end decides whether it stays
+     * longer (pgl_context_trim_begin_buffer). */
+    if (ctx->begin_count > ctx->begin_frame_peak)
+        ctx->begin_frame_peak = ctx->begin_count;
     ctx->begin_count = 0;
     pgl_lighting_end(ctx);
-    /* The stream now holds its own copy. A huge glBegin/glEnd (a million triangles in
-     * one) must not leave its vertices in memory twice until the context dies: give
-     * back a buffer beyond 1 MiB (growing it again costs about one more copy). */
-    if (ctx->begin_capacity * sizeof(pgl_rvertex) > ((size_t)1 << 20)) {
-        free(ctx->begin_vertices);
-        ctx->begin_vertices = NULL;
-        ctx->begin_capacity = 0;
-    }
     return GL_NO_ERROR;
 }
 

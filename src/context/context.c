@@ -3,6 +3,7 @@
  * The current context is per thread, as OSMesa's is. */
 #include "context/context.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 /* Every GL call reads it first, a million times a frame in immediate mode: the
@@ -95,4 +96,22 @@ void pgl_context_init(pgl_context *ctx)
     ctx->draw_state_dirty = 1;
     ctx->y_up = GL_TRUE;
     pgl_array_state_init(&ctx->arrays);
+}
+
+/* Growing the buffer again every frame is what costs: a 100,000-triangle glBegin/glEnd
+ * is 20 MB of vertices, regrown by doubling into fresh pages (page faults, realloc
+ * copies), which took longer than the frame's geometry. So the buffer stays from frame to
+ * frame, as the stream's chunks do. Kept, it is a second copy of the largest primitive
+ * (the stream holds the first); when a frame needed less than a quarter of it, it goes
+ * back, so a huge primitive drawn once does not stay in memory twice. */
+void pgl_context_trim_begin_buffer(pgl_context *ctx)
+{
+    const size_t keep_always = ((size_t)1 << 20) / sizeof(pgl_rvertex);
+    if (ctx->begin_capacity > keep_always && ctx->begin_frame_peak < ctx->begin_capacity / 4 &&
+        ctx->begin_mode == PGL_NO_PRIMITIVE) {
+        free(ctx->begin_vertices);
+        ctx->begin_vertices = NULL;
+        ctx->begin_capacity = 0;
+    }
+    ctx->begin_frame_peak = 0;
 }

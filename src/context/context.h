@@ -50,6 +50,7 @@ struct osmesa_context {
     GLenum begin_mode;
     pgl_rvertex *begin_vertices;
     size_t begin_count, begin_capacity;
+    size_t begin_frame_peak;    /* the frame's largest glBegin/glEnd, in vertices */
     /* glMaterial between glBegin and glEnd (api/lighting.c): the materials after each
      * such call, front and back; a vertex records how many had been made before it. */
     pgl_material (*begin_materials)[2];
@@ -83,6 +84,10 @@ typedef struct osmesa_context pgl_context;
 
 /* Sets a zeroed context to GL's initial state (no buffer bound yet). */
 void pgl_context_init(pgl_context *ctx);
+
+/* At the end of a frame: keeps the glBegin/glEnd vertex buffer for the next frame when
+ * this frame needed about as much, gives it back when it is far larger. */
+void pgl_context_trim_begin_buffer(pgl_context *ctx);
 
 /* The calling thread's current context, or NULL. */
 pgl_context *pgl_current_context(void);

@@ -335,6 +335,7 @@ void pgl_frame_finish(pgl_context *ctx)
         }
     }
     pgl_stream_reset(&ctx->stream);
+    pgl_context_trim_begin_buffer(ctx);
     /* The stream no longer holds a state command for the next primitive to refer to. */
     ctx->draw_state_dirty = 1;
 
