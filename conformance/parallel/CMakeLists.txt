@@ -65,6 +65,11 @@ pgl_parallel_test(disagree_2 2 disagree TIMEOUT 30)
 pgl_parallel_test(disagree_3 3 disagree TIMEOUT 30)
 
 # The exchange's message checker: malformed headers and a seeded mutation loop.
+add_executable(par_divisor divisor.c)
+target_link_libraries(par_divisor PRIVATE pgl_core)
+add_test(NAME parallel.divisor COMMAND par_divisor)
+set_tests_properties(parallel.divisor PROPERTIES LABELS parallel TIMEOUT 60)
+
 add_executable(par_msgcheck msgcheck.c)
 target_link_libraries(par_msgcheck PRIVATE pgl_core)
 add_test(NAME parallel.msgcheck COMMAND par_msgcheck 300000)

@@ -26,6 +26,9 @@ pgl_exchange *pgl_exchange_create(const pgl_exchange_config *cfg)
     x->rows_per_strip = (cfg->height + x->p - 1) / x->p;
     if (x->rows_per_strip < 1)
         x->rows_per_strip = 1;
+    x->owner_div = pgl_divisor_make(cfg->ownership == PGL_ROWS_STRIPS
+                                        ? (uint32_t)x->rows_per_strip
+                                        : (uint32_t)x->p);
     x->talked = calloc((size_t)x->p, 1);
     if (!x->talked)
         goto fail;
@@ -105,9 +108,10 @@ void pgl_exchange_destroy(pgl_exchange *x)
 
 int pgl_exchange_owner(const pgl_exchange *x, int32_t y)
 {
+    /* Callers have checked 0 <= y < height. */
     if (x->cfg.ownership == PGL_ROWS_STRIPS)
-        return y / x->rows_per_strip;
-    return y % x->p;
+        return (int)pgl_divisor_div(x->owner_div, (uint32_t)y);
+    return (int)pgl_divisor_mod(x->owner_div, (uint32_t)y);
 }
 
 void pgl_rows_of(int ownership, int32_t height, int p, int r, int32_t *y0, int32_t *ystep,

@@ -53,12 +53,40 @@ typedef struct inbox {
 
 typedef struct pgl_relay pgl_relay;
 
+/* Division by a divisor fixed at creation, without a divide instruction (a 32-bit
+ * idiv per span cost more than the rest of routing it): for d > 1, with
+ * m = 2^64 / d rounded up, a / d is the high half of m * a and a % d the high half of
+ * (m * a mod 2^64) * d, exact for every 32-bit a (Lemire, Kaser and Kurz, 2019). */
+typedef struct pgl_divisor {
+    uint32_t d;
+    uint64_t m;                 /* unused when d == 1 */
+} pgl_divisor;
+
+static inline pgl_divisor pgl_divisor_make(uint32_t d)
+{
+    pgl_divisor v = {.d = d ? d : 1, .m = 0};
+    if (v.d > 1)
+        v.m = UINT64_MAX / v.d + 1;
+    return v;
+}
+
+static inline uint32_t pgl_divisor_div(pgl_divisor v, uint32_t a)
+{
+    return v.d == 1 ? a : (uint32_t)(((unsigned __int128)v.m * a) >> 64);
+}
+
+static inline uint32_t pgl_divisor_mod(pgl_divisor v, uint32_t a)
+{
+    return v.d == 1 ? 0 : (uint32_t)(((unsigned __int128)(v.m * a) * v.d) >> 64);
+}
+
 struct pgl_exchange {
     pgl_exchange_config cfg;
     int p, rank;
     uint32_t L, Q;
     int nbuf;                   /* send buffers per destination */
     int32_t rows_per_strip;
+    pgl_divisor owner_div;      /* rows_per_strip for strips, p for interleaved rows */
     outbox *out;                /* direct routing only */
     inbox *in;
     unsigned char *scratch;     /* one received message */
