@@ -9,12 +9,17 @@
  *                           a one-rank run drawing everything and with runs at other rank
  *                           counts and exchange settings.
  *   partitioned ties OUT    every rank draws overlapping rectangles at one and the same
- *                           depth. PGL's rule (src/frame/frame.c) orders command c of rank
- *                           r as c * p + r: the streams interleave round-robin, command 0
- *                           of every rank in rank order, then command 1, and so on. Under
- *                           GL_LESS the first in that order wins a tie, under GL_LEQUAL
- *                           the last. The picture is checked against that rule here, and
- *                           run_compare.cmake checks it is the same bytes run after run.
+ *                           depth. PGL's rule (src/frame/frame.c) cuts each rank's
+ *                           primitives into batches (pglBatchSize, 2 quads here) numbered
+ *                           through the rank's frame, and orders batch k of rank r as
+ *                           k * p + r: the streams interleave round-robin, batch 0 of every
+ *                           rank in rank order, then batch 1, and so on. The first pass
+ *                           draws one rectangle per glBegin (a batch each), the second all
+ *                           of a rank's rectangles in one glBegin (cut into batches).
+ *                           Under GL_LESS the first in that order wins a tie, under
+ *                           GL_LEQUAL the last. The picture is checked against that rule
+ *                           here, and run_compare.cmake checks it is the same bytes run
+ *                           after run.
  *
  * Rank 0 writes the colour image followed by the depth image (GL_UNSIGNED_INT) to OUT. */
 #include "par.h"
@@ -115,16 +120,26 @@ static void draw_split(int frame)
  * that at most pixels several of them overlap. */
 static int rank_quads(int r)
 {
-    return par_size - r + 1;
+    return par_size - r + 3;
 }
 
+/* Rectangle c of rank r in a pass. The second pass scatters smaller rectangles, so that
+ * rectangles of one batch overlap those of other ranks' neighbouring batches where no
+ * later rectangle covers them: a rule that ordered by command instead would show. */
 static par_rect tie_rect(int r, int c, int x_base)
 {
     par_rect q;
-    q.x0 = x_base + 2 * c + r;
-    q.y0 = 3 * r + c;
-    q.x1 = q.x0 + 14;
-    q.y1 = q.y0 + 20;
+    if (x_base == 1) {
+        q.x0 = x_base + 2 * c + r;
+        q.y0 = 3 * r + c;
+        q.x1 = q.x0 + 14;
+        q.y1 = q.y0 + 20;
+    } else {
+        q.x0 = x_base + (c * 5 + r * 3) % 17;
+        q.y0 = (c * 11 + r * 7) % 31;
+        q.x1 = q.x0 + 10;
+        q.y1 = q.y0 + 12;
+    }
     q.z = 0.0f;
     par_palette(r * 16 + c + 1, q.rgb);
     return q;
@@ -142,17 +157,27 @@ static void draw_ties(void)
         par_draw_rect(&q);
     }
     glDepthFunc(GL_LEQUAL);
+    glBegin(GL_QUADS);
     for (int c = 0; c < rank_quads(par_rank); c++) {
         par_rect q = tie_rect(par_rank, c, 31);
-        par_draw_rect(&q);
+        glColor3ub(q.rgb[0], q.rgb[1], q.rgb[2]);
+        glVertex3f((float)q.x0, (float)q.y0, -q.z);
+        glVertex3f((float)q.x1, (float)q.y0, -q.z);
+        glVertex3f((float)q.x1, (float)q.y1, -q.z);
+        glVertex3f((float)q.x0, (float)q.y1, -q.z);
     }
+    glEnd();
     glFinish();
 }
 
-/* What the rule gives. Keys are (segment, c * p + r), c counting a rank's primitive
- * commands over the whole frame: the second pass (a segment of its own, opened by the
- * change of depth function) starts at c = rank_quads(r) on rank r, so ranks that drew
- * fewer in the first pass come earlier in the second. */
+enum { TIE_BATCH = 2 }; /* quads per batch in the ties test */
+
+/* What the rule gives. Keys are (segment, k * p + r), k counting a rank's batches over
+ * the whole frame: the first pass gives rank r batches 0 .. rank_quads(r) - 1, one per
+ * rectangle; in the second (a segment of its own, opened by the change of depth
+ * function) rectangle c is in batch rank_quads(r) + c / TIE_BATCH, so ranks that drew
+ * fewer in the first pass come earlier in the second, and pairs of rectangles share a
+ * key. */
 typedef struct keyed {
     int pass;
     long key;
@@ -174,14 +199,15 @@ static void expect_ties(par_image *im)
     float *dep = malloc(sizeof(float) * W * H);
     for (int i = 0; i < W * H; i++)
         dep[i] = 1.0f;
-    keyed *all = malloc(sizeof *all * (size_t)(2 * par_size * (par_size + 1)));
+    keyed *all = malloc(sizeof *all * (size_t)(2 * par_size * (par_size + 3)));
     size_t n = 0;
     for (int r = 0; r < par_size; r++)
         for (int pass = 0; pass < 2; pass++)
             for (int c = 0; c < rank_quads(r); c++) {
-                long command = (long)(pass * rank_quads(r) + c);
+                long batch = pass ? rank_quads(r) + c / TIE_BATCH : c;
                 all[n].pass = pass;
-                all[n].key = command * par_size + r;
+                /* Within a batch, stream order: c breaks the tie of a shared key. */
+                all[n].key = (batch * par_size + r) * 64 + c;
                 all[n].q = tie_rect(r, c, pass ? 31 : 1);
                 n++;
             }
@@ -210,6 +236,8 @@ int main(int argc, char **argv)
     }
     const int ties = strcmp(argv[1], "ties") == 0;
     pglStreams(PGL_PARTITIONED);
+    if (ties)
+        pglBatchSize(TIE_BATCH);
     par_ctx c;
     par_ctx_open(&c, W, H);
 

@@ -71,8 +71,10 @@ GLAPI void GLAPIENTRY pglExchangeBytes(size_t bytes);
 #define PGL_TWO_STEP 0x9A06
 GLAPI void GLAPIENTRY pglRouting(GLenum routing);
 
-/* Replicated streams: how many primitives (triangles, segments, points, quads) make one
- * share; shares go to the ranks in turn (default 256; PGL_BATCH). */
+/* How many primitives (triangles, segments, points, quads) make one batch (default 256;
+ * PGL_BATCH). Replicated streams: batches go to the ranks in turn. Partitioned streams:
+ * each rank's primitives are cut into batches numbered through its frame, and batch k of
+ * rank r is applied in the order k * p + r (so ties in depth resolve in that order). */
 GLAPI void GLAPIENTRY pglBatchSize(GLint primitives);
 
 /* Per-frame statistics of this rank (times in seconds). */

@@ -15,8 +15,13 @@
  *     stream order, and batch b is drawn by rank b mod p with order b + 1 (record/share.h
  *     says it for recording and replay alike). The order of application is then exactly
  *     the one-rank order: the image does not depend on p.
- *   partitioned streams: each rank draws all of its own primitives; command c of rank r
- *     has order c * p + r + 1. The image does not depend on timing, only on the data. */
+ *   partitioned streams: each rank draws all of its own primitives, cut into batches of
+ *     the same size, numbered through this rank's frame; batch k of rank r has order
+ *     k * p + r + 1. The ranks' work then interleaves finely at the owners: were the
+ *     order per command, the spans of a rank whose whole share is one glBegin/glEnd
+ *     could be applied only after all of the previous rank's, and with bounded queues
+ *     the ranks would render one after the other. The image does not depend on timing,
+ *     only on the data and the batch size. */
 #include "frame/frame.h"
 
 #include <stdio.h>
@@ -239,7 +244,7 @@ static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, PGLframestats 
     const pgl_draw_state *state = NULL;
     pgl_segment_cursor cursor = {0};
     uint32_t segment = 0;
-    uint64_t command = 0; /* partitioned: this rank's primitive commands */
+    uint64_t batches = 0; /* partitioned: this rank's batches so far */
 
     for (const pgl_cmd *cmd = ctx->stream.head; cmd; cmd = cmd->next) {
         uint32_t k = pgl_segment_cursor_step(&cursor, cmd, band);
@@ -274,11 +279,14 @@ static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, PGLframestats 
                 st->primitives += n;
             }
         } else {
-            uint32_t order = (uint32_t)(command * (uint64_t)p + (uint64_t)rank + 1);
-            command++;
-            pgl_exchange_progress(x, segment, order);
-            draw_units(ctx, &setup, prim, 0, units, segment, order, pgl_exchange_send, x);
-            st->primitives += units;
+            for (uint32_t first = 0; first < units; first += share.batch) {
+                uint32_t n = units - first < share.batch ? units - first : share.batch;
+                uint32_t order = (uint32_t)(batches * (uint64_t)p + (uint64_t)rank + 1);
+                batches++;
+                pgl_exchange_progress(x, segment, order);
+                draw_units(ctx, &setup, prim, first, n, segment, order, pgl_exchange_send, x);
+                st->primitives += n;
+            }
         }
     }
     pgl_exchange_end_frame(x);
