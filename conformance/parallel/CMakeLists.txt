@@ -54,11 +54,12 @@ pgl_parallel_program(partitioned)
 # The one-rank run draws everything; the others split it, at several rank counts, run
 # twice at 3 ranks, and under exchange settings that change message timing and routing.
 pgl_parallel_compare(partitioned_split partitioned split
-  1 3 3,PGL_MESSAGE_SPANS=1 2,PGL_ROWS=strips 4,PGL_EXCHANGE_BYTES=4096)
+  1 3 3,PGL_MESSAGE_SPANS=1 2,PGL_ROWS=strips 4,PGL_EXCHANGE_BYTES=4096
+  3,PGL_TRANSPORT=messages 2,PGL_TRANSPORT=messages,PGL_MESSAGE_SPANS=1)
 # Ties resolve by the documented interleaving (checked in the program); the same bytes
 # every run, whatever the message timing.
 pgl_parallel_compare(partitioned_ties partitioned ties
-  3 3,PGL_MESSAGE_SPANS=1 3,PGL_ROWS=strips,PGL_MESSAGE_SPANS=2)
+  3 3,PGL_MESSAGE_SPANS=1 3,PGL_ROWS=strips,PGL_MESSAGE_SPANS=2 3,PGL_TRANSPORT=messages)
 
 pgl_parallel_program(disagree)
 pgl_parallel_test(disagree_2 2 disagree TIMEOUT 30)
@@ -81,6 +82,7 @@ pgl_parallel_program(edges)
 pgl_parallel_test(edges_3 3 edges all TIMEOUT 90)
 pgl_parallel_test(edges_4 4 edges all TIMEOUT 90)
 pgl_parallel_test(edges_split 4 edges split TIMEOUT 30)
+pgl_parallel_test(edges_messages_4 4 edges all TIMEOUT 90 ENV PGL_TRANSPORT=messages)
 
 # Two-step routing (src/exchange/relay.c). The grid's routes and the exchange's sizes for
 # 1 to 150 ranks, without MPI:
@@ -88,7 +90,8 @@ add_executable(par_routes routes.c)
 target_link_libraries(par_routes PRIVATE pgl_core)
 add_test(NAME parallel.routes COMMAND par_routes)
 set_tests_properties(parallel.routes PROPERTIES LABELS parallel TIMEOUT 60)
-# The exchange alone under real ranks, direct and two-step in each run: every span once,
+# The exchange alone under real ranks, direct (over shared memory and over messages) and
+# two-step in each run: every span once,
 # in key order, to its owner; O(sqrt p) partners. 5 ranks make a short last row (3 + 2),
 # 7 a last row of one, 9 a full 3 x 3 grid; one-span messages and the smallest cap
 # stress credits and forwarding.
@@ -109,6 +112,13 @@ foreach(np 5 7 9)
   set_tests_properties(parallel.exchange_order_${np} PROPERTIES LABELS parallel
     TIMEOUT ${timeout} ENVIRONMENT "${PGL_PARALLEL_ENV}")
 endforeach()
+# The shared-memory exchange against a rank that publishes an impossible queue position.
+add_executable(par_shm_hostile shm_hostile.c)
+target_link_libraries(par_shm_hostile PRIVATE pgl_core MPI::MPI_C)
+add_test(NAME parallel.shm_hostile
+  COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 3 $<TARGET_FILE:par_shm_hostile>)
+set_tests_properties(parallel.shm_hostile PROPERTIES LABELS parallel TIMEOUT 60
+  ENVIRONMENT "${PGL_PARALLEL_ENV}")
 add_test(NAME parallel.exchange_order_8_long
   COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 8 $<TARGET_FILE:par_exchange_order>
           64 65536 spread one_owner)

@@ -14,7 +14,9 @@
  * that per-source numbers arrive in sequence (nothing lost, doubled or reordered), that
  * keys never decrease, that segment events come between the keys they separate, and
  * the totals. Two-step routing must also keep to O(sqrt p) partners and to the memory
- * cap. Arguments: a message length, a memory cap in bytes, the scenarios. */
+ * cap. Direct routing runs over each transport: shared memory (all ranks are on this
+ * machine, so it must be in use) and messages. Arguments: a message length, a memory cap
+ * in bytes, the scenarios. */
 #include <mpi.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -105,10 +107,10 @@ static void on_event(void *user, uint32_t segment)
     o->applied_segment = segment;
 }
 
-static void run(const scenario *sc, int routing, int message_spans, size_t cap)
+static void run(const scenario *sc, int routing, int transport, int message_spans, size_t cap)
 {
     pgl_exchange_config cfg = {rank, size, sc->height, sc->ownership, message_spans, cap,
-                               routing};
+                               routing, transport};
     pgl_exchange *x = pgl_exchange_create(&cfg);
     CHECK(x != NULL, "exchange not made");
     if (!x)
@@ -125,6 +127,9 @@ static void run(const scenario *sc, int routing, int message_spans, size_t cap)
         for (int s = 0; s < size; s++)
             next_n[s] = sent_n[s] = 1;
         pgl_exchange_begin_frame(x, on_apply, on_event, &o);
+        const int shared = !two_step && transport == PGL_TRANSPORT_AUTO && size > 1;
+        CHECK(pgl_exchange_shared(x) == shared, "shared memory in use: %d",
+              pgl_exchange_shared(x));
         uint32_t segment = 0;
         for (int k = 0; k < PRIMS; k++) {
             if (segment_of(k) != segment) {
@@ -178,7 +183,10 @@ static void run(const scenario *sc, int routing, int message_spans, size_t cap)
             MPI_Allreduce(MPI_IN_PLACE, mx, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
             if (rank == 0)
                 printf("%-9s %-8s p=%d L=%d: messages per rank %.1f, partners mean %.1f max %.0f\n",
-                       sc->name, two_step ? "two-step" : "direct", size,
+                       sc->name,
+                       two_step ? "two-step"
+                                : (pgl_exchange_shared(x) ? "shared" : "direct"),
+                       size,
                        pgl_exchange_message_spans(x), m[0] / size, m[1] / size, mx[1]);
         }
     }
@@ -213,8 +221,9 @@ int main(int argc, char **argv)
             fprintf(stderr, "unknown scenario %s\n", argv[a]);
             return 2;
         }
-        run(&sc, PGL_ROUTE_DIRECT, message_spans, cap);
-        run(&sc, PGL_ROUTE_TWO_STEP, message_spans, cap);
+        run(&sc, PGL_ROUTE_DIRECT, PGL_TRANSPORT_AUTO, message_spans, cap);
+        run(&sc, PGL_ROUTE_DIRECT, PGL_TRANSPORT_MESSAGES, message_spans, cap);
+        run(&sc, PGL_ROUTE_TWO_STEP, PGL_TRANSPORT_AUTO, message_spans, cap);
     }
     int total = 0;
     MPI_Allreduce(&failures, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);

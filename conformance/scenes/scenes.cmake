@@ -45,11 +45,13 @@ pgl_add_scene(readpixels)
 
 # The exchange's settings must not show in the picture: the same scene with one-span
 # messages, the largest messages, contiguous strips instead of interleaved rows,
-# one-primitive shares, and two-step routing (a 2 x 2 grid at 4 ranks; direct below),
-# each at 1 to 4 ranks, byte for byte the same.
+# one-primitive shares, two-step routing (a 2 x 2 grid at 4 ranks; direct below), and
+# MPI messages instead of shared memory, each at 1 to 4 ranks, byte for byte the same.
 set(PGL_EXCHANGE_VARIANTS default PGL_MESSAGE_SPANS=1 PGL_MESSAGE_SPANS=16777216
     PGL_ROWS=strips PGL_BATCH=1,PGL_ROWS=strips,PGL_MESSAGE_SPANS=3
-    PGL_EXCHANGE_BYTES=4096 PGL_ROUTING=two-step,PGL_BATCH=7,PGL_MESSAGE_SPANS=5)
+    PGL_EXCHANGE_BYTES=4096 PGL_ROUTING=two-step,PGL_BATCH=7,PGL_MESSAGE_SPANS=5
+    PGL_TRANSPORT=messages,PGL_MESSAGE_SPANS=1
+    PGL_TRANSPORT=messages,PGL_EXCHANGE_BYTES=4096,PGL_ROWS=strips)
 pgl_add_scene(exchange_settings_depth SOURCE depth_funcs.c VARIANTS ${PGL_EXCHANGE_VARIANTS})
 pgl_add_scene(exchange_settings_smooth SOURCE shading.c ARGS smooth COMPARE ${SMOOTH_COLOURS}
               VARIANTS ${PGL_EXCHANGE_VARIANTS})

@@ -71,6 +71,16 @@ GLAPI void GLAPIENTRY pglExchangeBytes(size_t bytes);
 #define PGL_TWO_STEP 0x9A06
 GLAPI void GLAPIENTRY pglRouting(GLenum routing);
 
+/* What carries spans with direct routing: PGL_SHARED_MEMORY (the default) when every
+ * rank runs on one machine, where a rank writes spans straight into the owner's queue
+ * and no message is sent during the frame; it falls back to messages when any rank is
+ * elsewhere or the memory cannot be shared. PGL_MESSAGES: MPI messages always. Two-step
+ * routing always uses messages. The image is the same either way. Takes effect at the
+ * next OSMesaMakeCurrent. Environment: PGL_TRANSPORT=shared|messages. */
+#define PGL_SHARED_MEMORY 0x9A07
+#define PGL_MESSAGES 0x9A08
+GLAPI void GLAPIENTRY pglTransport(GLenum transport);
+
 /* How many primitives (triangles, segments, points, quads) make one batch (default 256;
  * PGL_BATCH). Replicated streams: batches go to the ranks in turn. Partitioned streams:
  * each rank's primitives are cut into batches numbered through its frame, and batch k of

@@ -11,13 +11,16 @@
  *              unsigned-byte colour array, every frame
  *   list       one display list compiled before the first frame, called every frame
  * --nocopy (PGL only) calls pglArraysStable(GL_TRUE): the arrays mode's stream then
- * references the arrays instead of copying them. --report makes every rank print its
+ * references the arrays instead of copying them. --split (PGL only) turns to partitioned
+ * streams, the paper's SPMD setting: rank r of p draws only its own contiguous p-th of
+ * the triangles, where by default (replicated streams, an unchanged serial program)
+ * every rank makes every call. --report makes every rank print its
  * peak memory, PGL's memory accounting and its stage times (samples/common/rank_report.h)
  * for samples/bench.
  *
  *   triangles [--size N | --width W --height H] [--count T] [--frames F]
  *             [--seed S] [--leg L] [--mode immediate|arrays|list] [--nocopy]
- *             [--report] [--out file.png]
+ *             [--split] [--report] [--out file.png]
  *   defaults: 1024x1024, 100000 triangles, 5 frames, seed 1, legs 1/50 of the cube's
  *   edge, immediate, no picture
  * --leg L sets the legs to L times the edge: a few hundred triangles with L = 0.5 make
@@ -197,7 +200,7 @@ static int usage(const char *prog)
     fprintf(stderr,
             "usage: %s [--size N | --width W --height H] [--count T] [--frames F]\n"
             "          [--seed S] [--leg L] [--mode immediate|arrays|list] [--nocopy]\n"
-            "          [--report] [--out file.png]\n",
+            "          [--split] [--report] [--out file.png]\n",
             prog);
     return 2;
 }
@@ -209,7 +212,7 @@ int main(int argc, char **argv)
     const char *out = NULL;
     double leg_fraction = DEFAULT_LEG_FRACTION;
     enum mode mode = IMMEDIATE;
-    int nocopy = 0, report = 0;
+    int nocopy = 0, report = 0, split = 0;
     for (int i = 1; i < argc; i++) {
         const char *opt = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(opt, "--nocopy")) {
@@ -218,6 +221,10 @@ int main(int argc, char **argv)
         }
         if (!strcmp(opt, "--report")) {
             report = 1;
+            continue;
+        }
+        if (!strcmp(opt, "--split")) {
+            split = 1;
             continue;
         }
         if (!val)
@@ -256,6 +263,13 @@ int main(int argc, char **argv)
     }
     make_scene(tris, count, seed, leg_fraction);
 
+#ifdef PGL_H
+    if (split)
+        pglStreams(PGL_PARTITIONED);
+#else
+    if (split)
+        fprintf(stderr, "triangles: --split needs PGL; ignored\n");
+#endif
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, (GLsizei)width,
                                    (GLsizei)height)) {
@@ -282,11 +296,22 @@ int main(int argc, char **argv)
     glLoadIdentity();
     gluLookAt(2.6, 2.0, 3.4, 0, 0, 0, 0, 1, 0);
 
+    /* The whole scene is made on every rank (the same on each); --split then draws only
+     * this rank's contiguous part of it. */
+    const triangle *drawn = tris;
+    long drawn_count = count;
+#ifdef PGL_H
+    if (split) {
+        long a = count * pglRank() / pglSize(), b = count * (pglRank() + 1) / pglSize();
+        drawn = tris + a;
+        drawn_count = b - a;
+    }
+#endif
     float *pos = NULL;
     GLubyte *rgb = NULL;
     GLuint list = 0;
     if (mode == ARRAYS) {
-        if (make_arrays(tris, count, &pos, &rgb) != 0) {
+        if (make_arrays(drawn, drawn_count, &pos, &rgb) != 0) {
             fprintf(stderr, "triangles: out of memory\n");
             return 1;
         }
@@ -297,7 +322,7 @@ int main(int argc, char **argv)
     } else if (mode == LIST) {
         list = glGenLists(1);
         glNewList(list, GL_COMPILE);
-        draw_immediate(tris, count);
+        draw_immediate(drawn, drawn_count);
         glEndList();
     }
 #ifdef PGL_H
@@ -308,11 +333,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "triangles: --nocopy needs PGL; ignored\n");
 #endif
 
-    draw_frame(tris, count, mode, list); /* warm-up: first-touch of buffers, JIT */
+    draw_frame(drawn, drawn_count, mode, list); /* warm-up: first-touch of buffers, JIT */
     /* Under PGL glFinish is collective, so rank 0's clock measures the whole frame. */
     for (long f = 0; f < frames; f++) {
         double t0 = sample_now_ms();
-        draw_frame(tris, count, mode, list);
+        draw_frame(drawn, drawn_count, mode, list);
         times[f] = sample_now_ms() - t0;
         rank_report_frame(&rr, f);
     }
@@ -332,9 +357,9 @@ int main(int argc, char **argv)
         getrusage(RUSAGE_SELF, &ru);
         static const char *const names[] = {"immediate", "arrays", "list"};
         printf("renderer=%s size=%ldx%ld triangles=%ld leg=%g frames=%ld mode=%s nocopy=%d "
-               "median_ms=%.3f min_ms=%.3f max_ms=%.3f maxrss_kb=%ld\n",
+               "split=%d median_ms=%.3f min_ms=%.3f max_ms=%.3f maxrss_kb=%ld\n",
                (const char *)glGetString(GL_RENDERER), width, height, count, leg_fraction, frames,
-               names[mode], nocopy, median, times[0], times[frames - 1], ru.ru_maxrss);
+               names[mode], nocopy, split, median, times[0], times[frames - 1], ru.ru_maxrss);
         if (out && sample_write_png(out, pixels, (int)width, (int)height) != 0)
             status = 1;
     }

@@ -70,4 +70,15 @@ void pgl_comm_bcast(void *buf, size_t bytes, int root);
 void pgl_comm_max(double *values, int n);
 void pgl_comm_sum(double *values, int n);
 
+/* Memory shared by all ranks (comm/shared.c): every rank contributes a zero-filled
+ * segment of bytes, and every rank can read and write every segment. Collective; NULL on
+ * every rank when some rank is on another node or any rank could not map every segment.
+ * Freeing is local to the rank (it unmaps its view). Ranks synchronise through C11
+ * atomics in the segments. */
+typedef struct pgl_comm_shared pgl_comm_shared;
+pgl_comm_shared *pgl_comm_shared_create(size_t bytes);
+/* Rank r's segment as this rank sees it. */
+void *pgl_comm_shared_base(const pgl_comm_shared *shared, int rank);
+void pgl_comm_shared_free(pgl_comm_shared *shared);
+
 #endif

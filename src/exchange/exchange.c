@@ -90,6 +90,7 @@ void pgl_exchange_destroy(pgl_exchange *x)
 {
     if (!x)
         return;
+    pgl_shm_free(x);
     pgl_relay_destroy(x);
     free(x->talked);
     for (int r = 0; x->out && r < x->p; r++) {
@@ -207,10 +208,15 @@ void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
     x->user = user;
     x->known_segments = 0;
     x->applied_segment = 0;
+    x->frame++;
+    if (!x->shm_tried)
+        pgl_shm_setup(x); /* collective, like the frame */
     memset(&x->stats, 0, sizeof x->stats);
     memset(x->talked, 0, (size_t)x->p);
     for (int r = 0; r < x->p; r++) {
-        x->in[r].head = x->in[r].count = 0;
+        if (!x->in[r].ch) /* a shared queue's position runs on from frame to frame */
+            x->in[r].head = 0;
+        x->in[r].count = 0;
         x->in[r].watermark = 0;
         x->in[r].uncredited = 0;
         if (x->relay)
@@ -371,6 +377,12 @@ static void receive_credit(pgl_exchange *x, int source, size_t bytes)
  * that have piled up (a source may be waiting for them). */
 static void poll(pgl_exchange *x)
 {
+    if (x->shm) {
+        pgl_shm_refresh(x);
+        pgl_xchg_drain(x);
+        pgl_shm_return(x);
+        return;
+    }
     int source;
     size_t bytes;
     while (pgl_comm_probe(PGL_TAG_CREDIT, &source, &bytes))
@@ -470,6 +482,11 @@ static void try_flush(pgl_exchange *x, int dest)
  * receive, apply. */
 static void wait_step(pgl_exchange *x)
 {
+    if (x->shm) {
+        pgl_shm_publish_all(x);
+        poll(x);
+        return;
+    }
     for (int d = 0; d < x->p; d++) {
         if (d == x->rank)
             continue;
@@ -528,6 +545,10 @@ void pgl_exchange_send(void *user, const pgl_span *span)
         x->stats.spans_local++;
         return;
     }
+    if (x->shm) {
+        pgl_shm_send(x, dest, span);
+        return;
+    }
     outbox *o = &x->out[dest];
     pgl_span *slots = (pgl_span *)(void *)(o->buf[o->cur] + sizeof(pgl_exchange_header));
     slots[o->fill++] = *span;
@@ -542,6 +563,11 @@ void pgl_exchange_progress(pgl_exchange *x, uint32_t segment, uint32_t order)
         x->in[x->rank].watermark = wm;
     if (x->relay) {
         pgl_relay_progress(x);
+        return;
+    }
+    if (x->shm) {
+        pgl_shm_publish_all(x);
+        poll(x);
         return;
     }
     for (int d = 0; d < x->p; d++) {
@@ -605,6 +631,11 @@ void pgl_exchange_end_frame(pgl_exchange *x)
         count_partners(x);
         return;
     }
+    if (x->shm) {
+        pgl_shm_end_frame(x);
+        count_partners(x);
+        return;
+    }
     for (int d = 0; d < x->p; d++)
         if (d != x->rank)
             flush(x, d); /* counts its own waiting */
@@ -633,4 +664,14 @@ void pgl_exchange_end_frame(pgl_exchange *x)
     }
     pgl_xchg_wait_stop(x, t0);
     count_partners(x);
+}
+
+void pgl_xchg_poll(pgl_exchange *x)
+{
+    poll(x);
+}
+
+int pgl_exchange_shared(const pgl_exchange *x)
+{
+    return x->shm != NULL;
 }

@@ -26,6 +26,14 @@
  * every source is done and its queues are empty; a rank leaves the frame when, in
  * addition, every span it sent has been credited back, so no message is left in flight.
  *
+ * Shared memory. When every rank is on one node, direct routing needs no messages at
+ * all: the owner's queue for a source lives in memory both can reach, the source writes
+ * spans straight into it and publishes how far it has written (a "message" is then one
+ * such publication, at least every message length of spans and at every step of
+ * progress), the owner publishes how far it has applied (the credits), and the
+ * watermark and the end of the frame are published the same way (exchange_impl.h). The
+ * order, the memory and the termination are as with messages.
+ *
  * Routing. Direct: every source sends to every owner, p - 1 partners. Two-step (paper
  * 4.7, exchange/route.h): a source sends to the ranks of its grid row, which forward the
  * spans down their columns; O(sqrt p) partners and fewer, fuller messages. The forwarding
@@ -44,6 +52,9 @@
 enum pgl_row_ownership { PGL_ROWS_INTERLEAVED, PGL_ROWS_STRIPS };
 /* How spans travel to their owner (two-step falls back to direct at p <= 3). */
 enum pgl_routing { PGL_ROUTE_DIRECT, PGL_ROUTE_TWO_STEP };
+/* What carries them with direct routing: shared memory when every rank is on one node
+ * (else messages), or messages always. Two-step routing always uses messages. */
+enum pgl_transport { PGL_TRANSPORT_AUTO, PGL_TRANSPORT_MESSAGES };
 
 typedef struct pgl_exchange_config {
     int rank, size;
@@ -52,6 +63,7 @@ typedef struct pgl_exchange_config {
     int message_spans;          /* requested message length, in spans */
     size_t memory_bytes;        /* the cap on all exchange buffers */
     int routing;                /* enum pgl_routing */
+    int transport;              /* enum pgl_transport */
 } pgl_exchange_config;
 
 /* Counters of one frame, for statistics. */
@@ -92,6 +104,8 @@ int pgl_exchange_message_spans(const pgl_exchange *x);
 size_t pgl_exchange_buffer_bytes(const pgl_exchange *x);
 /* Whether two-step routing is in use (asked for, and p > 3). */
 int pgl_exchange_two_step(const pgl_exchange *x);
+/* Whether spans travel through shared memory (known once a frame has begun). */
+int pgl_exchange_shared(const pgl_exchange *x);
 
 void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
                               pgl_exchange_event_fn event, void *user);

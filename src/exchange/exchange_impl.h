@@ -6,6 +6,7 @@
 #ifndef PGL_EXCHANGE_IMPL_H
 #define PGL_EXCHANGE_IMPL_H
 
+#include <stdatomic.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -41,14 +42,44 @@ typedef struct outbox {
     int since_told;
 } outbox;
 
+/* Shared-memory transport (shared.c): when every rank is on one node, a source writes
+ * its spans straight into the owner's queue for it, which lives in the owner's shared
+ * segment, and publishes how far it has written; the owner publishes how far it has
+ * applied. One channel per (source, owner), in the owner's segment. Every field has one
+ * writer; counts only grow (across frames too), so a late reader never mistakes an old
+ * value for a new one. Release stores and acquire loads order the spans with the counts:
+ * the source writes spans, then tail, then watermark; the owner reads done, then
+ * watermark, then tail, then the spans. */
+typedef struct pgl_shm_channel {
+    _Alignas(64) _Atomic uint64_t tail; /* source: spans published, ever */
+    _Atomic uint64_t watermark;         /* source: every unpublished span's key is >= */
+    _Atomic uint64_t done;              /* source: the number of the last frame it ended */
+    _Alignas(64) _Atomic uint64_t head; /* owner: spans applied, ever */
+} pgl_shm_channel;
+
+/* This rank as a source, towards one owner over shared memory. */
+typedef struct shm_out {
+    pgl_shm_channel *ch;        /* in the owner's segment */
+    pgl_span *ring;             /* the owner's queue for this rank, Q spans */
+    uint64_t written, published;
+    uint64_t head_seen;         /* the owner's head when last read */
+    uint64_t wm_published;
+    uint32_t slot;              /* ring index of the next span: written mod Q */
+    pgl_span *stage;            /* L spans made here, copied over in one go */
+    uint32_t staged;
+} shm_out;
+
 /* What this rank, as owner, holds from one source (the merge's queue for it). */
 typedef struct inbox {
-    pgl_span *ring;             /* Q spans */
+    pgl_span *ring;             /* Q spans (in the shared segment when ch is set) */
     uint32_t head, count;
     uint64_t watermark;         /* this source's next key is at least this */
     uint32_t uncredited;        /* applied spans not yet credited back */
     uint32_t credit_msg;        /* direct routing: the credit message to the source */
     pgl_comm_request credit_req;
+    pgl_shm_channel *ch;        /* shared memory: the source's channel, else NULL */
+    uint64_t consumed;          /* shared memory: spans applied, ever */
+    int broken;                 /* shared memory: the source published nonsense */
 } inbox;
 
 typedef struct pgl_relay pgl_relay;
@@ -93,6 +124,10 @@ struct pgl_exchange {
     size_t scratch_bytes;
     size_t buffer_bytes;        /* everything allocated for spans and messages */
     pgl_relay *relay;           /* two-step routing, else NULL */
+    pgl_comm_shared *shm;       /* shared-memory transport, else NULL (messages) */
+    shm_out *shm_out;           /* per owner, with shm */
+    int shm_tried;              /* set up (or found impossible) at the first frame */
+    uint64_t frame;             /* frames begun, counted alike on every rank */
     uint8_t *talked;            /* per rank: sent it anything this frame */
     uint32_t known_segments, applied_segment;
     pgl_exchange_apply_fn apply;
@@ -125,6 +160,21 @@ void pgl_xchg_fill_header(pgl_exchange_header *h, int kind, uint32_t count, uint
 double pgl_xchg_wait_start(const pgl_exchange *x);
 void pgl_xchg_wait_stop(pgl_exchange *x, double start);
 int pgl_xchg_finished_as_owner(const pgl_exchange *x);
+
+/* Shared memory (shared.c). pgl_shm_setup is collective, made at the first frame: it
+ * moves the queues of every other source into the shared segment, or leaves everything
+ * to messages (on every rank alike). */
+void pgl_shm_setup(pgl_exchange *x);
+void pgl_shm_free(pgl_exchange *x);
+void pgl_shm_send(pgl_exchange *x, int dest, const pgl_span *span);
+/* Publishes every owner's spans written so far, with this rank's watermark. */
+void pgl_shm_publish_all(pgl_exchange *x);
+/* Owner side: hands back what was applied, and reads what the sources published. */
+void pgl_shm_refresh(pgl_exchange *x);
+void pgl_shm_return(pgl_exchange *x);
+void pgl_shm_end_frame(pgl_exchange *x);
+/* From exchange.c, for shared.c: receive, apply, hand back (publishes nothing). */
+void pgl_xchg_poll(pgl_exchange *x);
 
 /* Two-step routing (relay.c): the same entry points as exchange.h's. pgl_relay_create
  * sets x->L, x->Q, allocates the inboxes' rings and everything else, and counts them in

@@ -1,8 +1,8 @@
 /* Settings of the parallel frame (see config.h) and their GL/pgl.h setters.
  *
  * Environment: PGL_STREAMS=replicated|partitioned, PGL_ROWS=interleaved|strips,
- * PGL_MESSAGE_SPANS=n, PGL_EXCHANGE_BYTES=n, PGL_ROUTING=direct|two-step, PGL_BATCH=n,
- * PGL_STATS=1. A malformed value
+ * PGL_MESSAGE_SPANS=n, PGL_EXCHANGE_BYTES=n, PGL_ROUTING=direct|two-step,
+ * PGL_TRANSPORT=shared|messages, PGL_BATCH=n, PGL_STATS=1. A malformed value
  * is reported on stderr and ignored. */
 #include "frame/config.h"
 
@@ -61,6 +61,8 @@ pgl_config *pgl_config_get(void)
     config.exchange_bytes = (size_t)env_long("PGL_EXCHANGE_BYTES", 8l << 20, 4096, 1l << 40);
     config.routing = env_choice("PGL_ROUTING", PGL_DIRECT, "direct", PGL_DIRECT, "two-step",
                                 PGL_TWO_STEP);
+    config.transport = env_choice("PGL_TRANSPORT", PGL_SHARED_MEMORY, "shared",
+                                  PGL_SHARED_MEMORY, "messages", PGL_MESSAGES);
     config.batch_units = (int)env_long("PGL_BATCH", 256, 1, 1 << 24);
     config.stats = (int)env_long("PGL_STATS", 0, 0, 1);
     return &config;
@@ -94,6 +96,12 @@ PGL_API void pglRouting(GLenum routing)
 {
     if (routing == PGL_DIRECT || routing == PGL_TWO_STEP)
         pgl_config_get()->routing = routing;
+}
+
+PGL_API void pglTransport(GLenum transport)
+{
+    if (transport == PGL_SHARED_MEMORY || transport == PGL_MESSAGES)
+        pgl_config_get()->transport = transport;
 }
 
 PGL_API void pglBatchSize(GLint units)

@@ -15,6 +15,7 @@ typedef struct pgl_config {
     int message_spans;          /* requested message length */
     size_t exchange_bytes;      /* the exchange memory cap */
     GLenum routing;             /* PGL_DIRECT or PGL_TWO_STEP */
+    GLenum transport;           /* PGL_SHARED_MEMORY or PGL_MESSAGES */
     int batch_units;            /* primitives per batch (record/share.h, frame/frame.c) */
     int stats;                  /* PGL_STATS: print per frame and at exit */
 } pgl_config;

@@ -65,7 +65,8 @@ static int setup_rows(pgl_context *ctx, pgl_frame_data *fd, int height, int32_t 
     }
     if (!fd->exchange || fd->exchange_height != height || fd->exchange_rows != cfg->rows ||
         fd->exchange_message_spans != cfg->message_spans ||
-        fd->exchange_bytes != cfg->exchange_bytes || fd->exchange_routing != cfg->routing) {
+        fd->exchange_bytes != cfg->exchange_bytes || fd->exchange_routing != cfg->routing ||
+        fd->exchange_transport != cfg->transport) {
         pgl_exchange_destroy(fd->exchange);
         pgl_exchange_config xc = {
             .rank = pgl_comm_rank(),
@@ -75,6 +76,8 @@ static int setup_rows(pgl_context *ctx, pgl_frame_data *fd, int height, int32_t 
             .message_spans = cfg->message_spans,
             .memory_bytes = cfg->exchange_bytes,
             .routing = cfg->routing == PGL_TWO_STEP ? PGL_ROUTE_TWO_STEP : PGL_ROUTE_DIRECT,
+            .transport = cfg->transport == PGL_MESSAGES ? PGL_TRANSPORT_MESSAGES
+                                                        : PGL_TRANSPORT_AUTO,
         };
         fd->exchange = pgl_exchange_create(&xc);
         if (!fd->exchange)
@@ -84,6 +87,7 @@ static int setup_rows(pgl_context *ctx, pgl_frame_data *fd, int height, int32_t 
         fd->exchange_message_spans = cfg->message_spans;
         fd->exchange_bytes = cfg->exchange_bytes;
         fd->exchange_routing = cfg->routing;
+        fd->exchange_transport = cfg->transport;
     }
     (void)ctx;
     pgl_exchange_rows(fd->exchange, y0, ystep, rows);

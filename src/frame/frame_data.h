@@ -17,6 +17,7 @@ typedef struct pgl_frame_data {
     int exchange_message_spans;
     size_t exchange_bytes;
     GLenum exchange_routing;
+    GLenum exchange_transport;
 
     pgl_segment_table segments;
 
