@@ -9,6 +9,11 @@
  *   lists regen      lists deleted and regenerated, and a list redefined between two
  *                    calls in one frame (both versions appear), glGenLists' names
  *   lists types      glCallLists with each of the ten name types
+ *   lists open       lists of bare vertices called between glBegin and glEnd: their
+ *                    vertices join the open primitive, whole triangles and triangles
+ *                    begun in a list and finished by glVertex calls (with replicated
+ *                    streams and batches of one or two triangles, glBegin's cut of the
+ *                    primitive between the ranks falls inside the lists)
  * Coordinates are window pixels, flat shading, vertices a quarter pixel off the grid,
  * so only coverage and colours are compared, strictly. */
 #include <GL/gl.h>
@@ -220,10 +225,41 @@ static void types(void)
     glListBase(0);
 }
 
+static void open_primitive(void)
+{
+    GLuint base = glGenLists(6);
+    for (int i = 0; i < 6; i++) {
+        const float x = 3.25f + 25.0f * (float)i;
+        glNewList(base + (GLuint)i, GL_COMPILE);
+        glColor3f(0.9f, 0.2f + 0.1f * (float)i, 0.1f);
+        glVertex2f(x, 3.0f);
+        glVertex2f(x + 10.0f, 3.0f);
+        glVertex2f(x, 13.0f);
+        /* A fourth vertex starts a triangle the caller finishes. */
+        glColor3f(0.1f, 0.3f + 0.1f * (float)i, 0.9f);
+        glVertex2f(x + 12.0f, 5.0f);
+        glEndList();
+    }
+    glBegin(GL_TRIANGLES);
+    for (int row = 0; row < 4; row++)
+        for (int i = 0; i < 6; i++) {
+            const float x = 3.25f + 25.0f * (float)i, y = 20.25f + 24.0f * (float)row;
+            glCallList(base + (GLuint)((i + row) % 6));
+            glVertex2f(x + 20.0f, 14.0f + 2.0f * (float)row);
+            glVertex2f(x + 15.0f, 18.0f);
+            glColor3f(0.5f, 0.9f, (float)row / 4.0f);
+            glVertex2f(x, y);
+            glVertex2f(x + 18.0f, y + 2.0f);
+            glVertex2f(x + 6.0f, y + 19.0f);
+        }
+    glEnd();
+    glDeleteLists(base, 6);
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 3) {
-        fprintf(stderr, "usage: %s out.png nested|execute|regen|types\n", argv[0]);
+        fprintf(stderr, "usage: %s out.png nested|execute|regen|types|open\n", argv[0]);
         return 2;
     }
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
@@ -249,6 +285,8 @@ int main(int argc, char **argv)
         regen();
     else if (!strcmp(argv[2], "types"))
         types();
+    else if (!strcmp(argv[2], "open"))
+        open_primitive();
     else
         return 2;
     glFinish();

@@ -25,7 +25,7 @@ GLenum pgl_check_begin(const pgl_list_arg *a)
 GLenum pgl_apply_begin(pgl_context *ctx, const pgl_list_arg *a)
 {
     ctx->begin_mode = a[0].u;
-    ctx->begin_count = 0;
+    pgl_begin_cut_start(ctx, ctx->begin_mode);
     pgl_lighting_begin(ctx);
     return GL_NO_ERROR;
 }
@@ -48,12 +48,12 @@ GLenum pgl_apply_end(pgl_context *ctx, const pgl_list_arg *a)
         return GL_INVALID_OPERATION;
     GLenum mode = ctx->begin_mode;
     ctx->begin_mode = PGL_NO_PRIMITIVE;
-    pgl_record_primitive(ctx, mode, ctx->begin_vertices, ctx->begin_count);
+    pgl_record_begin_end(ctx, mode);
     /* The buffer stays for the next glBegin; the frame's end decides whether it stays
      * longer (pgl_context_trim_begin_buffer). */
-    if (ctx->begin_count > ctx->begin_frame_peak)
-        ctx->begin_frame_peak = ctx->begin_count;
-    ctx->begin_count = 0;
+    if (ctx->begin_kept > ctx->begin_frame_peak)
+        ctx->begin_frame_peak = ctx->begin_kept;
+    ctx->begin_count = ctx->begin_kept = 0;
     pgl_lighting_end(ctx);
     return GL_NO_ERROR;
 }
@@ -66,19 +66,6 @@ PGL_API void glEnd(void)
     pgl_state_execute(ctx, PGL_LOP_END, NULL, GL_NO_ERROR);
 }
 
-static int grow(pgl_context *ctx)
-{
-    size_t cap = ctx->begin_capacity ? ctx->begin_capacity * 2 : 256;
-    if (cap > SIZE_MAX / sizeof(pgl_rvertex))
-        return -1;
-    pgl_rvertex *v = realloc(ctx->begin_vertices, cap * sizeof *v);
-    if (!v)
-        return -1;
-    ctx->begin_vertices = v;
-    ctx->begin_capacity = cap;
-    return 0;
-}
-
 /* The common path of every glVertex variant. Outside glBegin/glEnd a vertex has no
  * effect (GL 1.1 leaves it undefined; PGL ignores it). */
 static void vertex4(float x, float y, float z, float w)
@@ -88,11 +75,13 @@ static void vertex4(float x, float y, float z, float w)
         return;
     if (ctx->begin_mode == PGL_NO_PRIMITIVE)
         return;
-    if (ctx->begin_count == ctx->begin_capacity && grow(ctx) != 0) {
+    pgl_rvertex *v = pgl_begin_next_vertex(ctx);
+    if (!v) {
         pgl_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
-    pgl_rvertex *v = &ctx->begin_vertices[ctx->begin_count++];
+    if (v == &ctx->begin_discard)
+        return; /* another rank's to draw */
     const pgl_current_state *cur = &ctx->gl.current;
     v->obj[0] = x;
     v->obj[1] = y;
@@ -109,7 +98,15 @@ static void vertex4(float x, float y, float z, float w)
 }
 
 /* Table 2.6: unsigned b-bit c -> c / (2^b - 1); signed -> (2c + 1) / (2^b - 1). */
-static float ub_to_float(GLubyte c) { return (float)c / 255.0f; }
+/* Unsigned bytes, the most common colours, by table: three divisions per glColor3ub
+ * were most of its cost, and every rank of a replicated stream pays it for every
+ * vertex. The compiler folds each entry to exactly what the division gives. */
+#define UB4(c) (float)(c) / 255.0f, (float)((c) + 1) / 255.0f, (float)((c) + 2) / 255.0f, \
+               (float)((c) + 3) / 255.0f
+#define UB16(c) UB4(c), UB4((c) + 4), UB4((c) + 8), UB4((c) + 12)
+#define UB64(c) UB16(c), UB16((c) + 16), UB16((c) + 32), UB16((c) + 48)
+static const float ub_table[256] = {UB64(0), UB64(64), UB64(128), UB64(192)};
+static float ub_to_float(GLubyte c) { return ub_table[c]; }
 static float us_to_float(GLushort c) { return (float)c / 65535.0f; }
 static float ui_to_float(GLuint c) { return (float)((double)c / 4294967295.0); }
 static float b_to_float(GLbyte c) { return (2.0f * (float)c + 1.0f) / 255.0f; }

@@ -3,8 +3,11 @@
  * The current context is per thread, as OSMesa's is. */
 #include "context/context.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "geometry/geometry.h"
 
 /* Every GL call reads it first, a million times a frame in immediate mode: the
  * initial-exec model makes that one load from the thread pointer instead of a call to
@@ -114,4 +117,43 @@ void pgl_context_trim_begin_buffer(pgl_context *ctx)
         ctx->begin_capacity = 0;
     }
     ctx->begin_frame_peak = 0;
+}
+
+void pgl_begin_cut_start(pgl_context *ctx, GLenum mode)
+{
+    ctx->begin_count = ctx->begin_kept = 0;
+    pgl_share_current(&ctx->begin_cut.share);
+    const pgl_share *s = &ctx->begin_cut.share;
+    /* Strips, fans and polygons share vertices between units: kept whole. */
+    const uint32_t k = pgl_geometry_unit_vertices(mode);
+    ctx->begin_cut.active = s->size > 1 && k > 0;
+    ctx->begin_cut.first_batch = ctx->begin_cut.batch = ctx->stream.next_batch;
+    ctx->begin_cut.batch_vertices = s->batch * k;
+    ctx->begin_cut.in_batch = 0;
+    ctx->begin_cut.keep = !ctx->begin_cut.active || pgl_share_mine(s, ctx->begin_cut.batch);
+}
+
+pgl_rvertex *pgl_begin_next_vertex(pgl_context *ctx)
+{
+    pgl_rvertex *slot = &ctx->begin_discard;
+    if (ctx->begin_cut.keep) {
+        if (ctx->begin_kept == ctx->begin_capacity) {
+            size_t cap = ctx->begin_capacity ? ctx->begin_capacity * 2 : 256;
+            pgl_rvertex *v = cap <= SIZE_MAX / sizeof *v
+                                 ? realloc(ctx->begin_vertices, cap * sizeof *v)
+                                 : NULL;
+            if (!v)
+                return NULL;
+            ctx->begin_vertices = v;
+            ctx->begin_capacity = cap;
+        }
+        slot = &ctx->begin_vertices[ctx->begin_kept++];
+    }
+    ctx->begin_count++;
+    if (ctx->begin_cut.active && ++ctx->begin_cut.in_batch == ctx->begin_cut.batch_vertices) {
+        ctx->begin_cut.in_batch = 0;
+        ctx->begin_cut.batch++;
+        ctx->begin_cut.keep = pgl_share_mine(&ctx->begin_cut.share, ctx->begin_cut.batch);
+    }
+    return slot;
 }

@@ -13,6 +13,7 @@
 #include "context/state.h"
 #include "fragment/fragment.h"
 #include "record/list.h"
+#include "record/share.h"
 #include "record/stream.h"
 #include "record/vsource.h"
 
@@ -46,11 +47,23 @@ struct osmesa_context {
     pgl_lists lists;
     pgl_vscratch vscratch;      /* replay-time conversion of vertex sources */
 
-    /* glBegin/glEnd in progress: mode, or PGL_NO_PRIMITIVE. */
+    /* glBegin/glEnd in progress: mode, or PGL_NO_PRIMITIVE. begin_count counts the
+     * vertices given, begin_kept those stored in begin_vertices: with replicated
+     * streams a rank stores only the vertices of its own batches (record/share.h), as
+     * the primitive's batches are known at glBegin (begin_cut). */
     GLenum begin_mode;
     pgl_rvertex *begin_vertices;
-    size_t begin_count, begin_capacity;
-    size_t begin_frame_peak;    /* the frame's largest glBegin/glEnd, in vertices */
+    size_t begin_count, begin_kept, begin_capacity;
+    size_t begin_frame_peak;    /* the frame's most vertices stored by one glBegin/glEnd */
+    struct {
+        int active;             /* cutting: several ranks share and units are separate */
+        pgl_share share;        /* as at glBegin */
+        uint64_t first_batch;   /* the primitive's first batch */
+        uint64_t batch;         /* the batch of the next vertex */
+        uint32_t batch_vertices, in_batch;
+        int keep;               /* the next vertex is in this rank's batch */
+    } begin_cut;
+    pgl_rvertex begin_discard;  /* where a vertex another rank draws goes */
     /* glMaterial between glBegin and glEnd (api/lighting.c): the materials after each
      * such call, front and back; a vertex records how many had been made before it. */
     pgl_material (*begin_materials)[2];
@@ -88,6 +101,12 @@ void pgl_context_init(pgl_context *ctx);
 /* At the end of a frame: keeps the glBegin/glEnd vertex buffer for the next frame when
  * this frame needed about as much, gives it back when it is far larger. */
 void pgl_context_trim_begin_buffer(pgl_context *ctx);
+
+/* glBegin's side of the cut: which of the primitive's vertices this rank stores. */
+void pgl_begin_cut_start(pgl_context *ctx, GLenum mode);
+/* Where the primitive's next vertex goes: a slot of begin_vertices when this rank keeps
+ * it, else begin_discard; NULL when memory is short. Counts it either way. */
+pgl_rvertex *pgl_begin_next_vertex(pgl_context *ctx);
 
 /* The calling thread's current context, or NULL. */
 pgl_context *pgl_current_context(void);

@@ -39,30 +39,22 @@ static void append_open(pgl_context *ctx, const pgl_rvertex *v, uint32_t count,
 {
     if (ctx->begin_mode == PGL_NO_PRIMITIVE || count == 0)
         return;
-    size_t need = ctx->begin_count + count;
-    if (need > ctx->begin_capacity) {
-        size_t cap = ctx->begin_capacity ? ctx->begin_capacity : 256;
-        while (cap < need)
-            cap *= 2;
-        pgl_rvertex *nv = realloc(ctx->begin_vertices, cap * sizeof *nv);
-        if (!nv) {
+    pgl_vsource src;
+    patch_source(ctx, v, inherit, &src);
+    /* Like a glVertex, each takes the materials set so far inside this glBegin/glEnd:
+     * a compiled glMaterial between the list's glBegin and glEnd splits the primitive
+     * into runs, and this is how the runs after it see the material it set. One at a
+     * time, since glBegin's cut may keep only some (context.h). */
+    const uint16_t material = (uint16_t)ctx->begin_material_count;
+    for (uint32_t i = 0; i < count; i++) {
+        pgl_rvertex *out = pgl_begin_next_vertex(ctx);
+        if (!out) {
             pgl_error(ctx, GL_OUT_OF_MEMORY);
             return;
         }
-        ctx->begin_vertices = nv;
-        ctx->begin_capacity = cap;
+        pgl_vsource_gather(&src, i, 1, out);
+        out->material = material;
     }
-    pgl_vsource src;
-    patch_source(ctx, v, inherit, &src);
-    pgl_rvertex *out = ctx->begin_vertices + ctx->begin_count;
-    pgl_vsource_gather(&src, 0, count, out);
-    /* Like a glVertex, each takes the materials set so far inside this glBegin/glEnd:
-     * a compiled glMaterial between the list's glBegin and glEnd splits the primitive
-     * into runs, and this is how the runs after it see the material it set. */
-    const uint16_t material = (uint16_t)ctx->begin_material_count;
-    for (uint32_t i = 0; i < count; i++)
-        out[i].material = material;
-    ctx->begin_count = need;
 }
 
 static float *args_to_floats(float *v, const pgl_list_arg *a, int count)

@@ -102,9 +102,9 @@ static size_t mine_vertices(const pgl_share *share, uint64_t first_batch, uint32
     return n;
 }
 
-void pgl_record_primitive(pgl_context *ctx, GLenum mode, const pgl_rvertex *vertices,
-                          size_t count)
+void pgl_record_begin_end(pgl_context *ctx, GLenum mode)
 {
+    const size_t count = ctx->begin_count;
     if (count == 0 || count > UINT32_MAX)
         return;
     if (pgl_record_draw_state(ctx) != 0)
@@ -114,39 +114,34 @@ void pgl_record_primitive(pgl_context *ctx, GLenum mode, const pgl_rvertex *vert
         out_of_memory(ctx);
         return;
     }
-    pgl_share share;
-    pgl_share_current(&share);
+    /* The batches glBegin cut by (the same on every rank, as every rank makes the same
+     * calls; a frame cannot end inside glBegin/glEnd, so this is normally where the
+     * stream's numbering stands anyway). */
+    const pgl_share share = ctx->begin_cut.share;
+    const uint64_t next = ctx->stream.next_batch;
+    ctx->stream.next_batch = ctx->begin_cut.first_batch;
     cmd->mode = mode;
     cmd->count = (uint32_t)count;
     cmd->source = NULL;
     /* Numbered only once it is sure to be appended: the replay numbers what it finds. */
-    const uint64_t next = ctx->stream.next_batch;
     pgl_record_number_batches(ctx, cmd, &share);
 
-    /* Other ranks draw most of a shared primitive: keep only this rank's batches, in
-     * order, when its units do not share vertices (strips and fans are kept whole). */
+    /* Other ranks draw most of a shared primitive: the context stored only this rank's
+     * batches, in order; of them the whole units are kept (a last, partial unit has no
+     * effect). */
     const uint32_t k = pgl_geometry_unit_vertices(mode);
-    cmd->mine_only = share.size > 1 && k > 0;
-    const size_t kept = cmd->mine_only ? mine_vertices(&share, cmd->first_batch, cmd->units, k)
-                                       : count;
+    cmd->mine_only = ctx->begin_cut.active;
+    size_t kept = cmd->mine_only ? mine_vertices(&share, cmd->first_batch, cmd->units, k) : count;
+    if (kept > ctx->begin_kept)
+        kept = ctx->begin_kept; /* never: what the cut stored covers them */
     pgl_rvertex *copy = kept ? pgl_stream_alloc(&ctx->stream, kept * sizeof *copy) : NULL;
     if (kept && !copy) {
         ctx->stream.next_batch = next;
         out_of_memory(ctx);
         return;
     }
-    if (!cmd->mine_only) {
-        memcpy(copy, vertices, count * sizeof *copy);
-    } else {
-        size_t at = 0;
-        for (uint32_t u = 0, j = 0; u < cmd->units; u += share.batch, j++) {
-            if (!pgl_share_mine(&share, cmd->first_batch + j))
-                continue;
-            size_t n = (size_t)(cmd->units - u < share.batch ? cmd->units - u : share.batch) * k;
-            memcpy(copy + at, vertices + (size_t)u * k, n * sizeof *copy);
-            at += n;
-        }
-    }
+    if (kept)
+        memcpy(copy, ctx->begin_vertices, kept * sizeof *copy);
     cmd->count = (uint32_t)kept;
     cmd->vertices = copy;
     pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_PRIMITIVE);

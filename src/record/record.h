@@ -18,12 +18,11 @@ int pgl_record_draw_state(pgl_context *ctx);
  * its peers show: the ranks would seem to disagree. */
 void pgl_record_cooperative(pgl_context *ctx);
 
-/* Appends a primitive made of count vertices. With replicated streams on several ranks
- * the stream keeps only the vertices of this rank's batches (record/share.h) when the
- * primitive's units are independent (points, lines, triangles, quads); the current
- * attributes the primitive leaves behind are the context's, whatever is kept. */
-void pgl_record_primitive(pgl_context *ctx, GLenum mode, const pgl_rvertex *vertices,
-                          size_t count);
+/* Appends the primitive of the glBegin/glEnd just ended: begin_count vertices, of which
+ * the context stored the begin_kept of this rank's batches (context.h, begin_cut; all
+ * of them unless replicated streams on several ranks cut a primitive of independent
+ * units: points, lines, triangles, quads). The stream copies what this rank draws. */
+void pgl_record_begin_end(pgl_context *ctx, GLenum mode);
 
 /* Gives cmd (mode and count set, not yet appended) its batches: the frame's next ones,
  * cut with the share in force. */
