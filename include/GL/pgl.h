@@ -96,6 +96,8 @@ typedef struct PGLframestats {
     double fragment;                /* applying spans and clears */
     double assembly;                /* gathering the image into the buffer */
     double total;                   /* the frame end, start to finish */
+    /* Over shared memory a message is one publication of spans to an owner's queue, and
+     * bytes are the spans' (no headers). */
     unsigned long long spans_sent, spans_local, messages_sent, bytes_sent;
     unsigned long long primitives;  /* processed by this rank */
     size_t exchange_bytes;          /* the exchange's memory, fixed */
