@@ -67,7 +67,7 @@ fi
 mpirun="${MPIRUN:-mpirun}"
 # The environment must not choose for us: each configuration sets what it varies.
 unset PGL_MESSAGE_SPANS PGL_ROWS PGL_EXCHANGE_BYTES PGL_BATCH PGL_STATS PGL_STREAMS \
-      LP_NUM_THREADS
+      PGL_TRANSPORT PGL_ROUTING LP_NUM_THREADS
 
 if ((quick)); then
   size=128 count=2000 frames=2 big_count=20000 lengths="1 16 max" sizes="128" fill_count=20
@@ -199,7 +199,8 @@ for len in $lengths; do
   spans=$len
   [ "$len" = max ] && spans=16777216
   for p in 2 4; do
-    configs+=("len${len}_p$p $p PGL_MESSAGE_SPANS=$spans -- $tri/triangles_pgl --size $size ${targs[*]}")
+    configs+=("len${len}_p$p $p PGL_MESSAGE_SPANS=$spans -- $tri/triangles_pgl --size $size ${targs[*]}"
+              "len${len}_p${p}_msg $p PGL_TRANSPORT=messages PGL_MESSAGE_SPANS=$spans -- $tri/triangles_pgl --size $size ${targs[*]}")
   done
 done
 run_rounds
@@ -209,10 +210,10 @@ mesa_ms=$(med mesa_fig7)
 p1_ms=$(med fig7_p1)
 sweep_dat="$out/rate_vs_length.dat"
 {
-  echo "# spans_per_message p=2_tri_per_s p=4_tri_per_s (actual lengths differ only at max)"
+  echo "# spans_per_message p=2_tri_per_s p=4_tri_per_s then over messages p=2 p=4 (actual lengths differ only at max)"
 } >"$sweep_dat"
-sweep_md="| message length (spans) | p=2 tri/s | p=2 vs Mesa | p=4 tri/s | p=4 vs Mesa | p=2 ms (spread) | p=4 ms (spread) |
-|---:|---:|---:|---:|---:|---:|---:|"
+sweep_md="| message length (spans) | p=2 tri/s | p=2 vs Mesa | p=4 tri/s | p=4 vs Mesa | p=2 ms (spread) | p=4 ms (spread) | over messages: p=2 tri/s | p=4 tri/s |
+|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 for len in $lengths; do
   l2=$(field_max "len${len}_p2" message_spans)
   l4=$(field_max "len${len}_p4" message_spans)
@@ -221,8 +222,8 @@ for len in $lengths; do
   shown=$len
   [ "$len" = max ] && shown="max (p=2: ${l2%.*}, p=4: ${l4%.*})"
   sweep_md+="
-| $shown | $(tri_per_s "$m2") | $(ratio "$mesa_ms" "$m2") | $(tri_per_s "$m4") | $(ratio "$mesa_ms" "$m4") | $m2 ($(spread "len${len}_p2")) | $m4 ($(spread "len${len}_p4")) |"
-  echo "${l2%.*} $(tri_per_s "$m2") ${l4%.*} $(tri_per_s "$m4")" >>"$sweep_dat"
+| $shown | $(tri_per_s "$m2") | $(ratio "$mesa_ms" "$m2") | $(tri_per_s "$m4") | $(ratio "$mesa_ms" "$m4") | $m2 ($(spread "len${len}_p2")) | $m4 ($(spread "len${len}_p4")) | $(tri_per_s "$(med "len${len}_p2_msg")") | $(tri_per_s "$(med "len${len}_p4_msg")") |"
+  echo "${l2%.*} $(tri_per_s "$m2") ${l4%.*} $(tri_per_s "$m4") $(tri_per_s "$(med "len${len}_p2_msg")") $(tri_per_s "$(med "len${len}_p4_msg")")" >>"$sweep_dat"
 done
 
 # ---------------------------------------------------------------------------------------
@@ -265,6 +266,14 @@ for s in $sizes; do
             "su_p2_$s 2 -- $tri/triangles_pgl --size $s ${targs[*]}"
             "su_p4_$s 4 -- $tri/triangles_pgl --size $s ${targs[*]}")
 done
+# At the main size also the paper's SPMD setting (partitioned streams: each rank draws its
+# own contiguous share, --split) and the exchange over MPI messages.
+for p in 1 2 4; do
+  configs+=("su_split_p${p}_$size $p -- $tri/triangles_pgl --split --size $size ${targs[*]}")
+done
+for p in 2 4; do
+  configs+=("su_msg_p${p}_$size $p PGL_TRANSPORT=messages -- $tri/triangles_pgl --size $size ${targs[*]}")
+done
 run_rounds
 "$tri/triangles_mesa" --size "$size" --count "$count" --frames 1 \
   --out "$out/pictures/fig7_mesa.png" >/dev/null
@@ -287,6 +296,19 @@ for s in $sizes; do
     echo "$p $(ratio "$one" "$g")" >>"$su_dat"
   done
   printf '\n\n' >>"$su_dat"
+done
+m=$(med "su_mesa_$size")
+one=$(med "su_p1_$size")
+one_split=$(med "su_split_p1_$size")
+for p in 1 2 4; do
+  g=$(med "su_split_p${p}_$size")
+  su_md+="
+| $count random triangles, partitioned (--split) | ${size}x$size | $p | $g ($(spread "su_split_p${p}_$size")) | $m | $(ratio "$m" "$g") | $(ratio "$one_split" "$g") |"
+done
+for p in 2 4; do
+  g=$(med "su_msg_p${p}_$size")
+  su_md+="
+| $count random triangles, over MPI messages | ${size}x$size | $p | $g ($(spread "su_msg_p${p}_$size")) | $m | $(ratio "$m" "$g") | $(ratio "$one" "$g") |"
 done
 
 # ---------------------------------------------------------------------------------------
@@ -426,8 +448,10 @@ set key bottom right
 set grid
 mesa = $(tri_per_s "$mesa_ms")
 one = $(tri_per_s "$p1_ms")
-plot "$sweep_dat" using 1:2 with linespoints lw 2 title "PGL, 2 ranks", \
-     "$sweep_dat" using 3:4 with linespoints lw 2 title "PGL, 4 ranks", \
+plot "$sweep_dat" using 1:2 with linespoints lw 2 title "PGL, 2 ranks, shared memory", \
+     "$sweep_dat" using 3:4 with linespoints lw 2 title "PGL, 4 ranks, shared memory", \
+     "$sweep_dat" using 1:5 with linespoints lw 2 dt 4 title "PGL, 2 ranks, MPI messages", \
+     "$sweep_dat" using 3:6 with linespoints lw 2 dt 4 title "PGL, 4 ranks, MPI messages", \
      one with lines dt 2 lw 2 title "PGL, 1 rank (no exchange)", \
      mesa with lines dt 3 lw 2 title "Mesa llvmpipe, default threads"
 set output "$out/speedup.png"
@@ -481,7 +505,10 @@ Reproduce: \`bash samples/bench/run.sh -b <build dir>\` (this report: \`$report\
 $count random triangles, ${size}x$size. PGL 1 rank (no exchange): $p1_ms ms,
 $(tri_per_s "$p1_ms") triangles/s. Mesa: $mesa_ms ms, $(tri_per_s "$mesa_ms") triangles/s.
 "max" asks for more than the exchange cap allows; the exchange uses its useful maximum
-(cap / (4 p) bytes of spans per message, default cap 8 MiB).
+(cap / (4 p) bytes of spans per message, default cap 8 MiB). All ranks are on this one
+machine, so the exchange runs over shared memory, where a message is a publication of
+spans into the owner's queue; the last two columns are the same runs over MPI messages
+(PGL_TRANSPORT=messages), the setting of the paper's figure 6.
 
 $sweep_md
 
@@ -497,14 +524,18 @@ $loc_md
 
 Targets (issue 4): 1 -> 2 ranks at 1024x1024 at least 1.8x; 2 ranks at least 2x faster
 than llvmpipe. PGL 2 ranks against Mesa at ${size}x$size: $fig7_same% of pixels identical.
+The first rows are an unchanged serial program (replicated streams: every rank makes
+every GL call, so its recording does not shrink with the rank count); "partitioned" is
+the paper's SPMD setting, where each rank draws only its own share of the triangles (the
+same picture); "over MPI messages" is the first setting with PGL_TRANSPORT=messages.
 
 $su_md
 
 ## 4. Where the time goes (figure-7 scene, ${size}x$size, slowest rank, ms per frame)
 
 PGL's own clocks (pglGetFrameStats; PGL_STATS=1 prints the same). record: the
-application's GL calls, from the previous frame end to glFinish (every rank records the
-whole replicated stream). render: geometry, rasterization and handing spans to the
+application's GL calls, from the previous frame end to glFinish (every rank makes every
+call of the replicated stream, storing the vertices of its own batches). render: geometry, rasterization and handing spans to the
 exchange. exchange wait: blocked on credits, buffers or the ordered merge. fragment:
 applying spans. assembly: gathering the image to every rank.
 

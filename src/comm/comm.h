@@ -80,5 +80,9 @@ pgl_comm_shared *pgl_comm_shared_create(size_t bytes);
 /* Rank r's segment as this rank sees it. */
 void *pgl_comm_shared_base(const pgl_comm_shared *shared, int rank);
 void pgl_comm_shared_free(pgl_comm_shared *shared);
+/* One turn of a wait on another rank through shared memory: lets another process run.
+ * With more ranks than cores (mpirun --oversubscribe) the rank waited for may be
+ * waiting for this core; MPI's own waits yield the same way. */
+void pgl_comm_shared_idle(void);
 
 #endif

@@ -12,6 +12,7 @@
 #define _POSIX_C_SOURCE 200809L /* shm_open, ftruncate */
 
 #include <fcntl.h>
+#include <sched.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -139,4 +140,9 @@ void pgl_comm_shared_free(pgl_comm_shared *h)
 {
     if (h)
         unmap_all(h);
+}
+
+void pgl_comm_shared_idle(void)
+{
+    sched_yield();
 }

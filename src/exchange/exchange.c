@@ -485,6 +485,7 @@ static void wait_step(pgl_exchange *x)
     if (x->shm) {
         pgl_shm_publish_all(x);
         poll(x);
+        pgl_comm_shared_idle();
         return;
     }
     for (int d = 0; d < x->p; d++) {

@@ -151,6 +151,7 @@ static void wait_for_room(pgl_exchange *x, shm_out *o, uint32_t n)
         pgl_shm_publish_all(x);
         pgl_xchg_poll(x);
         o->head_seen = atomic_load_explicit(&o->ch->head, memory_order_acquire);
+        pgl_comm_shared_idle();
     }
     pgl_xchg_wait_stop(x, t0);
 }
@@ -261,8 +262,11 @@ void pgl_shm_end_frame(pgl_exchange *x)
         atomic_store_explicit(&o->ch->done, x->frame, memory_order_release);
         x->talked[d] = 1;
     }
-    while (!pgl_xchg_finished_as_owner(x))
+    while (!pgl_xchg_finished_as_owner(x)) {
         pgl_xchg_poll(x);
+        if (!pgl_xchg_finished_as_owner(x))
+            pgl_comm_shared_idle();
+    }
     pgl_shm_return(x);
     pgl_xchg_wait_stop(x, t0);
 }
