@@ -133,27 +133,21 @@ void pgl_begin_cut_start(pgl_context *ctx, GLenum mode)
     ctx->begin_cut.keep = !ctx->begin_cut.active || pgl_share_mine(s, ctx->begin_cut.batch);
 }
 
-pgl_rvertex *pgl_begin_next_vertex(pgl_context *ctx)
+pgl_rvertex *pgl_begin_grow(pgl_context *ctx)
 {
-    pgl_rvertex *slot = &ctx->begin_discard;
-    if (ctx->begin_cut.keep) {
-        if (ctx->begin_kept == ctx->begin_capacity) {
-            size_t cap = ctx->begin_capacity ? ctx->begin_capacity * 2 : 256;
-            pgl_rvertex *v = cap <= SIZE_MAX / sizeof *v
-                                 ? realloc(ctx->begin_vertices, cap * sizeof *v)
-                                 : NULL;
-            if (!v)
-                return NULL;
-            ctx->begin_vertices = v;
-            ctx->begin_capacity = cap;
-        }
-        slot = &ctx->begin_vertices[ctx->begin_kept++];
-    }
-    ctx->begin_count++;
-    if (ctx->begin_cut.active && ++ctx->begin_cut.in_batch == ctx->begin_cut.batch_vertices) {
-        ctx->begin_cut.in_batch = 0;
-        ctx->begin_cut.batch++;
-        ctx->begin_cut.keep = pgl_share_mine(&ctx->begin_cut.share, ctx->begin_cut.batch);
-    }
-    return slot;
+    size_t cap = ctx->begin_capacity ? ctx->begin_capacity * 2 : 256;
+    pgl_rvertex *v =
+        cap <= SIZE_MAX / sizeof *v ? realloc(ctx->begin_vertices, cap * sizeof *v) : NULL;
+    if (!v)
+        return NULL;
+    ctx->begin_vertices = v;
+    ctx->begin_capacity = cap;
+    return &ctx->begin_vertices[ctx->begin_kept++];
+}
+
+void pgl_begin_next_batch(pgl_context *ctx)
+{
+    ctx->begin_cut.in_batch = 0;
+    ctx->begin_cut.batch++;
+    ctx->begin_cut.keep = pgl_share_mine(&ctx->begin_cut.share, ctx->begin_cut.batch);
 }

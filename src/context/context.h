@@ -104,9 +104,28 @@ void pgl_context_trim_begin_buffer(pgl_context *ctx);
 
 /* glBegin's side of the cut: which of the primitive's vertices this rank stores. */
 void pgl_begin_cut_start(pgl_context *ctx, GLenum mode);
+/* The slow paths of pgl_begin_next_vertex: growing the buffer (the new slot, or NULL),
+ * and the step to the next batch. */
+pgl_rvertex *pgl_begin_grow(pgl_context *ctx);
+void pgl_begin_next_batch(pgl_context *ctx);
+
 /* Where the primitive's next vertex goes: a slot of begin_vertices when this rank keeps
- * it, else begin_discard; NULL when memory is short. Counts it either way. */
-pgl_rvertex *pgl_begin_next_vertex(pgl_context *ctx);
+ * it, else begin_discard; NULL when memory is short. Counts it either way. Inline: every
+ * rank of a replicated stream comes here for every vertex of the frame. */
+static inline pgl_rvertex *pgl_begin_next_vertex(pgl_context *ctx)
+{
+    pgl_rvertex *slot;
+    if (!ctx->begin_cut.keep)
+        slot = &ctx->begin_discard;
+    else if (ctx->begin_kept < ctx->begin_capacity)
+        slot = &ctx->begin_vertices[ctx->begin_kept++];
+    else if (!(slot = pgl_begin_grow(ctx)))
+        return NULL;
+    ctx->begin_count++;
+    if (ctx->begin_cut.active && ++ctx->begin_cut.in_batch == ctx->begin_cut.batch_vertices)
+        pgl_begin_next_batch(ctx);
+    return slot;
+}
 
 /* The calling thread's current context, or NULL. */
 pgl_context *pgl_current_context(void);
