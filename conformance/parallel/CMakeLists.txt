@@ -119,6 +119,13 @@ add_test(NAME parallel.shm_hostile
   COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 3 $<TARGET_FILE:par_shm_hostile>)
 set_tests_properties(parallel.shm_hostile PROPERTIES LABELS parallel TIMEOUT 60
   ENVIRONMENT "${PGL_PARALLEL_ENV}")
+# Messages as long as the cap allows and queues of a few spans: at the end of a frame a
+# source still waits for room at some owners after it has told others it is done.
+add_test(NAME parallel.exchange_order_3_full
+  COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 3 $<TARGET_FILE:par_exchange_order>
+          16777216 4096 spread one_owner empty tiny strips)
+set_tests_properties(parallel.exchange_order_3_full PROPERTIES LABELS parallel TIMEOUT 120
+  ENVIRONMENT "${PGL_PARALLEL_ENV}")
 add_test(NAME parallel.exchange_order_8_long
   COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 8 $<TARGET_FILE:par_exchange_order>
           64 65536 spread one_owner)

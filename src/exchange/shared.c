@@ -101,6 +101,17 @@ void pgl_shm_setup(pgl_exchange *x)
         in->head = in->count = 0;
         in->consumed = 0;
     }
+    /* The message buffers are not needed: the staging buffers take their place. */
+    for (int r = 0; r < x->p; r++) {
+        for (int b = 0; x->out[r].buf && b < x->nbuf; b++) {
+            if (x->out[r].buf[b])
+                x->buffer_bytes -= message_bytes(x->L);
+            free(x->out[r].buf[b]);
+            x->out[r].buf[b] = NULL;
+        }
+        if (r != x->rank)
+            x->buffer_bytes += (size_t)x->L * sizeof(pgl_span);
+    }
     x->shm = shm;
     x->shm_out = out;
     x->buffer_bytes += rings_offset(x->p);
@@ -251,14 +262,23 @@ void pgl_shm_end_frame(pgl_exchange *x)
 {
     double t0 = pgl_xchg_wait_start(x);
     x->in[x->rank].watermark = KEY_DONE;
+    /* Every span over first: waiting for room publishes to every owner, so no owner
+     * may have been told the frame is done before this loop is through (a watermark
+     * published after done would be read as the next frame's). */
     for (int d = 0; d < x->p; d++) {
         if (d == x->rank)
             continue;
         shm_out *o = &x->shm_out[d];
         wait_for_room(x, o, o->staged);
-        publish(x, d, 0);
+        publish(x, d, KEY_DONE);
+    }
+    /* Then the end, and nothing more is published in this frame. */
+    for (int d = 0; d < x->p; d++) {
+        if (d == x->rank)
+            continue;
+        shm_out *o = &x->shm_out[d];
         o->wm_published = 0;
-        atomic_store_explicit(&o->ch->watermark, 0, memory_order_relaxed);
+        atomic_store_explicit(&o->ch->watermark, 0, memory_order_release);
         atomic_store_explicit(&o->ch->done, x->frame, memory_order_release);
         x->talked[d] = 1;
     }
