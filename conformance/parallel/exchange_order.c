@@ -81,9 +81,16 @@ typedef struct owner_state {
     uint64_t received;
 } owner_state;
 
-static void on_apply(void *user, const pgl_span *s)
+static void on_span(owner_state *o, const pgl_span *s);
+
+static void on_apply(void *user, const pgl_span *spans, uint32_t n)
 {
-    owner_state *o = user;
+    for (uint32_t i = 0; i < n; i++)
+        on_span(user, &spans[i]);
+}
+
+static void on_span(owner_state *o, const pgl_span *s)
+{
     uint64_t key = ((uint64_t)s->segment << 32) | s->order;
     CHECK(key >= o->last_key, "key (%u, %u) after a larger one", s->segment, s->order);
     o->last_key = key;

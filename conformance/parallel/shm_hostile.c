@@ -32,11 +32,12 @@ enum { HEIGHT = 60, PRIMS = 40 };
 
 static long received[64];
 
-static void on_apply(void *user, const pgl_span *s)
+static void on_apply(void *user, const pgl_span *spans, uint32_t n)
 {
     (void)user;
-    if (s->x >= 0 && s->x < 64)
-        received[s->x]++;
+    for (uint32_t i = 0; i < n; i++)
+        if (spans[i].x >= 0 && spans[i].x < 64)
+            received[spans[i].x]++;
 }
 
 int main(int argc, char **argv)

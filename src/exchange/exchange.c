@@ -297,15 +297,25 @@ void pgl_xchg_drain(pgl_exchange *x)
             limit = f;
         inbox *in = &x->in[best];
         while (in->count > 0) {
-            const pgl_span *s = &in->ring[in->head];
-            uint64_t k = span_key(s);
-            if (k > limit && k != best_key)
+            /* The run up to the ring's end, or to the first span that must wait. */
+            const uint32_t room = x->Q - in->head < in->count ? x->Q - in->head : in->count;
+            const pgl_span *run = &in->ring[in->head];
+            uint32_t n = 0;
+            while (n < room) {
+                uint64_t k = span_key(&run[n]);
+                if (k > limit && k != best_key)
+                    break;
+                n++;
+            }
+            if (n == 0)
                 break;
-            x->apply(x->user, s);
-            in->head = in->head + 1 == x->Q ? 0 : in->head + 1;
-            in->count--;
+            x->apply(x->user, run, n);
+            in->head = in->head + n == x->Q ? 0 : in->head + n;
+            in->count -= n;
             if (best != x->rank)
-                in->uncredited++;
+                in->uncredited += n;
+            if (n < room)
+                break;
         }
         applied = 1;
     }

@@ -77,9 +77,11 @@ typedef struct pgl_exchange_stats {
     double apply_seconds;       /* in the apply and event callbacks */
 } pgl_exchange_stats;
 
-/* The owner's callbacks: apply one span; start segment k (apply the clear or fragment
- * state that opens it). Segment 0 opens the frame and has no event. */
-typedef void (*pgl_exchange_apply_fn)(void *user, const pgl_span *span);
+/* The owner's callbacks: apply n spans, in order (a run from one source: handing over
+ * runs, not single spans, keeps the merge's cost per span small); start segment k
+ * (apply the clear or fragment state that opens it). Segment 0 opens the frame and has
+ * no event. */
+typedef void (*pgl_exchange_apply_fn)(void *user, const pgl_span *spans, uint32_t n);
 typedef void (*pgl_exchange_event_fn)(void *user, uint32_t segment);
 
 typedef struct pgl_exchange pgl_exchange;

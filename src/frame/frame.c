@@ -214,12 +214,15 @@ typedef struct owner_ctx {
     const pgl_segment_table *segments;
 } owner_ctx;
 
-static void owner_apply(void *user, const pgl_span *span)
+static void owner_apply(void *user, const pgl_span *spans, uint32_t n)
 {
     const owner_ctx *o = user;
-    if (span->segment >= o->segments->count)
-        return; /* not a segment of this frame: a malformed span */
-    pgl_frag_apply_span(o->band, &o->segments->items[span->segment].coop.frag, span);
+    for (uint32_t i = 0; i < n; i++) {
+        const pgl_span *span = &spans[i];
+        if (span->segment >= o->segments->count)
+            continue; /* not a segment of this frame: a malformed span */
+        pgl_frag_apply_span(o->band, &o->segments->items[span->segment].coop.frag, span);
+    }
 }
 
 static void owner_event(void *user, uint32_t segment)
