@@ -7,7 +7,8 @@
  * GL_INVALID_OPERATION from glGetError after glFinish (once: the next glGetError is
  * GL_NO_ERROR), pglLastMessage must name the state and the disagreeing ranks, no rank may
  * hang (the test has a timeout), and the next frame, in which the ranks agree, must
- * render exactly. */
+ * render exactly. "height" rebinds the disagreeing ranks at another height and back,
+ * so that their exchange is made anew while the others keep theirs. */
 #include "par.h"
 
 #include <stdio.h>
@@ -25,7 +26,7 @@ static const scase cases[] = {
     {"depthfunc", "glDepthFunc"},   {"clearcolor", "glClearColor"},
     {"viewport", "glViewport"},     {"clears", "glClear"},
     {"size", "framebuffer size"},   {"depthmask", "glDepthMask"},
-    {"two_ranks", "glDepthFunc"},
+    {"two_ranks", "glDepthFunc"},   {"height", "framebuffer size"},
 };
 
 /* The ranks that disagree in a case: the last rank, or in "two_ranks" every rank but 0. */
@@ -49,6 +50,8 @@ static void bad_frame(const scase *c, par_ctx *ctx, uint8_t *other)
     const int bad = disagrees(c, par_rank);
     if (strcmp(c->name, "size") == 0 && bad)
         OSMesaMakeCurrent(ctx->ctx, other, GL_UNSIGNED_BYTE, W + 2, H);
+    if (strcmp(c->name, "height") == 0 && bad)
+        OSMesaMakeCurrent(ctx->ctx, other, GL_UNSIGNED_BYTE, W, H + 3);
     par_pixel_space(W, H);
     if (strcmp(c->name, "viewport") == 0 && bad)
         glViewport(0, 0, W - 1, H);
@@ -127,7 +130,7 @@ int main(int argc, char **argv)
     pglStreams(PGL_PARTITIONED);
     par_ctx ctx;
     par_ctx_open(&ctx, W, H);
-    uint8_t *other = calloc((size_t)(W + 2) * H, 4);
+    uint8_t *other = calloc((size_t)(W + 2) * (H + 3), 4);
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         const scase *c = &cases[i];
         if (argc > 1 && strcmp(argv[1], c->name) != 0)

@@ -208,9 +208,15 @@ void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
     x->user = user;
     x->known_segments = 0;
     x->applied_segment = 0;
+    /* Shared memory is set up at the first frame, collectively. A rank whose exchange
+     * was made anew since (its context rebound at another height while the others kept
+     * theirs) has not: then every rank sets up again, together, counting from zero. */
+    if (!x->relay && x->cfg.transport != PGL_TRANSPORT_MESSAGES && x->p > 1 &&
+        pgl_comm_any(!x->shm_tried)) {
+        x->frame = 0;
+        pgl_shm_setup(x);
+    }
     x->frame++;
-    if (!x->shm_tried)
-        pgl_shm_setup(x); /* collective, like the frame */
     memset(&x->stats, 0, sizeof x->stats);
     memset(x->talked, 0, (size_t)x->p);
     for (int r = 0; r < x->p; r++) {

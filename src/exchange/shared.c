@@ -58,11 +58,50 @@ static pgl_span *ring_of(void *segment, int p, uint32_t q, int source)
                                 (size_t)source * ring_bytes(q));
 }
 
+/* Gives back the shared segment and makes the private queues and message buffers again,
+ * as pgl_exchange_create made them. -1 when memory is short. */
+static int release(pgl_exchange *x)
+{
+    if (!x->shm)
+        return 0;
+    int ok = 1;
+    for (int r = 0; r < x->p; r++) {
+        inbox *in = &x->in[r];
+        if (in->ch) {
+            in->ring = malloc((size_t)x->Q * sizeof(pgl_span));
+            ok &= in->ring != NULL;
+            in->ch = NULL;
+            in->head = in->count = 0;
+            in->consumed = 0;
+            in->broken = 0;
+        }
+        for (int b = 0; r != x->rank && x->out[r].buf && b < x->nbuf; b++) {
+            if (!x->out[r].buf[b]) {
+                x->out[r].buf[b] = malloc(message_bytes(x->L));
+                ok &= x->out[r].buf[b] != NULL;
+                x->buffer_bytes += message_bytes(x->L);
+            }
+        }
+        if (r != x->rank)
+            x->buffer_bytes -= (size_t)x->L * sizeof(pgl_span);
+        if (r != x->rank)
+            free(x->shm_out[r].stage);
+    }
+    x->buffer_bytes -= rings_offset(x->p);
+    pgl_comm_shared_free(x->shm);
+    x->shm = NULL;
+    free(x->shm_out);
+    x->shm_out = NULL;
+    return ok ? 0 : -1;
+}
+
 void pgl_shm_setup(pgl_exchange *x)
 {
     x->shm_tried = 1;
     if (x->relay || x->cfg.transport == PGL_TRANSPORT_MESSAGES || x->p < 2)
         return;
+    /* Set up before (another rank made its exchange anew): start again from nothing. */
+    const int remade = release(x) == 0;
     /* Every rank must size the queues alike, since a source writes into the owner's. */
     uint64_t mine[2] = {x->Q, x->L}, root[2] = {x->Q, x->L};
     pgl_comm_bcast(root, sizeof root, 0);
@@ -70,8 +109,15 @@ void pgl_shm_setup(pgl_exchange *x)
         return;
     const size_t bytes = rings_offset(x->p) + (size_t)x->p * ring_bytes(x->Q);
     pgl_comm_shared *shm = pgl_comm_shared_create(bytes);
-    if (!shm)
+    if (!shm) {
+        if (!remade) {
+            /* Neither shared memory nor the private buffers: nothing left to render
+             * with, and the other ranks would wait for this one forever. */
+            fprintf(stderr, "pgl[%d]: out of memory for the exchange's buffers\n", x->rank);
+            exit(EXIT_FAILURE);
+        }
         return;
+    }
     shm_out *out = calloc((size_t)x->p, sizeof *out);
     int ok = out != NULL;
     for (int r = 0; ok && r < x->p; r++)
@@ -82,6 +128,10 @@ void pgl_shm_setup(pgl_exchange *x)
             free(out[r].stage);
         free(out);
         pgl_comm_shared_free(shm);
+        if (!remade) {
+            fprintf(stderr, "pgl[%d]: out of memory for the exchange's buffers\n", x->rank);
+            exit(EXIT_FAILURE);
+        }
         return;
     }
     void *own = pgl_comm_shared_base(shm, x->rank);
