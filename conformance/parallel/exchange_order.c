@@ -117,7 +117,7 @@ static void on_event(void *user, uint32_t segment)
 static void run(const scenario *sc, int routing, int transport, int message_spans, size_t cap)
 {
     pgl_exchange_config cfg = {rank, size, sc->height, sc->ownership, message_spans, cap,
-                               routing, transport};
+                               routing, transport, 0};
     pgl_exchange *x = pgl_exchange_create(&cfg);
     CHECK(x != NULL, "exchange not made");
     if (!x)

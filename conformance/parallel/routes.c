@@ -54,7 +54,7 @@ static void sizes(int p, size_t cap, int message_spans)
     int ranks[3] = {0, p / 2, p - 1};
     for (int i = 0; i < 3; i++) {
         pgl_exchange_config cfg = {ranks[i], p, 1024, PGL_ROWS_INTERLEAVED, message_spans, cap,
-                                   PGL_ROUTE_TWO_STEP, PGL_TRANSPORT_MESSAGES};
+                                   PGL_ROUTE_TWO_STEP, PGL_TRANSPORT_MESSAGES, 0};
         pgl_exchange *x = pgl_exchange_create(&cfg);
         EXPECT(x != NULL, "p=%d cap=%zu: not made", p, cap);
         if (!x)

@@ -53,7 +53,7 @@ int main(int argc, char **argv)
         return 2;
     }
     pgl_exchange_config cfg = {rank, size, HEIGHT, PGL_ROWS_INTERLEAVED, 4, 1 << 16,
-                               PGL_ROUTE_DIRECT, PGL_TRANSPORT_AUTO};
+                               PGL_ROUTE_DIRECT, PGL_TRANSPORT_AUTO, 0};
     pgl_exchange *x = pgl_exchange_create(&cfg);
     CHECK(x != NULL, "exchange not made");
     for (int frame = 0; x && frame < 1; frame++) {

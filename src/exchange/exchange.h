@@ -64,6 +64,7 @@ typedef struct pgl_exchange_config {
     size_t memory_bytes;        /* the cap on all exchange buffers */
     int routing;                /* enum pgl_routing */
     int transport;              /* enum pgl_transport */
+    size_t stage_bytes;         /* shared memory each rank offers for assembly, 0: none */
 } pgl_exchange_config;
 
 /* Counters of one frame, for statistics. */
@@ -108,6 +109,9 @@ size_t pgl_exchange_buffer_bytes(const pgl_exchange *x);
 int pgl_exchange_two_step(const pgl_exchange *x);
 /* Whether spans travel through shared memory (known once a frame has begun). */
 int pgl_exchange_shared(const pgl_exchange *x);
+/* With shared memory: rank r's stage_bytes of it for assembly (frame/assemble.c), which
+ * every rank can read, and its size in *bytes; else NULL. */
+void *pgl_exchange_stage(const pgl_exchange *x, int rank, size_t *bytes);
 
 void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
                               pgl_exchange_event_fn event, void *user);

@@ -2,7 +2,8 @@
  * their ordering rules are in exchange_impl.h).
  *
  * A rank's segment: a header, one channel per source, then one queue of Q spans per
- * source, the rank's own slot unused (its own spans go to its private queue). A source
+ * source, the rank's own slot unused (its own spans go to its private queue), then the
+ * stage the frame's assembly gathers through (pgl_exchange_stage). A source
  * writes a span into the owner's queue for it, and every message length of spans, at
  * every step of progress and before it waits, publishes its tail and watermark; the
  * owner reads them when it polls and publishes its head after applying. A source may
@@ -58,6 +59,22 @@ static pgl_span *ring_of(void *segment, int p, uint32_t q, int source)
                                 (size_t)source * ring_bytes(q));
 }
 
+/* After the queues: the stage for assembly. */
+static size_t stage_offset(int p, uint32_t q)
+{
+    return rings_offset(p) + (size_t)p * ring_bytes(q);
+}
+
+void *pgl_exchange_stage(const pgl_exchange *x, int rank, size_t *bytes)
+{
+    if (!x->shm || x->cfg.stage_bytes == 0)
+        return NULL;
+    if (bytes)
+        *bytes = x->cfg.stage_bytes;
+    unsigned char *seg = pgl_comm_shared_base(x->shm, rank);
+    return seg ? seg + stage_offset(x->p, x->Q) : NULL;
+}
+
 /* Gives back the shared segment and makes the private queues and message buffers again,
  * as pgl_exchange_create made them. -1 when memory is short. */
 static int release(pgl_exchange *x)
@@ -107,7 +124,7 @@ void pgl_shm_setup(pgl_exchange *x)
     pgl_comm_bcast(root, sizeof root, 0);
     if (pgl_comm_any(root[0] != mine[0] || root[1] != mine[1]))
         return;
-    const size_t bytes = rings_offset(x->p) + (size_t)x->p * ring_bytes(x->Q);
+    const size_t bytes = stage_offset(x->p, x->Q) + align64(x->cfg.stage_bytes);
     pgl_comm_shared *shm = pgl_comm_shared_create(bytes);
     if (!shm) {
         if (!remade) {

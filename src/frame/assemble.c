@@ -12,7 +12,14 @@
  * k p rows, kept between frames in fd->gather.
  *
  * Only the rows of a window range [ya, yb) travel, so a glReadPixels of depth over a few
- * rows gathers only those. */
+ * rows gathers only those.
+ *
+ * With shared memory (every rank on one machine, exchange.h) a chunk needs no message:
+ * each rank converts its rows into its stage, which every rank can read, and after a
+ * barrier the receivers place every rank's rows from there; a second barrier keeps the
+ * next chunk from overwriting a stage still being read. One copy fewer, and no buffer
+ * of k p rows. */
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -21,9 +28,6 @@
 #include "comm/comm.h"
 #include "frame/frame_data.h"
 
-/* The chunk's target size: large enough that per-message latency does not matter, small
- * next to any framebuffer share worth distributing. */
-#define PGL_ASSEMBLY_CHUNK ((size_t)4 << 20)
 
 /* The rows of rank r, by the ownership the band was laid out with. */
 static void rows_of(const pgl_frame_data *fd, int r, int p, int32_t height, int32_t *y0,
@@ -83,10 +87,16 @@ static int gather_rows(pgl_context *ctx, pgl_frame_data *fd, int to_all, int32_t
         if (hi - lo > longest)
             longest = hi - lo;
     }
-    const size_t send_bytes = k * row_bytes, recv_bytes = receiver ? k * (size_t)p * row_bytes : 0;
+    const size_t send_bytes = k * row_bytes;
+    size_t stage_bytes = 0;
+    uint8_t *stage = fd->exchange ? pgl_exchange_stage(fd->exchange, rank, &stage_bytes) : NULL;
+    /* Every rank must take the same way (an exchange made anew on one rank has no shared
+     * memory until the next frame sets it up). */
+    const int shared = !pgl_comm_any(!stage || send_bytes > stage_bytes);
+    const size_t recv_bytes = receiver && !shared ? k * (size_t)p * row_bytes : 0;
     int *counts = malloc((size_t)p * 3 * sizeof *counts);
     int ok = counts != NULL;
-    if (ok && fd->gather_bytes < send_bytes + recv_bytes) {
+    if (ok && !shared && fd->gather_bytes < send_bytes + recv_bytes) {
         uint8_t *g = realloc(fd->gather, send_bytes + recv_bytes);
         if (g) {
             fd->gather = g;
@@ -105,7 +115,8 @@ static int gather_rows(pgl_context *ctx, pgl_frame_data *fd, int to_all, int32_t
     int32_t my_y0, my_step, my_rows, my_lo, my_hi;
     rows_of(fd, rank, p, height, &my_y0, &my_step, &my_rows);
     local_range(my_y0, my_step, my_rows, ya, yb, &my_lo, &my_hi);
-    uint8_t *send = fd->gather, *recv = receiver ? fd->gather + send_bytes : NULL;
+    uint8_t *send = shared ? stage : fd->gather;
+    uint8_t *recv = receiver && !shared ? fd->gather + send_bytes : NULL;
 
     for (size_t first = 0; first < (size_t)longest; first += k) {
         /* Every rank's rows in this chunk: band rows [lo + first, ... + k) of its range. */
@@ -127,18 +138,26 @@ static int gather_rows(pgl_context *ctx, pgl_frame_data *fd, int to_all, int32_t
             job->convert(ctx, job->plane + band_row * (size_t)width * 4, send + i * row_bytes,
                          width);
         }
-        pgl_comm_gatherv(send, (size_t)counts[rank], recv, counts, displs, to_all ? -1 : 0);
-        if (!receiver)
-            continue;
-        for (int r = 0; r < p; r++) {
+        if (shared) {
+            atomic_thread_fence(memory_order_seq_cst);
+            pgl_comm_barrier();
+            atomic_thread_fence(memory_order_seq_cst);
+        } else {
+            pgl_comm_gatherv(send, (size_t)counts[rank], recv, counts, displs, to_all ? -1 : 0);
+        }
+        for (int r = 0; receiver && r < p; r++) {
             int32_t y0, ystep, rows;
             rows_of(fd, r, p, height, &y0, &ystep, &rows);
             size_t n = (size_t)counts[r] / row_bytes;
+            const uint8_t *from = shared ? (const uint8_t *)pgl_exchange_stage(fd->exchange, r, NULL)
+                                         : recv + (size_t)displs[r];
             for (size_t i = 0; i < n; i++) {
                 int32_t y = y0 + (int32_t)((size_t)lo_of[r] + i) * ystep;
-                job->place(job->user, y, recv + (size_t)displs[r] + i * row_bytes);
+                job->place(job->user, y, from + i * row_bytes);
             }
         }
+        if (shared) /* every stage read before the next chunk is written */
+            pgl_comm_barrier();
     }
     free(counts);
     return 0;
@@ -219,8 +238,8 @@ typedef struct depth_user {
 static void place_depth(void *user, int32_t y, const uint8_t *row)
 {
     const depth_user *d = user;
-    /* The receive chunk is malloc'd and rows are whole multiples of 4 bytes into it, so
-     * the values are aligned for uint32_t. */
+    /* The receive chunk (malloc'd, or a stage at a 64-byte offset into a mapped segment)
+     * holds rows of whole multiples of 4 bytes, so the values are aligned for uint32_t. */
     d->row(d->user, y, (const uint32_t *)(const void *)row);
 }
 

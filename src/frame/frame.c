@@ -78,6 +78,7 @@ static int setup_rows(pgl_context *ctx, pgl_frame_data *fd, int height, int32_t 
             .routing = cfg->routing == PGL_TWO_STEP ? PGL_ROUTE_TWO_STEP : PGL_ROUTE_DIRECT,
             .transport = cfg->transport == PGL_MESSAGES ? PGL_TRANSPORT_MESSAGES
                                                         : PGL_TRANSPORT_AUTO,
+            .stage_bytes = PGL_ASSEMBLY_CHUNK / (size_t)p,
         };
         fd->exchange = pgl_exchange_create(&xc);
         if (!fd->exchange)

@@ -9,6 +9,11 @@
 #include "exchange/exchange.h"
 #include "frame/segments.h"
 
+/* Assembly's chunk (frame/assemble.c): large enough that per-message latency does not
+ * matter, small next to any framebuffer share worth distributing. With shared memory
+ * each rank offers a p-th of it to the others (exchange.h, pgl_exchange_stage). */
+#define PGL_ASSEMBLY_CHUNK ((size_t)4 << 20)
+
 typedef struct pgl_frame_data {
     /* The exchange, made for a framebuffer height and the settings below. */
     pgl_exchange *exchange;
