@@ -48,6 +48,15 @@ static void segment_name(char *out, size_t cap, const char *prefix, int rank)
     snprintf(out, cap, "%s.%d", prefix, rank);
 }
 
+/* Maps bytes of an open shared-memory object and closes the descriptor (the mapping
+ * stays); NULL when it cannot be mapped. */
+static void *map_and_close(int fd, size_t bytes)
+{
+    void *m = mmap(NULL, bytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+    close(fd);
+    return m == MAP_FAILED ? NULL : m;
+}
+
 static void unmap_all(pgl_comm_shared *h)
 {
     for (int r = 0; h->base && r < h->p; r++)
@@ -83,17 +92,11 @@ pgl_comm_shared *pgl_comm_shared_create(size_t bytes)
     if (ok) {
         int fd = shm_open(name, O_CREAT | O_EXCL | O_RDWR, 0600);
         made = fd >= 0;
-        if (fd < 0 || ftruncate(fd, (off_t)bytes) != 0) {
-            ok = 0;
-        } else {
-            void *m = mmap(NULL, bytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
-            if (m == MAP_FAILED)
-                ok = 0;
-            else
-                h->base[rank] = m;
-        }
-        if (fd >= 0)
+        if (fd >= 0 && ftruncate(fd, (off_t)bytes) == 0)
+            h->base[rank] = map_and_close(fd, bytes);
+        else if (fd >= 0)
             close(fd);
+        ok = h->base[rank] != NULL;
     }
     /* Every segment exists before anyone opens another's. */
     int failed = pgl_comm_any(!ok);
@@ -104,19 +107,14 @@ pgl_comm_shared *pgl_comm_shared_create(size_t bytes)
         segment_name(other, sizeof other, prefix, r);
         int fd = shm_open(other, O_RDWR, 0600);
         struct stat st;
-        if (fd < 0 || fstat(fd, &st) != 0 || (size_t)st.st_size != bytes) {
-            ok = 0;
-        } else {
-            void *m = mmap(NULL, bytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
-            if (m == MAP_FAILED)
-                ok = 0;
-            else
-                h->base[r] = m;
-        }
-        if (fd >= 0)
+        if (fd >= 0 && fstat(fd, &st) == 0 && (size_t)st.st_size == bytes)
+            h->base[r] = map_and_close(fd, bytes);
+        else if (fd >= 0)
             close(fd);
-        if (!ok)
+        if (!h->base[r]) {
+            ok = 0;
             break;
+        }
     }
     if (!failed)
         failed = pgl_comm_any(!ok);
