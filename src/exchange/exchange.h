@@ -32,7 +32,10 @@
  * such publication, at least every message length of spans and at every step of
  * progress), the owner publishes how far it has applied (the credits), and the
  * watermark and the end of the frame are published the same way (exchange_impl.h). The
- * order, the memory and the termination are as with messages.
+ * order and the termination are as with messages. Memory: the queues move into the
+ * shared segment and the message buffers give way to one staging buffer of a message
+ * length per owner, so the total stays within the cap; the segment also holds the
+ * assembly's stage (config.stage_bytes), which replaces the assembly's own buffers.
  *
  * Routing. Direct: every source sends to every owner, p - 1 partners. Two-step (paper
  * 4.7, exchange/route.h): a source sends to the ranks of its grid row, which forward the
