@@ -78,6 +78,11 @@ start_x() {
   pids+=($!)
   wait_for "[ -s display.txt ]" 20 || fail "Xvfb did not start"
   export DISPLAY=":$(cat display.txt)"
+  # The display number comes before the server takes clients on a loaded machine; a
+  # viewer started too early finds no display (seen once in CI).
+  if command -v xdotool > /dev/null; then
+    wait_for "xdotool getdisplaygeometry > /dev/null 2>&1" 20 || fail "Xvfb does not answer"
+  fi
 }
 
 # The window of the viewer on $port: its id, once it shows a frame.
