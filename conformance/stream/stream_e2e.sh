@@ -74,7 +74,9 @@ gui=(env "LSAN_OPTIONS=fast_unwind_on_malloc=1"
      "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0:fast_unwind_on_malloc=1")
 
 start_x() {
-  Xvfb -displayfd 3 -screen 0 800x600x24 -nolisten tcp 3> display.txt 2> xvfb.err &
+  # -noreset: by default the server resets whenever its last client leaves (the display
+  # probe below, the killed viewer), and a client that connects meanwhile can be refused.
+  Xvfb -displayfd 3 -screen 0 800x600x24 -nolisten tcp -noreset 3> display.txt 2> xvfb.err &
   pids+=($!)
   wait_for "[ -s display.txt ]" 20 || fail "Xvfb did not start"
   export DISPLAY=":$(cat display.txt)"
@@ -83,6 +85,40 @@ start_x() {
   if command -v xdotool > /dev/null; then
     wait_for "xdotool getdisplaygeometry > /dev/null 2>&1" 20 || fail "Xvfb does not answer"
   fi
+}
+
+# Starts windowed viewer $1 on the job's port; sets viewer_pid.
+start_viewer() {
+  "${gui[@]}" "$view" -v "127.0.0.1:$port" > "view$1.out" 2> "view$1.err" &
+  viewer_pid=$!
+  pids+=("$viewer_pid")
+}
+
+# Waits until viewer $1 (pid $2) has printed $3 frame lines; a viewer that exits first
+# fails at once, with its own words in view$1.err, rather than at the deadline. The X
+# server refusing the viewer's connection (seen twice in CI, never reproduced) is the
+# machine's fault, not the stream's: that alone is retried, once, and said; the job
+# then counts one more connection (extra_connections).
+extra_connections=0
+wait_viewer_frames() {
+  local deadline=$((SECONDS + 150)) pid=$2 retried=0
+  until [ -f "view$1.out" ] && [ "$(wc -l < "view$1.out")" -ge "$3" ]; do
+    if ! kill -0 "$pid" 2>/dev/null; then
+      if [ "$retried" = 0 ] && grep -q "no display" "view$1.err"; then
+        echo "note: the X server refused viewer $1 ($(grep GLFW "view$1.err" | head -1)); retrying"
+        cat "view$1.err" >> "view$1.refused"
+        retried=1 extra_connections=$((extra_connections + 1))
+        sleep 0.5
+        start_viewer "$1"
+        pid=$viewer_pid
+        [ "$1" = 1 ] && v1=$pid || v2=$pid
+        continue
+      fi
+      fail "viewer $1 exited before showing $3 frames"
+    fi
+    ((SECONDS < deadline)) || fail "viewer $1 shows no frames"
+    sleep 0.1
+  done
 }
 
 # The window of the viewer on $port: its id, once it shows a frame.
@@ -130,10 +166,9 @@ window)
   # The job runs until Q comes from the viewer; the frame bound (minutes, more than the
   # test's time limit) only keeps a lost job from running on.
   start_job "--size 200 150 --still 5 --frames 30000 --sleep-ms 10 --log --ppm job.ppm --stats"
-  "${gui[@]}" "$view" -v "127.0.0.1:$port" > view1.out 2> view1.err &
-  v1=$!
-  pids+=("$v1")
-  wait_for "[ -f view1.out ] && [ \$(wc -l < view1.out) -ge 15 ]" 150 || fail "viewer 1 shows no frames"
+  start_viewer 1
+  v1=$viewer_pid
+  wait_viewer_frames 1 "$v1" 15
   wid=$(viewer_window) || fail "no viewer window titled with its frame number"
   title=$(xdotool getwindowname "$wid")
   echo "$title"
@@ -154,10 +189,9 @@ window)
   sleep 1
   kill -0 "$job_pid" 2>/dev/null || fail "the job died with its viewer"
   # A second viewer attaches, shows the same picture, and ends the job with Q.
-  "${gui[@]}" "$view" -v "127.0.0.1:$port" > view2.out 2> view2.err &
-  v2=$!
-  pids+=("$v2")
-  wait_for "[ -f view2.out ] && [ \$(wc -l < view2.out) -ge 10 ]" 150 || fail "viewer 2 shows no frames"
+  start_viewer 2
+  v2=$viewer_pid
+  wait_viewer_frames 2 "$v2" 10
   wid=$(viewer_window) || fail "no window for viewer 2"
   import -window "$wid" shot2.ppm
   xdotool key --window "$wid" q
@@ -171,7 +205,7 @@ window)
     d=$(same_image "$s" job.ppm)
     [ "$d" = 0 ] || fail "$s differs from the rendered frame in $d pixels"
   done
-  grep -q "connections 2" job.out || fail "the job did not count two viewers"
+  grep -q "connections $((2 + extra_connections))" job.out || fail "the job did not count two viewers"
   echo "screenshots of both viewers equal the rendered frame"
   ;;
 hostile)
@@ -208,6 +242,8 @@ hostile)
     rc=0
     timeout 60 "${gui[@]}" "$view" "127.0.0.1:$(cat srv.out)" > v.out 2> v.err || rc=$?
     [ "$rc" = 1 ] || fail "windowed viewer against a bad segment exited with $rc"
+    # Exit 1 is also what a viewer without a display gives: the segment must be named.
+    ! grep -q "no display" v.err || fail "the windowed viewer found no display: $(cat v.err)"
     echo "window: $(cat v.err)"
   fi
   ;;

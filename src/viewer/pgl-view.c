@@ -154,6 +154,13 @@ static void send_event(int type, int action, int key, int mods, float x, float y
     queue_message(PGL_MSG_EVENT, p, sizeof p);
 }
 
+/* GLFW's own words for a failure: "no display" alone cannot tell a missing server from
+ * one that refused us or a GL driver that would not load. */
+static void on_glfw_error(int code, const char *description)
+{
+    fprintf(stderr, "pgl-view: GLFW error 0x%x: %s\n", (unsigned)code, description);
+}
+
 static void on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
 {
     (void)w;
@@ -392,6 +399,7 @@ int main(int argc, char **argv)
     GLFWwindow *win = NULL;
     char title[512];
     if (!headless) {
+        glfwSetErrorCallback(on_glfw_error);
         if (!glfwInit()) {
             fprintf(stderr, "pgl-view: no display (GLFW could not start)\n");
             return 1;
