@@ -8,7 +8,12 @@
  * GL_NO_ERROR), pglLastMessage must name the state and the disagreeing ranks, no rank may
  * hang (the test has a timeout), and the next frame, in which the ranks agree, must
  * render exactly. "height" rebinds the disagreeing ranks at another height and back,
- * so that their exchange is made anew while the others keep theirs. */
+ * so that their exchange is made anew while the others keep theirs.
+ *
+ * The settings cases give the disagreeing ranks another GL/pgl.h setting (stream mode,
+ * row ownership, message length, exchange memory, transport, batch size) and rebind
+ * them, so that their exchange is made with it: without the check a rank on messages
+ * skips the others' shared-memory set-up, and the frame hangs. */
 #include "par.h"
 
 #include <stdio.h>
@@ -27,7 +32,42 @@ static const scase cases[] = {
     {"viewport", "glViewport"},     {"clears", "glClear"},
     {"size", "framebuffer size"},   {"depthmask", "glDepthMask"},
     {"two_ranks", "glDepthFunc"},   {"height", "framebuffer size"},
+    {"streams", "stream mode"},     {"rows", "row ownership"},
+    {"spans", "message length"},    {"memory", "exchange memory"},
+    {"transport", "transport"},     {"batch", "batch size"},
 };
+
+/* The settings every rank starts from and returns to; the environment's are not used. */
+static void same_settings(void)
+{
+    pglStreams(PGL_PARTITIONED);
+    pglRowOwnership(PGL_INTERLEAVED);
+    pglMessageSpans(512);
+    pglExchangeBytes(8u << 20);
+    pglRouting(PGL_DIRECT);
+    pglTransport(PGL_SHARED_MEMORY);
+    pglBatchSize(256);
+}
+
+/* The disagreeing ranks' setting in a settings case; 0 for the other cases. */
+static int other_setting(const scase *c)
+{
+    if (strcmp(c->name, "streams") == 0)
+        pglStreams(PGL_REPLICATED);
+    else if (strcmp(c->name, "rows") == 0)
+        pglRowOwnership(PGL_STRIPS);
+    else if (strcmp(c->name, "spans") == 0)
+        pglMessageSpans(7);
+    else if (strcmp(c->name, "memory") == 0)
+        pglExchangeBytes(1u << 20);
+    else if (strcmp(c->name, "transport") == 0)
+        pglTransport(PGL_MESSAGES);
+    else if (strcmp(c->name, "batch") == 0)
+        pglBatchSize(3);
+    else
+        return 0;
+    return 1;
+}
 
 /* The ranks that disagree in a case: the last rank, or in "two_ranks" every rank but 0. */
 static int disagrees(const scase *c, int rank)
@@ -52,6 +92,8 @@ static void bad_frame(const scase *c, par_ctx *ctx, uint8_t *other)
         OSMesaMakeCurrent(ctx->ctx, other, GL_UNSIGNED_BYTE, W + 2, H);
     if (strcmp(c->name, "height") == 0 && bad)
         OSMesaMakeCurrent(ctx->ctx, other, GL_UNSIGNED_BYTE, W, H + 3);
+    if (bad && other_setting(c))
+        OSMesaMakeCurrent(ctx->ctx, ctx->buf, GL_UNSIGNED_BYTE, W, H);
     par_pixel_space(W, H);
     if (strcmp(c->name, "viewport") == 0 && bad)
         glViewport(0, 0, W - 1, H);
@@ -96,6 +138,7 @@ static void good_frame(const scase *c, par_ctx *ctx)
 {
     /* Cooperative state is compared from the frame's first clear or primitive on, so
      * the state the disagreeing frame left is set again before the clear. */
+    same_settings();
     OSMesaMakeCurrent(ctx->ctx, ctx->buf, GL_UNSIGNED_BYTE, W, H);
     par_pixel_space(W, H);
     glDisable(GL_DEPTH_TEST);
@@ -127,7 +170,7 @@ static void good_frame(const scase *c, par_ctx *ctx)
 int main(int argc, char **argv)
 {
     par_init(&argc, &argv);
-    pglStreams(PGL_PARTITIONED);
+    same_settings();
     par_ctx ctx;
     par_ctx_open(&ctx, W, H);
     uint8_t *other = calloc((size_t)(W + 2) * (H + 3), 4);

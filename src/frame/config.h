@@ -1,7 +1,7 @@
 /* How frames are rendered across ranks: stream mode, row ownership, exchange sizes and
  * statistics. One process-wide setting, read from the environment at the first context
  * and changed through GL/pgl.h; every rank must use the same values (they shape
- * collective behaviour), which pgl_frame checks once per frame. */
+ * collective behaviour), which every frame end checks (pgl_config_agree). */
 #ifndef PGL_FRAME_CONFIG_H
 #define PGL_FRAME_CONFIG_H
 
@@ -22,5 +22,10 @@ typedef struct pgl_config {
 
 /* The settings in force (the environment is read on first use). */
 pgl_config *pgl_config_get(void);
+
+/* Collective: 0 when every rank of the communicator has the same settings (statistics
+ * aside); else -1 on every rank, with msg naming each differing rank's first setting and
+ * both values. */
+int pgl_config_agree(char *msg, size_t msg_size);
 
 #endif

@@ -332,6 +332,13 @@ void pgl_frame_finish(pgl_context *ctx)
     if (ready && p == 1) {
         replay_local(ctx, &st);
         st.render = pgl_comm_time() - t0;
+    } else if (ready && pgl_config_agree(fd->message, sizeof fd->message) != 0) {
+        /* Checked first: the exchange and the assembly are collective in ways the
+         * settings decide. Every rank skips the frame, as for cooperative state below. */
+        disagreed = 1;
+        if (pgl_comm_rank() == 0)
+            fprintf(stderr, "%s\n", fd->message);
+        pgl_error(ctx, GL_INVALID_OPERATION);
     } else if (ready) {
         if (pgl_segments_build(&fd->segments, &ctx->stream, &ctx->band) != 0) {
             pgl_error(ctx, GL_OUT_OF_MEMORY);
