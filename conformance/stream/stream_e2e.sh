@@ -14,7 +14,8 @@
 #                rows the ranks keep of the last one sent.
 #     window     under Xvfb: a screenshot of pgl-view's window equals the rendered frame
 #                (and has the stream's size: the window resized); a key pressed in the
-#                window reaches every rank at the same frame; killing the viewer leaves
+#                window reaches every rank at the same frame, and so does a mouse drag,
+#                in image pixels; killing the viewer leaves
 #                the job running; a second viewer attaches and quits the job with Q.
 #     hostile    hostile viewers (garbage_client) are each closed, while the job goes
 #                on and a real viewer still gets frames; hostile jobs (garbage_server)
@@ -183,6 +184,19 @@ window)
   frames=$(grep 'event type 1 action 1 key 65' job.out | sed 's/.*frame \([0-9]*\) .*/\1/' | sort -u)
   [ "$(wc -l <<<"$frames")" = 1 ] || fail "ranks got the key at different frames: $frames"
   echo "key 'a' reached all $ranks ranks at frame $frames"
+  # A drag with the right button (spin turns only on left drags: the picture holds):
+  # press, motion and release reach every rank at one frame each, in image pixels with
+  # the origin at the bottom left (the window has the image's size).
+  xdotool mousemove --window "$wid" 50 40 mousedown 3 sleep 0.3 \
+    mousemove --window "$wid" 120 90 sleep 0.3 mouseup 3
+  for want in "type 2 action 1 key 1 x 50.0 y 110.0" "type 3 action 0 key 0 x 120.0 y 60.0" \
+              "type 2 action 0 key 1 x 120.0 y 60.0"; do
+    wait_for "[ \$(grep -c 'event $want\$' job.out) -ge $ranks ]" 30 ||
+      fail "'$want' did not reach every rank: $(grep 'event type [23]' job.out | head -5)"
+    frames=$(grep "event $want\$" job.out | sed 's/.*frame \([0-9]*\) .*/\1/' | sort -u)
+    [ "$(wc -l <<<"$frames")" = 1 ] || fail "ranks got '$want' at different frames: $frames"
+  done
+  echo "a right-button drag reached all $ranks ranks, in image pixels"
   # Killing the viewer mid-stream: the job goes on.
   kill -9 "$v1"
   before=$(grep -c . job.out || true)
