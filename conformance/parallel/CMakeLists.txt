@@ -65,6 +65,11 @@ pgl_parallel_program(disagree)
 pgl_parallel_test(disagree_2 2 disagree TIMEOUT 30)
 pgl_parallel_test(disagree_3 3 disagree TIMEOUT 30)
 
+# OSMesaMakeCurrent ends a frame that only some ranks drew in, on every rank.
+pgl_parallel_program(rebind)
+pgl_parallel_test(rebind_2 2 rebind TIMEOUT 30)
+pgl_parallel_test(rebind_3 3 rebind TIMEOUT 30)
+
 # The exchange's message checker: malformed headers and a seeded mutation loop.
 add_executable(par_divisor divisor.c)
 target_link_libraries(par_divisor PRIVATE pgl_core)

@@ -11,9 +11,9 @@
  * so that their exchange is made anew while the others keep theirs.
  *
  * The settings cases give the disagreeing ranks another GL/pgl.h setting (stream mode,
- * row ownership, message length, exchange memory, transport, batch size) and rebind
- * them, so that their exchange is made with it: without the check a rank on messages
- * skips the others' shared-memory set-up, and the frame hangs. */
+ * row ownership, message length, exchange memory, transport, batch size) before every
+ * rank rebinds, so that their exchange is made with it: without the check a rank on
+ * messages skips the others' shared-memory set-up, and the frame hangs. */
 #include "par.h"
 
 #include <stdio.h>
@@ -49,8 +49,8 @@ static void same_settings(void)
     pglBatchSize(256);
 }
 
-/* The disagreeing ranks' setting in a settings case; 0 for the other cases. */
-static int other_setting(const scase *c)
+/* The disagreeing ranks' setting in a settings case. */
+static void other_setting(const scase *c)
 {
     if (strcmp(c->name, "streams") == 0)
         pglStreams(PGL_REPLICATED);
@@ -64,9 +64,6 @@ static int other_setting(const scase *c)
         pglTransport(PGL_MESSAGES);
     else if (strcmp(c->name, "batch") == 0)
         pglBatchSize(3);
-    else
-        return 0;
-    return 1;
 }
 
 /* The ranks that disagree in a case: the last rank, or in "two_ranks" every rank but 0. */
@@ -88,11 +85,15 @@ static par_rect rank_rect(int r)
 static void bad_frame(const scase *c, par_ctx *ctx, uint8_t *other)
 {
     const int bad = disagrees(c, par_rank);
-    if (strcmp(c->name, "size") == 0 && bad)
-        OSMesaMakeCurrent(ctx->ctx, other, GL_UNSIGNED_BYTE, W + 2, H);
-    if (strcmp(c->name, "height") == 0 && bad)
-        OSMesaMakeCurrent(ctx->ctx, other, GL_UNSIGNED_BYTE, W, H + 3);
-    if (bad && other_setting(c))
+    /* Every rank rebinds (that is collective), the disagreeing ones at another size, or
+     * with their other setting in force: their exchange is made anew with it. */
+    if (bad)
+        other_setting(c);
+    const int size = strcmp(c->name, "size") == 0, height = strcmp(c->name, "height") == 0;
+    if (bad && (size || height))
+        OSMesaMakeCurrent(ctx->ctx, other, GL_UNSIGNED_BYTE, size ? W + 2 : W,
+                          height ? H + 3 : H);
+    else
         OSMesaMakeCurrent(ctx->ctx, ctx->buf, GL_UNSIGNED_BYTE, W, H);
     par_pixel_space(W, H);
     if (strcmp(c->name, "viewport") == 0 && bad)

@@ -26,13 +26,21 @@ static int format_supported(GLenum format)
     }
 }
 
-/* Whether rebinding must end the frame first: when this rank recorded something. With
- * partitioned streams a rank that recorded nothing skips the collective frame end that
- * the others make (a known gap: rebind after glFinish to be safe). Ending it on every
- * rank alike would make a program that rebinds on some ranks only hang instead. */
-static int frame_pending(const pgl_context *ctx)
+/* Ends the frame recorded for the buffer ctx is bound to, before it binds another (or
+ * none): what was drawn for the old buffer goes into the old buffer. With several ranks
+ * this is collective, like glFinish, because a frame's end is: with partitioned streams
+ * a rank that recorded nothing must still take part when another rank did, or it would
+ * go on to its next frame while that rank waits in this one. The framebuffer is
+ * cooperative, so every rank rebinds at the same point of its program anyway. */
+static void finish_before_rebind(pgl_context *ctx)
 {
-    return ctx->stream.commands > 0;
+    if (!ctx->buffer)
+        return;
+    int pending = ctx->stream.commands > 0;
+    if (pgl_comm_size() > 1)
+        pending = pgl_comm_any(pending);
+    if (pending)
+        pgl_frame_finish(ctx);
 }
 
 PGL_API OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
@@ -83,17 +91,15 @@ PGL_API GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type
     /* OSMesa: a NULL context releases the current one. */
     if (!ctx && !buffer) {
         pgl_context *old = pgl_current_context();
-        if (old && old->buffer && frame_pending(old))
-            pgl_frame_finish(old);
+        if (old)
+            finish_before_rebind(old);
         pgl_set_current_context(NULL);
         return GL_TRUE;
     }
     if (!ctx || !buffer || type != GL_UNSIGNED_BYTE || width < 1 || height < 1 ||
         width > PGL_MAX_VIEWPORT || height > PGL_MAX_VIEWPORT)
         return GL_FALSE;
-    /* What was drawn for the old buffer goes into the old buffer. */
-    if (ctx->buffer && frame_pending(ctx))
-        pgl_frame_finish(ctx);
+    finish_before_rebind(ctx);
     if (pgl_frame_bind(ctx, width, height) != 0)
         return GL_FALSE;
     ctx->buffer = buffer;
