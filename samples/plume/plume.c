@@ -181,7 +181,7 @@ int main(int argc, char **argv)
     plume_view view;
     plume_view_reset(&view);
     long long population = 0, rate = (o.particles + o.fill - 1) / o.fill;
-    int quit = 0, broken = 0, png_failed = 0;
+    int quit = 0, broken = 0, png_failed = 0, png_written = 0;
     long s = 0;
     double t_start = MPI_Wtime();
     for (; s < o.steps && !quit && !broken; s++) {
@@ -225,10 +225,13 @@ int main(int argc, char **argv)
             MPI_Abort(comm, 1);
         }
         double t2 = MPI_Wtime();
-        const char *png = s + 1 == o.steps ? o.png : NULL;
+        /* Events delivered at the last frame end: a Q makes this step the last one, and
+         * it still writes the final picture. */
+        plume_poll_events(&view, &quit);
+        const char *png = s + 1 == o.steps || quit ? o.png : NULL;
         png_failed |= plume_frame_end(png, buf, o.width, o.height, &t[T1_RENDER],
                                       &t[T1_DISPLAY]) != 0;
-        plume_poll_events(&view, &quit);
+        png_written |= png != NULL;
         t[T1_SIM] = t1 - t0;
         t[T1_MODEL] = t2 - t1;
         t[T1_STEP] = MPI_Wtime() - t0;
@@ -255,7 +258,7 @@ int main(int argc, char **argv)
         printf("\n");
     }
     free(per_rank);
-    if (rank == 0 && o.png && !png_failed && s == o.steps)
+    if (rank == 0 && png_written && !png_failed)
         printf("plume: wrote %s\n", o.png);
 
     plume_table1_free(&tb);
