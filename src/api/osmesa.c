@@ -26,23 +26,6 @@ static int format_supported(GLenum format)
     }
 }
 
-/* Ends the frame recorded for the buffer ctx is bound to, before it binds another (or
- * none): what was drawn for the old buffer goes into the old buffer. With several ranks
- * this is collective, like glFinish, because a frame's end is: with partitioned streams
- * a rank that recorded nothing must still take part when another rank did, or it would
- * go on to its next frame while that rank waits in this one. The framebuffer is
- * cooperative, so every rank rebinds at the same point of its program anyway. */
-static void finish_before_rebind(pgl_context *ctx)
-{
-    if (!ctx->buffer)
-        return;
-    int pending = ctx->stream.commands > 0;
-    if (pgl_comm_size() > 1)
-        pending = pgl_comm_any(pending);
-    if (pending)
-        pgl_frame_finish(ctx);
-}
-
 PGL_API OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
                                              GLint accumBits, OSMesaContext sharelist)
 {
@@ -92,14 +75,14 @@ PGL_API GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type
     if (!ctx && !buffer) {
         pgl_context *old = pgl_current_context();
         if (old)
-            finish_before_rebind(old);
+            pgl_frame_finish_before_rebind(old);
         pgl_set_current_context(NULL);
         return GL_TRUE;
     }
     if (!ctx || !buffer || type != GL_UNSIGNED_BYTE || width < 1 || height < 1 ||
         width > PGL_MAX_VIEWPORT || height > PGL_MAX_VIEWPORT)
         return GL_FALSE;
-    finish_before_rebind(ctx);
+    pgl_frame_finish_before_rebind(ctx);
     if (pgl_frame_bind(ctx, width, height) != 0)
         return GL_FALSE;
     ctx->buffer = buffer;

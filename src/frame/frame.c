@@ -308,6 +308,20 @@ static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, PGLframestats 
     st->message_spans = pgl_exchange_message_spans(x);
 }
 
+void pgl_frame_finish_before_rebind(pgl_context *ctx)
+{
+    if (!ctx->buffer)
+        return;
+    int pending = ctx->stream.commands > 0;
+    /* Else a rank that drew nothing would go on to its next frame while the ranks that
+     * drew wait in this one. The framebuffer is cooperative, so every rank rebinds at
+     * the same point of its program anyway. */
+    if (pgl_comm_size() > 1)
+        pending = pgl_comm_any(pending);
+    if (pending)
+        pgl_frame_finish(ctx);
+}
+
 static int receives_image(void)
 {
     return pgl_config_get()->streams == PGL_REPLICATED || pgl_comm_rank() == 0;

@@ -12,6 +12,12 @@
  * when the size is unchanged. Returns 0 on success. */
 int pgl_frame_bind(pgl_context *ctx, int width, int height);
 
+/* Before ctx binds another buffer, or none: ends the frame recorded for the buffer it
+ * is bound to, so that what was drawn for the old buffer goes into it. Collective with
+ * several ranks, like glFinish: with partitioned streams a rank that recorded nothing
+ * must still take part when another rank did. */
+void pgl_frame_finish_before_rebind(pgl_context *ctx);
+
 /* Frees the framebuffer share. */
 void pgl_frame_release(pgl_context *ctx);
 
