@@ -8,6 +8,8 @@
  *   local_viewer the same specular spheres under GL_LIGHT_MODEL_LOCAL_VIEWER
  *   two_side     open tubes seen inside and out: back faces take the back material and
  *                the reversed normal; then the same without two-sided lighting
+ *   two_side_clipped  the same tubes through the near plane and across the window's
+ *                edges: clipped triangles interpolate both faces' colours
  *   cm_ambient, cm_diffuse, cm_specular, cm_emission, cm_ambient_and_diffuse, cm_back
  *                GL_COLOR_MATERIAL in each mode (cm_back: GL_BACK, two-sided)
  *   normalize    non-unit normals and a scaled modelview, without and with GL_NORMALIZE
@@ -224,6 +226,29 @@ static int scene(const char *v)
             glRotatef(15.0f * (float)i, 0.0f, 0.0f, 1.0f);
             tube(28);
         }
+    } else if (!strcmp(v, "two_side_clipped")) {
+        default_light();
+        glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+        const GLfloat amb[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
+        material4(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, 0.9f, 0.3f, 0.2f, 1.0f);
+        material4(GL_BACK, GL_AMBIENT_AND_DIFFUSE, 0.2f, 0.4f, 0.9f, 1.0f);
+        material4(GL_BACK, GL_SPECULAR, 0.8f, 0.8f, 0.8f, 1.0f);
+        glMaterialf(GL_BACK, GL_SHININESS, 12.0f);
+        /* Along the view axis through the near plane (z = -1), so the inside shows. */
+        glLoadIdentity();
+        glTranslatef(0.9f, 0.3f, -3.0f);
+        glRotatef(65.0f, 1.0f, 0.0f, 0.0f);
+        glRotatef(20.0f, 0.0f, 0.0f, 1.0f);
+        glScalef(0.7f, 2.5f, 0.7f);
+        tube(28);
+        /* Across the left and bottom edges of the window. */
+        glLoadIdentity();
+        glTranslatef(-4.2f, -2.6f, -9.0f);
+        glRotatef(50.0f, 1.0f, 0.0f, 0.0f);
+        glRotatef(30.0f, 0.0f, 0.0f, 1.0f);
+        glScalef(1.5f, 2.0f, 1.5f);
+        tube(20);
     } else if (!strncmp(v, "cm_", 3)) {
         GLenum mode = !strcmp(v, "cm_ambient") ? GL_AMBIENT
                       : !strcmp(v, "cm_diffuse") ? GL_DIFFUSE

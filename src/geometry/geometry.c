@@ -89,11 +89,23 @@ void pgl_geometry_setup_init(pgl_geometry_setup *g, const pgl_draw_state *s, int
     }
 }
 
-/* Recorded vertex to clip space; lit (front and back colour), or its colour clamped as
- * GL 1.1 section 2.13.9 says for colours reaching rasterization with lighting disabled;
- * the fog coordinate is |z_eye|, as Mesa's default fog distance (measured). A vertex
- * whose material was set between glBegin and glEnd is lit with that material. */
-static void transform(const pgl_geometry_setup *g, const pgl_rvertex *in, pgl_cvertex *out)
+/* The material a recorded vertex is lit with: its own, set between glBegin and glEnd,
+ * or NULL for the draw state's. */
+static const pgl_material *vertex_material(const pgl_geometry_setup *g, const pgl_rvertex *in)
+{
+    const pgl_draw_state *s = g->state;
+    return in->material && in->material <= s->material_count ? s->materials[in->material - 1]
+                                                             : NULL;
+}
+
+/* Recorded vertex to clip space; lit, or its colour clamped as GL 1.1 section 2.13.9
+ * says for colours reaching rasterization with lighting disabled; the fog coordinate is
+ * |z_eye|, as Mesa's default fog distance (measured). A vertex whose material was set
+ * between glBegin and glEnd is lit with that material. defer_faces: a polygon's vertex
+ * under two-sided lighting, lit by light_faces once its triangle's facing is known, so
+ * that it makes the one colour it shows instead of two. */
+static void transform(const pgl_geometry_setup *g, int defer_faces, const pgl_rvertex *in,
+                      pgl_cvertex *out)
 {
     const float *m = g->mvp;
     const float x = in->obj[0], y = in->obj[1], z = in->obj[2], w = in->obj[3];
@@ -109,12 +121,14 @@ static void transform(const pgl_geometry_setup *g, const pgl_rvertex *in, pgl_cv
     }
     for (int i = 4; i < PGL_ATTR_COUNT; i++)
         out->attr[i] = 0.0f;
-    if (g->lighting) {
-        const pgl_draw_state *s = g->state;
-        const pgl_material *mat =
-            in->material && in->material <= s->material_count ? s->materials[in->material - 1]
-                                                              : NULL;
-        pgl_light_vertex(&g->light, out->eye, in->normal, in->color, mat,
+    out->unlit = 0;
+    out->lit_from = in;
+    if (g->lighting && defer_faces) {
+        for (int i = 0; i < 4; i++)
+            out->attr[PGL_ATTR_COLOR + i] = 0.0f;
+        out->unlit = PGL_FACE_FRONT | PGL_FACE_BACK;
+    } else if (g->lighting) {
+        pgl_light_vertex(&g->light, out->eye, in->normal, in->color, vertex_material(g, in),
                          &out->attr[PGL_ATTR_COLOR], &out->attr[PGL_ATTR_BACK]);
     } else {
         for (int i = 0; i < 4; i++)
@@ -123,6 +137,19 @@ static void transform(const pgl_geometry_setup *g, const pgl_rvertex *in, pgl_cv
     if (g->fog)
         out->attr[PGL_ATTR_FOG] = fabsf(out->eye[2]);
     out->edge = in->edge;
+}
+
+/* Makes the colours of faces (PGL_FACE_* bits) that v still lacks (see transform). */
+static void light_faces(const pgl_geometry_setup *g, pgl_cvertex *v, unsigned faces)
+{
+    faces &= v->unlit;
+    if (!faces)
+        return;
+    const pgl_rvertex *in = v->lit_from;
+    pgl_light_vertex(&g->light, v->eye, in->normal, in->color, vertex_material(g, in),
+                     faces & PGL_FACE_FRONT ? &v->attr[PGL_ATTR_COLOR] : NULL,
+                     faces & PGL_FACE_BACK ? &v->attr[PGL_ATTR_BACK] : NULL);
+    v->unlit = (uint8_t)(v->unlit & ~faces);
 }
 
 /* The framebuffer height, for the y-down mapping. */
@@ -180,22 +207,19 @@ typedef struct draw {
     pgl_raster_params raster;
     pgl_span_sink sink;
     void *user;
-    float flat_front[4], flat_back[4]; /* the provoking vertex's colours, two-sided flat */
+    pgl_cvertex *provoking;            /* two-sided flat: its colour waits for the facing */
     int outline_in_order;              /* GL_LINE outlines from edge 0 on (polygons) */
 } draw;
 
-static void begin_primitive(draw *d, const pgl_cvertex *provoking)
+static void begin_primitive(draw *d, pgl_cvertex *provoking)
 {
     d->raster.flags = PGL_SPAN_PERSPECTIVE;
     if (d->g->fog)
         d->raster.flags |= PGL_SPAN_FOG;
     if (d->g->flat) {
         d->raster.flags |= PGL_SPAN_FLAT;
+        d->provoking = provoking;
         memcpy(d->raster.flat_color, &provoking->attr[PGL_ATTR_COLOR], 4 * sizeof(float));
-        if (d->g->two_side) {
-            memcpy(d->flat_front, &provoking->attr[PGL_ATTR_COLOR], 4 * sizeof(float));
-            memcpy(d->flat_back, &provoking->attr[PGL_ATTR_BACK], 4 * sizeof(float));
-        }
     }
 }
 
@@ -206,7 +230,7 @@ static int finite4(const float v[4])
 
 /* Points: GL 1.1 section 2.11 passes a point whose vertex is in the view volume and
  * the enabled half-spaces, and discards it otherwise. */
-static void draw_point(draw *d, const pgl_cvertex *v)
+static void draw_point(draw *d, pgl_cvertex *v)
 {
     const float *c = v->clip;
     if (!finite4(c) || !(c[3] > 0.0f))
@@ -228,7 +252,7 @@ static void raster_line(draw *d, const wvert *a, const wvert *b, int32_t height)
                           d->user);
 }
 
-static void draw_segment(draw *d, const pgl_cvertex *v0, const pgl_cvertex *v1)
+static void draw_segment(draw *d, const pgl_cvertex *v0, pgl_cvertex *v1)
 {
     pgl_cvertex a = *v0, b = *v1;
     begin_primitive(d, v1); /* a segment's provoking vertex is its second */
@@ -279,10 +303,23 @@ static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, in
  * v1-v2, v2-v0) lie on the boundary of the GL primitive; with vertex_flags the vertex
  * edge flags also apply (GL 1.1 section 2.6.2: separate triangles, quads and polygons
  * only; strips and fans ignore them). */
-static void draw_triangle(draw *d, const pgl_cvertex *v0, const pgl_cvertex *v1,
-                          const pgl_cvertex *v2, unsigned edges, int vertex_flags)
+static void draw_triangle(draw *d, pgl_cvertex *v0, pgl_cvertex *v1, pgl_cvertex *v2,
+                          unsigned edges, int vertex_flags)
 {
     const pgl_geometry_setup *g = d->g;
+    unsigned c0 = pgl_clip_outcode(&g->clip, v0);
+    unsigned c1 = pgl_clip_outcode(&g->clip, v1);
+    unsigned c2 = pgl_clip_outcode(&g->clip, v2);
+    if (c0 & c1 & c2)
+        return;
+    pgl_cvertex *const src[3] = {v0, v1, v2};
+    if (c0 | c1 | c2) {
+        /* The clipper interpolates both colours: the facing comes after it. */
+        for (int i = 0; i < 3; i++)
+            light_faces(g, src[i], PGL_FACE_FRONT | PGL_FACE_BACK);
+        if (d->provoking)
+            light_faces(g, d->provoking, PGL_FACE_FRONT | PGL_FACE_BACK);
+    }
     pgl_cvertex in[3] = {*v0, *v1, *v2};
     for (int i = 0; i < 3; i++)
         in[i].edge = (uint8_t)((edges >> i) & 1u) & (uint8_t)(vertex_flags ? in[i].edge != 0 : 1);
@@ -290,11 +327,6 @@ static void draw_triangle(draw *d, const pgl_cvertex *v0, const pgl_cvertex *v1,
     pgl_cvertex clipped[PGL_CLIP_MAX_VERTS];
     const pgl_cvertex *poly = in;
     int n = 3;
-    unsigned c0 = pgl_clip_outcode(&g->clip, &in[0]);
-    unsigned c1 = pgl_clip_outcode(&g->clip, &in[1]);
-    unsigned c2 = pgl_clip_outcode(&g->clip, &in[2]);
-    if (c0 & c1 & c2)
-        return;
     if (c0 | c1 | c2) {
         n = pgl_clip_polygon(&g->clip, in, 3, clipped);
         if (n < 3)
@@ -330,13 +362,23 @@ static void draw_triangle(draw *d, const pgl_cvertex *v0, const pgl_cvertex *v1,
     if (front ? g->cull_front : g->cull_back)
         return;
     if (g->two_side) {
-        /* Two-sided lighting: the facing chooses the colour (GL 1.1 section 2.13.1). */
-        if (!front)
-            for (int i = 0; i < n; i++)
-                memcpy(w[i].w.c, &poly[i].attr[PGL_ATTR_BACK], 4 * sizeof(float));
-        if (g->flat)
-            memcpy(d->raster.flat_color, front ? d->flat_front : d->flat_back,
-                   4 * sizeof(float));
+        /* Two-sided lighting: the facing chooses the colour (GL 1.1 section 2.13.1). An
+         * unclipped triangle's vertices make it now, in place: strips and fans share
+         * them with the next triangle. */
+        const unsigned face = front ? PGL_FACE_FRONT : PGL_FACE_BACK;
+        const int at = front ? PGL_ATTR_COLOR : PGL_ATTR_BACK;
+        for (int i = 0; i < n; i++) {
+            const pgl_cvertex *c = &poly[i];
+            if (poly == in) {
+                light_faces(g, src[i], face);
+                c = src[i];
+            }
+            memcpy(w[i].w.c, &c->attr[at], 4 * sizeof(float));
+        }
+        if (g->flat) {
+            light_faces(g, d->provoking, face);
+            memcpy(d->raster.flat_color, &d->provoking->attr[at], 4 * sizeof(float));
+        }
     }
     GLenum mode = front ? g->state->polygon.mode_front : g->state->polygon.mode_back;
     draw_window_polygon(d, w, edge, n, mode, height);
@@ -389,30 +431,33 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
                                            : first_unit;
     if (u0 >= u1)
         return;
+    /* Points and lines show the front colour; polygons light the face they show. */
+    const int defer = g->two_side && mode != GL_POINTS && mode != GL_LINES &&
+                      mode != GL_LINE_STRIP && mode != GL_LINE_LOOP;
 
     switch (mode) {
     case GL_POINTS:
         for (uint32_t i = u0; i < u1; i++) {
-            transform(g, &rv[i], &v[0]);
+            transform(g, defer, &rv[i], &v[0]);
             draw_point(&d, &v[0]);
         }
         break;
     case GL_LINES:
         for (uint32_t i = u0; i < u1; i++) {
-            transform(g, &rv[2 * i], &v[0]);
-            transform(g, &rv[2 * i + 1], &v[1]);
+            transform(g, defer, &rv[2 * i], &v[0]);
+            transform(g, defer, &rv[2 * i + 1], &v[1]);
             draw_segment(&d, &v[0], &v[1]);
         }
         break;
     case GL_LINE_STRIP:
     case GL_LINE_LOOP:
         /* Segment i joins vertices i and i + 1; a loop's last one closes on vertex 0. */
-        transform(g, &rv[u0], &v[0]);
+        transform(g, defer, &rv[u0], &v[0]);
         for (uint32_t i = u0; i < u1; i++) {
             if (i + 1 < count) {
-                transform(g, &rv[i + 1], &v[1]);
+                transform(g, defer, &rv[i + 1], &v[1]);
             } else {
-                transform(g, &rv[0], &first);
+                transform(g, defer, &rv[0], &first);
                 v[1] = first;
             }
             draw_segment(&d, &v[0], &v[1]);
@@ -422,16 +467,16 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
     case GL_TRIANGLES:
         for (uint32_t i = u0; i < u1; i++) {
             for (int k = 0; k < 3; k++)
-                transform(g, &rv[3 * i + (uint32_t)k], &v[k]);
+                transform(g, defer, &rv[3 * i + (uint32_t)k], &v[k]);
             begin_primitive(&d, &v[2]);
             draw_triangle(&d, &v[0], &v[1], &v[2], ALL, 1);
         }
         break;
     case GL_TRIANGLE_STRIP:
-        transform(g, &rv[u0], &v[0]);
-        transform(g, &rv[u0 + 1], &v[1]);
+        transform(g, defer, &rv[u0], &v[0]);
+        transform(g, defer, &rv[u0 + 1], &v[1]);
         for (uint32_t i = u0; i < u1; i++) {
-            transform(g, &rv[i + 2], &v[2]);
+            transform(g, defer, &rv[i + 2], &v[2]);
             begin_primitive(&d, &v[2]);
             if (i & 1)
                 draw_triangle(&d, &v[1], &v[0], &v[2], ALL, 0);
@@ -442,10 +487,10 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         }
         break;
     case GL_TRIANGLE_FAN:
-        transform(g, &rv[0], &first);
-        transform(g, &rv[u0 + 1], &v[1]);
+        transform(g, defer, &rv[0], &first);
+        transform(g, defer, &rv[u0 + 1], &v[1]);
         for (uint32_t i = u0; i < u1; i++) {
-            transform(g, &rv[i + 2], &v[2]);
+            transform(g, defer, &rv[i + 2], &v[2]);
             begin_primitive(&d, &v[2]);
             draw_triangle(&d, &first, &v[1], &v[2], ALL, 0);
             v[1] = v[2];
@@ -454,7 +499,7 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
     case GL_QUADS:
         for (uint32_t i = u0; i < u1; i++) {
             for (int k = 0; k < 4; k++)
-                transform(g, &rv[4 * i + (uint32_t)k], &v[k]);
+                transform(g, defer, &rv[4 * i + (uint32_t)k], &v[k]);
             begin_primitive(&d, &v[3]);
             if (g->lighting || g->state->polygon.mode_front != GL_FILL ||
                 g->state->polygon.mode_back != GL_FILL) {
@@ -472,11 +517,11 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         }
         break;
     case GL_QUAD_STRIP:
-        transform(g, &rv[2 * u0], &v[0]);
-        transform(g, &rv[2 * u0 + 1], &v[1]);
+        transform(g, defer, &rv[2 * u0], &v[0]);
+        transform(g, defer, &rv[2 * u0 + 1], &v[1]);
         for (uint32_t i = u0; i < u1; i++) {
-            transform(g, &rv[2 * i + 2], &v[2]);
-            transform(g, &rv[2 * i + 3], &v[3]);
+            transform(g, defer, &rv[2 * i + 2], &v[2]);
+            transform(g, defer, &rv[2 * i + 3], &v[3]);
             /* Quad (2i, 2i+1, 2i+3, 2i+2) in boundary order, split like a separate quad:
              * (2i, 2i+1, 2i+3) and (2i, 2i+3, 2i+2); the diagonal is inner. */
             begin_primitive(&d, &v[3]);
@@ -498,11 +543,11 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         break;
     case GL_POLYGON:
         d.outline_in_order = 1;
-        transform(g, &rv[0], &first);
-        transform(g, &rv[1], &v[1]);
+        transform(g, defer, &rv[0], &first);
+        transform(g, defer, &rv[1], &v[1]);
         begin_primitive(&d, &first);
         for (uint32_t i = 0; i + 2 < count; i++) {
-            transform(g, &rv[i + 2], &v[2]);
+            transform(g, defer, &rv[i + 2], &v[2]);
             /* Fan triangle (0, i+1, i+2): edge i+1 -> i+2 is always the polygon's, 0 -> 1
              * only in the first triangle, the closing i+2 -> 0 only in the last. Each
              * edge's flag is that of the vertex it starts from, as GL says. */

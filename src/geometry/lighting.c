@@ -248,7 +248,8 @@ void pgl_light_vertex(const pgl_light_setup *s, const float eye[4], const float 
 
     const pgl_material *m = material ? material : s->material;
     const int own = material == NULL;
-    light_face(s, 0, 1.0f, t, color, &m[0], own, front);
+    if (front)
+        light_face(s, 0, 1.0f, t, color, &m[0], own, front);
     if (s->faces == 2 && back)
         light_face(s, 1, -1.0f, t, color, &m[1], own, back);
 }

@@ -58,8 +58,8 @@ void pgl_light_setup_init(pgl_light_setup *setup, const pgl_lighting_state *ligh
 /* Lights one vertex. eye: eye coordinates; normal: object coordinates (transformed
  * here); color: the vertex's colour, for parameters that track it under
  * GL_COLOR_MATERIAL; material: NULL for the setup's own, or a material pair set
- * between glBegin and glEnd. front gets the front colour; back (which may be NULL
- * when faces is 1) the back colour. */
+ * between glBegin and glEnd. front gets the front colour; back (with two faces) the back
+ * colour. Either may be NULL: only the other face is lit. */
 void pgl_light_vertex(const pgl_light_setup *setup, const float eye[4], const float normal[3],
                       const float color[4], const pgl_material material[2], float front[4],
                       float back[4]);

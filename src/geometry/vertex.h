@@ -17,11 +17,20 @@ enum {
     PGL_ATTR_COUNT = 9,
 };
 
+/* Faces whose lit colour a vertex may still lack (pgl_cvertex.unlit). */
+enum { PGL_FACE_FRONT = 1, PGL_FACE_BACK = 2 };
+
+struct pgl_rvertex;
+
 typedef struct pgl_cvertex {
     float clip[4];              /* clip coordinates x, y, z, w */
     float eye[4];               /* eye coordinates, for user clip planes */
     float attr[PGL_ATTR_COUNT]; /* interpolated attributes, see PGL_ATTR_* */
     uint8_t edge;               /* edge flag of the edge that starts at this vertex */
+    /* Two-sided lighting of polygons waits for the facing: PGL_FACE_* bits of the
+     * colours not yet made, from the recorded vertex lit_from. 0 once clipped. */
+    uint8_t unlit;
+    const struct pgl_rvertex *lit_from;
 } pgl_cvertex;
 
 /* Number of floats that clipping interpolates, starting at clip[0]. */
