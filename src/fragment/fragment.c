@@ -3,9 +3,11 @@
  * Workload: every covered pixel of every primitive passes through pgl_frag_apply_span.
  * Almost every span has one shape: all four colour channels written, no fog, and either
  * no depth test or a LESS/LEQUAL/ALWAYS one. That shape gets loops of their own, with
- * the state decided once per span instead of per pixel; a fill-bound frame spends nearly
- * all its time there. Every other span takes the general loop. Both evaluate the same expressions in the same order, so they write the same
- * bytes (test_fragment checks this on random spans). */
+ * the state decided once per span instead of per pixel, four pixels at a time (SSE2) or,
+ * on long spans where the processor has AVX2, eight; a fill-bound frame spends nearly
+ * all its time there. Every other span takes the general loop. All of them evaluate the
+ * same expressions in the same order, so they write the same bytes (test_fragment
+ * checks this on random spans, at both widths). */
 #include "fragment/fragment.h"
 
 #include "fragment/fog.h"
@@ -250,16 +252,146 @@ static inline void apply_fast(const pgl_band *band, const pgl_span *span, const 
         fast_pixel(span, cut->color, cut->depth, band->depth_max, i, func, write_depth, shade);
 }
 
-/* One loop per (depth function, shading) pair of the common shape. */
-#define FAST_SHADES(func, write_depth)                                              \
+#if defined(__SSE2__) && defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+/* Eight pixels at a time with AVX2, where the processor has it (decided once, at run
+ * time: the library is built for baseline x86-64). Lane by lane the same operations as
+ * fast_group, in the same order and without fused multiply-adds (no "fma" target), so
+ * the same bytes; the depth conversion runs in double four lanes at a time. The tail of
+ * a span takes fast_group and fast_pixel. */
+#include <immintrin.h>
+#define PGL_FRAG_AVX2 1
+#define AVX2 __attribute__((target("avx2")))
+/* Each call site must become a loop of its own, as apply_fast's do (see FAST_SHADES). */
+#define AVX2_INLINE __attribute__((target("avx2"), always_inline))
+
+AVX2 static inline __m256i channel_bytes8(__m256 v)
+{
+    v = _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
+    const __m256 magic = _mm256_set1_ps(0x1.8p23f);
+    v = _mm256_sub_ps(_mm256_add_ps(_mm256_mul_ps(v, _mm256_set1_ps(255.0f)), magic), magic);
+    return _mm256_cvttps_epi32(v);
+}
+
+/* Four depth values in double, clamped and rounded as depth_fixed does. */
+AVX2 static inline __m128i depth_quad(__m128 z, __m256d dmax)
+{
+    const __m256d magic = _mm256_set1_pd(0x1.8p52);
+    __m256d v = _mm256_mul_pd(_mm256_cvtps_pd(z), dmax);
+    v = _mm256_min_pd(_mm256_max_pd(v, _mm256_setzero_pd()), dmax);
+    return _mm256_cvttpd_epi32(_mm256_sub_pd(_mm256_add_pd(v, magic), magic));
+}
+
+AVX2_INLINE static inline void fast_group8(const pgl_span *span, uint8_t *restrict color,
+                                    uint32_t *restrict depth, uint32_t depth_max, int64_t i,
+                                    int func, int write_depth, enum shade shade)
+{
+    const size_t x = (size_t)(span->x + i);
+    const int32_t i32 = (int32_t)i;
+    const __m256 idx = _mm256_cvtepi32_ps(_mm256_setr_epi32(i32, i32 + 1, i32 + 2, i32 + 3,
+                                                            i32 + 4, i32 + 5, i32 + 6, i32 + 7));
+    __m256i pass = _mm256_set1_epi32(-1);
+    if (func != PGL_DEPTH_ALWAYS || write_depth) {
+        const __m256 z =
+            _mm256_add_ps(_mm256_set1_ps(span->z), _mm256_mul_ps(idx, _mm256_set1_ps(span->dz)));
+        const __m256d dmax = _mm256_set1_pd((double)depth_max);
+        const __m256i zf = _mm256_set_m128i(depth_quad(_mm256_extractf128_ps(z, 1), dmax),
+                                            depth_quad(_mm256_castps256_ps128(z), dmax));
+        __m256i *dst = (__m256i *)(void *)(depth + x);
+        const __m256i old = _mm256_loadu_si256(dst);
+        /* Depths are below 2^31, so the signed compares order them as unsigned ones. */
+        if (func == PGL_DEPTH_LESS)
+            pass = _mm256_cmpgt_epi32(old, zf);
+        else if (func == PGL_DEPTH_LEQUAL)
+            pass = _mm256_xor_si256(_mm256_cmpgt_epi32(zf, old), _mm256_set1_epi32(-1));
+        if (!_mm256_movemask_epi8(pass))
+            return;
+        if (write_depth)
+            _mm256_storeu_si256(dst, _mm256_or_si256(_mm256_and_si256(pass, zf),
+                                                     _mm256_andnot_si256(pass, old)));
+    }
+    __m256 w = _mm256_set1_ps(1.0f);
+    if (shade == SHADE_PERSPECTIVE)
+        w = _mm256_div_ps(w, _mm256_add_ps(_mm256_set1_ps(span->q),
+                                           _mm256_mul_ps(idx, _mm256_set1_ps(span->dq))));
+    __m256i rgba = _mm256_setzero_si256();
+    for (int ch = 0; ch < 4; ch++) {
+        __m256 v = _mm256_set1_ps(span->c[ch]);
+        if (shade != SHADE_FLAT)
+            v = _mm256_add_ps(v, _mm256_mul_ps(idx, _mm256_set1_ps(span->dc[ch])));
+        if (shade == SHADE_PERSPECTIVE)
+            v = _mm256_mul_ps(v, w);
+        rgba = _mm256_or_si256(rgba, _mm256_sll_epi32(channel_bytes8(v),
+                                                      _mm_cvtsi32_si128(8 * ch)));
+    }
+    __m256i *dst = (__m256i *)(void *)(color + x * 4);
+    const __m256i old = _mm256_loadu_si256(dst);
+    _mm256_storeu_si256(dst, _mm256_or_si256(_mm256_and_si256(pass, rgba),
+                                             _mm256_andnot_si256(pass, old)));
+}
+
+AVX2_INLINE static inline void apply_fast8(const pgl_band *band, const pgl_span *span,
+                                    const span_cut *cut, int func, int write_depth,
+                                    enum shade shade)
+{
+    int64_t i = cut->first;
+    for (; i + 8 <= cut->end; i += 8)
+        fast_group8(span, cut->color, cut->depth, band->depth_max, i, func, write_depth, shade);
+    for (; i + FAST_GROUP <= cut->end; i += FAST_GROUP)
+        fast_group(span, cut->color, cut->depth, band->depth_max, i, func, write_depth, shade);
+    for (; i < cut->end; i++)
+        fast_pixel(span, cut->color, cut->depth, band->depth_max, i, func, write_depth, shade);
+}
+#endif
+
+/* One loop per (depth function, shading) pair of the common shape, made of apply. */
+#define FAST_SHADES(apply, func, write_depth)                                       \
     do {                                                                            \
         if (span->flags & PGL_SPAN_FLAT)                                            \
-            apply_fast(band, span, &cut, func, write_depth, SHADE_FLAT);            \
+            apply(band, span, &cut, func, write_depth, SHADE_FLAT);                 \
         else if (span->flags & PGL_SPAN_PERSPECTIVE)                                \
-            apply_fast(band, span, &cut, func, write_depth, SHADE_PERSPECTIVE);     \
+            apply(band, span, &cut, func, write_depth, SHADE_PERSPECTIVE);          \
         else                                                                        \
-            apply_fast(band, span, &cut, func, write_depth, SHADE_LINEAR);          \
+            apply(band, span, &cut, func, write_depth, SHADE_LINEAR);               \
     } while (0)
+
+/* The common shape's depth functions; any other goes to the general loop. */
+#define FAST_FUNCS(apply)                                                           \
+    do {                                                                            \
+        if (!test)                                                                  \
+            FAST_SHADES(apply, PGL_DEPTH_ALWAYS, 0);                                \
+        else if (state->depth_func == PGL_DEPTH_LESS)                               \
+            FAST_SHADES(apply, PGL_DEPTH_LESS, state->depth_write);                 \
+        else if (state->depth_func == PGL_DEPTH_LEQUAL)                             \
+            FAST_SHADES(apply, PGL_DEPTH_LEQUAL, state->depth_write);               \
+        else if (state->depth_func == PGL_DEPTH_ALWAYS)                             \
+            FAST_SHADES(apply, PGL_DEPTH_ALWAYS, state->depth_write);               \
+        else                                                                        \
+            apply_general(band, state, span, &cut);                                 \
+    } while (0)
+
+#if PGL_FRAG_AVX2
+AVX2 static void apply_common_avx2(const pgl_band *band, const pgl_frag_state *state,
+                                   const pgl_span *span, const span_cut *cut_in, int test)
+{
+    const span_cut cut = *cut_in;
+    FAST_FUNCS(apply_fast8);
+}
+
+static int use_avx2 = -1; /* -1: not asked yet */
+enum { PGL_FRAG_WIDE_MIN = 32 };
+
+int pgl_frag_set_wide(int enable)
+{
+    use_avx2 = enable ? __builtin_cpu_supports("avx2") != 0 : 0;
+    return use_avx2;
+}
+#else
+int pgl_frag_set_wide(int enable)
+{
+    (void)enable;
+    return 0;
+}
+#endif
 
 void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, const pgl_span *span)
 {
@@ -274,16 +406,18 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
         apply_general(band, state, span, &cut);
         return;
     }
-    if (!test)
-        FAST_SHADES(PGL_DEPTH_ALWAYS, 0);
-    else if (state->depth_func == PGL_DEPTH_LESS)
-        FAST_SHADES(PGL_DEPTH_LESS, state->depth_write);
-    else if (state->depth_func == PGL_DEPTH_LEQUAL)
-        FAST_SHADES(PGL_DEPTH_LEQUAL, state->depth_write);
-    else if (state->depth_func == PGL_DEPTH_ALWAYS)
-        FAST_SHADES(PGL_DEPTH_ALWAYS, state->depth_write);
-    else
-        apply_general(band, state, span, &cut);
+#if PGL_FRAG_AVX2
+    /* Short spans stay here: the call and the change of vector width cost more than
+     * eight-wide groups save on a few pixels (measured on figure 7, whose spans are a
+     * few pixels long). */
+    if (use_avx2 < 0)
+        pgl_frag_set_wide(1);
+    if (use_avx2 && cut.end - cut.first >= PGL_FRAG_WIDE_MIN) {
+        apply_common_avx2(band, state, span, &cut, test);
+        return;
+    }
+#endif
+    FAST_FUNCS(apply_fast);
 }
 
 void pgl_frag_apply_span_general(const pgl_band *band, const pgl_frag_state *state,

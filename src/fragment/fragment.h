@@ -75,6 +75,11 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
 void pgl_frag_apply_span_general(const pgl_band *band, const pgl_frag_state *state,
                                  const pgl_span *span);
 
+/* Whether pgl_frag_apply_span may take its eight-wide AVX2 loops where the processor
+ * has AVX2 (the default) or keeps to the four-wide SSE2 ones, which write the same bytes
+ * (for the test that compares them). Returns whether the wide loops are in use now. */
+int pgl_frag_set_wide(int enable);
+
 /* Clears the part of the rectangle this band owns. */
 void pgl_frag_apply_clear(const pgl_band *band, const pgl_frag_clear *clear);
 

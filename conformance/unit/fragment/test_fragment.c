@@ -7,7 +7,9 @@
  * spans (flat, linear and perspective shading, spans hanging off either side, spans on
  * rows the band does not own, depth values outside [0, 1] and NaN) under random states
  * are applied to two copies of the same random band, one each way; the bytes of colour
- * and depth must be equal after every span. A few fixed conversions pin the rounding. */
+ * and depth must be equal after every span. The fast loops run twice: eight pixels at a
+ * time with AVX2 (where this processor has it) and four at a time with SSE2. A few fixed
+ * conversions pin the rounding. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -133,7 +135,11 @@ int main(void)
     memcpy(initial, a.color, pixels * 4);
 
     long spans = 0;
-    for (int round = 0; round < 20000 && failures < 10; round++) {
+    const int wide = pgl_frag_set_wide(1);
+    printf("eight-wide loops: %s\n", wide ? "yes" : "not on this processor");
+    for (int round = 0; round < 40000 && failures < 10; round++) {
+        if (round == 20000)
+            pgl_frag_set_wide(0); /* the second half: the four-wide loops */
         pgl_frag_state st;
         pgl_span s;
         random_state(&st);
