@@ -317,8 +317,6 @@ static void draw_triangle(draw *d, pgl_cvertex *v0, pgl_cvertex *v1, pgl_cvertex
         /* The clipper interpolates both colours: the facing comes after it. */
         for (int i = 0; i < 3; i++)
             light_faces(g, src[i], PGL_FACE_FRONT | PGL_FACE_BACK);
-        if (d->provoking)
-            light_faces(g, d->provoking, PGL_FACE_FRONT | PGL_FACE_BACK);
     }
     pgl_cvertex in[3] = {*v0, *v1, *v2};
     for (int i = 0; i < 3; i++)
