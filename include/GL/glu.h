@@ -1,8 +1,8 @@
 /* PGL's GLU: the subset of the OpenGL Utility Library 1.3 that PGL implements.
  *
- * Only the functions declared here exist (no tessellators, quadrics, NURBS or mipmap
- * builders yet), so a program needing more fails at compile time rather than at run
- * time. Semantics and numerics follow the SGI GLU that Mesa ships. */
+ * Only the functions implemented are declared (no tessellators, quadrics, NURBS or
+ * mipmap builders yet), so a program needing more fails at compile time rather than at
+ * run time; a prebuilt binary finds the rest as stubs that record GL_INVALID_OPERATION. Semantics and numerics follow the SGI GLU that Mesa ships. */
 #ifndef __glu_h__
 #define __glu_h__
 
@@ -18,6 +18,17 @@ extern "C" {
 #ifndef GLAPIENTRY
 #define GLAPIENTRY
 #endif
+
+/* The GLU object types, opaque. Declared whole so that a program's own declarations
+ * that name them compile; the functions that make and use them are not all here yet. */
+typedef struct GLUnurbs GLUnurbs;
+typedef struct GLUquadric GLUquadric;
+typedef struct GLUtesselator GLUtesselator;
+typedef GLUnurbs GLUnurbsObj;
+typedef GLUquadric GLUquadricObj;
+typedef GLUtesselator GLUtesselatorObj;
+typedef GLUtesselator GLUtriangulatorObj;
+typedef void (GLAPIENTRY *_GLUfuncptr)(void);
 
 /* gluGetString names (declared for source compatibility of token use) */
 #define GLU_VERSION                      100800

@@ -39,6 +39,9 @@ extern "C" {
 
 typedef struct osmesa_context *OSMesaContext;
 
+/* An entry point as OSMesaGetProcAddress returns it: cast it to the entry point's type. */
+typedef void (*OSMESAproc)(void);
+
 /* A context drawing into buffers of the given format, with a 16-bit... see README:
  * OSMesaCreateContext gives the depth, stencil and accumulation sizes Mesa gives. */
 GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist);
@@ -55,6 +58,10 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *width, G
                                                 GLint *bytesPerValue, void **buffer);
 GLAPI GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *width, GLint *height,
                                                 GLint *format, void **buffer);
+/* The GL or OSMesa entry point of that name (glVertex3f, OSMesaMakeCurrent...), or NULL
+ * when PGL has none. An entry point of GL 1.1 that PGL does not implement yet is found
+ * too: calling it records GL_INVALID_OPERATION and pglLastMessage() names it. */
+GLAPI OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char *funcName);
 
 #ifdef __cplusplus
 }

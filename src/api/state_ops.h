@@ -73,79 +73,23 @@ void pgl_state_call_fv(pgl_context *ctx, pgl_list_opcode code, int n_enums, GLen
     } while (0)
 #define PGL_STATE_CALL0(ctx, code) pgl_state_call((ctx), (code), NULL, 0)
 
-/* The check and apply functions of the table, by the file that owns the state. */
-/* api/transform.c */
-GLenum pgl_check_matrix_mode(const pgl_list_arg *a);
-GLenum pgl_apply_matrix_mode(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_load_identity(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_load_matrix(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_mult_matrix(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_push_matrix(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_pop_matrix(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_rotate(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_scale(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_translate(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_frustum(const pgl_list_arg *a);
-GLenum pgl_apply_frustum(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_ortho(const pgl_list_arg *a);
-GLenum pgl_apply_ortho(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_viewport(const pgl_list_arg *a);
-GLenum pgl_apply_viewport(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_depth_range(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_clip_plane(const pgl_list_arg *a);
-GLenum pgl_apply_clip_plane(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_shade_model(const pgl_list_arg *a);
-GLenum pgl_apply_shade_model(pgl_context *ctx, const pgl_list_arg *a);
-/* api/rasterization.c */
-GLenum pgl_check_positive_size(const pgl_list_arg *a); /* glPointSize, glLineWidth */
-GLenum pgl_apply_point_size(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_line_width(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_cull_face(const pgl_list_arg *a);
-GLenum pgl_apply_cull_face(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_front_face(const pgl_list_arg *a);
-GLenum pgl_apply_front_face(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_polygon_mode(const pgl_list_arg *a);
-GLenum pgl_apply_polygon_mode(pgl_context *ctx, const pgl_list_arg *a);
-/* api/framebuffer.c */
-GLenum pgl_check_scissor(const pgl_list_arg *a);
-GLenum pgl_apply_scissor(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_depth_func(const pgl_list_arg *a);
-GLenum pgl_apply_depth_func(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_depth_mask(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_color_mask(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_clear(const pgl_list_arg *a);
-GLenum pgl_apply_clear(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_clear_color(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_clear_depth(pgl_context *ctx, const pgl_list_arg *a);
-/* api/get.c */
-GLenum pgl_check_hint(const pgl_list_arg *a);
-GLenum pgl_apply_hint(pgl_context *ctx, const pgl_list_arg *a);
-/* api/enable.c */
-GLenum pgl_check_enable(const pgl_list_arg *a);
-GLenum pgl_apply_enable(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_disable(pgl_context *ctx, const pgl_list_arg *a);
-/* api/attrib.c */
-GLenum pgl_apply_push_attrib(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_pop_attrib(pgl_context *ctx, const pgl_list_arg *a);
-/* api/lists.c */
-GLenum pgl_apply_list_base(pgl_context *ctx, const pgl_list_arg *a);
-/* api/lighting.c: the enums, then four floats (pgl_state_call_fv). */
-GLenum pgl_check_light(const pgl_list_arg *a);
-GLenum pgl_apply_light(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_light_model(const pgl_list_arg *a);
-GLenum pgl_apply_light_model(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_material(const pgl_list_arg *a);
-GLenum pgl_apply_material(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_check_color_material(const pgl_list_arg *a);
-GLenum pgl_apply_color_material(pgl_context *ctx, const pgl_list_arg *a);
-/* api/fog.c */
-GLenum pgl_check_fog(const pgl_list_arg *a);
-GLenum pgl_apply_fog(pgl_context *ctx, const pgl_list_arg *a);
-/* api/begin_end.c: glBegin (mode) and glEnd, and the current attributes a list sets
- * (its SET_CURRENT op) as glColor, glNormal, glTexCoord and glEdgeFlag set them. */
-GLenum pgl_check_begin(const pgl_list_arg *a);
-GLenum pgl_apply_begin(pgl_context *ctx, const pgl_list_arg *a);
-GLenum pgl_apply_end(pgl_context *ctx, const pgl_list_arg *a);
+/* The check and apply functions the entry table names, each defined by the file that
+ * owns its state (transform.c, lighting.c, ...). A check shared by two operations is
+ * declared twice, which C allows. */
+#define PGL_DECLARE_CHECK(stem) GLenum pgl_check_##stem(const pgl_list_arg *a);
+#define PGL_DECLARE_NO_CHECK
+#define PGL_DECLARE_APPLY(stem) GLenum pgl_apply_##stem(pgl_context *ctx, const pgl_list_arg *a);
+#define PGL_DECLARE_REPLAYED
+#define PGL_LIST_OP(name, check, apply, where) PGL_DECLARE_##check PGL_DECLARE_##apply
+#define PGL_ENTRY(api, status, ret, name, params)
+#include "api/entries.def"
+#undef PGL_DECLARE_CHECK
+#undef PGL_DECLARE_NO_CHECK
+#undef PGL_DECLARE_APPLY
+#undef PGL_DECLARE_REPLAYED
+
+/* api/begin_end.c: the current attributes a list sets (its SET_CURRENT op) as glColor,
+ * glNormal, glTexCoord and glEdgeFlag set them. */
 void pgl_current_color(pgl_context *ctx, const float c[4]);
 void pgl_current_normal(pgl_context *ctx, const float n[3]);
 void pgl_current_texcoord(pgl_context *ctx, const float t[4]);

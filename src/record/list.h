@@ -46,36 +46,12 @@ typedef union pgl_list_arg {
     GLuint u;
 } pgl_list_arg;
 
-/* Opcodes; list_ops.c holds the replay function of each, api/state_call.c the check
- * and apply functions of the state calls. */
+/* Opcodes, PGL_LOP_<NAME>, one for each PGL_LIST_OP row of the entry table
+ * (api/entries.def), which says what each one's arguments are; list_ops.c replays them. */
 typedef enum pgl_list_opcode {
-    PGL_LOP_ERROR,          /* error, outside_only: an error generated at execution;
-                             * GL_INVALID_OPERATION instead between glBegin and glEnd
-                             * when the command it stands for is outside_only */
-    PGL_LOP_SET_CURRENT,    /* u mask (bits 1 << PGL_VATTR_*), then the values */
-    PGL_LOP_PRIMITIVE,      /* mode, first vertex, count, inherit[4] */
-    PGL_LOP_BEGIN,          /* mode (a valid glBegin whose glEnd is not in the same run) */
-    PGL_LOP_VERTICES,       /* first, count, inherit[4]: appended to the open primitive */
-    PGL_LOP_END,
-    PGL_LOP_CALL_LIST,      /* u */
-    PGL_LOP_CALL_LISTS,     /* n, then n offsets to which the list base is added */
-    PGL_LOP_LIST_BASE,
-    PGL_LOP_MATRIX_MODE, PGL_LOP_LOAD_IDENTITY, PGL_LOP_LOAD_MATRIX, PGL_LOP_MULT_MATRIX,
-    PGL_LOP_PUSH_MATRIX, PGL_LOP_POP_MATRIX, PGL_LOP_ROTATE, PGL_LOP_SCALE,
-    PGL_LOP_TRANSLATE, PGL_LOP_FRUSTUM, PGL_LOP_ORTHO, PGL_LOP_VIEWPORT,
-    PGL_LOP_DEPTH_RANGE, PGL_LOP_CLIP_PLANE, PGL_LOP_SHADE_MODEL,
-    PGL_LOP_POINT_SIZE, PGL_LOP_LINE_WIDTH, PGL_LOP_CULL_FACE, PGL_LOP_FRONT_FACE,
-    PGL_LOP_POLYGON_MODE,
-    PGL_LOP_SCISSOR, PGL_LOP_DEPTH_FUNC, PGL_LOP_DEPTH_MASK, PGL_LOP_COLOR_MASK,
-    PGL_LOP_CLEAR, PGL_LOP_CLEAR_COLOR, PGL_LOP_CLEAR_DEPTH,
-    PGL_LOP_HINT, PGL_LOP_ENABLE, PGL_LOP_DISABLE,
-    PGL_LOP_PUSH_ATTRIB, PGL_LOP_POP_ATTRIB,
-    /* Lighting and fog: the enums, then four floats (pgl_state_call_fv). */
-    PGL_LOP_LIGHT,          /* light, pname, v[4] */
-    PGL_LOP_LIGHT_MODEL,    /* pname, v[4] */
-    PGL_LOP_MATERIAL,       /* face, pname, v[4] */
-    PGL_LOP_COLOR_MATERIAL, /* face, mode */
-    PGL_LOP_FOG,            /* pname, v[4] */
+#define PGL_LIST_OP(name, check, apply, where) PGL_LOP_##name,
+#define PGL_ENTRY(api, status, ret, name, params)
+#include "api/entries.def"
     PGL_LOP_COUNT
 } pgl_list_opcode;
 
