@@ -13,3 +13,15 @@ target_include_directories(api_proc_address PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(api_proc_address PRIVATE pgl ${CMAKE_DL_LIBS})
 add_test(NAME api.proc_address COMMAND api_proc_address)
 set_tests_properties(api.proc_address PROPERTIES LABELS api TIMEOUT 60)
+
+# The debug channel: the reports through pglLastMessage and the callback, then the same
+# program with PGL_DEBUG=1, whose stderr must carry the reports with the rank.
+add_executable(api_debug debug.c)
+target_link_libraries(api_debug PRIVATE pgl)
+add_test(NAME api.debug COMMAND api_debug)
+add_test(NAME api.debug_print COMMAND api_debug)
+set_tests_properties(api.debug PROPERTIES LABELS api TIMEOUT 60
+  FAIL_REGULAR_EXPRESSION "PGL debug|FAIL")
+set_tests_properties(api.debug_print PROPERTIES LABELS api TIMEOUT 60
+  ENVIRONMENT PGL_DEBUG=1
+  PASS_REGULAR_EXPRESSION "PGL debug, rank 0: glMatrixMode: GL_INVALID_ENUM: mode is not[^\n]*\n.*all checks passed")

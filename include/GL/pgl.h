@@ -114,9 +114,20 @@ GLAPI void GLAPIENTRY pglGetFrameStats(PGLframestats *stats);
  * table 1. */
 GLAPI void GLAPIENTRY pglStatistics(GLboolean print);
 
-/* The last diagnostic PGL gave with a GL error (for instance which cooperative state
- * disagreed between which ranks), or an empty string. */
+/* The debug channel. Every GL error the current context records is told in words:
+ * the entry point, the error and the rule of the OpenGL 1.1 specification it breaks,
+ * "glMatrixMode: GL_INVALID_ENUM: mode is not GL_MODELVIEW, GL_PROJECTION or
+ * GL_TEXTURE (2.10.2)"; so is each diagnostic of PGL's own (which cooperative state
+ * disagreed between which ranks, why a file was not written). pglLastMessage returns the
+ * latest such text of the current context (the last error's, where glGetError returns
+ * the first), or an empty string. PGL_DEBUG=1 prints each one to stderr with the rank.
+ * pglDebugCallback sets a function that receives each one on the current context, in
+ * the spirit of KHR_debug: error is the GL error, or GL_NO_ERROR for a diagnostic that
+ * goes with none; message lives until the next report. NULL removes it. A GL error the
+ * callback itself causes is recorded but not reported again. */
 GLAPI const char *GLAPIENTRY pglLastMessage(void);
+typedef void (GLAPIENTRY *PGLdebugproc)(GLenum error, const char *message, void *user);
+GLAPI void GLAPIENTRY pglDebugCallback(PGLdebugproc callback, void *user);
 
 /* Frames to files. pglWriteFrame ends the frame (as glFinish does) and writes it to path,
  * which ends in .png or .ppm (either case) to pick the format: PNG keeps alpha when the

@@ -64,17 +64,18 @@ static int size_ok(int attr, GLint size)
 
 static void set_pointer(int attr, GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
 {
-    PGL_GET_CONTEXT(ctx);
+    PGL_GET_CONTEXT_FOR(ctx, "gl*Pointer");
     if (stride < 0) {
-        pgl_error(ctx, GL_INVALID_VALUE);
+        pgl_error_why(ctx, GL_INVALID_VALUE, "stride is negative (2.8)");
         return;
     }
     if (attr != PGL_VATTR_EDGE && !type_ok(attr, type)) {
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM, "type is not a type this array takes (2.8, table 2.4)");
         return;
     }
     if (!size_ok(attr, size) && attr != PGL_VATTR_EDGE) {
-        pgl_error(ctx, GL_INVALID_VALUE);
+        pgl_error_why(ctx, GL_INVALID_VALUE,
+                      "size is not a size this array takes (2.8, table 2.4)");
         return;
     }
     pgl_varray *a = &ctx->arrays.arrays[attr];
@@ -124,10 +125,10 @@ int *pgl_client_state_flag(pgl_context *ctx, GLenum cap)
 
 static void client_state(GLenum cap, int enabled)
 {
-    PGL_GET_CONTEXT(ctx);
+    PGL_GET_CONTEXT_FOR(ctx, enabled ? "glEnableClientState" : "glDisableClientState");
     int *flag = pgl_client_state_flag(ctx, cap);
     if (!flag) {
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM, "array is not a client array (2.8)");
         return;
     }
     *flag = enabled;
@@ -221,7 +222,8 @@ static void draw(pgl_context *ctx, GLenum mode, GLint first, GLsizei count,
         unsigned char *copy = pgl_stream_alloc(&ctx->stream, bytes * (size_t)count);
         if (!copy) {
             ctx->stream.out_of_memory = 1;
-            pgl_error(ctx, GL_OUT_OF_MEMORY);
+            pgl_error_why(ctx, GL_OUT_OF_MEMORY,
+                          "no memory to copy the arrays the call draws from");
             return;
         }
         if (!indices && va->stride == bytes) {
@@ -241,22 +243,24 @@ static void draw(pgl_context *ctx, GLenum mode, GLint first, GLsizei count,
 /* The common part of glDrawArrays and glDrawElements; type 0 for glDrawArrays. */
 static void draw_call(GLenum mode, GLint first, GLsizei count, GLenum type, const void *indices)
 {
-    PGL_GET_CONTEXT(ctx);
+    PGL_GET_CONTEXT_FOR(ctx, type ? "glDrawElements" : "glDrawArrays");
     GLenum error = GL_NO_ERROR;
+    const char *why = NULL;
     if (ctx->begin_mode != PGL_NO_PRIMITIVE && !ctx->lists.building)
-        error = GL_INVALID_OPERATION;
+        error = GL_INVALID_OPERATION, why = PGL_WHY_INSIDE_BEGIN_END;
     else if (count < 0)
-        error = GL_INVALID_VALUE;
+        error = GL_INVALID_VALUE, why = "count is negative (2.8)";
     else if (mode > GL_POLYGON)
-        error = GL_INVALID_ENUM;
+        error = GL_INVALID_ENUM, why = "mode is not one of the ten primitive types (2.8)";
     else if (type && type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT &&
              type != GL_UNSIGNED_INT)
-        error = GL_INVALID_ENUM;
+        error = GL_INVALID_ENUM,
+        why = "type is not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT (2.8)";
     if (type && !indices && error == GL_NO_ERROR)
         return;
     if (ctx->lists.building) {
         if (error != GL_NO_ERROR) {
-            if (!pgl_list_save_error(ctx, error, 1))
+            if (!pgl_list_save_error(ctx, error, 1, why))
                 return;
         } else {
             /* Under GL_COMPILE_AND_EXECUTE these calls also execute. */
@@ -265,7 +269,7 @@ static void draw_call(GLenum mode, GLint first, GLsizei count, GLenum type, cons
         }
     }
     if (error != GL_NO_ERROR) {
-        pgl_error(ctx, error);
+        pgl_error_why(ctx, error, why);
         return;
     }
     draw(ctx, mode, first, count, indices, type);
@@ -314,7 +318,7 @@ PGL_API void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *po
 {
     PGL_GET_CONTEXT(ctx);
     if (stride < 0) {
-        pgl_error(ctx, GL_INVALID_VALUE);
+        pgl_error_why(ctx, GL_INVALID_VALUE, "stride is negative (2.8)");
         return;
     }
     const interleaved *f = NULL;
@@ -322,7 +326,8 @@ PGL_API void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *po
         if (formats[i].format == format)
             f = &formats[i];
     if (!f) {
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM,
+                      "format is not one of the 14 interleaved formats (2.8, table 2.5)");
         return;
     }
     const unsigned char *p = pointer;
@@ -353,7 +358,7 @@ PGL_API void glGetPointerv(GLenum pname, GLvoid **params)
     case GL_TEXTURE_COORD_ARRAY_POINTER: attr = PGL_VATTR_TEXCOORD; break;
     case GL_EDGE_FLAG_ARRAY_POINTER: attr = PGL_VATTR_EDGE; break;
     default:
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM, "pname is not an array pointer (6.1.11)");
         return;
     }
     if (params)

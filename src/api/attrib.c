@@ -92,14 +92,16 @@ static void restore_enables(pgl_context *ctx, const pgl_gl_state *saved)
     }
 }
 
-GLenum pgl_apply_push_attrib(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_push_attrib(pgl_context *ctx, const pgl_list_arg *a)
 {
-    if (ctx->attrib_depth >= PGL_MAX_ATTRIB_DEPTH)
-        return GL_STACK_OVERFLOW;
+    if (ctx->attrib_depth >= PGL_MAX_ATTRIB_DEPTH) {
+        pgl_error_why(ctx, GL_STACK_OVERFLOW,
+                      "the attribute stack is full (GL_MAX_ATTRIB_STACK_DEPTH levels) (6.1.12)");
+        return;
+    }
     pgl_attrib_level *level = &ctx->attrib_stack[ctx->attrib_depth++];
     level->mask = a[0].u;
     level->saved = ctx->gl;
-    return GL_NO_ERROR;
 }
 
 PGL_API void glPushAttrib(GLbitfield mask)
@@ -108,11 +110,13 @@ PGL_API void glPushAttrib(GLbitfield mask)
     PGL_STATE_CALL(ctx, PGL_LOP_PUSH_ATTRIB, PGL_LU(mask));
 }
 
-GLenum pgl_apply_pop_attrib(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_pop_attrib(pgl_context *ctx, const pgl_list_arg *a)
 {
     (void)a;
-    if (ctx->attrib_depth <= 0)
-        return GL_STACK_UNDERFLOW;
+    if (ctx->attrib_depth <= 0) {
+        pgl_error_why(ctx, GL_STACK_UNDERFLOW, "the attribute stack is empty (6.1.12)");
+        return;
+    }
     const pgl_attrib_level *level = &ctx->attrib_stack[--ctx->attrib_depth];
     unsigned char *to = (unsigned char *)&ctx->gl;
     const unsigned char *from = (const unsigned char *)&level->saved;
@@ -122,7 +126,6 @@ GLenum pgl_apply_pop_attrib(pgl_context *ctx, const pgl_list_arg *a)
     if (level->mask & GL_ENABLE_BIT)
         restore_enables(ctx, &level->saved);
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glPopAttrib(void)
@@ -135,7 +138,7 @@ PGL_API void glPushClientAttrib(GLbitfield mask)
 {
     PGL_GET_CONTEXT(ctx);
     if (ctx->client_depth >= PGL_MAX_CLIENT_ATTRIB_DEPTH) {
-        pgl_error(ctx, GL_STACK_OVERFLOW);
+        pgl_error_why(ctx, GL_STACK_OVERFLOW, "the client attribute stack is full (6.1.12)");
         return;
     }
     pgl_client_level *level = &ctx->client_stack[ctx->client_depth++];
@@ -149,7 +152,7 @@ PGL_API void glPopClientAttrib(void)
 {
     PGL_GET_CONTEXT(ctx);
     if (ctx->client_depth <= 0) {
-        pgl_error(ctx, GL_STACK_UNDERFLOW);
+        pgl_error_why(ctx, GL_STACK_UNDERFLOW, "the client attribute stack is empty (6.1.12)");
         return;
     }
     const pgl_client_level *level = &ctx->client_stack[--ctx->client_depth];

@@ -16,36 +16,40 @@
 #include "pgl_visibility.h"
 #include "record/record.h"
 
-GLenum pgl_check_begin(const pgl_list_arg *a)
+GLenum pgl_check_begin(const pgl_list_arg *a, const char **why)
 {
     /* GL_POINTS (0) through GL_POLYGON (9) */
-    return a[0].u <= GL_POLYGON ? GL_NO_ERROR : GL_INVALID_ENUM;
+    if (a[0].u > GL_POLYGON)
+        return pgl_reject(why, GL_INVALID_ENUM, "mode is not one of the ten primitive types (2.6.1)");
+    return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_begin(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_begin(pgl_context *ctx, const pgl_list_arg *a)
 {
     ctx->begin_mode = a[0].u;
     pgl_begin_cut_start(ctx, ctx->begin_mode);
     pgl_lighting_begin(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glBegin(GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
     const pgl_list_arg a[1] = {PGL_LU(mode)};
-    GLenum error = pgl_state_check(ctx, PGL_LOP_BEGIN, a);
+    const char *why;
+    GLenum error = pgl_state_check(ctx, PGL_LOP_BEGIN, a, &why);
     /* A list compiles glBegin its own way: with its vertices, as one primitive. */
-    if (ctx->lists.building && !pgl_list_save_begin(ctx, mode, error))
+    if (ctx->lists.building && !pgl_list_save_begin(ctx, mode, error, why))
         return;
-    pgl_state_execute(ctx, PGL_LOP_BEGIN, a, error);
+    pgl_state_execute(ctx, PGL_LOP_BEGIN, a, error, why);
 }
 
-GLenum pgl_apply_end(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_end(pgl_context *ctx, const pgl_list_arg *a)
 {
     (void)a;
-    if (ctx->begin_mode == PGL_NO_PRIMITIVE)
-        return GL_INVALID_OPERATION;
+    if (ctx->begin_mode == PGL_NO_PRIMITIVE) {
+        pgl_error_why(ctx, GL_INVALID_OPERATION, "glEnd without a glBegin (2.6.3)");
+        return;
+    }
     GLenum mode = ctx->begin_mode;
     ctx->begin_mode = PGL_NO_PRIMITIVE;
     pgl_record_begin_end(ctx, mode);
@@ -55,7 +59,6 @@ GLenum pgl_apply_end(pgl_context *ctx, const pgl_list_arg *a)
         ctx->begin_frame_peak = ctx->begin_kept;
     ctx->begin_count = ctx->begin_kept = 0;
     pgl_lighting_end(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glEnd(void)
@@ -63,21 +66,21 @@ PGL_API void glEnd(void)
     PGL_GET_CONTEXT(ctx);
     if (ctx->lists.building && !pgl_list_save_end(ctx))
         return;
-    pgl_state_execute(ctx, PGL_LOP_END, NULL, GL_NO_ERROR);
+    pgl_state_execute(ctx, PGL_LOP_END, NULL, GL_NO_ERROR, NULL);
 }
 
 /* The common path of every glVertex variant. Outside glBegin/glEnd a vertex has no
  * effect (GL 1.1 leaves it undefined; PGL ignores it). */
 static void vertex4(float x, float y, float z, float w)
 {
-    PGL_GET_CONTEXT(ctx);
+    PGL_GET_CONTEXT_FOR(ctx, "glVertex");
     if (ctx->lists.building && !pgl_list_save_vertex(ctx, (const float[4]){x, y, z, w}))
         return;
     if (ctx->begin_mode == PGL_NO_PRIMITIVE)
         return;
     pgl_rvertex *v = pgl_begin_next_vertex(ctx);
     if (!v) {
-        pgl_error(ctx, GL_OUT_OF_MEMORY);
+        pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the vertices of this glBegin/glEnd");
         return;
     }
     if (v == &ctx->begin_discard)
@@ -138,7 +141,7 @@ void pgl_current_edge(pgl_context *ctx, GLboolean flag)
 
 static void color4(float r, float g, float b, float a)
 {
-    PGL_GET_CONTEXT(ctx);
+    PGL_GET_CONTEXT_FOR(ctx, "glColor");
     const float c[4] = {r, g, b, a};
     if (ctx->lists.building && !pgl_list_save_attr(ctx, PGL_VATTR_COLOR, c))
         return;
@@ -147,7 +150,7 @@ static void color4(float r, float g, float b, float a)
 
 static void normal3(float x, float y, float z)
 {
-    PGL_GET_CONTEXT(ctx);
+    PGL_GET_CONTEXT_FOR(ctx, "glNormal");
     const float n[3] = {x, y, z};
     if (ctx->lists.building && !pgl_list_save_attr(ctx, PGL_VATTR_NORMAL, n))
         return;
@@ -156,7 +159,7 @@ static void normal3(float x, float y, float z)
 
 static void texcoord4(float s, float t, float r, float q)
 {
-    PGL_GET_CONTEXT(ctx);
+    PGL_GET_CONTEXT_FOR(ctx, "glTexCoord");
     const float tc[4] = {s, t, r, q};
     if (ctx->lists.building && !pgl_list_save_attr(ctx, PGL_VATTR_TEXCOORD, tc))
         return;
@@ -246,7 +249,7 @@ PGL_API void glEdgeFlagv(const GLboolean *flag)
  * counter-clockwise order from (x1, y1), z = 0. */
 static void rect(float x1, float y1, float x2, float y2)
 {
-    PGL_GET_CONTEXT(ctx);
+    PGL_GET_CONTEXT_FOR(ctx, "glRect");
     PGL_OUTSIDE_BEGIN_END(ctx);
     glBegin(GL_POLYGON);
     vertex4(x1, y1, 0.0f, 1.0f);

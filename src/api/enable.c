@@ -80,21 +80,25 @@ GLenum pgl_enable_set(pgl_context *ctx, GLenum cap, GLboolean enabled)
 
 /* glEnable, glDisable: the cap. Whether a cap is known does not depend on the state:
  * the flag's address in any state answers it (nothing is read there). */
-GLenum pgl_check_enable(const pgl_list_arg *a)
+GLenum pgl_check_enable(const pgl_list_arg *a, const char **why)
 {
     pgl_gl_state any;
     unsigned clip_bit;
-    return state_flag(&any, a[0].u, &clip_bit) || clip_bit ? GL_NO_ERROR : GL_INVALID_ENUM;
+    if (!state_flag(&any, a[0].u, &clip_bit) && !clip_bit)
+        return pgl_reject(why, GL_INVALID_ENUM,
+                          "cap is not a capability PGL implements (2.5; table in README)");
+    return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_enable(pgl_context *ctx, const pgl_list_arg *a)
+/* The check has accepted the cap, so pgl_enable_set knows it. */
+void pgl_apply_enable(pgl_context *ctx, const pgl_list_arg *a)
 {
-    return pgl_enable_set(ctx, a[0].u, GL_TRUE);
+    pgl_enable_set(ctx, a[0].u, GL_TRUE);
 }
 
-GLenum pgl_apply_disable(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_disable(pgl_context *ctx, const pgl_list_arg *a)
 {
-    return pgl_enable_set(ctx, a[0].u, GL_FALSE);
+    pgl_enable_set(ctx, a[0].u, GL_FALSE);
 }
 
 PGL_API void glEnable(GLenum cap)
@@ -119,7 +123,8 @@ PGL_API GLboolean glIsEnabled(GLenum cap)
         return *client ? GL_TRUE : GL_FALSE;
     GLboolean enabled;
     if (!pgl_enable_get(ctx, cap, &enabled)) {
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM,
+                      "cap is not a capability PGL implements (2.5; table in README)");
         return GL_FALSE;
     }
     return enabled;

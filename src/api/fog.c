@@ -39,23 +39,28 @@ static int fog_count(GLenum pname)
 }
 
 /* glFog: pname, then four floats. */
-GLenum pgl_check_fog(const pgl_list_arg *a)
+GLenum pgl_check_fog(const pgl_list_arg *a, const char **why)
 {
     switch (a[0].u) {
     case GL_FOG_MODE: {
         GLenum mode = (GLenum)(GLint)a[1].f;
         if ((GLfloat)mode != a[1].f || (mode != GL_LINEAR && mode != GL_EXP && mode != GL_EXP2))
-            return GL_INVALID_ENUM;
+            return pgl_reject(why, GL_INVALID_ENUM,
+                              "GL_FOG_MODE is not GL_LINEAR, GL_EXP or GL_EXP2 (3.9)");
         return GL_NO_ERROR;
     }
-    case GL_FOG_DENSITY: return a[1].f >= 0.0f ? GL_NO_ERROR : GL_INVALID_VALUE;
+    case GL_FOG_DENSITY:
+        if (!(a[1].f >= 0.0f))
+            return pgl_reject(why, GL_INVALID_VALUE, "GL_FOG_DENSITY is negative (3.9)");
+        return GL_NO_ERROR;
     case GL_FOG_START: case GL_FOG_END: case GL_FOG_INDEX: case GL_FOG_COLOR:
         return GL_NO_ERROR;
-    default: return GL_INVALID_ENUM;
+    default:
+        return pgl_reject(why, GL_INVALID_ENUM, "pname is not a fog parameter (3.9)");
     }
 }
 
-GLenum pgl_apply_fog(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_fog(pgl_context *ctx, const pgl_list_arg *a)
 {
     pgl_fog_state *f = &ctx->gl.fog;
     switch (a[0].u) {
@@ -76,13 +81,12 @@ GLenum pgl_apply_fog(pgl_context *ctx, const pgl_list_arg *a)
             set_float(ctx, &f->color[i], clampf01(a[1 + i].f));
         break;
     }
-    return GL_NO_ERROR;
 }
 
 /* params: the float values (as many as pname takes). */
 static void fog(GLenum pname, const GLfloat *params)
 {
-    PGL_GET_CONTEXT(ctx);
+    PGL_GET_CONTEXT_FOR(ctx, "glFog");
     pgl_state_call_fv(ctx, PGL_LOP_FOG, 1, pname, 0, params, fog_count(pname));
 }
 

@@ -12,12 +12,14 @@ static float clampf01(float v)
     return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
 }
 
-GLenum pgl_check_scissor(const pgl_list_arg *a)
+GLenum pgl_check_scissor(const pgl_list_arg *a, const char **why)
 {
-    return a[2].i < 0 || a[3].i < 0 ? GL_INVALID_VALUE : GL_NO_ERROR;
+    if (a[2].i < 0 || a[3].i < 0)
+        return pgl_reject(why, GL_INVALID_VALUE, "width or height is negative (4.1.2)");
+    return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_scissor(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_scissor(pgl_context *ctx, const pgl_list_arg *a)
 {
     pgl_scissor_state *s = &ctx->gl.scissor;
     s->x = a[0].i;
@@ -25,7 +27,6 @@ GLenum pgl_apply_scissor(pgl_context *ctx, const pgl_list_arg *a)
     s->width = a[2].i;
     s->height = a[3].i;
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glScissor(GLint x, GLint y, GLsizei width, GLsizei height)
@@ -34,16 +35,17 @@ PGL_API void glScissor(GLint x, GLint y, GLsizei width, GLsizei height)
     PGL_STATE_CALL(ctx, PGL_LOP_SCISSOR, PGL_LI(x), PGL_LI(y), PGL_LI(width), PGL_LI(height));
 }
 
-GLenum pgl_check_depth_func(const pgl_list_arg *a)
+GLenum pgl_check_depth_func(const pgl_list_arg *a, const char **why)
 {
-    return a[0].u < GL_NEVER || a[0].u > GL_ALWAYS ? GL_INVALID_ENUM : GL_NO_ERROR;
+    if (a[0].u < GL_NEVER || a[0].u > GL_ALWAYS)
+        return pgl_reject(why, GL_INVALID_ENUM, "func is not one of the eight comparisons (4.1.5)");
+    return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_depth_func(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_depth_func(pgl_context *ctx, const pgl_list_arg *a)
 {
     ctx->gl.depth.func = a[0].u;
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glDepthFunc(GLenum func)
@@ -52,11 +54,10 @@ PGL_API void glDepthFunc(GLenum func)
     PGL_STATE_CALL(ctx, PGL_LOP_DEPTH_FUNC, PGL_LU(func));
 }
 
-GLenum pgl_apply_depth_mask(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_depth_mask(pgl_context *ctx, const pgl_list_arg *a)
 {
     ctx->gl.depth.mask = a[0].u ? GL_TRUE : GL_FALSE;
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glDepthMask(GLboolean flag)
@@ -65,12 +66,11 @@ PGL_API void glDepthMask(GLboolean flag)
     PGL_STATE_CALL(ctx, PGL_LOP_DEPTH_MASK, PGL_LU(flag));
 }
 
-GLenum pgl_apply_color_mask(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_color_mask(pgl_context *ctx, const pgl_list_arg *a)
 {
     for (int i = 0; i < 4; i++)
         ctx->gl.color.mask[i] = a[i].u ? GL_TRUE : GL_FALSE;
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glColorMask(GLboolean red, GLboolean green, GLboolean blue, GLboolean alpha)
@@ -80,11 +80,10 @@ PGL_API void glColorMask(GLboolean red, GLboolean green, GLboolean blue, GLboole
                    PGL_LU(alpha));
 }
 
-GLenum pgl_apply_clear_color(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_clear_color(pgl_context *ctx, const pgl_list_arg *a)
 {
     for (int i = 0; i < 4; i++)
         ctx->gl.color.clear[i] = clampf01(a[i].f);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha)
@@ -94,11 +93,10 @@ PGL_API void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf 
                    PGL_LF(alpha));
 }
 
-GLenum pgl_apply_clear_depth(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_clear_depth(pgl_context *ctx, const pgl_list_arg *a)
 {
     double depth = a[0].d;
     ctx->gl.depth.clear = depth > 0.0 ? (depth < 1.0 ? depth : 1.0) : 0.0;
-    return GL_NO_ERROR;
 }
 
 PGL_API void glClearDepth(GLclampd depth)
@@ -107,21 +105,22 @@ PGL_API void glClearDepth(GLclampd depth)
     PGL_STATE_CALL(ctx, PGL_LOP_CLEAR_DEPTH, PGL_LD(depth));
 }
 
-GLenum pgl_check_clear(const pgl_list_arg *a)
+GLenum pgl_check_clear(const pgl_list_arg *a, const char **why)
 {
     const GLbitfield known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT |
                              GL_ACCUM_BUFFER_BIT;
-    return a[0].u & ~known ? GL_INVALID_VALUE : GL_NO_ERROR;
+    if (a[0].u & ~known)
+        return pgl_reject(why, GL_INVALID_VALUE, "mask has a bit that names no buffer (4.2.3)");
+    return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_clear(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_clear(pgl_context *ctx, const pgl_list_arg *a)
 {
     /* Stencil and accumulation buffers do not exist in PGL yet; clearing them is a
      * no-op as GL specifies for absent buffers. */
     GLbitfield mask = a[0].u & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (mask)
         pgl_record_clear(ctx, mask);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glClear(GLbitfield mask)

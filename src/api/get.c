@@ -307,7 +307,8 @@ static int query(pgl_context *ctx, GLenum pname, void *params, get_values *out)
 {
     PGL_OUTSIDE_BEGIN_END_OR(ctx, 0);
     if (!lookup(ctx, pname, out)) {
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM,
+                      "pname is not a state variable PGL implements (6.1; table in README)");
         return 0;
     }
     return params != NULL;
@@ -405,7 +406,8 @@ PGL_API const GLubyte *glGetString(GLenum name)
     case GL_VERSION: return (const GLubyte *)"1.1 PGL 0.1.0";
     case GL_EXTENSIONS: return (const GLubyte *)"";
     default:
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM,
+                      "name is not GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS (6.1.11)");
         return NULL;
     }
 }
@@ -424,27 +426,28 @@ static GLenum *hint_of(pgl_hint_state *h, GLenum target)
 }
 
 /* glHint: target, mode. */
-GLenum pgl_check_hint(const pgl_list_arg *a)
+GLenum pgl_check_hint(const pgl_list_arg *a, const char **why)
 {
     pgl_hint_state any;
     if (!hint_of(&any, a[0].u))
-        return GL_INVALID_ENUM;
+        return pgl_reject(why, GL_INVALID_ENUM, "target is not a hint target (5.6)");
     switch (a[1].u) {
     case GL_FASTEST: case GL_NICEST: case GL_DONT_CARE: return GL_NO_ERROR;
-    default: return GL_INVALID_ENUM;
+    default:
+        return pgl_reject(why, GL_INVALID_ENUM,
+                          "mode is not GL_FASTEST, GL_NICEST or GL_DONT_CARE (5.6)");
     }
 }
 
-GLenum pgl_apply_hint(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_hint(pgl_context *ctx, const pgl_list_arg *a)
 {
     GLenum *hint = hint_of(&ctx->gl.hint, a[0].u);
     if (*hint == a[1].u)
-        return GL_NO_ERROR;
+        return;
     *hint = a[1].u;
     /* Primitives carry the perspective hint; the others change no pixel in PGL. */
     if (a[0].u == GL_PERSPECTIVE_CORRECTION_HINT)
         pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glHint(GLenum target, GLenum mode)

@@ -165,7 +165,8 @@ void pgl_lighting_end(pgl_context *ctx)
         state->state.material_count = (uint32_t)ctx->begin_material_count;
     } else if (state) {
         ctx->stream.out_of_memory = 1;
-        pgl_error(ctx, GL_OUT_OF_MEMORY);
+        pgl_error_why(ctx, GL_OUT_OF_MEMORY,
+                      "no memory for the materials set between glBegin and glEnd");
     }
     ctx->begin_material_count = 0;
     ctx->begin_state = NULL;
@@ -190,7 +191,8 @@ static void material_in_begin(pgl_context *ctx, const pgl_material updated[2])
         size_t cap = ctx->begin_material_capacity ? ctx->begin_material_capacity * 2 : 16;
         pgl_material(*m)[2] = realloc(ctx->begin_materials, cap * sizeof *m);
         if (!m) {
-            pgl_error(ctx, GL_OUT_OF_MEMORY);
+            pgl_error_why(ctx, GL_OUT_OF_MEMORY,
+                          "no memory for the materials set between glBegin and glEnd");
             return;
         }
         ctx->begin_materials = m;
@@ -251,16 +253,18 @@ static unsigned material_bits(GLenum pname)
 }
 
 /* glMaterial: face, pname, then four floats. */
-GLenum pgl_check_material(const pgl_list_arg *a)
+GLenum pgl_check_material(const pgl_list_arg *a, const char **why)
 {
     if (!face_bits(a[0].u, material_bits(a[1].u)))
-        return GL_INVALID_ENUM;
+        return pgl_reject(why, GL_INVALID_ENUM,
+                          "face is not GL_FRONT, GL_BACK or GL_FRONT_AND_BACK, or pname is not "
+                          "a material parameter (2.13.2)");
     if (a[1].u == GL_SHININESS && !(a[2].f >= 0.0f && a[2].f <= 128.0f))
-        return GL_INVALID_VALUE;
+        return pgl_reject(why, GL_INVALID_VALUE, "GL_SHININESS is outside [0, 128] (2.13.2)");
     return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_material(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_material(pgl_context *ctx, const pgl_list_arg *a)
 {
     const float params[4] = {a[2].f, a[3].f, a[4].f, a[5].f};
     unsigned bits = face_bits(a[0].u, material_bits(a[1].u));
@@ -268,19 +272,18 @@ GLenum pgl_apply_material(pgl_context *ctx, const pgl_list_arg *a)
     pgl_material updated[2];
     memcpy(updated, ctx->gl.lighting.material, sizeof updated);
     if (!set_material(updated, bits, params))
-        return GL_NO_ERROR;
+        return;
     if (ctx->begin_mode != PGL_NO_PRIMITIVE) {
         material_in_begin(ctx, updated);
-        return GL_NO_ERROR;
+        return;
     }
     memcpy(ctx->gl.lighting.material, updated, sizeof updated);
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 static void material(GLenum face, GLenum pname, const GLfloat *params)
 {
-    PGL_GET_CONTEXT(ctx);
+    PGL_GET_CONTEXT_FOR(ctx, "glMaterial");
     pgl_state_call_fv(ctx, PGL_LOP_MATERIAL, 2, face, pname, params, material_count(pname));
 }
 
@@ -324,7 +327,7 @@ PGL_API void glMaterialiv(GLenum face, GLenum pname, const GLint *params)
 static const pgl_material *query_material(pgl_context *ctx, GLenum face)
 {
     if (face != GL_FRONT && face != GL_BACK) {
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM, "face is not GL_FRONT or GL_BACK (6.1.3)");
         return NULL;
     }
     return &ctx->gl.lighting.material[face == GL_BACK];
@@ -352,7 +355,7 @@ PGL_API void glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params)
     const float *v;
     int n = m ? material_values(m, pname, &v) : -1;
     if (n == 0)
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a material parameter (6.1.3)");
     for (int i = 0; i < n; i++)
         params[i] = v[i];
 }
@@ -365,27 +368,31 @@ PGL_API void glGetMaterialiv(GLenum face, GLenum pname, GLint *params)
     const float *v;
     int n = m ? material_values(m, pname, &v) : -1;
     if (n == 0)
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a material parameter (6.1.3)");
     for (int i = 0; i < n; i++)
         params[i] = n == 4 ? float_to_int(v[i]) : round_to_int(v[i]);
 }
 
 /* glColorMaterial: face, mode. */
-GLenum pgl_check_color_material(const pgl_list_arg *a)
+GLenum pgl_check_color_material(const pgl_list_arg *a, const char **why)
 {
-    return face_bits(a[0].u, color_mode_bits(a[1].u)) ? GL_NO_ERROR : GL_INVALID_ENUM;
+    if (!face_bits(a[0].u, color_mode_bits(a[1].u)))
+        return pgl_reject(why, GL_INVALID_ENUM,
+                          "face is not GL_FRONT, GL_BACK or GL_FRONT_AND_BACK, or mode is not "
+                          "GL_EMISSION, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR or "
+                          "GL_AMBIENT_AND_DIFFUSE (2.13.3)");
+    return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_color_material(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_color_material(pgl_context *ctx, const pgl_list_arg *a)
 {
     pgl_lighting_state *l = &ctx->gl.lighting;
     if (l->color_material_face == a[0].u && l->color_material_mode == a[1].u)
-        return GL_NO_ERROR;
+        return;
     l->color_material_face = a[0].u;
     l->color_material_mode = a[1].u;
     pgl_lighting_track_color(ctx);
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glColorMaterial(GLenum face, GLenum mode)
@@ -405,34 +412,41 @@ static int light_valid(GLenum light)
 static pgl_light *light_of(pgl_context *ctx, GLenum light)
 {
     if (!light_valid(light)) {
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM, "light is not GL_LIGHT0 ... GL_LIGHT7 (6.1.3)");
         return NULL;
     }
     return &ctx->gl.lighting.light[light - GL_LIGHT0];
 }
 
 /* glLight: light, pname, then four floats. */
-GLenum pgl_check_light(const pgl_list_arg *a)
+GLenum pgl_check_light(const pgl_list_arg *a, const char **why)
 {
     if (!light_valid(a[0].u))
-        return GL_INVALID_ENUM;
+        return pgl_reject(why, GL_INVALID_ENUM, "light is not GL_LIGHT0 ... GL_LIGHT7 (2.13.2)");
     float v = a[2].f;
     switch (a[1].u) {
     case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_POSITION:
     case GL_SPOT_DIRECTION:
         return GL_NO_ERROR;
     case GL_SPOT_EXPONENT:
-        return v >= 0.0f && v <= 128.0f ? GL_NO_ERROR : GL_INVALID_VALUE;
+        if (!(v >= 0.0f && v <= 128.0f))
+            return pgl_reject(why, GL_INVALID_VALUE, "GL_SPOT_EXPONENT is outside [0, 128] (2.13.2)");
+        return GL_NO_ERROR;
     case GL_SPOT_CUTOFF:
-        return (v >= 0.0f && v <= 90.0f) || v == 180.0f ? GL_NO_ERROR : GL_INVALID_VALUE;
+        if (!((v >= 0.0f && v <= 90.0f) || v == 180.0f))
+            return pgl_reject(why, GL_INVALID_VALUE,
+                              "GL_SPOT_CUTOFF is neither in [0, 90] nor 180 (2.13.2)");
+        return GL_NO_ERROR;
     case GL_CONSTANT_ATTENUATION: case GL_LINEAR_ATTENUATION: case GL_QUADRATIC_ATTENUATION:
-        return v >= 0.0f ? GL_NO_ERROR : GL_INVALID_VALUE;
+        if (!(v >= 0.0f))
+            return pgl_reject(why, GL_INVALID_VALUE, "an attenuation factor is negative (2.13.2)");
+        return GL_NO_ERROR;
     default:
-        return GL_INVALID_ENUM;
+        return pgl_reject(why, GL_INVALID_ENUM, "pname is not a light parameter (2.13.2)");
     }
 }
 
-GLenum pgl_apply_light(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_light(pgl_context *ctx, const pgl_list_arg *a)
 {
     GLenum pname = a[1].u;
     pgl_light *l = &ctx->gl.lighting.light[a[0].u - GL_LIGHT0];
@@ -467,15 +481,14 @@ GLenum pgl_apply_light(pgl_context *ctx, const pgl_list_arg *a)
         break;
     }
     if (memcmp(dst, v, (size_t)n * sizeof *v) == 0)
-        return GL_NO_ERROR;
+        return;
     memcpy(dst, v, (size_t)n * sizeof *v);
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 static void light(GLenum which, GLenum pname, const GLfloat *params)
 {
-    PGL_GET_CONTEXT(ctx);
+    PGL_GET_CONTEXT_FOR(ctx, "glLight");
     pgl_state_call_fv(ctx, PGL_LOP_LIGHT, 2, which, pname, params, light_count(pname));
 }
 
@@ -549,7 +562,7 @@ PGL_API void glGetLightfv(GLenum which, GLenum pname, GLfloat *params)
     int color;
     int n = light_values(l, pname, &v, &color);
     if (n == 0)
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a light parameter (6.1.3)");
     for (int i = 0; i < n; i++)
         params[i] = v[i];
 }
@@ -565,7 +578,7 @@ PGL_API void glGetLightiv(GLenum which, GLenum pname, GLint *params)
     int color;
     int n = light_values(l, pname, &v, &color);
     if (n == 0)
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a light parameter (6.1.3)");
     for (int i = 0; i < n; i++)
         params[i] = color ? float_to_int(v[i]) : round_to_int(v[i]);
 }
@@ -573,33 +586,34 @@ PGL_API void glGetLightiv(GLenum which, GLenum pname, GLint *params)
 /* The light model */
 
 /* glLightModel: pname, then four floats. */
-GLenum pgl_check_light_model(const pgl_list_arg *a)
+GLenum pgl_check_light_model(const pgl_list_arg *a, const char **why)
 {
-    return light_model_count(a[0].u) ? GL_NO_ERROR : GL_INVALID_ENUM;
+    if (!light_model_count(a[0].u))
+        return pgl_reject(why, GL_INVALID_ENUM, "pname is not a light model parameter (2.13.2)");
+    return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_light_model(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_light_model(pgl_context *ctx, const pgl_list_arg *a)
 {
     pgl_lighting_state *l = &ctx->gl.lighting;
     if (a[0].u == GL_LIGHT_MODEL_AMBIENT) {
         const float v[4] = {a[1].f, a[2].f, a[3].f, a[4].f};
         if (memcmp(l->model_ambient, v, sizeof l->model_ambient) == 0)
-            return GL_NO_ERROR;
+            return;
         memcpy(l->model_ambient, v, sizeof l->model_ambient);
     } else {
         GLboolean *flag = a[0].u == GL_LIGHT_MODEL_TWO_SIDE ? &l->two_side : &l->local_viewer;
         GLboolean value = a[1].f != 0.0f ? GL_TRUE : GL_FALSE;
         if (*flag == value)
-            return GL_NO_ERROR;
+            return;
         *flag = value;
     }
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 static void light_model(GLenum pname, const GLfloat *params)
 {
-    PGL_GET_CONTEXT(ctx);
+    PGL_GET_CONTEXT_FOR(ctx, "glLightModel");
     pgl_state_call_fv(ctx, PGL_LOP_LIGHT_MODEL, 1, pname, 0, params, light_model_count(pname));
 }
 

@@ -20,20 +20,22 @@ PGL_API void glNewList(GLuint list, GLenum mode)
     PGL_OUTSIDE_BEGIN_END(ctx);
     /* Mesa's order of checks. */
     if (list == 0) {
-        pgl_error(ctx, GL_INVALID_VALUE);
+        pgl_error_why(ctx, GL_INVALID_VALUE, "list is 0 (5.4)");
         return;
     }
     if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) {
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM,
+                      "mode is not GL_COMPILE or GL_COMPILE_AND_EXECUTE (5.4)");
         return;
     }
     if (ctx->lists.compile.list) {
-        pgl_error(ctx, GL_INVALID_OPERATION);
+        pgl_error_why(ctx, GL_INVALID_OPERATION,
+                      "a list is being defined already: glNewList without glEndList (5.4)");
         return;
     }
     pgl_list *l = pgl_list_new(list);
     if (!l) {
-        pgl_error(ctx, GL_OUT_OF_MEMORY);
+        pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for a new display list");
         return;
     }
     pgl_list_compile *c = &ctx->lists.compile;
@@ -47,14 +49,15 @@ PGL_API void glEndList(void)
     PGL_OUTSIDE_BEGIN_END(ctx);
     pgl_list *l = ctx->lists.compile.list;
     if (!l) {
-        pgl_error(ctx, GL_INVALID_OPERATION);
+        pgl_error_why(ctx, GL_INVALID_OPERATION, "glEndList without a glNewList (5.4)");
         return;
     }
     pgl_list_finish(ctx);
     ctx->lists.compile.list = NULL;
     ctx->lists.building = NULL;
     if (pgl_list_insert(ctx, l) != 0) {
-        pgl_error(ctx, GL_OUT_OF_MEMORY);
+        pgl_error_why(ctx, GL_OUT_OF_MEMORY,
+                      "no memory to store the display list; it was not defined");
         pgl_list_release(ctx, l);
     }
 }
@@ -103,16 +106,19 @@ PGL_API void glCallLists(GLsizei n, GLenum type, const GLvoid *lists)
     PGL_GET_CONTEXT(ctx);
     GLenum error = n < 0 ? GL_INVALID_VALUE : !call_lists_type(type) ? GL_INVALID_ENUM
                                                                       : GL_NO_ERROR;
+    const char *why = n < 0 ? "n is negative (5.4)"
+                            : "type is not one of the name types of glCallLists (5.4)";
     if (ctx->lists.building) {
         int go_on;
         if (error != GL_NO_ERROR || !lists || n == 0) {
-            go_on = error != GL_NO_ERROR ? pgl_list_save_error(ctx, error, 0)
+            go_on = error != GL_NO_ERROR ? pgl_list_save_error(ctx, error, 0, why)
                                          : pgl_list_save(ctx, PGL_LOP_CALL_LISTS, NULL, 0);
         } else {
             /* The names are taken now; the base is added at execution. */
             pgl_list_arg *args = malloc((size_t)n * sizeof *args);
             if (!args) {
-                pgl_error(ctx, GL_OUT_OF_MEMORY);
+                pgl_error_why(ctx, GL_OUT_OF_MEMORY,
+                              "no memory to compile the names of glCallLists");
                 return;
             }
             for (GLsizei i = 0; i < n; i++)
@@ -124,7 +130,7 @@ PGL_API void glCallLists(GLsizei n, GLenum type, const GLvoid *lists)
             return;
     }
     if (error != GL_NO_ERROR) {
-        pgl_error(ctx, error);
+        pgl_error_why(ctx, error, why);
         return;
     }
     if (!lists)
@@ -133,10 +139,9 @@ PGL_API void glCallLists(GLsizei n, GLenum type, const GLvoid *lists)
         pgl_list_execute(ctx, ctx->gl.list.base + list_offset(type, lists, i));
 }
 
-GLenum pgl_apply_list_base(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_list_base(pgl_context *ctx, const pgl_list_arg *a)
 {
     ctx->gl.list.base = a[0].u;
-    return GL_NO_ERROR;
 }
 
 PGL_API void glListBase(GLuint base)
@@ -165,7 +170,7 @@ PGL_API GLuint glGenLists(GLsizei range)
     PGL_GET_CONTEXT_OR(ctx, 0);
     PGL_OUTSIDE_BEGIN_END_OR(ctx, 0);
     if (range < 0) {
-        pgl_error(ctx, GL_INVALID_VALUE);
+        pgl_error_why(ctx, GL_INVALID_VALUE, "range is negative (5.4)");
         return 0;
     }
     if (range == 0)
@@ -180,7 +185,7 @@ PGL_API GLuint glGenLists(GLsizei range)
             free(l);
             for (GLuint k = 0; k < i; k++)
                 pgl_list_remove(ctx, first + k);
-            pgl_error(ctx, GL_OUT_OF_MEMORY);
+            pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the display lists asked for");
             return 0;
         }
     }
@@ -192,7 +197,7 @@ PGL_API void glDeleteLists(GLuint list, GLsizei range)
     PGL_GET_CONTEXT(ctx);
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (range < 0) {
-        pgl_error(ctx, GL_INVALID_VALUE);
+        pgl_error_why(ctx, GL_INVALID_VALUE, "range is negative (5.4)");
         return;
     }
     if (range == 0)

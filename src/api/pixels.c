@@ -56,7 +56,7 @@ PGL_API void glPixelStorei(GLenum pname, GLint param)
     GLboolean *flag;
     GLint *value;
     if (!store_param(ctx, pname, &kind, &flag, &value)) {
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a pixel storage parameter (3.6.1)");
         return;
     }
     switch (kind) {
@@ -65,14 +65,15 @@ PGL_API void glPixelStorei(GLenum pname, GLint param)
         break;
     case STORE_COUNT:
         if (param < 0) {
-            pgl_error(ctx, GL_INVALID_VALUE);
+            pgl_error_why(ctx, GL_INVALID_VALUE,
+                          "a row length, skip or image count is negative (3.6.1)");
             return;
         }
         *value = param;
         break;
     case STORE_ALIGNMENT:
         if (param != 1 && param != 2 && param != 4 && param != 8) {
-            pgl_error(ctx, GL_INVALID_VALUE);
+            pgl_error_why(ctx, GL_INVALID_VALUE, "the alignment is not 1, 2, 4 or 8 (3.6.1)");
             return;
         }
         *value = param;
@@ -156,30 +157,36 @@ PGL_API void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
     PGL_OUTSIDE_BEGIN_END(ctx);
     /* Mesa's order: sizes, then tokens, then what the framebuffer lacks. */
     if (width < 0 || height < 0) {
-        pgl_error(ctx, GL_INVALID_VALUE);
+        pgl_error_why(ctx, GL_INVALID_VALUE, "width or height is negative (4.3.2)");
         return;
     }
     GLenum error = check_format_type(format, type);
     if (error != GL_NO_ERROR) {
-        pgl_error(ctx, error);
+        pgl_error_why(ctx, error,
+                      "format or type is not one glReadPixels takes, or GL_BITMAP with a "
+                      "format other than an index (4.3.2)");
         return;
     }
+    const char *why = NULL;
     switch (format) {
     case GL_COLOR_INDEX:
-        error = GL_INVALID_OPERATION; /* an RGBA context */
+        error = GL_INVALID_OPERATION;
+        why = "GL_COLOR_INDEX from an RGBA framebuffer (4.3.2)";
         break;
     case GL_STENCIL_INDEX:
         error = ctx->stencil_bits == 0 ? GL_INVALID_OPERATION : GL_INVALID_ENUM;
+        why = ctx->stencil_bits == 0 ? "GL_STENCIL_INDEX without a stencil buffer (4.3.2)"
+                                     : "reading the stencil buffer is not implemented yet";
         break;
     case GL_DEPTH_COMPONENT:
         if (ctx->depth_bits == 0)
-            error = GL_INVALID_OPERATION;
+            error = GL_INVALID_OPERATION, why = "GL_DEPTH_COMPONENT without a depth buffer (4.3.2)";
         break;
     default:
         break;
     }
     if (error != GL_NO_ERROR) {
-        pgl_error(ctx, error);
+        pgl_error_why(ctx, error, why);
         return;
     }
 

@@ -21,39 +21,42 @@ const pgl_state_op pgl_state_ops[PGL_LOP_COUNT] = {
 #include "api/entries.def"
 };
 
-GLenum pgl_state_check(pgl_context *ctx, pgl_list_opcode code, const pgl_list_arg *a)
+GLenum pgl_state_check(pgl_context *ctx, pgl_list_opcode code, const pgl_list_arg *a,
+                       const char **why)
 {
     const pgl_state_op *op = &pgl_state_ops[code];
+    *why = NULL;
     if (!op->check)
         return GL_NO_ERROR;
     ctx->lists.checks++;
-    return op->check(a);
+    return op->check(a, why);
 }
 
 void pgl_state_execute(pgl_context *ctx, pgl_list_opcode code, const pgl_list_arg *a,
-                       GLenum error)
+                       GLenum error, const char *why)
 {
     const pgl_state_op *op = &pgl_state_ops[code];
     if (op->outside_only && ctx->begin_mode != PGL_NO_PRIMITIVE)
-        error = GL_INVALID_OPERATION;
-    else if (error == GL_NO_ERROR)
-        error = op->apply(ctx, a);
-    if (error != GL_NO_ERROR)
-        pgl_error(ctx, error);
+        pgl_error_why(ctx, GL_INVALID_OPERATION, PGL_WHY_INSIDE_BEGIN_END);
+    else if (error != GL_NO_ERROR)
+        pgl_error_why(ctx, error, why);
+    else
+        op->apply(ctx, a);
 }
 
 void pgl_state_call(pgl_context *ctx, pgl_list_opcode code, const pgl_list_arg *a,
                     uint32_t n)
 {
-    GLenum error = pgl_state_check(ctx, code, a);
+    const char *why;
+    GLenum error = pgl_state_check(ctx, code, a, &why);
     if (ctx->lists.building) {
         int go_on = error == GL_NO_ERROR
                         ? pgl_list_save(ctx, code, a, n)
-                        : pgl_list_save_error(ctx, error, pgl_state_ops[code].outside_only);
+                        : pgl_list_save_error(ctx, error, pgl_state_ops[code].outside_only, why);
         if (!go_on)
             return;
     }
-    pgl_state_execute(ctx, code, a, error);
+    pgl_state_execute(ctx, code, a, error, why);
 }
 
 void pgl_state_call_fv(pgl_context *ctx, pgl_list_opcode code, int n_enums, GLenum e0,

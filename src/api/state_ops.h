@@ -10,7 +10,8 @@
  *     the error it found instead (an ERROR op), which is generated when the list runs,
  *     as section 5.4 requires of a compiled command.
  *   - apply: the change itself, with only the errors that depend on the state met at
- *     execution (a full or empty stack, glEnd outside glBegin).
+ *     execution (a full or empty stack, glEnd outside glBegin), which it records itself
+ *     with their reasons (pgl_error_why).
  *   - outside_only: the command is GL_INVALID_OPERATION between glBegin and glEnd; that
  *     is state at execution too, so replay tests it before apply, as the immediate call
  *     does before raising its check's error.
@@ -26,8 +27,10 @@
 #include "context/context.h"
 #include "record/list.h"
 
-typedef GLenum (*pgl_state_check_fn)(const pgl_list_arg *a);
-typedef GLenum (*pgl_state_apply_fn)(pgl_context *ctx, const pgl_list_arg *a);
+/* A check returns the error and, with it, sets *why to a static string that names the
+ * argument and the rule it breaks (context/debug.h). */
+typedef GLenum (*pgl_state_check_fn)(const pgl_list_arg *a, const char **why);
+typedef void (*pgl_state_apply_fn)(pgl_context *ctx, const pgl_list_arg *a);
 
 typedef struct pgl_state_op {
     pgl_state_check_fn check;   /* NULL: every argument is valid */
@@ -37,22 +40,30 @@ typedef struct pgl_state_op {
 
 extern const pgl_state_op pgl_state_ops[PGL_LOP_COUNT];
 
-/* The error check finds in a (GL_NO_ERROR when none), counted in ctx->lists.checks. */
-GLenum pgl_state_check(pgl_context *ctx, pgl_list_opcode code, const pgl_list_arg *a);
-/* Executes a call whose check answered error: the glBegin/glEnd rule, then error or
- * apply. Replay passes GL_NO_ERROR: a list holds only calls that passed. */
+/* In a check: returns error, with its reason. */
+static inline GLenum pgl_reject(const char **why, GLenum error, const char *reason)
+{
+    *why = reason;
+    return error;
+}
+
+/* The error check finds in a (GL_NO_ERROR when none) and its reason, counted in
+ * ctx->lists.checks. */
+GLenum pgl_state_check(pgl_context *ctx, pgl_list_opcode code, const pgl_list_arg *a,
+                       const char **why);
+/* Executes a call whose check answered error (for why): the glBegin/glEnd rule, then
+ * error or apply. */
 void pgl_state_execute(pgl_context *ctx, pgl_list_opcode code, const pgl_list_arg *a,
-                       GLenum error);
+                       GLenum error, const char *why);
 /* What replay does with a state op of a list (its check passed when compiled): the
  * glBegin/glEnd rule, then apply. Inline: this is the whole per-op cost of replay. */
 static inline void pgl_state_replay(pgl_context *ctx, const pgl_state_op *op,
                                     const pgl_list_arg *a)
 {
-    GLenum error = op->outside_only && ctx->begin_mode != PGL_NO_PRIMITIVE
-                       ? (GLenum)GL_INVALID_OPERATION
-                       : op->apply(ctx, a);
-    if (error != GL_NO_ERROR)
-        pgl_error(ctx, error);
+    if (op->outside_only && ctx->begin_mode != PGL_NO_PRIMITIVE)
+        pgl_error_why(ctx, GL_INVALID_OPERATION, PGL_WHY_INSIDE_BEGIN_END);
+    else
+        op->apply(ctx, a);
 }
 /* A whole state call from an entry point: check; compile it into the list being built
  * (the call, or its error); execute it unless the list is GL_COMPILE only. */
@@ -76,9 +87,9 @@ void pgl_state_call_fv(pgl_context *ctx, pgl_list_opcode code, int n_enums, GLen
 /* The check and apply functions the entry table names, each defined by the file that
  * owns its state (transform.c, lighting.c, ...). A check shared by two operations is
  * declared twice, which C allows. */
-#define PGL_DECLARE_CHECK(stem) GLenum pgl_check_##stem(const pgl_list_arg *a);
+#define PGL_DECLARE_CHECK(stem) GLenum pgl_check_##stem(const pgl_list_arg *a, const char **why);
 #define PGL_DECLARE_NO_CHECK
-#define PGL_DECLARE_APPLY(stem) GLenum pgl_apply_##stem(pgl_context *ctx, const pgl_list_arg *a);
+#define PGL_DECLARE_APPLY(stem) void pgl_apply_##stem(pgl_context *ctx, const pgl_list_arg *a);
 #define PGL_DECLARE_REPLAYED
 #define PGL_LIST_OP(name, check, apply, where) PGL_DECLARE_##check PGL_DECLARE_##apply
 #define PGL_ENTRY(api, status, ret, name, params)

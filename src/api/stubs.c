@@ -7,22 +7,15 @@
  * table, so implementing an entry point removes its stub by itself. */
 #include "api/entry_types.h"
 #include "context/context.h"
-#include "frame/frame.h"
 #include "pgl_visibility.h"
-
-#include <stdio.h>
 
 static void missing(const char *name)
 {
     pgl_context *ctx = pgl_current_context();
     if (!ctx)
         return; /* as every GL call without a current context */
-    char text[160];
-    snprintf(text, sizeof text,
-             "%s is not implemented by PGL yet: the call was ignored (GL_INVALID_OPERATION)",
-             name);
-    pgl_frame_set_message(ctx, text);
-    pgl_error(ctx, GL_INVALID_OPERATION);
+    ctx->entry = name;
+    pgl_error_why(ctx, GL_INVALID_OPERATION, "not implemented by PGL yet: the call was ignored");
 }
 
 /* A stub's parameters are the entry point's, for its prototype, and unused. */

@@ -22,18 +22,18 @@ static void changed(pgl_context *ctx)
 /* Each call below is a check of its arguments, an apply function (api/state_ops.h)
  * and an entry point that runs the two through pgl_state_call. */
 
-GLenum pgl_check_matrix_mode(const pgl_list_arg *a)
+GLenum pgl_check_matrix_mode(const pgl_list_arg *a, const char **why)
 {
     GLenum mode = a[0].u;
-    return mode == GL_MODELVIEW || mode == GL_PROJECTION || mode == GL_TEXTURE
-               ? GL_NO_ERROR
-               : GL_INVALID_ENUM;
+    if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE)
+        return pgl_reject(why, GL_INVALID_ENUM,
+                          "mode is not GL_MODELVIEW, GL_PROJECTION or GL_TEXTURE (2.10.2)");
+    return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_matrix_mode(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_matrix_mode(pgl_context *ctx, const pgl_list_arg *a)
 {
     ctx->gl.transform.matrix_mode = a[0].u;
-    return GL_NO_ERROR;
 }
 
 PGL_API void glMatrixMode(GLenum mode)
@@ -42,12 +42,11 @@ PGL_API void glMatrixMode(GLenum mode)
     PGL_STATE_CALL(ctx, PGL_LOP_MATRIX_MODE, PGL_LU(mode));
 }
 
-GLenum pgl_apply_load_identity(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_load_identity(pgl_context *ctx, const pgl_list_arg *a)
 {
     (void)a;
     pgl_mat4_identity(pgl_stack_top(pgl_current_stack(ctx)));
     changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glLoadIdentity(void)
@@ -63,13 +62,12 @@ static void matrix_args(pgl_list_arg a[16], const GLfloat *m)
         a[i].f = m[i];
 }
 
-GLenum pgl_apply_load_matrix(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_load_matrix(pgl_context *ctx, const pgl_list_arg *a)
 {
     float *top = pgl_stack_top(pgl_current_stack(ctx));
     for (int i = 0; i < 16; i++)
         top[i] = a[i].f;
     changed(ctx);
-    return GL_NO_ERROR;
 }
 
 /* A NULL matrix is nothing to compile or apply; the glBegin/glEnd rule still holds. */
@@ -101,7 +99,7 @@ PGL_API void glLoadMatrixd(const GLdouble *m)
     glLoadMatrixf(f);
 }
 
-GLenum pgl_apply_mult_matrix(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_mult_matrix(pgl_context *ctx, const pgl_list_arg *a)
 {
     float m[16];
     for (int i = 0; i < 16; i++)
@@ -109,7 +107,6 @@ GLenum pgl_apply_mult_matrix(pgl_context *ctx, const pgl_list_arg *a)
     float *top = pgl_stack_top(pgl_current_stack(ctx));
     pgl_mat4_multiply(top, top, m);
     changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glMultMatrixf(const GLfloat *m)
@@ -128,15 +125,17 @@ PGL_API void glMultMatrixd(const GLdouble *m)
     glMultMatrixf(f);
 }
 
-GLenum pgl_apply_push_matrix(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_push_matrix(pgl_context *ctx, const pgl_list_arg *a)
 {
     (void)a;
     pgl_matrix_stack *s = pgl_current_stack(ctx);
-    if (s->depth >= s->max_depth)
-        return GL_STACK_OVERFLOW;
+    if (s->depth >= s->max_depth) {
+        pgl_error_why(ctx, GL_STACK_OVERFLOW,
+                      "the stack of the current matrix mode is full (2.10.2)");
+        return;
+    }
     memcpy(s->m[s->depth], s->m[s->depth - 1], sizeof s->m[0]);
     s->depth++;
-    return GL_NO_ERROR;
 }
 
 PGL_API void glPushMatrix(void)
@@ -145,15 +144,17 @@ PGL_API void glPushMatrix(void)
     PGL_STATE_CALL0(ctx, PGL_LOP_PUSH_MATRIX);
 }
 
-GLenum pgl_apply_pop_matrix(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_pop_matrix(pgl_context *ctx, const pgl_list_arg *a)
 {
     (void)a;
     pgl_matrix_stack *s = pgl_current_stack(ctx);
-    if (s->depth <= 1)
-        return GL_STACK_UNDERFLOW;
+    if (s->depth <= 1) {
+        pgl_error_why(ctx, GL_STACK_UNDERFLOW,
+                      "the stack of the current matrix mode holds one matrix only (2.10.2)");
+        return;
+    }
     s->depth--;
     changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glPopMatrix(void)
@@ -162,11 +163,10 @@ PGL_API void glPopMatrix(void)
     PGL_STATE_CALL0(ctx, PGL_LOP_POP_MATRIX);
 }
 
-GLenum pgl_apply_rotate(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_rotate(pgl_context *ctx, const pgl_list_arg *a)
 {
     pgl_mat4_rotate(pgl_stack_top(pgl_current_stack(ctx)), a[0].f, a[1].f, a[2].f, a[3].f);
     changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
@@ -180,11 +180,10 @@ PGL_API void glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z)
     glRotatef((float)angle, (float)x, (float)y, (float)z);
 }
 
-GLenum pgl_apply_scale(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_scale(pgl_context *ctx, const pgl_list_arg *a)
 {
     pgl_mat4_scale(pgl_stack_top(pgl_current_stack(ctx)), a[0].f, a[1].f, a[2].f);
     changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glScalef(GLfloat x, GLfloat y, GLfloat z)
@@ -198,11 +197,10 @@ PGL_API void glScaled(GLdouble x, GLdouble y, GLdouble z)
     glScalef((float)x, (float)y, (float)z);
 }
 
-GLenum pgl_apply_translate(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_translate(pgl_context *ctx, const pgl_list_arg *a)
 {
     pgl_mat4_translate(pgl_stack_top(pgl_current_stack(ctx)), a[0].f, a[1].f, a[2].f);
     changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glTranslatef(GLfloat x, GLfloat y, GLfloat z)
@@ -217,11 +215,12 @@ PGL_API void glTranslated(GLdouble x, GLdouble y, GLdouble z)
 }
 
 /* glFrustum and glOrtho: left, right, bottom, top, near, far. */
-GLenum pgl_check_frustum(const pgl_list_arg *a)
+GLenum pgl_check_frustum(const pgl_list_arg *a, const char **why)
 {
-    if (a[4].d <= 0.0 || a[5].d <= 0.0 || a[0].d == a[1].d || a[2].d == a[3].d ||
-        a[4].d == a[5].d)
-        return GL_INVALID_VALUE;
+    if (a[4].d <= 0.0 || a[5].d <= 0.0)
+        return pgl_reject(why, GL_INVALID_VALUE, "n or f is not positive (2.10.2)");
+    if (a[0].d == a[1].d || a[2].d == a[3].d || a[4].d == a[5].d)
+        return pgl_reject(why, GL_INVALID_VALUE, "l = r, b = t or n = f (2.10.2)");
     return GL_NO_ERROR;
 }
 
@@ -232,13 +231,12 @@ static void multiply_current(pgl_context *ctx, const float m[16])
     changed(ctx);
 }
 
-GLenum pgl_apply_frustum(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_frustum(pgl_context *ctx, const pgl_list_arg *a)
 {
     float m[16];
     pgl_mat4_frustum(m, (float)a[0].d, (float)a[1].d, (float)a[2].d, (float)a[3].d,
                      (float)a[4].d, (float)a[5].d);
     multiply_current(ctx, m);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glFrustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top,
@@ -249,20 +247,19 @@ PGL_API void glFrustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble 
                    PGL_LD(top), PGL_LD(near_val), PGL_LD(far_val));
 }
 
-GLenum pgl_check_ortho(const pgl_list_arg *a)
+GLenum pgl_check_ortho(const pgl_list_arg *a, const char **why)
 {
     if (a[0].d == a[1].d || a[2].d == a[3].d || a[4].d == a[5].d)
-        return GL_INVALID_VALUE;
+        return pgl_reject(why, GL_INVALID_VALUE, "l = r, b = t or n = f (2.10.2)");
     return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_ortho(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_ortho(pgl_context *ctx, const pgl_list_arg *a)
 {
     float m[16];
     pgl_mat4_ortho(m, (float)a[0].d, (float)a[1].d, (float)a[2].d, (float)a[3].d,
                    (float)a[4].d, (float)a[5].d);
     multiply_current(ctx, m);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glOrtho(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top,
@@ -273,12 +270,14 @@ PGL_API void glOrtho(GLdouble left, GLdouble right, GLdouble bottom, GLdouble to
                    PGL_LD(top), PGL_LD(near_val), PGL_LD(far_val));
 }
 
-GLenum pgl_check_viewport(const pgl_list_arg *a)
+GLenum pgl_check_viewport(const pgl_list_arg *a, const char **why)
 {
-    return a[2].i < 0 || a[3].i < 0 ? GL_INVALID_VALUE : GL_NO_ERROR;
+    if (a[2].i < 0 || a[3].i < 0)
+        return pgl_reject(why, GL_INVALID_VALUE, "width or height is negative (2.10.1)");
+    return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_viewport(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_viewport(pgl_context *ctx, const pgl_list_arg *a)
 {
     /* Section 2.10.1: the size is silently clamped to GL_MAX_VIEWPORT_DIMS. */
     pgl_viewport_state *v = &ctx->gl.viewport;
@@ -287,7 +286,6 @@ GLenum pgl_apply_viewport(pgl_context *ctx, const pgl_list_arg *a)
     v->width = a[2].i < PGL_MAX_VIEWPORT ? a[2].i : PGL_MAX_VIEWPORT;
     v->height = a[3].i < PGL_MAX_VIEWPORT ? a[3].i : PGL_MAX_VIEWPORT;
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glViewport(GLint x, GLint y, GLsizei width, GLsizei height)
@@ -303,12 +301,11 @@ static double clamp01(double v)
     return (double)(float)(v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0);
 }
 
-GLenum pgl_apply_depth_range(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_depth_range(pgl_context *ctx, const pgl_list_arg *a)
 {
     ctx->gl.viewport.near_val = clamp01(a[0].d);
     ctx->gl.viewport.far_val = clamp01(a[1].d);
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glDepthRange(GLclampd near_val, GLclampd far_val)
@@ -323,12 +320,14 @@ static int clip_plane_valid(GLenum plane)
 }
 
 /* glClipPlane: the plane, then the equation's four doubles. */
-GLenum pgl_check_clip_plane(const pgl_list_arg *a)
+GLenum pgl_check_clip_plane(const pgl_list_arg *a, const char **why)
 {
-    return clip_plane_valid(a[0].u) ? GL_NO_ERROR : GL_INVALID_ENUM;
+    if (!clip_plane_valid(a[0].u))
+        return pgl_reject(why, GL_INVALID_ENUM, "plane is not GL_CLIP_PLANE0 ... GL_CLIP_PLANE5 (2.11)");
+    return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_clip_plane(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_clip_plane(pgl_context *ctx, const pgl_list_arg *a)
 {
     /* Section 2.11: the plane is transformed by the inverse of the modelview matrix
      * current now, p_eye = p M^-1, and stored in eye coordinates. */
@@ -340,7 +339,6 @@ GLenum pgl_apply_clip_plane(pgl_context *ctx, const pgl_list_arg *a)
         eq[c] = p[0] * inv[c * 4 + 0] + p[1] * inv[c * 4 + 1] + p[2] * inv[c * 4 + 2] +
                 p[3] * inv[c * 4 + 3];
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glClipPlane(GLenum plane, const GLdouble *equation)
@@ -352,7 +350,8 @@ PGL_API void glClipPlane(GLenum plane, const GLdouble *equation)
             return;
         PGL_OUTSIDE_BEGIN_END(ctx);
         if (!clip_plane_valid(plane))
-            pgl_error(ctx, GL_INVALID_ENUM);
+            pgl_error_why(ctx, GL_INVALID_ENUM,
+                          "plane is not GL_CLIP_PLANE0 ... GL_CLIP_PLANE5 (2.11)");
         return;
     }
     PGL_STATE_CALL(ctx, PGL_LOP_CLIP_PLANE, PGL_LU(plane), PGL_LD(equation[0]),
@@ -364,7 +363,8 @@ PGL_API void glGetClipPlane(GLenum plane, GLdouble *equation)
     PGL_GET_CONTEXT(ctx);
     PGL_OUTSIDE_BEGIN_END(ctx);
     if (!clip_plane_valid(plane)) {
-        pgl_error(ctx, GL_INVALID_ENUM);
+        pgl_error_why(ctx, GL_INVALID_ENUM,
+                      "plane is not GL_CLIP_PLANE0 ... GL_CLIP_PLANE5 (6.1.3)");
         return;
     }
     if (!equation)
@@ -372,16 +372,17 @@ PGL_API void glGetClipPlane(GLenum plane, GLdouble *equation)
     memcpy(equation, ctx->gl.transform.clip_plane[plane - GL_CLIP_PLANE0], 4 * sizeof *equation);
 }
 
-GLenum pgl_check_shade_model(const pgl_list_arg *a)
+GLenum pgl_check_shade_model(const pgl_list_arg *a, const char **why)
 {
-    return a[0].u == GL_FLAT || a[0].u == GL_SMOOTH ? GL_NO_ERROR : GL_INVALID_ENUM;
+    if (a[0].u != GL_FLAT && a[0].u != GL_SMOOTH)
+        return pgl_reject(why, GL_INVALID_ENUM, "mode is not GL_FLAT or GL_SMOOTH (2.13.7)");
+    return GL_NO_ERROR;
 }
 
-GLenum pgl_apply_shade_model(pgl_context *ctx, const pgl_list_arg *a)
+void pgl_apply_shade_model(pgl_context *ctx, const pgl_list_arg *a)
 {
     ctx->gl.shading.shade_model = a[0].u;
     pgl_draw_state_changed(ctx);
-    return GL_NO_ERROR;
 }
 
 PGL_API void glShadeModel(GLenum mode)

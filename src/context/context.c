@@ -26,12 +26,6 @@ void pgl_set_current_context(pgl_context *ctx)
     current_context = ctx;
 }
 
-void pgl_error(pgl_context *ctx, GLenum error)
-{
-    if (ctx->error == GL_NO_ERROR)
-        ctx->error = error;
-}
-
 pgl_matrix_stack *pgl_current_stack(pgl_context *ctx)
 {
     switch (ctx->gl.transform.matrix_mode) {
@@ -94,6 +88,7 @@ void pgl_context_init(pgl_context *ctx)
     stack_init(&ctx->texture, ctx->texture_store, PGL_MAX_TEXTURE_DEPTH);
     ctx->pack.alignment = ctx->unpack.alignment = 4;
     ctx->error = GL_NO_ERROR;
+    pgl_debug_init(&ctx->debug);
     ctx->begin_mode = PGL_NO_PRIMITIVE;
     pgl_stream_init(&ctx->stream);
     ctx->draw_state_dirty = 1;

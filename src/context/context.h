@@ -10,6 +10,7 @@
 #include <stdint.h>
 
 #include "context/client.h"
+#include "context/debug.h"
 #include "context/state.h"
 #include "fragment/fragment.h"
 #include "record/list.h"
@@ -91,6 +92,11 @@ struct osmesa_context {
     /* The whole depth buffer in OSMesa's layout, made on demand by OSMesaGetDepthBuffer. */
     void *depth_export;
     size_t depth_export_bytes;
+
+    /* The debug channel (context/debug.h): the entry point being run, as
+     * PGL_GET_CONTEXT names it, and the last message. */
+    const char *entry;
+    pgl_debug debug;
 };
 
 typedef struct osmesa_context pgl_context;
@@ -131,8 +137,12 @@ static inline pgl_rvertex *pgl_begin_next_vertex(pgl_context *ctx)
 pgl_context *pgl_current_context(void);
 void pgl_set_current_context(pgl_context *ctx);
 
-/* Records error unless an earlier one is still unread (GL 1.1 section 2.5). */
-void pgl_error(pgl_context *ctx, GLenum error);
+/* Records error unless an earlier one is still unread (GL 1.1 section 2.5), and reports
+ * it with section 2.5's general meaning; pgl_error_why (context/debug.h) says more. */
+static inline void pgl_error(pgl_context *ctx, GLenum error)
+{
+    pgl_error_why(ctx, error, NULL);
+}
 
 /* The matrix stack glMatrixMode selects, and its current matrix. */
 pgl_matrix_stack *pgl_current_stack(pgl_context *ctx);
@@ -155,19 +165,21 @@ static inline void pgl_draw_state_changed(pgl_context *ctx)
 void pgl_frame_finish(pgl_context *ctx);
 
 /* Entry-point prologues. GL calls with no current context do nothing (return from the
- * entry point); most calls are errors between glBegin and glEnd. */
-#define PGL_GET_CONTEXT(ctx)                      \
+ * entry point); the context notes which entry point runs, for the debug channel. Most
+ * calls are errors between glBegin and glEnd. */
+#define PGL_GET_CONTEXT_FOR_OR(ctx, name, value) \
     pgl_context *ctx = pgl_current_context();     \
     if (!ctx)                                     \
-        return
-#define PGL_GET_CONTEXT_OR(ctx, value)            \
-    pgl_context *ctx = pgl_current_context();     \
-    if (!ctx)                                     \
-        return value
+        return value;                             \
+    ctx->entry = (name)
+#define PGL_GET_CONTEXT_OR(ctx, value) PGL_GET_CONTEXT_FOR_OR(ctx, __func__, value)
+#define PGL_GET_CONTEXT(ctx) PGL_GET_CONTEXT_FOR_OR(ctx, __func__, )
+/* In a static helper that several entry points share: names the family instead. */
+#define PGL_GET_CONTEXT_FOR(ctx, name) PGL_GET_CONTEXT_FOR_OR(ctx, name, )
 #define PGL_OUTSIDE_BEGIN_END_OR(ctx, value)      \
     do {                                          \
         if ((ctx)->begin_mode != PGL_NO_PRIMITIVE) { \
-            pgl_error((ctx), GL_INVALID_OPERATION); \
+            pgl_error_why((ctx), GL_INVALID_OPERATION, PGL_WHY_INSIDE_BEGIN_END); \
             return value;                         \
         }                                         \
     } while (0)

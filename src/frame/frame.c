@@ -342,30 +342,31 @@ void pgl_frame_finish(pgl_context *ctx)
     st.stream_bytes = ctx->stream.bytes;
     const int drew = ctx->stream.commands > 0; /* before the stream is reset */
     int disagreed = 0;
+    char why[sizeof ctx->debug.message]; /* what disagreed, when something did */
 
     if (ready && p == 1) {
         replay_local(ctx, &st);
         st.render = pgl_comm_time() - t0;
-    } else if (ready && pgl_config_agree(fd->message, sizeof fd->message) != 0) {
+    } else if (ready && pgl_config_agree(why, sizeof why) != 0) {
         /* Checked first: the exchange and the assembly are collective in ways the
          * settings decide. Every rank skips the frame, as for cooperative state below. */
         disagreed = 1;
         if (pgl_comm_rank() == 0)
-            fprintf(stderr, "%s\n", fd->message);
-        pgl_error(ctx, GL_INVALID_OPERATION);
+            fprintf(stderr, "%s\n", why);
+        pgl_error_why(ctx, GL_INVALID_OPERATION, why);
     } else if (ready) {
         if (pgl_segments_build(&fd->segments, &ctx->stream, &ctx->band) != 0) {
             pgl_error(ctx, GL_OUT_OF_MEMORY);
             fd->segments.count = 0;
         }
         if (pgl_segments_agree(&fd->segments, ctx->band.width, ctx->band.height,
-                               fd->message, sizeof fd->message) != 0) {
+                               why, sizeof why) != 0) {
             /* Every rank learns the same and skips the frame together, assembly too:
              * with framebuffers of different sizes the ranks' gathers would not match. */
             disagreed = 1;
             if (pgl_comm_rank() == 0)
-                fprintf(stderr, "%s\n", fd->message);
-            pgl_error(ctx, GL_INVALID_OPERATION);
+                fprintf(stderr, "%s\n", why);
+            pgl_error_why(ctx, GL_INVALID_OPERATION, why);
         } else {
             replay_parallel(ctx, fd, &st);
             st.render = pgl_comm_time() - t0 - st.exchange_wait - st.fragment;
@@ -481,13 +482,11 @@ PGL_API void pglGetFrameStats(PGLframestats *stats)
 
 void pgl_frame_set_message(pgl_context *ctx, const char *text)
 {
-    pgl_frame_data *fd = pgl_frame_data_get(ctx);
-    if (fd)
-        snprintf(fd->message, sizeof fd->message, "%s", text);
+    pgl_debug_message(ctx, GL_NO_ERROR, text);
 }
 
 PGL_API const char *pglLastMessage(void)
 {
     pgl_context *ctx = pgl_current_context();
-    return ctx && ctx->frame ? ctx->frame->message : "";
+    return ctx ? ctx->debug.message : "";
 }

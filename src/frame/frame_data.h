@@ -34,7 +34,6 @@ typedef struct pgl_frame_data {
 
     PGLframestats stats;
     double last_frame_end;
-    char message[1024];
 } pgl_frame_data;
 
 /* ctx->frame, made on first use; NULL when out of memory. */

@@ -42,7 +42,8 @@ void pgl_list_release(pgl_context *ctx, pgl_list *list)
     if (list->drawn_in == ctx->stream.frame + 1) {
         /* Cannot defer: keep the vertices alive by leaking the list rather than leave
          * a dangling pointer; out of memory has been reported already. */
-        pgl_error(ctx, GL_OUT_OF_MEMORY);
+        pgl_error_why(ctx, GL_OUT_OF_MEMORY,
+                      "no memory to keep a list the frame drew from until the frame ends");
         return;
     }
     list_free(list);
@@ -191,7 +192,8 @@ static size_t append_op(pgl_context *ctx, pgl_list_opcode code, uint32_t n)
             cap *= 2;
         pgl_list_arg *ops = realloc(l->ops, cap * sizeof *ops);
         if (!ops) {
-            pgl_error(ctx, GL_OUT_OF_MEMORY);
+            pgl_error_why(ctx, GL_OUT_OF_MEMORY,
+                          "no memory to compile the command into the display list");
             return SIZE_MAX;
         }
         l->ops = ops;
@@ -272,10 +274,10 @@ int pgl_list_save(pgl_context *ctx, pgl_list_opcode code, const pgl_list_arg *ar
     return executes(ctx);
 }
 
-int pgl_list_save_error(pgl_context *ctx, GLenum error, int outside_only)
+int pgl_list_save_error(pgl_context *ctx, GLenum error, int outside_only, const char *why)
 {
-    const pgl_list_arg a[2] = {{.u = error}, {.u = outside_only ? 1u : 0u}};
-    return pgl_list_save(ctx, PGL_LOP_ERROR, a, 2);
+    const pgl_list_arg a[3] = {{.u = error}, {.u = outside_only ? 1u : 0u}, {.why = why}};
+    return pgl_list_save(ctx, PGL_LOP_ERROR, a, 3);
 }
 
 int pgl_list_save_attr(pgl_context *ctx, int attr, const float *value)
@@ -309,7 +311,7 @@ int pgl_list_save_vertex(pgl_context *ctx, const float obj[4])
         size_t cap = l->vertex_capacity ? l->vertex_capacity * 2 : 64;
         pgl_rvertex *v = realloc(l->vertices, cap * sizeof *v);
         if (!v) {
-            pgl_error(ctx, GL_OUT_OF_MEMORY);
+            pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the display list's vertices");
             return executes(ctx);
         }
         l->vertices = v;
@@ -330,13 +332,13 @@ int pgl_list_save_vertex(pgl_context *ctx, const float obj[4])
     return executes(ctx);
 }
 
-int pgl_list_save_begin(pgl_context *ctx, GLenum mode, GLenum error)
+int pgl_list_save_begin(pgl_context *ctx, GLenum mode, GLenum error, const char *why)
 {
     pgl_list_compile *c = &ctx->lists.compile;
     if (c->open == 2)
         flush_run(ctx);
     if (error != GL_NO_ERROR)
-        return pgl_list_save_error(ctx, error, 1);
+        return pgl_list_save_error(ctx, error, 1, why);
     if (c->open) {
         /* glBegin inside glBegin: its GL_INVALID_OPERATION belongs to execution. */
         const pgl_list_arg a[1] = {{.u = mode}};

@@ -44,6 +44,7 @@ typedef union pgl_list_arg {
     GLdouble d;
     GLint i;
     GLuint u;
+    const char *why;    /* an ERROR op's reason (context/debug.h): a static string */
 } pgl_list_arg;
 
 /* Opcodes, PGL_LOP_<NAME>, one for each PGL_LIST_OP row of the entry table
@@ -122,13 +123,14 @@ int pgl_list_save(pgl_list_context *ctx, pgl_list_opcode code, const pgl_list_ar
                   uint32_t n);
 int pgl_list_save_attr(pgl_list_context *ctx, int attr, const float *value);
 int pgl_list_save_vertex(pgl_list_context *ctx, const float obj[4]);
-/* A glBegin whose check found error (GL_NO_ERROR or GL_INVALID_ENUM). */
-int pgl_list_save_begin(pgl_list_context *ctx, GLenum mode, GLenum error);
+/* A glBegin whose check found error (GL_NO_ERROR or GL_INVALID_ENUM, for why). */
+int pgl_list_save_begin(pgl_list_context *ctx, GLenum mode, GLenum error, const char *why);
 int pgl_list_save_end(pgl_list_context *ctx);
 /* Records a call whose check found error, to be generated at execution; outside_only:
  * the command may not be executed between glBegin and glEnd (GL_INVALID_OPERATION
  * then, as the command itself would answer first). */
-int pgl_list_save_error(pgl_list_context *ctx, GLenum error, int outside_only);
+int pgl_list_save_error(pgl_list_context *ctx, GLenum error, int outside_only,
+                        const char *why);
 /* Ends the list being built: flushes what is pending. */
 void pgl_list_finish(pgl_list_context *ctx);
 

@@ -49,7 +49,8 @@ static void append_open(pgl_context *ctx, const pgl_rvertex *v, uint32_t count,
     for (uint32_t i = 0; i < count; i++) {
         pgl_rvertex *out = pgl_begin_next_vertex(ctx);
         if (!out) {
-            pgl_error(ctx, GL_OUT_OF_MEMORY);
+            pgl_error_why(ctx, GL_OUT_OF_MEMORY,
+                          "no memory for the vertices of this glBegin/glEnd");
             return;
         }
         pgl_vsource_gather(&src, i, 1, out);
@@ -67,10 +68,13 @@ static float *args_to_floats(float *v, const pgl_list_arg *a, int count)
 static void r_error(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, uint32_t n)
 {
     (void)l; (void)n;
+    /* The entry point that runs is glCallList; the reason is the compiled call's. */
     if (a[1].u && ctx->begin_mode != PGL_NO_PRIMITIVE)
-        pgl_error(ctx, GL_INVALID_OPERATION);
+        pgl_error_why(ctx, GL_INVALID_OPERATION,
+                      "a list run between glBegin and glEnd holds a command not allowed "
+                      "there (2.6.3, 5.4)");
     else
-        pgl_error(ctx, a[0].u);
+        pgl_error_why(ctx, a[0].u, a[2].why);
 }
 
 static void r_set_current(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, uint32_t n)
@@ -97,9 +101,9 @@ static void r_primitive(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, ui
     if (ctx->begin_mode != PGL_NO_PRIMITIVE) {
         /* As the calls would: glBegin fails, the vertices join the open primitive and
          * glEnd closes it. */
-        pgl_error(ctx, GL_INVALID_OPERATION);
+        pgl_error_why(ctx, GL_INVALID_OPERATION, "glBegin between glBegin and glEnd (2.6.3)");
         append_open(ctx, v, count, a + 3);
-        pgl_state_execute(ctx, PGL_LOP_END, NULL, GL_NO_ERROR);
+        pgl_state_execute(ctx, PGL_LOP_END, NULL, GL_NO_ERROR, NULL);
         return;
     }
     if (count == 0)

@@ -33,7 +33,7 @@ static void capture(const pgl_context *ctx, pgl_draw_state *d)
 static void out_of_memory(pgl_context *ctx)
 {
     ctx->stream.out_of_memory = 1;
-    pgl_error(ctx, GL_OUT_OF_MEMORY);
+    pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to record the command into the frame");
 }
 
 int pgl_record_draw_state(pgl_context *ctx)

@@ -15,7 +15,7 @@ void pgl_record_primitive_ref(pgl_context *ctx, GLenum mode, const pgl_rvertex *
     pgl_vsource *copy = cmd && src ? pgl_stream_alloc(&ctx->stream, sizeof *copy) : NULL;
     if (!cmd || (src && !copy)) {
         ctx->stream.out_of_memory = 1;
-        pgl_error(ctx, GL_OUT_OF_MEMORY);
+        pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to record the primitive into the frame");
         return;
     }
     if (src)
