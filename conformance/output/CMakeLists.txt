@@ -11,7 +11,7 @@ file(MAKE_DIRECTORY ${PGL_OUTPUT_DIR}) # the programs make their own folder in i
 add_executable(test_output_units test_output_units.c)
 target_link_libraries(test_output_units PRIVATE pgl_core PNG::PNG)
 add_test(NAME output.units COMMAND test_output_units)
-set_tests_properties(output.units PROPERTIES LABELS output TIMEOUT 60)
+set_tests_properties(output.units PROPERTIES LABELS "output;unit" TIMEOUT 60)
 
 add_executable(output_test output_test.c)
 target_link_libraries(output_test PRIVATE pgl PNG::PNG)

@@ -74,12 +74,12 @@ pgl_parallel_test(rebind_3 3 rebind TIMEOUT 30)
 add_executable(par_divisor divisor.c)
 target_link_libraries(par_divisor PRIVATE pgl_core)
 add_test(NAME parallel.divisor COMMAND par_divisor)
-set_tests_properties(parallel.divisor PROPERTIES LABELS parallel TIMEOUT 60)
+set_tests_properties(parallel.divisor PROPERTIES LABELS "parallel;unit" TIMEOUT 60)
 
 add_executable(par_msgcheck msgcheck.c)
 target_link_libraries(par_msgcheck PRIVATE pgl_core)
 add_test(NAME parallel.msgcheck COMMAND par_msgcheck 300000)
-set_tests_properties(parallel.msgcheck PROPERTIES LABELS parallel TIMEOUT 60)
+set_tests_properties(parallel.msgcheck PROPERTIES LABELS "parallel;unit" TIMEOUT 60)
 
 # Edge cases, all in one run per rank count: 4 ranks put more ranks than rows in the
 # 7x2 window, 3 ranks in the 1x1 window (and 2x7 in strips of 3 rows).
@@ -94,7 +94,7 @@ pgl_parallel_test(edges_messages_4 4 edges all TIMEOUT 90 ENV PGL_TRANSPORT=mess
 add_executable(par_routes routes.c)
 target_link_libraries(par_routes PRIVATE pgl_core)
 add_test(NAME parallel.routes COMMAND par_routes)
-set_tests_properties(parallel.routes PROPERTIES LABELS parallel TIMEOUT 60)
+set_tests_properties(parallel.routes PROPERTIES LABELS "parallel;unit" TIMEOUT 60)
 # The exchange alone under real ranks, direct (over shared memory and over messages) and
 # two-step in each run: every span once,
 # in key order, to its owner; O(sqrt p) partners. 5 ranks make a short last row (3 + 2),

@@ -3,7 +3,7 @@
 add_executable(stream_test_codec test_codec.c)
 target_link_libraries(stream_test_codec PRIVATE pgl pgl_wire m)
 add_test(NAME stream.codec COMMAND stream_test_codec)
-set_tests_properties(stream.codec PROPERTIES LABELS stream TIMEOUT 300)
+set_tests_properties(stream.codec PROPERTIES LABELS "stream;unit" TIMEOUT 300)
 
 foreach(t garbage_client garbage_server)
   add_executable(stream_${t} ${t}.c)

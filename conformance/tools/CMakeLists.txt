@@ -10,7 +10,7 @@ target_link_libraries(imgcmp_testpng PRIVATE PNG::PNG)
 add_test(NAME tools.imgcmp_selftest
   COMMAND ${CMAKE_COMMAND} -DIMGCMP=$<TARGET_FILE:imgcmp> -DTESTPNG=$<TARGET_FILE:imgcmp_testpng>
           -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/selftest -P ${CMAKE_CURRENT_SOURCE_DIR}/imgcmp_selftest.cmake)
-set_tests_properties(tools.imgcmp_selftest PROPERTIES TIMEOUT 60)
+set_tests_properties(tools.imgcmp_selftest PROPERTIES LABELS tools TIMEOUT 60)
 
 # Everything on the Mesa side plus the tools, for building the harness alone while the
 # library does not build: cmake --build <dir> --target pgl_conformance_references

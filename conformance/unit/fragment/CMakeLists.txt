@@ -7,3 +7,4 @@ add_executable(test_fragment test_fragment.c ${PGL_SRC}/fragment/fragment.c
 target_include_directories(test_fragment PRIVATE ${PROJECT_SOURCE_DIR}/include ${PGL_SRC})
 target_link_libraries(test_fragment PRIVATE m)
 add_test(NAME fragment.test_fragment COMMAND test_fragment)
+set_tests_properties(fragment.test_fragment PROPERTIES LABELS unit)

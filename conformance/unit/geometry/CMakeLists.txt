@@ -9,6 +9,7 @@ function(pgl_geometry_test name)
     ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE m)
   add_test(NAME geometry.${name} COMMAND ${name})
+  set_tests_properties(geometry.${name} PROPERTIES LABELS unit)
 endfunction()
 
 pgl_geometry_test(test_matrix test_matrix.c ${PGL_SRC}/math/matrix.c)
@@ -29,7 +30,8 @@ if(PGL_REF_OSMESA AND PGL_REF_GLU_STATIC AND PGL_REF_OSMESA_INCLUDE)
   target_link_libraries(test_mesa_ref PRIVATE ${PGL_REF_GLU_STATIC} ${PGL_REF_OSMESA} m)
   add_test(NAME geometry.test_mesa_ref COMMAND test_mesa_ref)
   # Mesa keeps a few allocations until exit; not ours to report under PGL_SANITIZE.
-  set_tests_properties(geometry.test_mesa_ref PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  set_tests_properties(geometry.test_mesa_ref PROPERTIES LABELS unit
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 else()
   message(STATUS "geometry: OSMesa or static libGLU not found, test_mesa_ref skipped")
 endif()

@@ -6,6 +6,7 @@ add_executable(raster_coverage_test coverage_test.c ${PGL_RASTER_SOURCES})
 target_include_directories(raster_coverage_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(raster_coverage_test PRIVATE m)
 add_test(NAME raster_coverage COMMAND raster_coverage_test)
+set_tests_properties(raster_coverage PROPERTIES LABELS unit)
 
 find_package(PkgConfig QUIET)
 if(PKG_CONFIG_FOUND)
@@ -22,7 +23,7 @@ if(PGL_RASTER_OSMESA)
   target_link_libraries(raster_vs_mesa PRIVATE ${PGL_RASTER_OSMESA} m)
   add_test(NAME raster_vs_mesa COMMAND raster_vs_mesa)
   # Under ASan, LeakSanitizer would blame libOSMesa's own allocations on this test.
-  set_tests_properties(raster_vs_mesa PROPERTIES
+  set_tests_properties(raster_vs_mesa PROPERTIES LABELS unit
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 else()
   message(STATUS "OSMesa not found: raster_vs_mesa is not built")
