@@ -25,3 +25,16 @@ set_tests_properties(api.debug PROPERTIES LABELS api TIMEOUT 60
 set_tests_properties(api.debug_print PROPERTIES LABELS api TIMEOUT 60
   ENVIRONMENT PGL_DEBUG=1
   PASS_REGULAR_EXPRESSION "PGL debug, rank 0: glMatrixMode: GL_INVALID_ENUM: mode is not[^\n]*\n.*all checks passed")
+
+# OSMesaCreateContextAttribs where PGL differs from Mesa by design (the rest is the
+# osmesa_attribs probe, against Mesa).
+add_executable(api_osmesa_attribs osmesa_attribs.c)
+target_link_libraries(api_osmesa_attribs PRIVATE pgl)
+add_test(NAME api.osmesa_attribs COMMAND api_osmesa_attribs)
+set_tests_properties(api.osmesa_attribs PROPERTIES LABELS api TIMEOUT 60)
+
+# The cases of docs/differences.md that no other test holds.
+add_executable(api_differences differences.c)
+target_link_libraries(api_differences PRIVATE pgl)
+add_test(NAME api.differences COMMAND api_differences)
+set_tests_properties(api.differences PROPERTIES LABELS api TIMEOUT 60)

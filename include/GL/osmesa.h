@@ -29,6 +29,16 @@ extern "C" {
 #define OSMESA_ROW_LENGTH 0x10
 #define OSMESA_Y_UP 0x11
 
+/* OSMesaCreateContextAttribs attributes and profiles. */
+#define OSMESA_DEPTH_BITS 0x30
+#define OSMESA_STENCIL_BITS 0x31
+#define OSMESA_ACCUM_BITS 0x32
+#define OSMESA_PROFILE 0x33
+#define OSMESA_CORE_PROFILE 0x34
+#define OSMESA_COMPAT_PROFILE 0x35
+#define OSMESA_CONTEXT_MAJOR_VERSION 0x36
+#define OSMESA_CONTEXT_MINOR_VERSION 0x37
+
 /* OSMesaGetIntegerv parameters. */
 #define OSMESA_WIDTH 0x20
 #define OSMESA_HEIGHT 0x21
@@ -48,7 +58,16 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext 
 GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits,
                                                       GLint stencilBits, GLint accumBits,
                                                       OSMesaContext sharelist);
+/* attribList: pairs of an attribute and its value, ended by 0: OSMESA_FORMAT (default
+ * OSMESA_RGBA), OSMESA_DEPTH_BITS, OSMESA_STENCIL_BITS, OSMESA_ACCUM_BITS (default 0),
+ * OSMESA_PROFILE (OSMESA_COMPAT_PROFILE; PGL has no core profile),
+ * OSMESA_CONTEXT_MAJOR_VERSION and _MINOR_VERSION (at most 1.1). NULL for anything
+ * PGL cannot give. */
+GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribList,
+                                                          OSMesaContext sharelist);
 GLAPI void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx);
+/* No effect: the GL_UNSIGNED_BYTE buffers PGL binds always hold clamped colours. */
+GLAPI void GLAPIENTRY OSMesaColorClamp(GLboolean enable);
 GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type,
                                              GLsizei width, GLsizei height);
 GLAPI OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void);

@@ -8,6 +8,7 @@
 #include <GL/osmesa.h>
 
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -44,6 +45,42 @@ PGL_API OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLi
     ctx->stencil_bits = 0; /* no stencil test yet: report the truth, not Mesa's 8 */
     ctx->accum_bits = 0;
     return ctx;
+}
+
+/* Mesa's reading of the list: pairs ended by 0; format RGBA, no depth, stencil or
+ * accumulation bits and a compatibility profile unless asked; an unknown attribute, a
+ * negative size, a bad profile or version, or a version above the one the library has
+ * gives NULL. PGL has GL 1.1 and no core profile (core begins at 3.1), so it makes a
+ * context for a compatibility request of version 1.0 or 1.1 only: a program asking for
+ * more learns at once that it cannot have it, as it would from Mesa for 5.0. */
+PGL_API OSMesaContext OSMesaCreateContextAttribs(const int *attribList, OSMesaContext sharelist)
+{
+    GLenum format = OSMESA_RGBA;
+    GLint depth = 0, stencil = 0, accum = 0;
+    int profile = OSMESA_COMPAT_PROFILE, major = 1, minor = 0;
+    for (int i = 0; attribList && attribList[i] != 0; i += 2) {
+        int value = attribList[i + 1];
+        switch (attribList[i]) {
+        case OSMESA_FORMAT: format = (GLenum)value; break;
+        case OSMESA_DEPTH_BITS: depth = value; break;
+        case OSMESA_STENCIL_BITS: stencil = value; break;
+        case OSMESA_ACCUM_BITS: accum = value; break;
+        case OSMESA_PROFILE:
+            if (value != OSMESA_COMPAT_PROFILE && value != OSMESA_CORE_PROFILE)
+                return NULL;
+            profile = value;
+            break;
+        case OSMESA_CONTEXT_MAJOR_VERSION: major = value; break;
+        case OSMESA_CONTEXT_MINOR_VERSION: minor = value; break;
+        default:
+            fprintf(stderr, "PGL: OSMesaCreateContextAttribs: unknown attribute 0x%x\n",
+                    (unsigned)attribList[i]);
+            return NULL;
+        }
+    }
+    if (major < 1 || minor < 0 || profile != OSMESA_COMPAT_PROFILE || major > 1 || minor > 1)
+        return NULL;
+    return OSMesaCreateContextExt(format, depth, stencil, accum, sharelist);
 }
 
 PGL_API OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext sharelist)
@@ -121,6 +158,14 @@ PGL_API void OSMesaPixelStore(GLint pname, GLint value)
     default:
         break;
     }
+}
+
+/* Clamping of fragment colours matters for floating-point buffers only; PGL binds
+ * GL_UNSIGNED_BYTE buffers alone, which hold clamped colours whatever is asked, so
+ * either choice gives the same pixels, as Mesa's does for such a buffer. */
+PGL_API void OSMesaColorClamp(GLboolean enable)
+{
+    (void)enable;
 }
 
 PGL_API void OSMesaGetIntegerv(GLint pname, GLint *value)
