@@ -16,6 +16,19 @@ enum {
     PGL_TAG_CREDIT = 101,   /* exchange: credits returned to a source */
 };
 
+/* What PGL knows of its communicator: one per process (MPI is initialised once per
+ * process, and the ranks are processes), held in pgl_process (context/process.h) and
+ * touched only by src/comm/. */
+typedef struct pgl_comm_state {
+    int ready;                  /* a communicator is selected (pgl_comm_init) */
+    int initialised_by_pgl;     /* PGL called MPI_Init_thread, and finalises MPI at exit */
+    int rank, size;             /* 0 and 1 until ready */
+    uint64_t handle[2];         /* the MPI_Comm, opaque outside src/comm/ */
+} pgl_comm_state;
+
+/* Before pgl_comm_init: one rank, no communicator. */
+#define PGL_COMM_STATE_INIT {.size = 1}
+
 /* Initialises MPI when the application has not (PGL then finalises it at exit) and
  * selects the communicator. Safe to call more than once. Returns 0 on success. */
 int pgl_comm_init(void);

@@ -13,28 +13,63 @@
 #include <string.h>
 #include <time.h>
 
+#include "context/process.h"
 #include "pgl_visibility.h"
 #include <GL/pgl.h>
 
-static int initialised_by_pgl;
-static int comm_ready;
-static MPI_Comm pgl_comm = MPI_COMM_NULL;
-static int comm_rank, comm_size = 1;
+/* The process's communicator state (context/process.h). The functions below are the
+ * process's view of MPI: the files that call them (the exchange, the frame stage) do not
+ * hand a communicator down yet, so this file is where the state is looked up. */
+static pgl_comm_state *state(void)
+{
+    return &pgl_process_get()->comm;
+}
 
+_Static_assert(sizeof(MPI_Comm) <= sizeof(((pgl_comm_state *)0)->handle),
+               "MPI_Comm must fit the opaque handle");
+
+static MPI_Comm handle_of(const pgl_comm_state *c)
+{
+    MPI_Comm comm = MPI_COMM_NULL;
+    if (c->ready)
+        memcpy(&comm, c->handle, sizeof comm);
+    return comm;
+}
+
+/* PGL's communicator: a duplicate of comm, to keep PGL's messages apart from the
+ * application's. Returns 0 or -1. */
+static int select_comm(pgl_comm_state *c, MPI_Comm comm)
+{
+    MPI_Comm dup;
+    if (MPI_Comm_dup(comm, &dup) != MPI_SUCCESS)
+        return -1;
+    memcpy(c->handle, &dup, sizeof dup);
+    MPI_Comm_rank(dup, &c->rank);
+    MPI_Comm_size(dup, &c->size);
+    c->ready = 1;
+    return 0;
+}
+
+/* An exit handler has no caller to hand it the process's state. */
 static void finalize_at_exit(void)
 {
+    pgl_comm_state *c = state();
     int finalized = 0;
     MPI_Finalized(&finalized);
     if (!finalized) {
-        if (pgl_comm != MPI_COMM_NULL)
-            MPI_Comm_free(&pgl_comm);
+        MPI_Comm comm = handle_of(c);
+        if (comm != MPI_COMM_NULL) {
+            MPI_Comm_free(&comm);
+            memcpy(c->handle, &comm, sizeof comm);
+        }
         MPI_Finalize();
     }
 }
 
 int pgl_comm_init(void)
 {
-    if (comm_ready)
+    pgl_comm_state *c = state();
+    if (c->ready)
         return 0;
     int initialized = 0, finalized = 0;
     MPI_Initialized(&initialized);
@@ -45,48 +80,42 @@ int pgl_comm_init(void)
         int provided;
         if (MPI_Init_thread(NULL, NULL, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
             return -1;
-        initialised_by_pgl = 1;
+        c->initialised_by_pgl = 1;
         atexit(finalize_at_exit);
     }
-    /* A private duplicate keeps PGL's messages apart from the application's. */
-    if (MPI_Comm_dup(MPI_COMM_WORLD, &pgl_comm) != MPI_SUCCESS)
-        return -1;
-    MPI_Comm_rank(pgl_comm, &comm_rank);
-    MPI_Comm_size(pgl_comm, &comm_size);
-    comm_ready = 1;
-    return 0;
+    return select_comm(c, MPI_COMM_WORLD);
 }
 
 MPI_Comm pgl_comm_handle(void)
 {
-    return pgl_comm;
+    return handle_of(state());
 }
 
 int pgl_comm_rank(void)
 {
-    return comm_rank;
+    return state()->rank;
 }
 
 int pgl_comm_size(void)
 {
-    return comm_size;
+    return state()->size;
 }
 
 PGL_API int pglRank(void)
 {
-    return comm_rank;
+    return pgl_process_get()->comm.rank;
 }
 
 PGL_API int pglSize(void)
 {
-    return comm_size;
+    return pgl_process_get()->comm.size;
 }
 
 int pgl_comm_initialised_by_application(void)
 {
     int initialized = 0;
     MPI_Initialized(&initialized);
-    return initialized && !initialised_by_pgl;
+    return initialized && !state()->initialised_by_pgl;
 }
 
 double pgl_comm_time(void)
@@ -101,10 +130,11 @@ _Static_assert(sizeof(MPI_Request) <= sizeof(((pgl_comm_request *)0)->opaque),
 
 int pgl_comm_isend(const void *buf, size_t bytes, int dest, int tag, pgl_comm_request *req)
 {
+    const pgl_comm_state *c = state();
     MPI_Request r;
     if (bytes > (size_t)INT32_MAX)
         return -1;
-    if (MPI_Isend(buf, (int)bytes, MPI_BYTE, dest, tag, pgl_comm, &r) != MPI_SUCCESS)
+    if (MPI_Isend(buf, (int)bytes, MPI_BYTE, dest, tag, handle_of(c), &r) != MPI_SUCCESS)
         return -1;
     memcpy(req->opaque, &r, sizeof r);
     req->active = 1;
@@ -137,9 +167,10 @@ void pgl_comm_wait(pgl_comm_request *req)
 
 int pgl_comm_probe(int tag, int *source, size_t *bytes)
 {
+    const pgl_comm_state *c = state();
     int flag = 0;
     MPI_Status st;
-    MPI_Iprobe(MPI_ANY_SOURCE, tag, pgl_comm, &flag, &st);
+    MPI_Iprobe(MPI_ANY_SOURCE, tag, handle_of(c), &flag, &st);
     if (!flag)
         return 0;
     int count = 0;
@@ -151,10 +182,11 @@ int pgl_comm_probe(int tag, int *source, size_t *bytes)
 
 long pgl_comm_recv(void *buf, size_t bytes, int source, int tag)
 {
+    const pgl_comm_state *c = state();
     MPI_Status st;
     if (bytes > (size_t)INT32_MAX)
         return -1;
-    if (MPI_Recv(buf, (int)bytes, MPI_BYTE, source, tag, pgl_comm, &st) != MPI_SUCCESS)
+    if (MPI_Recv(buf, (int)bytes, MPI_BYTE, source, tag, handle_of(c), &st) != MPI_SUCCESS)
         return -1;
     int count = 0;
     MPI_Get_count(&st, MPI_BYTE, &count);
@@ -163,70 +195,75 @@ long pgl_comm_recv(void *buf, size_t bytes, int source, int tag)
 
 void pgl_comm_barrier(void)
 {
-    if (comm_size > 1)
-        MPI_Barrier(pgl_comm);
+    const pgl_comm_state *c = state();
+    if (c->size > 1)
+        MPI_Barrier(handle_of(c));
 }
 
 void pgl_comm_allgather(const void *send, size_t bytes, void *recv)
 {
-    if (comm_size == 1) {
+    const pgl_comm_state *c = state();
+    if (c->size == 1) {
         memmove(recv, send, bytes);
         return;
     }
-    MPI_Allgather(send, (int)bytes, MPI_BYTE, recv, (int)bytes, MPI_BYTE, pgl_comm);
+    MPI_Allgather(send, (int)bytes, MPI_BYTE, recv, (int)bytes, MPI_BYTE, handle_of(c));
 }
 
 void pgl_comm_gatherv(const void *send, size_t bytes, void *recv, const int *counts,
                       const int *displs, int root)
 {
-    if (comm_size == 1) {
+    const pgl_comm_state *c = state();
+    if (c->size == 1) {
         if (recv)
             memmove((char *)recv + displs[0], send, bytes);
         return;
     }
     if (root < 0)
-        MPI_Allgatherv(send, (int)bytes, MPI_BYTE, recv, counts, displs, MPI_BYTE, pgl_comm);
+        MPI_Allgatherv(send, (int)bytes, MPI_BYTE, recv, counts, displs, MPI_BYTE,
+                       handle_of(c));
     else
-        MPI_Gatherv(send, (int)bytes, MPI_BYTE, recv, counts, displs, MPI_BYTE, root, pgl_comm);
+        MPI_Gatherv(send, (int)bytes, MPI_BYTE, recv, counts, displs, MPI_BYTE, root,
+                    handle_of(c));
 }
 
 int pgl_comm_any(int flag)
 {
-    if (comm_size == 1)
+    const pgl_comm_state *c = state();
+    if (c->size == 1)
         return flag != 0;
     int in = flag != 0, out = 0;
-    MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, pgl_comm);
+    MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, handle_of(c));
     return out;
 }
 
 void pgl_comm_bcast(void *buf, size_t bytes, int root)
 {
-    if (comm_size > 1)
-        MPI_Bcast(buf, (int)bytes, MPI_BYTE, root, pgl_comm);
+    const pgl_comm_state *c = state();
+    if (c->size > 1)
+        MPI_Bcast(buf, (int)bytes, MPI_BYTE, root, handle_of(c));
 }
 
 void pgl_comm_max(double *values, int n)
 {
-    if (comm_size > 1)
-        MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_MAX, pgl_comm);
+    const pgl_comm_state *c = state();
+    if (c->size > 1)
+        MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_MAX, handle_of(c));
 }
 
 void pgl_comm_sum(double *values, int n)
 {
-    if (comm_size > 1)
-        MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_SUM, pgl_comm);
+    const pgl_comm_state *c = state();
+    if (c->size > 1)
+        MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_SUM, handle_of(c));
 }
 
 PGL_API int pglSetCommunicator(MPI_Comm comm)
 {
+    pgl_comm_state *c = &pgl_process_get()->comm;
     int initialized = 0;
     MPI_Initialized(&initialized);
-    if (comm_ready || !initialized || comm == MPI_COMM_NULL)
+    if (c->ready || !initialized || comm == MPI_COMM_NULL)
         return -1;
-    if (MPI_Comm_dup(comm, &pgl_comm) != MPI_SUCCESS)
-        return -1;
-    MPI_Comm_rank(pgl_comm, &comm_rank);
-    MPI_Comm_size(pgl_comm, &comm_size);
-    comm_ready = 1;
-    return 0;
+    return select_comm(c, comm);
 }

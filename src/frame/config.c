@@ -11,10 +11,8 @@
 #include <string.h>
 
 #include "comm/comm.h"
+#include "context/process.h"
 #include "pgl_visibility.h"
-
-static pgl_config config;
-static int loaded;
 
 static long env_long(const char *name, long fallback, long lo, long hi)
 {
@@ -44,29 +42,37 @@ static GLenum env_choice(const char *name, GLenum fallback, const char *a, GLenu
     return fallback;
 }
 
-pgl_config *pgl_config_get(void)
+pgl_config *pgl_config_of(pgl_process *process)
 {
-    if (loaded)
-        return &config;
-    loaded = 1;
+    pgl_config *config = &process->config;
+    if (process->config_loaded)
+        return config;
+    process->config_loaded = 1;
     /* A program that initialised MPI itself is SPMD: partitioned streams. Any other is a
      * serial program run on every rank: replicated, also when a GL/pgl.h setter loads
      * the settings before OSMesaCreateContext has started MPI. */
     GLenum streams = pgl_comm_initialised_by_application() ? PGL_PARTITIONED : PGL_REPLICATED;
-    config.streams = env_choice("PGL_STREAMS", streams, "replicated", PGL_REPLICATED,
-                                "partitioned", PGL_PARTITIONED);
-    config.rows = env_choice("PGL_ROWS", PGL_INTERLEAVED, "interleaved", PGL_INTERLEAVED,
-                             "strips", PGL_STRIPS);
-    config.message_spans = (int)env_long("PGL_MESSAGE_SPANS", 512, 1, 1 << 24);
-    config.exchange_bytes = (size_t)env_long("PGL_EXCHANGE_BYTES", 8l << 20, 4096, 1l << 40);
-    config.routing = env_choice("PGL_ROUTING", PGL_DIRECT, "direct", PGL_DIRECT, "two-step",
-                                PGL_TWO_STEP);
-    config.transport = env_choice("PGL_TRANSPORT", PGL_SHARED_MEMORY, "shared",
-                                  PGL_SHARED_MEMORY, "messages", PGL_MESSAGES);
-    config.batch_units = (int)env_long("PGL_BATCH", 256, 1, 1 << 24);
-    config.stats = (int)env_long("PGL_STATS", 0, 0, 1);
-    return &config;
+    config->streams = env_choice("PGL_STREAMS", streams, "replicated", PGL_REPLICATED,
+                                 "partitioned", PGL_PARTITIONED);
+    config->rows = env_choice("PGL_ROWS", PGL_INTERLEAVED, "interleaved", PGL_INTERLEAVED,
+                              "strips", PGL_STRIPS);
+    config->message_spans = (int)env_long("PGL_MESSAGE_SPANS", 512, 1, 1 << 24);
+    config->exchange_bytes = (size_t)env_long("PGL_EXCHANGE_BYTES", 8l << 20, 4096, 1l << 40);
+    config->routing = env_choice("PGL_ROUTING", PGL_DIRECT, "direct", PGL_DIRECT, "two-step",
+                                 PGL_TWO_STEP);
+    config->transport = env_choice("PGL_TRANSPORT", PGL_SHARED_MEMORY, "shared",
+                                   PGL_SHARED_MEMORY, "messages", PGL_MESSAGES);
+    config->batch_units = (int)env_long("PGL_BATCH", 256, 1, 1 << 24);
+    config->stats = (int)env_long("PGL_STATS", 0, 0, 1);
+    return config;
 }
+
+pgl_config *pgl_config_get(void)
+{
+    return pgl_config_of(pgl_process_get());
+}
+
+/* The setters: the settings are the process's (context/process.h). */
 
 PGL_API void pglStreams(GLenum mode)
 {

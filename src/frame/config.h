@@ -1,7 +1,7 @@
 /* How frames are rendered across ranks: stream mode, row ownership, exchange sizes and
- * statistics. One process-wide setting, read from the environment at the first context
- * and changed through GL/pgl.h; every rank must use the same values (they shape
- * collective behaviour), which every frame end checks (pgl_config_agree). */
+ * statistics. One setting per process (held in pgl_process), read from the environment
+ * on first use and changed through GL/pgl.h; every rank must use the same values (they
+ * shape collective behaviour), which every frame end checks (pgl_config_agree). */
 #ifndef PGL_FRAME_CONFIG_H
 #define PGL_FRAME_CONFIG_H
 
@@ -20,7 +20,12 @@ typedef struct pgl_config {
     int stats;                  /* PGL_STATS: print per frame and at exit */
 } pgl_config;
 
-/* The settings in force (the environment is read on first use). */
+/* The settings in force in the process (context/process.h): the environment is read
+ * the first time they are asked for. */
+struct pgl_process;
+pgl_config *pgl_config_of(struct pgl_process *process);
+/* The same, for the entry points and the code that is not yet handed the process
+ * (frame/config_agree.c, record/share.c). */
 pgl_config *pgl_config_get(void);
 
 /* Collective: 0 when every rank of the communicator has the same settings (statistics

@@ -1,0 +1,29 @@
+/* What PGL holds once per process rather than per context: one structure, one owner
+ * (context/process.c), so that what is process-wide is all in one place and says why.
+ *
+ * Contexts come and go; these outlive them. The API edge fetches the structure
+ * (pgl_process_get): the GL/pgl.h setters and queries. Code under the edge is to be
+ * handed what it needs as parameters. The current context stays thread-local
+ * (context/context.c), GL's own model. */
+#ifndef PGL_CONTEXT_PROCESS_H
+#define PGL_CONTEXT_PROCESS_H
+
+#include "comm/comm.h"
+#include "frame/config.h"
+
+typedef struct pgl_process {
+    /* MPI is initialised once per process and a rank is a process: the communicator,
+     * this rank and the number of ranks (src/comm/ only). */
+    pgl_comm_state comm;
+    /* The environment is read once (frame/config.c), and the GL/pgl.h setters change the
+     * settings for every context alike: every rank must agree on them, whatever context
+     * it draws with. */
+    pgl_config config;
+    int config_loaded;
+} pgl_process;
+
+/* The process's structure. For the API edge only; everything below it is handed what it
+ * needs. */
+pgl_process *pgl_process_get(void);
+
+#endif
