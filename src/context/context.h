@@ -91,6 +91,10 @@ struct osmesa_context {
     /* The whole depth buffer in OSMesa's layout, made on demand by OSMesaGetDepthBuffer. */
     void *depth_export;
     size_t depth_export_bytes;
+
+    /* The process the context renders in (context/process.h), linked by the frame
+     * layer's entry points (frame/frame.c), which hand its parts down. */
+    struct pgl_process *process;
 };
 
 typedef struct osmesa_context pgl_context;

@@ -5,6 +5,7 @@
  * may be called before the first context, an exit handler after the last). */
 static pgl_process process = {
     .comm = PGL_COMM_STATE_INIT,
+    .stream = PGL_STREAM_SERVER_INIT,
 };
 
 pgl_process *pgl_process_get(void)

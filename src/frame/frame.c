@@ -29,6 +29,7 @@
 #include <string.h>
 
 #include "comm/comm.h"
+#include "context/process.h"
 #include "frame/config.h"
 #include "frame/frame_data.h"
 #include "geometry/geometry.h"
@@ -43,6 +44,16 @@ static uint32_t depth_max_for_bits(int bits)
     return bits >= 32 ? 0xFFFFFFFFu : (uint32_t)((1ull << bits) - 1);
 }
 
+/* The process the context renders in. Context creation (api/osmesa.c) does not link
+ * it, so the frame layer's entry points do, the first time they see the context; below
+ * them its parts are handed down. */
+static pgl_process *process_of(pgl_context *ctx)
+{
+    if (!ctx->process)
+        ctx->process = pgl_process_get();
+    return ctx->process;
+}
+
 pgl_frame_data *pgl_frame_data_get(pgl_context *ctx)
 {
     if (!ctx->frame)
@@ -52,10 +63,9 @@ pgl_frame_data *pgl_frame_data_get(pgl_context *ctx)
 
 /* Makes (or remakes, when the height or the settings changed) the exchange, and gives
  * the band its rows. */
-static int setup_rows(pgl_context *ctx, pgl_frame_data *fd, int height, int32_t *y0,
-                      int32_t *ystep, int32_t *rows)
+static int setup_rows(pgl_context *ctx, pgl_frame_data *fd, const pgl_config *cfg, int height,
+                      int32_t *y0, int32_t *ystep, int32_t *rows)
 {
-    const pgl_config *cfg = pgl_config_get();
     const int p = pgl_comm_size();
     if (p == 1) {
         *y0 = 0;
@@ -102,7 +112,7 @@ int pgl_frame_bind(pgl_context *ctx, int width, int height)
         return -1;
     pgl_band *b = &ctx->band;
     int32_t y0, ystep, rows;
-    if (setup_rows(ctx, fd, height, &y0, &ystep, &rows) != 0)
+    if (setup_rows(ctx, fd, pgl_config_of(process_of(ctx)), height, &y0, &ystep, &rows) != 0)
         return -1;
     if (b->color && b->width == width && b->height == height && b->y0 == y0 &&
         b->ystep == ystep && b->rows == rows)
@@ -236,9 +246,9 @@ static void owner_event(void *user, uint32_t segment)
         pgl_frag_apply_clear(o->band, &s->clear);
 }
 
-static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, PGLframestats *st)
+static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, const pgl_config *cfg,
+                            PGLframestats *st)
 {
-    const pgl_config *cfg = pgl_config_get();
     const pgl_band *band = &ctx->band;
     const int p = pgl_comm_size(), rank = pgl_comm_rank();
     const int replicated = cfg->streams == PGL_REPLICATED;
@@ -322,15 +332,18 @@ void pgl_frame_finish_before_rebind(pgl_context *ctx)
         pgl_frame_finish(ctx);
 }
 
-static int receives_image(void)
+static int receives_image(const pgl_config *cfg)
 {
-    return pgl_config_get()->streams == PGL_REPLICATED || pgl_comm_rank() == 0;
+    return cfg->streams == PGL_REPLICATED || pgl_comm_rank() == 0;
 }
 
 void pgl_frame_finish(pgl_context *ctx)
 {
+    pgl_process *process = process_of(ctx);
     pgl_frame_data *fd = pgl_frame_data_get(ctx);
     const int ready = ctx->buffer && ctx->band.color && fd;
+    /* Bound to a buffer, so the settings were read when it was bound. */
+    const pgl_config *cfg = ready ? pgl_config_of(process) : NULL;
     const int p = pgl_comm_size();
     const double t0 = pgl_comm_time();
     PGLframestats st;
@@ -367,7 +380,7 @@ void pgl_frame_finish(pgl_context *ctx)
                 fprintf(stderr, "%s\n", fd->message);
             pgl_error(ctx, GL_INVALID_OPERATION);
         } else {
-            replay_parallel(ctx, fd, &st);
+            replay_parallel(ctx, fd, cfg, &st);
             st.render = pgl_comm_time() - t0 - st.exchange_wait - st.fragment;
         }
     }
@@ -382,26 +395,26 @@ void pgl_frame_finish(pgl_context *ctx)
             pgl_write_app_buffer(ctx, ctx->band.color);
             fd->image_valid = 1;
         } else {
-            int to_all = pgl_config_get()->streams == PGL_REPLICATED;
-            fd->image_valid = pgl_assemble_color(ctx, fd, to_all) == 0 && receives_image();
-            if (!fd->image_valid && receives_image())
+            int to_all = cfg->streams == PGL_REPLICATED;
+            fd->image_valid = pgl_assemble_color(ctx, fd, to_all) == 0 && receives_image(cfg);
+            if (!fd->image_valid && receives_image(cfg))
                 pgl_error(ctx, GL_OUT_OF_MEMORY);
         }
         st.assembly = pgl_comm_time() - ta;
     }
     if (ready && !disagreed) /* PGL_OUTPUT: every frame to a file (output/output.h) */
-        pgl_output_frame_end(ctx, drew);
+        pgl_output_frame_end(ctx, &process->output, drew);
     if (ready) /* the live image stream, when one is open (stream/stream.h) */
-        pgl_stream_frame_end(&ctx->band, st.frame);
+        pgl_stream_frame_end(&process->stream, &ctx->band, st.frame);
     if (fd) {
         st.total = pgl_comm_time() - t0;
-        st.exchange_bytes = fd->exchange ? pgl_config_get()->exchange_bytes : 0;
+        st.exchange_bytes = fd->exchange ? pgl_config_of(process)->exchange_bytes : 0;
         st.framebuffer_bytes = (size_t)ctx->band.width * (size_t)ctx->band.rows *
                                (4 + (ctx->band.depth ? 4 : 0));
         fd->stats = st;
         fd->last_frame_end = pgl_comm_time();
-        if (ready)
-            pgl_stats_frame_end(fd);
+        if (ready && cfg->stats)
+            pgl_stats_frame_end(&process->stats, &process->stream, fd);
     }
 }
 
@@ -424,8 +437,8 @@ int pgl_frame_read_depth(pgl_context *ctx, int32_t ya, int32_t yb, pgl_depth_row
             row(user, y, ctx->band.depth + (size_t)y * (size_t)ctx->band.width);
         return 0;
     }
-    return pgl_assemble_depth(ctx, fd, pgl_config_get()->streams == PGL_REPLICATED, ya, yb,
-                              row, user);
+    const pgl_config *cfg = pgl_config_of(process_of(ctx));
+    return pgl_assemble_depth(ctx, fd, cfg->streams == PGL_REPLICATED, ya, yb, row, user);
 }
 
 /* Depth rows into OSMesa's layout (2 bytes a value for 16 bits, else 4). */
@@ -448,7 +461,7 @@ void *pgl_frame_export_depth(pgl_context *ctx)
      * one copy is whole-sized; it is made only when the application asks for it, and
      * only on the ranks that receive the image. */
     pgl_frame_finish(ctx);
-    const int receiver = pgl_comm_size() == 1 || receives_image();
+    const int receiver = pgl_comm_size() == 1 || receives_image(pgl_config_of(process_of(ctx)));
     size_t n = (size_t)ctx->band.width * (size_t)ctx->band.height;
     size_t bytes = n * (ctx->depth_bits <= 16 ? 2 : 4);
     int ok = 1;

@@ -8,6 +8,8 @@
 #include "context/context.h"
 #include "exchange/exchange.h"
 #include "frame/segments.h"
+#include "frame/stats.h"
+#include "stream/stream.h"
 
 /* Assembly's chunk (frame/assemble.c): large enough that per-message latency does not
  * matter, small next to any framebuffer share worth distributing. With shared memory
@@ -54,7 +56,9 @@ int pgl_assemble_depth(pgl_context *ctx, pgl_frame_data *fd, int to_all, int32_t
  * application's buffer in its format and layout. */
 void pgl_write_app_buffer(pgl_context *ctx, const uint8_t *image);
 
-/* Statistics: gathered at the frame's end, printed by rank 0 with PGL_STATS. */
-void pgl_stats_frame_end(pgl_frame_data *fd);
+/* Statistics, with PGL_STATS: the frame's (fd->stats, and the stream's share of the frame
+ * end) gathered over the ranks, added to the run's and printed by rank 0. Collective. */
+void pgl_stats_frame_end(pgl_run_stats *run, const pgl_stream_server *stream,
+                         const pgl_frame_data *fd);
 
 #endif

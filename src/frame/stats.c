@@ -10,61 +10,64 @@
 #include <GL/pgl.h>
 
 #include "comm/comm.h"
-#include "frame/config.h"
+#include "context/process.h"
 #include "frame/frame_data.h"
+#include "frame/stats.h"
+#include "stream/stream.h"
 
 enum { T_RECORD, T_RENDER, T_WAIT, T_FRAGMENT, T_ASSEMBLY, T_TOTAL,
        T_STREAM, T_ENCODE, T_GATHER, T_SEND, NTIMES };
 enum { C_SPANS, C_LOCAL, C_MESSAGES, C_BYTES, C_PRIMS, NCOUNTS };
-
-static double run_times[NTIMES], run_counts[NCOUNTS];
-static unsigned long run_frames, run_stream_frames;
-static int summary_registered;
+_Static_assert(NTIMES == PGL_STATS_TIMES && NCOUNTS == PGL_STATS_COUNTS,
+               "frame/stats.h sizes the run's sums");
 
 /* Rank 0's stream counts, when the stream is open; 0 otherwise. */
-static int stream_open(PGLstreamstats *s)
+static int stream_open(const pgl_stream_server *stream, PGLstreamstats *s)
 {
-    pglGetStreamStats(s);
-    return pglStreamPort() > 0;
+    pgl_stream_stats(stream, s);
+    return pgl_stream_port(stream) > 0;
 }
 
+/* At exit, on rank 0: the run's sums are the process's, and an exit handler has no
+ * caller to hand them over. */
 static void print_summary(void)
 {
-    if (run_frames == 0)
+    const pgl_process *process = pgl_process_get();
+    const pgl_run_stats *run = &process->stats;
+    if (run->frames == 0)
         return;
-    double n = (double)run_frames;
+    double n = (double)run->frames;
     fprintf(stderr,
             "pgl run: %lu frames on %d ranks, per frame (ms, slowest rank): record %.2f  "
             "render %.2f  exchange wait %.2f  fragment %.2f  assembly %.2f  total %.2f;  "
             "per frame: %.0f primitives, %.0f spans sent, %.0f local, %.0f messages, %.0f bytes\n",
-            run_frames, pgl_comm_size(), 1e3 * run_times[T_RECORD] / n,
-            1e3 * run_times[T_RENDER] / n, 1e3 * run_times[T_WAIT] / n,
-            1e3 * run_times[T_FRAGMENT] / n, 1e3 * run_times[T_ASSEMBLY] / n,
-            1e3 * run_times[T_TOTAL] / n, run_counts[C_PRIMS] / n, run_counts[C_SPANS] / n,
-            run_counts[C_LOCAL] / n, run_counts[C_MESSAGES] / n, run_counts[C_BYTES] / n);
+            run->frames, pgl_comm_size(), 1e3 * run->times[T_RECORD] / n,
+            1e3 * run->times[T_RENDER] / n, 1e3 * run->times[T_WAIT] / n,
+            1e3 * run->times[T_FRAGMENT] / n, 1e3 * run->times[T_ASSEMBLY] / n,
+            1e3 * run->times[T_TOTAL] / n, run->counts[C_PRIMS] / n, run->counts[C_SPANS] / n,
+            run->counts[C_LOCAL] / n, run->counts[C_MESSAGES] / n, run->counts[C_BYTES] / n);
     PGLstreamstats s;
-    pglGetStreamStats(&s);
-    if (run_stream_frames == 0)
+    pgl_stream_stats(&process->stream, &s);
+    if (run->stream_frames == 0)
         return;
-    double m = (double)run_stream_frames;
+    double m = (double)run->stream_frames;
     fprintf(stderr,
             "pgl run stream: %lu frame ends streaming, per frame end (ms, slowest rank): "
             "stream %.2f  encode %.2f  gather %.2f  send %.2f;  frames sent %lu (key %lu), "
             "dropped %lu, %llu bytes (%.0f per frame sent), connections %lu, rejected %lu\n",
-            run_stream_frames, 1e3 * run_times[T_STREAM] / m, 1e3 * run_times[T_ENCODE] / m,
-            1e3 * run_times[T_GATHER] / m, 1e3 * run_times[T_SEND] / m, s.frames_sent,
+            run->stream_frames, 1e3 * run->times[T_STREAM] / m, 1e3 * run->times[T_ENCODE] / m,
+            1e3 * run->times[T_GATHER] / m, 1e3 * run->times[T_SEND] / m, s.frames_sent,
             s.key_frames, s.frames_dropped, s.bytes_sent,
             s.frames_sent ? (double)s.bytes_sent / (double)s.frames_sent : 0.0,
             s.connections, s.rejected);
 }
 
-void pgl_stats_frame_end(pgl_frame_data *fd)
+void pgl_stats_frame_end(pgl_run_stats *run, const pgl_stream_server *stream,
+                         const pgl_frame_data *fd)
 {
-    if (!pgl_config_get()->stats)
-        return;
     const PGLframestats *s = &fd->stats;
     PGLstreamstats ss;
-    const int streaming = stream_open(&ss);
+    const int streaming = stream_open(stream, &ss);
     double t[NTIMES] = {s->record, s->render, s->exchange_wait, s->fragment, s->assembly,
                         s->total, ss.frame_seconds, ss.encode_seconds, ss.gather_seconds,
                         ss.send_seconds};
@@ -74,15 +77,15 @@ void pgl_stats_frame_end(pgl_frame_data *fd)
     pgl_comm_max(t, NTIMES);
     pgl_comm_sum(c, NCOUNTS);
     for (int i = 0; i < NTIMES; i++)
-        run_times[i] += t[i];
+        run->times[i] += t[i];
     for (int i = 0; i < NCOUNTS; i++)
-        run_counts[i] += c[i];
-    run_frames++;
-    run_stream_frames += streaming != 0;
+        run->counts[i] += c[i];
+    run->frames++;
+    run->stream_frames += streaming != 0;
     if (pgl_comm_rank() != 0)
         return;
-    if (!summary_registered) {
-        summary_registered = 1;
+    if (!run->summary_registered) {
+        run->summary_registered = 1;
         atexit(print_summary);
     }
     fprintf(stderr,

@@ -17,31 +17,28 @@
 #include <GL/pgl.h>
 
 #include "comm/comm.h"
+#include "context/process.h"
 #include "frame/frame.h"
 #include "output/pattern.h"
 #include "output/write.h"
 #include "pgl_visibility.h"
 
-static pgl_pattern pattern;
-static int pattern_loaded, pattern_active, failure_reported;
-static long next_frame;
-
-static void load_pattern(void)
+static void load_pattern(pgl_output_state *out)
 {
-    if (pattern_loaded)
+    if (out->loaded)
         return;
-    pattern_loaded = 1;
+    out->loaded = 1;
     const char *env = getenv("PGL_OUTPUT");
     if (!env || !*env)
         return;
     char why[256];
-    if (pgl_pattern_parse(env, &pattern, why, sizeof why) != 0) {
+    if (pgl_pattern_parse(env, &out->pattern, why, sizeof why) != 0) {
         if (pgl_comm_rank() == 0)
             fprintf(stderr, "pgl: ignoring PGL_OUTPUT=%.1100s: %s; no frames are written\n",
                     env, why);
         return;
     }
-    pattern_active = 1;
+    out->active = 1;
 }
 
 static int has_alpha(const pgl_context *ctx)
@@ -49,29 +46,32 @@ static int has_alpha(const pgl_context *ctx)
     return !(ctx->format == OSMESA_RGB || ctx->format == OSMESA_BGR);
 }
 
-void pgl_output_frame_end(pgl_context *ctx, int drew)
+void pgl_output_frame_end(pgl_context *ctx, pgl_output_state *out, int drew)
 {
-    load_pattern();
-    if (!pattern_active || !pgl_comm_any(drew))
+    load_pattern(out);
+    if (!out->active || !pgl_comm_any(drew))
         return;
     char name[PGL_OUTPUT_MAX_NAME + 64], message[PGL_OUTPUT_MAX_NAME + 1024];
-    if (pgl_pattern_format(&pattern, next_frame++, name, sizeof name) != 0) {
+    if (pgl_pattern_format(&out->pattern, out->next_frame++, name, sizeof name) != 0) {
         snprintf(message, sizeof message, "the name is too long");
-    } else if (pgl_write_image(&ctx->band, has_alpha(ctx), name, pattern.format, message,
+    } else if (pgl_write_image(&ctx->band, has_alpha(ctx), name, out->pattern.format, message,
                                sizeof message) == 0) {
         return;
     }
-    if (!failure_reported && pgl_comm_rank() == 0)
+    if (!out->failure_reported && pgl_comm_rank() == 0)
         fprintf(stderr, "pgl: PGL_OUTPUT: frame %ld not written to %s: %s (further failures "
-                        "are not reported)\n", next_frame - 1, name, message);
-    failure_reported = 1;
+                        "are not reported)\n", out->next_frame - 1, name, message);
+    out->failure_reported = 1;
 }
+
+/* The entry points: the numbering is the process's (context/process.h). */
 
 PGL_API GLboolean pglOutputPattern(const char *text)
 {
-    pattern_loaded = 1; /* the call overrides the environment */
+    pgl_output_state *out = &pgl_process_get()->output;
+    out->loaded = 1; /* the call overrides the environment */
     if (!text || !*text) {
-        pattern_active = 0;
+        out->active = 0;
         return GL_TRUE;
     }
     pgl_pattern parsed;
@@ -85,10 +85,10 @@ PGL_API GLboolean pglOutputPattern(const char *text)
         }
         return GL_FALSE;
     }
-    pattern = parsed;
-    pattern_active = 1;
-    next_frame = 0;
-    failure_reported = 0;
+    out->pattern = parsed;
+    out->active = 1;
+    out->next_frame = 0;
+    out->failure_reported = 0;
     return GL_TRUE;
 }
 

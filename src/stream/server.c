@@ -8,7 +8,10 @@
  * a frame). The decision and the input events go to every rank in one broadcast. When a
  * frame is sent, each rank codes its rows against its copy of them from the last frame
  * sent (so a dropped frame never breaks the difference chain), and rank 0 gathers the
- * segments into one FRAME message. Nothing here ever waits for a viewer. */
+ * segments into one FRAME message. Nothing here ever waits for a viewer.
+ *
+ * The state is the process's (stream/server.h): the frame stage hands it in at each
+ * frame end, and the GL/pgl.h entry points at the end of this file fetch it. */
 #define _POSIX_C_SOURCE 200809L /* getaddrinfo, clock_gettime */
 #define _DEFAULT_SOURCE         /* MSG_NOSIGNAL, MSG_DONTWAIT */
 #include "stream/stream.h"
@@ -28,31 +31,19 @@
 
 #include "codec/codec.h"
 #include "comm/comm.h"
+#include "context/process.h"
 #include "pgl_visibility.h"
 #include "stream/protocol.h"
+#include "stream/server.h"
 
-_Static_assert(PGL_EVENT_KEY == PGL_WIRE_KEY && PGL_EVENT_BUTTON == PGL_WIRE_BUTTON &&
-               PGL_EVENT_MOTION == PGL_WIRE_MOTION && PGL_EVENT_SCROLL == PGL_WIRE_SCROLL,
-               "pgl.h's event types are the protocol's");
-
-#define MAX_VIEWERS 4
 #define EVENTS_PER_FRAME 64      /* events broadcast at one frame end; more wait */
-#define ROOT_QUEUE 1024          /* events rank 0 holds for the coming frame ends */
-#define RANK_QUEUE 4096          /* events a rank holds for pglPollEvent */
 #define READ_PER_FRAME 65536     /* bytes read from one viewer per frame end */
 #define VIEWER_MESSAGE_MAX 1024  /* viewers send only small messages */
 #define STALL_SECONDS 30.0       /* a viewer that takes nothing for this long is closed */
 
-typedef struct viewer {
-    int fd;
-    char name[64];
-    pgl_msg_reader reader;
-    int greeted;                 /* its HELLO arrived */
-    int need_key;                /* has not got the frame the ranks' references hold */
-    uint8_t *out;                /* what is still to be written to it */
-    size_t out_len, out_sent, out_cap;
-    double last_progress;
-} viewer;
+_Static_assert(PGL_EVENT_KEY == PGL_WIRE_KEY && PGL_EVENT_BUTTON == PGL_WIRE_BUTTON &&
+               PGL_EVENT_MOTION == PGL_WIRE_MOTION && PGL_EVENT_SCROLL == PGL_WIRE_SCROLL,
+               "pgl.h's event types are the protocol's");
 
 /* What rank 0 broadcasts at each frame end. */
 enum { ACTION_NONE = 0, ACTION_DELTA = 1, ACTION_KEY = 2 };
@@ -62,38 +53,6 @@ typedef struct control {
     uint64_t viewers, connections, rejected;
     pgl_msg_event events[EVENTS_PER_FRAME];
 } control;
-
-static struct {
-    /* Every rank, alike. */
-    int decided;                 /* the first frame end settled PGL_LISTEN */
-    int active;
-    char address[256];
-    int codec;                   /* PGL_CODEC_ID_* requested */
-    int port;
-    PGLstreamstats stats;
-    /* Every rank: its rows of the last frame sent, and coding buffers. */
-    uint8_t *prev;
-    size_t prev_cap;
-    int prev_valid;
-    int32_t prev_w, prev_h, prev_y0, prev_ystep, prev_rows;
-    uint8_t *seg, *scratch;
-    size_t seg_cap, scratch_cap;
-    PGLevent events[RANK_QUEUE];
-    int ev_head, ev_count;
-    /* Rank 0. */
-    int listen_fd;
-    int listen_failed;           /* for the current address: not retried every frame */
-    viewer viewers[MAX_VIEWERS];
-    int nviewers;
-    pgl_msg_event queue[ROOT_QUEUE];
-    int q_head, q_count;
-    uint8_t *msg;
-    size_t msg_cap;
-    int32_t *sizes;
-    int sizes_cap;
-    int32_t *all;                /* every rank: every rank's segment size, this frame */
-    int all_cap;
-} S = {.listen_fd = -1, .codec = PGL_CODEC_ID_RLE};
 
 static int codec_from_name(const char *s)
 {
@@ -146,7 +105,7 @@ static void set_nonblocking(int fd)
         fcntl(fd, F_SETFL, fl | O_NONBLOCK);
 }
 
-static int open_listener(const char *address)
+static int open_listener(pgl_stream_server *S, const char *address)
 {
     char host[256], port[8];
     if (parse_address(address, host, sizeof host, port, sizeof port) != 0) {
@@ -181,33 +140,33 @@ static int open_listener(const char *address)
     struct sockaddr_storage ss;
     socklen_t len = sizeof ss;
     getsockname(fd, (struct sockaddr *)&ss, &len);
-    S.port = ss.ss_family == AF_INET6 ? ntohs(((struct sockaddr_in6 *)&ss)->sin6_port)
+    S->port = ss.ss_family == AF_INET6 ? ntohs(((struct sockaddr_in6 *)&ss)->sin6_port)
                                       : ntohs(((struct sockaddr_in *)&ss)->sin_port);
     /* Said on stderr so that a user (and the tests) learn a port picked by the system. */
-    fprintf(stderr, "pgl: listening for viewers on %s:%d\n", host, S.port);
+    fprintf(stderr, "pgl: listening for viewers on %s:%d\n", host, S->port);
     return fd;
 }
 
-static void close_viewer(int i, const char *why)
+static void close_viewer(pgl_stream_server *S, int i, const char *why)
 {
-    viewer *v = &S.viewers[i];
+    pgl_stream_viewer *v = &S->viewers[i];
     if (why)
         fprintf(stderr, "pgl: viewer %s: %s; connection closed\n", v->name, why);
     close(v->fd);
     pgl_msg_reader_free(&v->reader);
     free(v->out);
-    S.viewers[i] = S.viewers[--S.nviewers];
-    memset(&S.viewers[S.nviewers], 0, sizeof S.viewers[S.nviewers]);
+    S->viewers[i] = S->viewers[--S->nviewers];
+    memset(&S->viewers[S->nviewers], 0, sizeof S->viewers[S->nviewers]);
 }
 
-static void reject_viewer(int i, const char *why)
+static void reject_viewer(pgl_stream_server *S, int i, const char *why)
 {
-    S.stats.rejected++;
-    close_viewer(i, why);
+    S->stats.rejected++;
+    close_viewer(S, i, why);
 }
 
 /* Appends bytes to a viewer's output. */
-static int queue_out(viewer *v, const uint8_t *p, size_t n)
+static int queue_out(pgl_stream_viewer *v, const uint8_t *p, size_t n)
 {
     if (v->out_sent == v->out_len)
         v->out_sent = v->out_len = 0;
@@ -227,7 +186,7 @@ static int queue_out(viewer *v, const uint8_t *p, size_t n)
 }
 
 /* Writes what the socket takes now. 0, or -1 when the viewer is gone. */
-static int flush_viewer(viewer *v, double now)
+static int flush_viewer(pgl_stream_viewer *v, double now)
 {
     while (v->out_sent < v->out_len) {
         ssize_t k = send(v->fd, v->out + v->out_sent, v->out_len - v->out_sent,
@@ -244,12 +203,12 @@ static int flush_viewer(viewer *v, double now)
     return 0;
 }
 
-static void accept_viewers(double now)
+static void accept_viewers(pgl_stream_server *S, double now)
 {
     for (int tries = 0; tries < 8; tries++) {
         struct sockaddr_storage ss;
         socklen_t len = sizeof ss;
-        int fd = accept(S.listen_fd, (struct sockaddr *)&ss, &len);
+        int fd = accept(S->listen_fd, (struct sockaddr *)&ss, &len);
         if (fd < 0)
             return;
         set_nonblocking(fd);
@@ -261,19 +220,19 @@ static void accept_viewers(double now)
         uint8_t hello[PGL_PROTO_HEADER + 4];
         pgl_msg_header(hello, PGL_MSG_HELLO, 4);
         pgl_put_u32(hello + PGL_PROTO_HEADER, PGL_ROLE_SERVER);
-        if (S.nviewers == MAX_VIEWERS) {
+        if (S->nviewers == PGL_STREAM_MAX_VIEWERS) {
             uint8_t bye[PGL_PROTO_HEADER + 16];
             pgl_msg_header(bye, PGL_MSG_BYE, 16);
             memcpy(bye + PGL_PROTO_HEADER, "too many viewers", 16);
             ssize_t ignored = send(fd, bye, sizeof bye, MSG_NOSIGNAL | MSG_DONTWAIT);
             (void)ignored;
             close(fd);
-            S.stats.rejected++;
+            S->stats.rejected++;
             fprintf(stderr, "pgl: viewer %s:%s refused: %d already connected\n", host, serv,
-                    MAX_VIEWERS);
+                    PGL_STREAM_MAX_VIEWERS);
             continue;
         }
-        viewer *v = &S.viewers[S.nviewers++];
+        pgl_stream_viewer *v = &S->viewers[S->nviewers++];
         memset(v, 0, sizeof *v);
         v->fd = fd;
         snprintf(v->name, sizeof v->name, "%s:%s", host, serv);
@@ -281,28 +240,28 @@ static void accept_viewers(double now)
                             1u << PGL_MSG_HELLO | 1u << PGL_MSG_EVENT | 1u << PGL_MSG_BYE);
         v->need_key = 1;
         v->last_progress = now;
-        S.stats.connections++;
+        S->stats.connections++;
         if (queue_out(v, hello, sizeof hello) != 0 || flush_viewer(v, now) != 0)
-            reject_viewer(S.nviewers - 1, "cannot greet it");
+            reject_viewer(S, S->nviewers - 1, "cannot greet it");
         else
             fprintf(stderr, "pgl: viewer %s attached\n", v->name);
     }
 }
 
 /* One whole message from viewer i. 0, or -1 when it was closed. */
-static int handle_message(int i)
+static int handle_message(pgl_stream_server *S, int i)
 {
-    viewer *v = &S.viewers[i];
+    pgl_stream_viewer *v = &S->viewers[i];
     pgl_msg_reader *r = &v->reader;
     char err[160];
     if (!v->greeted && r->type != PGL_MSG_HELLO) {
-        reject_viewer(i, "first message is not HELLO");
+        reject_viewer(S, i, "first message is not HELLO");
         return -1;
     }
     switch (r->type) {
     case PGL_MSG_HELLO:
         if (v->greeted || r->length != 4 || pgl_get_u32(r->payload) != PGL_ROLE_VIEWER) {
-            reject_viewer(i, "malformed HELLO");
+            reject_viewer(S, i, "malformed HELLO");
             return -1;
         }
         v->greeted = 1;
@@ -310,57 +269,57 @@ static int handle_message(int i)
     case PGL_MSG_EVENT: {
         pgl_msg_event ev;
         if (pgl_msg_parse_event(r->payload, r->length, &ev, err, sizeof err) != 0) {
-            reject_viewer(i, err);
+            reject_viewer(S, i, err);
             return -1;
         }
-        if (S.q_count < ROOT_QUEUE) {
-            S.queue[(S.q_head + S.q_count) % ROOT_QUEUE] = ev;
-            S.q_count++;
+        if (S->q_count < PGL_STREAM_ROOT_QUEUE) {
+            S->queue[(S->q_head + S->q_count) % PGL_STREAM_ROOT_QUEUE] = ev;
+            S->q_count++;
         }
         return 0;
     }
     case PGL_MSG_BYE:
-        close_viewer(i, NULL);
+        close_viewer(S, i, NULL);
         fprintf(stderr, "pgl: a viewer detached\n");
         return -1;
     default:
-        reject_viewer(i, "unexpected message");
+        reject_viewer(S, i, "unexpected message");
         return -1;
     }
 }
 
 /* Reads what viewer i sent, at most READ_PER_FRAME bytes. 0, or -1 when it was closed. */
-static int read_viewer(int i)
+static int read_viewer(pgl_stream_server *S, int i)
 {
     uint8_t buf[8192];
     size_t total = 0;
     while (total < READ_PER_FRAME) {
-        viewer *v = &S.viewers[i];
+        pgl_stream_viewer *v = &S->viewers[i];
         ssize_t k = recv(v->fd, buf, sizeof buf, MSG_DONTWAIT);
         if (k == 0) {
-            close_viewer(i, NULL);
+            close_viewer(S, i, NULL);
             fprintf(stderr, "pgl: a viewer detached\n");
             return -1;
         }
         if (k < 0) {
             if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)
                 return 0;
-            close_viewer(i, strerror(errno));
+            close_viewer(S, i, strerror(errno));
             return -1;
         }
         total += (size_t)k;
         size_t off = 0;
         while (off < (size_t)k) {
             size_t used = 0;
-            int rc = pgl_msg_reader_feed(&S.viewers[i].reader, buf + off, (size_t)k - off, &used);
+            int rc = pgl_msg_reader_feed(&S->viewers[i].reader, buf + off, (size_t)k - off, &used);
             off += used;
             if (rc < 0) {
                 char why[200];
-                snprintf(why, sizeof why, "%s", S.viewers[i].reader.error);
-                reject_viewer(i, why);
+                snprintf(why, sizeof why, "%s", S->viewers[i].reader.error);
+                reject_viewer(S, i, why);
                 return -1;
             }
-            if (rc == 1 && handle_message(i) != 0)
+            if (rc == 1 && handle_message(S, i) != 0)
                 return -1;
         }
     }
@@ -368,36 +327,36 @@ static int read_viewer(int i)
 }
 
 /* Rank 0's socket work for one frame end: bounded, never blocking. */
-static void service(double now)
+static void service(pgl_stream_server *S, double now)
 {
-    if (S.listen_fd >= 0)
-        accept_viewers(now);
-    for (int i = S.nviewers - 1; i >= 0; i--) {
-        if (read_viewer(i) != 0)
+    if (S->listen_fd >= 0)
+        accept_viewers(S, now);
+    for (int i = S->nviewers - 1; i >= 0; i--) {
+        if (read_viewer(S, i) != 0)
             continue;
-        viewer *v = &S.viewers[i];
+        pgl_stream_viewer *v = &S->viewers[i];
         if (flush_viewer(v, now) != 0)
-            close_viewer(i, "gone");
+            close_viewer(S, i, "gone");
         else if (v->out_sent < v->out_len && now - v->last_progress > STALL_SECONDS)
-            reject_viewer(i, "takes no data");
+            reject_viewer(S, i, "takes no data");
     }
 }
 
-static void close_all(void)
+static void close_all(pgl_stream_server *S)
 {
-    while (S.nviewers)
-        close_viewer(S.nviewers - 1, NULL);
-    if (S.listen_fd >= 0)
-        close(S.listen_fd);
-    S.listen_fd = -1;
-    S.port = 0;
+    while (S->nviewers)
+        close_viewer(S, S->nviewers - 1, NULL);
+    if (S->listen_fd >= 0)
+        close(S->listen_fd);
+    S->listen_fd = -1;
+    S->port = 0;
 }
 
 /* Whether this rank's reference rows are those of this band's layout. */
-static int prev_matches(const pgl_band *b)
+static int prev_matches(const pgl_stream_server *S, const pgl_band *b)
 {
-    return S.prev_valid && S.prev_w == b->width && S.prev_h == b->height &&
-           S.prev_y0 == b->y0 && S.prev_ystep == b->ystep && S.prev_rows == b->rows;
+    return S->prev_valid && S->prev_w == b->width && S->prev_h == b->height &&
+           S->prev_y0 == b->y0 && S->prev_ystep == b->ystep && S->prev_rows == b->rows;
 }
 
 static int ensure(uint8_t **p, size_t *cap, size_t need)
@@ -417,7 +376,8 @@ static int ensure(uint8_t **p, size_t *cap, size_t need)
  * others already equal the frame. raw is the segment's row records (after the zlib or
  * LZ4 prefix is taken off); a record that does not parse (it cannot: this rank wrote
  * it) falls back to a whole copy. */
-static void update_reference(const pgl_band *b, const uint8_t *raw, size_t n, int key)
+static void update_reference(pgl_stream_server *S, const pgl_band *b, const uint8_t *raw,
+                             size_t n, int key)
 {
     const size_t row_bytes = (size_t)b->width * 4;
     if (!key) {
@@ -430,17 +390,17 @@ static void update_reference(const pgl_band *b, const uint8_t *raw, size_t n, in
                 ((int64_t)y - b->y0) / b->ystep >= b->rows || len > n - i - k - k2)
                 break;
             const size_t r = (size_t)(((int64_t)y - b->y0) / b->ystep);
-            memcpy(S.prev + r * row_bytes, b->color + r * row_bytes, row_bytes);
+            memcpy(S->prev + r * row_bytes, b->color + r * row_bytes, row_bytes);
             i += k + k2 + len;
         }
         if (i == n)
             return;
     }
-    memcpy(S.prev, b->color, row_bytes * (size_t)b->rows);
+    memcpy(S->prev, b->color, row_bytes * (size_t)b->rows);
 }
 
 /* Rank 0: the first frame end reads the environment and tells every rank. */
-static void decide(void)
+static void decide(pgl_stream_server *S)
 {
     struct {
         char address[256];
@@ -459,17 +419,18 @@ static void decide(void)
         }
     }
     pgl_comm_bcast(&d, sizeof d, 0);
-    memcpy(S.address, d.address, sizeof S.address);
-    S.address[sizeof S.address - 1] = 0;
-    S.active = S.address[0] != 0;
-    S.codec = d.codec;
-    S.decided = 1;
+    memcpy(S->address, d.address, sizeof S->address);
+    S->address[sizeof S->address - 1] = 0;
+    S->active = S->address[0] != 0;
+    S->codec = d.codec;
+    S->decided = 1;
 }
 
-/* Every rank: codes its rows, and rank 0 gathers the frame into S.msg. Returns the
+/* Every rank: codes its rows, and rank 0 gathers the frame into S->msg. Returns the
  * message length on rank 0 (0 elsewhere), or -1 when the frame could not be made (the
  * same on every rank). */
-static long make_frame(const pgl_band *band, unsigned long frame, int key, int codec)
+static long make_frame(pgl_stream_server *S, const pgl_band *band, unsigned long frame,
+                       int key, int codec)
 {
     const int p = pgl_comm_size(), rank = pgl_comm_rank();
     const size_t row_bytes = (size_t)band->width * 4, band_bytes = row_bytes * (size_t)band->rows;
@@ -477,53 +438,53 @@ static long make_frame(const pgl_band *band, unsigned long frame, int key, int c
                            band->color};
     const size_t bound = pgl_segment_bound(&rows);
     const double t0 = pgl_comm_time();
-    int local_key = key || !prev_matches(band);
+    int local_key = key || !prev_matches(S, band);
     long n = -1;
-    if (ensure(&S.seg, &S.seg_cap, bound) == 0 &&
-        (codec == PGL_CODEC_ID_RLE || ensure(&S.scratch, &S.scratch_cap, bound) == 0))
-        n = pgl_segment_encode(&rows, local_key ? NULL : S.prev, codec, S.seg, S.seg_cap,
-                               S.scratch);
+    if (ensure(&S->seg, &S->seg_cap, bound) == 0 &&
+        (codec == PGL_CODEC_ID_RLE || ensure(&S->scratch, &S->scratch_cap, bound) == 0))
+        n = pgl_segment_encode(&rows, local_key ? NULL : S->prev, codec, S->seg, S->seg_cap,
+                               S->scratch);
     /* The reference is the frame being sent, whether or not a rank failed: a failure
      * anywhere forces the next frame to be a key frame (below). */
     const int whole = local_key || n < 0 || (codec != PGL_CODEC_ID_RLE && n < 4);
     if (!whole) {
         /* The reference exists and has this layout (prev_matches). */
-        const uint8_t *raw = codec == PGL_CODEC_ID_RLE ? S.seg : S.scratch;
-        size_t raw_n = codec == PGL_CODEC_ID_RLE ? (size_t)n : pgl_get_u32(S.seg);
-        update_reference(band, raw, raw_n, raw_n > bound);
-        S.prev_valid = 1;
-    } else if (ensure(&S.prev, &S.prev_cap, band_bytes) == 0) {
-        update_reference(band, NULL, 0, 1);
-        S.prev_valid = 1;
-        S.prev_w = band->width;
-        S.prev_h = band->height;
-        S.prev_y0 = band->y0;
-        S.prev_ystep = band->ystep;
-        S.prev_rows = band->rows;
+        const uint8_t *raw = codec == PGL_CODEC_ID_RLE ? S->seg : S->scratch;
+        size_t raw_n = codec == PGL_CODEC_ID_RLE ? (size_t)n : pgl_get_u32(S->seg);
+        update_reference(S, band, raw, raw_n, raw_n > bound);
+        S->prev_valid = 1;
+    } else if (ensure(&S->prev, &S->prev_cap, band_bytes) == 0) {
+        update_reference(S, band, NULL, 0, 1);
+        S->prev_valid = 1;
+        S->prev_w = band->width;
+        S->prev_h = band->height;
+        S->prev_y0 = band->y0;
+        S->prev_ystep = band->ystep;
+        S->prev_rows = band->rows;
     } else {
-        S.prev_valid = 0;
+        S->prev_valid = 0;
     }
     const double t1 = pgl_comm_time();
-    S.stats.encode_seconds = t1 - t0;
+    S->stats.encode_seconds = t1 - t0;
 
-    if (rank == 0 && S.sizes_cap < p) {
-        int32_t *s = realloc(S.sizes, (size_t)p * 2 * sizeof *s);
+    if (rank == 0 && S->sizes_cap < p) {
+        int32_t *s = realloc(S->sizes, (size_t)p * 2 * sizeof *s);
         if (s) {
-            S.sizes = s;
-            S.sizes_cap = p;
+            S->sizes = s;
+            S->sizes_cap = p;
         }
     }
     /* Every rank learns every size (small), so all agree on whether the frame fits. */
     int32_t mine = n < 0 || n > INT32_MAX ? -1 : (int32_t)n;
-    if (S.all_cap < p) {
-        int32_t *a = realloc(S.all, (size_t)p * sizeof *a);
+    if (S->all_cap < p) {
+        int32_t *a = realloc(S->all, (size_t)p * sizeof *a);
         if (a) {
-            S.all = a;
-            S.all_cap = p;
+            S->all = a;
+            S->all_cap = p;
         }
     }
-    int32_t *all = S.all;
-    int32_t fail = S.all_cap < p;
+    int32_t *all = S->all;
+    int32_t fail = S->all_cap < p;
     if (pgl_comm_any(fail))
         goto fail;
     pgl_comm_allgather(&mine, sizeof mine, all);
@@ -535,10 +496,10 @@ static long make_frame(const pgl_band *band, unsigned long frame, int key, int c
     }
     const size_t head = PGL_PROTO_HEADER + PGL_PROTO_FRAME_HEADER + (size_t)p * 4;
     fail = total > (size_t)INT32_MAX - head - 1 ||
-           (rank == 0 && (S.sizes_cap < p || ensure(&S.msg, &S.msg_cap, head + total) != 0));
+           (rank == 0 && (S->sizes_cap < p || ensure(&S->msg, &S->msg_cap, head + total) != 0));
     if (pgl_comm_any(fail))
         goto fail;
-    int *counts = rank == 0 ? S.sizes : NULL, *displs = rank == 0 ? S.sizes + p : NULL;
+    int *counts = rank == 0 ? S->sizes : NULL, *displs = rank == 0 ? S->sizes + p : NULL;
     int dummy[2] = {0, 0};
     if (rank == 0) {
         size_t off = 0;
@@ -548,10 +509,10 @@ static long make_frame(const pgl_band *band, unsigned long frame, int key, int c
             off += (size_t)all[r];
         }
     }
-    pgl_comm_gatherv(S.seg, (size_t)mine, rank == 0 ? S.msg + head : NULL,
+    pgl_comm_gatherv(S->seg, (size_t)mine, rank == 0 ? S->msg + head : NULL,
                      counts ? counts : dummy, displs ? displs : dummy, 0);
     if (rank == 0) {
-        uint8_t *m = S.msg;
+        uint8_t *m = S->msg;
         pgl_msg_header(m, PGL_MSG_FRAME, (uint32_t)(head - PGL_PROTO_HEADER + total));
         uint8_t *f = m + PGL_PROTO_HEADER;
         pgl_put_u64(f, frame);
@@ -564,20 +525,20 @@ static long make_frame(const pgl_band *band, unsigned long frame, int key, int c
         for (int r = 0; r < p; r++)
             pgl_put_u32(f + PGL_PROTO_FRAME_HEADER + (size_t)r * 4, (uint32_t)all[r]);
     }
-    S.stats.gather_seconds = pgl_comm_time() - t1;
+    S->stats.gather_seconds = pgl_comm_time() - t1;
     return rank == 0 ? (long)(head + total) : 0;
 fail:
-    S.stats.gather_seconds = pgl_comm_time() - t1;
-    S.prev_valid = 0;
+    S->stats.gather_seconds = pgl_comm_time() - t1;
+    S->prev_valid = 0;
     return -1;
 }
 
 /* Rank 0: hands the frame message to the ready viewers. */
-static void deliver(size_t len, int key, double now)
+static void deliver(pgl_stream_server *S, size_t len, int key, double now)
 {
     int missed = 0;
-    for (int i = S.nviewers - 1; i >= 0; i--) {
-        viewer *v = &S.viewers[i];
+    for (int i = S->nviewers - 1; i >= 0; i--) {
+        pgl_stream_viewer *v = &S->viewers[i];
         if (v->out_sent < v->out_len || (v->need_key && !key)) {
             v->need_key = 1;
             missed = 1;
@@ -585,53 +546,53 @@ static void deliver(size_t len, int key, double now)
         }
         /* Straight from the frame message: only what the socket does not take now is
          * copied, to be written at the next frame ends. */
-        ssize_t k = send(v->fd, S.msg, len, MSG_NOSIGNAL | MSG_DONTWAIT);
+        ssize_t k = send(v->fd, S->msg, len, MSG_NOSIGNAL | MSG_DONTWAIT);
         if (k < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
-            close_viewer(i, "gone");
+            close_viewer(S, i, "gone");
             continue;
         }
         size_t taken = k > 0 ? (size_t)k : 0;
         if (taken > 0)
             v->last_progress = now;
-        if (taken < len && queue_out(v, S.msg + taken, len - taken) != 0) {
-            reject_viewer(i, "out of memory");
+        if (taken < len && queue_out(v, S->msg + taken, len - taken) != 0) {
+            reject_viewer(S, i, "out of memory");
             continue;
         }
         v->need_key = 0;
-        S.stats.bytes_sent += len;
+        S->stats.bytes_sent += len;
     }
-    S.stats.frames_sent++;
-    S.stats.key_frames += key != 0;
-    S.stats.frames_dropped += missed;
-    S.stats.last_frame_bytes = len;
+    S->stats.frames_sent++;
+    S->stats.key_frames += key != 0;
+    S->stats.frames_dropped += missed;
+    S->stats.last_frame_bytes = len;
 }
 
-void pgl_stream_frame_end(const pgl_band *band, unsigned long frame)
+void pgl_stream_frame_end(pgl_stream_server *S, const pgl_band *band, unsigned long frame)
 {
-    if (!S.decided)
-        decide();
+    if (!S->decided)
+        decide(S);
     const int root = pgl_comm_rank() == 0;
-    S.stats.encode_seconds = S.stats.gather_seconds = 0;
-    S.stats.send_seconds = S.stats.frame_seconds = 0;
-    if (!S.active) {
-        if (root && S.listen_fd >= 0)
-            close_all();
+    S->stats.encode_seconds = S->stats.gather_seconds = 0;
+    S->stats.send_seconds = S->stats.frame_seconds = 0;
+    if (!S->active) {
+        if (root && S->listen_fd >= 0)
+            close_all(S);
         return;
     }
     const double now = pgl_comm_time();
     control c;
     memset(&c, 0, sizeof c);
     if (root) {
-        if (S.listen_fd < 0 && !S.listen_failed) {
-            S.listen_fd = open_listener(S.address);
-            S.listen_failed = S.listen_fd < 0;
+        if (S->listen_fd < 0 && !S->listen_failed) {
+            S->listen_fd = open_listener(S, S->address);
+            S->listen_failed = S->listen_fd < 0;
         }
-        c.listening = S.listen_fd >= 0;
-        service(now);
-        S.stats.send_seconds = pgl_comm_time() - now;
-        int connected = 0, ready = 0, want_key = !prev_matches(band);
-        for (int i = 0; i < S.nviewers; i++) {
-            const viewer *v = &S.viewers[i];
+        c.listening = S->listen_fd >= 0;
+        service(S, now);
+        S->stats.send_seconds = pgl_comm_time() - now;
+        int connected = 0, ready = 0, want_key = !prev_matches(S, band);
+        for (int i = 0; i < S->nviewers; i++) {
+            const pgl_stream_viewer *v = &S->viewers[i];
             connected++;
             if (v->out_sent == v->out_len) {
                 ready++;
@@ -640,36 +601,36 @@ void pgl_stream_frame_end(const pgl_band *band, unsigned long frame)
         }
         c.action = !ready ? ACTION_NONE : want_key ? ACTION_KEY : ACTION_DELTA;
         if (connected && !ready)
-            S.stats.frames_dropped++;
-        c.codec = S.codec;
-        c.port = S.port;
+            S->stats.frames_dropped++;
+        c.codec = S->codec;
+        c.port = S->port;
         /* The counts as of this frame end's decision; the other ranks show them. */
-        c.frames_sent = S.stats.frames_sent;
-        c.frames_dropped = S.stats.frames_dropped;
-        c.key_frames = S.stats.key_frames;
-        c.bytes_sent = S.stats.bytes_sent;
-        c.last_frame_bytes = S.stats.last_frame_bytes;
-        c.viewers = (uint64_t)S.nviewers;
-        c.connections = S.stats.connections;
-        c.rejected = S.stats.rejected;
-        while (c.nevents < EVENTS_PER_FRAME && S.q_count) {
-            c.events[c.nevents++] = S.queue[S.q_head];
-            S.q_head = (S.q_head + 1) % ROOT_QUEUE;
-            S.q_count--;
+        c.frames_sent = S->stats.frames_sent;
+        c.frames_dropped = S->stats.frames_dropped;
+        c.key_frames = S->stats.key_frames;
+        c.bytes_sent = S->stats.bytes_sent;
+        c.last_frame_bytes = S->stats.last_frame_bytes;
+        c.viewers = (uint64_t)S->nviewers;
+        c.connections = S->stats.connections;
+        c.rejected = S->stats.rejected;
+        while (c.nevents < EVENTS_PER_FRAME && S->q_count) {
+            c.events[c.nevents++] = S->queue[S->q_head];
+            S->q_head = (S->q_head + 1) % PGL_STREAM_ROOT_QUEUE;
+            S->q_count--;
         }
     }
     pgl_comm_bcast(&c, sizeof c, 0);
     if (!c.listening) {
         /* Rank 0 could not listen on the address: every rank stops, alike. */
-        S.active = 0;
+        S->active = 0;
         return;
     }
-    S.port = c.port;
+    S->port = c.port;
     for (int i = 0; i < c.nevents && i < EVENTS_PER_FRAME; i++) {
         const pgl_msg_event *e = &c.events[i];
-        if (S.ev_count == RANK_QUEUE)
+        if (S->ev_count == PGL_STREAM_RANK_QUEUE)
             break;
-        PGLevent *ev = &S.events[(S.ev_head + S.ev_count) % RANK_QUEUE];
+        PGLevent *ev = &S->events[(S->ev_head + S->ev_count) % PGL_STREAM_RANK_QUEUE];
         ev->type = e->type;
         ev->action = e->action;
         ev->key = e->key;
@@ -677,45 +638,59 @@ void pgl_stream_frame_end(const pgl_band *band, unsigned long frame)
         ev->x = e->x;
         ev->y = e->y;
         ev->frame = frame;
-        S.ev_count++;
-        S.stats.events++;
+        S->ev_count++;
+        S->stats.events++;
     }
     if (c.action != ACTION_NONE) {
-        long len = make_frame(band, frame, c.action == ACTION_KEY, c.codec);
+        long len = make_frame(S, band, frame, c.action == ACTION_KEY, c.codec);
         if (root && len > 0) {
             const double td = pgl_comm_time();
-            deliver((size_t)len, c.action == ACTION_KEY, td);
-            S.stats.send_seconds += pgl_comm_time() - td;
+            deliver(S, (size_t)len, c.action == ACTION_KEY, td);
+            S->stats.send_seconds += pgl_comm_time() - td;
         }
     }
     if (root) {
-        S.stats.viewers = (unsigned long)S.nviewers;
+        S->stats.viewers = (unsigned long)S->nviewers;
     } else {
-        S.stats.frames_sent = (unsigned long)c.frames_sent;
-        S.stats.frames_dropped = (unsigned long)c.frames_dropped;
-        S.stats.key_frames = (unsigned long)c.key_frames;
-        S.stats.bytes_sent = c.bytes_sent;
-        S.stats.last_frame_bytes = c.last_frame_bytes;
-        S.stats.viewers = (unsigned long)c.viewers;
-        S.stats.connections = (unsigned long)c.connections;
-        S.stats.rejected = (unsigned long)c.rejected;
+        S->stats.frames_sent = (unsigned long)c.frames_sent;
+        S->stats.frames_dropped = (unsigned long)c.frames_dropped;
+        S->stats.key_frames = (unsigned long)c.key_frames;
+        S->stats.bytes_sent = c.bytes_sent;
+        S->stats.last_frame_bytes = c.last_frame_bytes;
+        S->stats.viewers = (unsigned long)c.viewers;
+        S->stats.connections = (unsigned long)c.connections;
+        S->stats.rejected = (unsigned long)c.rejected;
     }
-    S.stats.frame_seconds = pgl_comm_time() - now;
+    S->stats.frame_seconds = pgl_comm_time() - now;
 }
+
+int pgl_stream_port(const pgl_stream_server *S)
+{
+    return S->active ? S->port : 0;
+}
+
+void pgl_stream_stats(const pgl_stream_server *S, PGLstreamstats *stats)
+{
+    *stats = S->stats;
+    stats->codec = codec_enum(S->codec);
+}
+
+/* The entry points: the stream is the process's (context/process.h). */
 
 PGL_API int pglListen(const char *address)
 {
+    pgl_stream_server *S = &pgl_process_get()->stream;
     char host[256], port[8];
     if (address && *address &&
         parse_address(address, host, sizeof host, port, sizeof port) != 0)
         return -1;
-    snprintf(S.address, sizeof S.address, "%s", address ? address : "");
-    S.active = S.address[0] != 0;
-    S.decided = 1;
-    if (pgl_comm_rank() == 0 && S.listen_fd >= 0)
-        close_all();
-    S.listen_failed = 0;
-    S.prev_valid = 0;
+    snprintf(S->address, sizeof S->address, "%s", address ? address : "");
+    S->active = S->address[0] != 0;
+    S->decided = 1;
+    if (pgl_comm_rank() == 0 && S->listen_fd >= 0)
+        close_all(S);
+    S->listen_failed = 0;
+    S->prev_valid = 0;
     return 0;
 }
 
@@ -725,28 +700,27 @@ PGL_API void pglStreamCodec(GLenum codec)
            : codec == PGL_CODEC_LZ4  ? PGL_CODEC_ID_LZ4
            : codec == PGL_CODEC_RLE  ? PGL_CODEC_ID_RLE : 0;
     if (id)
-        S.codec = id;
+        pgl_process_get()->stream.codec = id;
 }
 
 PGL_API int pglStreamPort(void)
 {
-    return S.active ? S.port : 0;
+    return pgl_stream_port(&pgl_process_get()->stream);
 }
 
 PGL_API void pglGetStreamStats(PGLstreamstats *stats)
 {
-    if (!stats)
-        return;
-    *stats = S.stats;
-    stats->codec = codec_enum(S.codec);
+    if (stats)
+        pgl_stream_stats(&pgl_process_get()->stream, stats);
 }
 
 PGL_API int pglPollEvent(PGLevent *event)
 {
-    if (!event || S.ev_count == 0)
+    pgl_stream_server *S = &pgl_process_get()->stream;
+    if (!event || S->ev_count == 0)
         return 0;
-    *event = S.events[S.ev_head];
-    S.ev_head = (S.ev_head + 1) % RANK_QUEUE;
-    S.ev_count--;
+    *event = S->events[S->ev_head];
+    S->ev_head = (S->ev_head + 1) % PGL_STREAM_RANK_QUEUE;
+    S->ev_count--;
     return 1;
 }
