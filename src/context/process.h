@@ -4,8 +4,8 @@
  * Contexts come and go; these outlive them. The API edge fetches the structure
  * (pgl_process_get): the GL/pgl.h setters and queries, and the frame layer's entry
  * points through the context's link to it (ctx->process). Code under the edge is handed
- * what it needs: the settings, the output numbering, the stream and the run's
- * statistics go down as parameters. The current context stays
+ * what it needs: the settings, the output numbering, the stream, the run's statistics
+ * and the fragment loops' width go down as parameters. The current context stays
  * thread-local (context/context.c), GL's own model. */
 #ifndef PGL_CONTEXT_PROCESS_H
 #define PGL_CONTEXT_PROCESS_H
@@ -32,6 +32,9 @@ typedef struct pgl_process {
     pgl_stream_server stream;
     /* PGL_STATS's summary at exit is the run's, over every context (frame/stats.h). */
     pgl_run_stats stats;
+    /* Whether the fragment stage takes its eight-wide loops: a property of the processor,
+     * asked once (fragment/fragment.h). */
+    int frag_wide;
 } pgl_process;
 
 /* The process's structure. For the API edge only; everything below it is handed what it

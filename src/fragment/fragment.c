@@ -377,23 +377,21 @@ AVX2 static void apply_common_avx2(const pgl_band *band, const pgl_frag_state *s
     FAST_FUNCS(apply_fast8);
 }
 
-static int use_avx2 = -1; /* -1: not asked yet */
 enum { PGL_FRAG_WIDE_MIN = 32 };
 
-int pgl_frag_set_wide(int enable)
+int pgl_frag_wide_supported(void)
 {
-    use_avx2 = enable ? __builtin_cpu_supports("avx2") != 0 : 0;
-    return use_avx2;
+    return __builtin_cpu_supports("avx2") != 0;
 }
 #else
-int pgl_frag_set_wide(int enable)
+int pgl_frag_wide_supported(void)
 {
-    (void)enable;
     return 0;
 }
 #endif
 
-void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, const pgl_span *span)
+void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, const pgl_span *span,
+                         int wide)
 {
     span_cut cut;
     if (!cut_span(band, span, &cut))
@@ -410,12 +408,12 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     /* Short spans stay here: the call and the change of vector width cost more than
      * eight-wide groups save on a few pixels (measured on figure 7, whose spans are a
      * few pixels long). */
-    if (use_avx2 < 0)
-        pgl_frag_set_wide(1);
-    if (use_avx2 && cut.end - cut.first >= PGL_FRAG_WIDE_MIN) {
+    if (wide && cut.end - cut.first >= PGL_FRAG_WIDE_MIN) {
         apply_common_avx2(band, state, span, &cut, test);
         return;
     }
+#else
+    (void)wide;
 #endif
     FAST_FUNCS(apply_fast);
 }

@@ -67,18 +67,20 @@ uint8_t pgl_frag_color_to_ubyte(float c);
 
 /* Applies one span. Spans for rows this band does not own, or reaching outside the
  * framebuffer, are cut to what is valid (the exchange delivers spans from other ranks,
- * and a bad span must not write out of bounds). */
-void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, const pgl_span *span);
+ * and a bad span must not write out of bounds). wide: the eight-wide AVX2 loops may be
+ * taken, which only a processor with AVX2 may ask for (pgl_frag_wide_supported); else
+ * the four-wide SSE2 ones, which write the same bytes. */
+void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, const pgl_span *span,
+                         int wide);
 
 /* The same through the general loop only, never the fast paths (for the test that
  * compares the two). */
 void pgl_frag_apply_span_general(const pgl_band *band, const pgl_frag_state *state,
                                  const pgl_span *span);
 
-/* Whether pgl_frag_apply_span may take its eight-wide AVX2 loops where the processor
- * has AVX2 (the default) or keeps to the four-wide SSE2 ones, which write the same bytes
- * (for the test that compares them). Returns whether the wide loops are in use now. */
-int pgl_frag_set_wide(int enable);
+/* Whether this processor has the eight-wide loops (AVX2, in a build that has them). A
+ * property of the machine: the process asks once (context/process.h). */
+int pgl_frag_wide_supported(void);
 
 /* Clears the part of the rectangle this band owns. */
 void pgl_frag_apply_clear(const pgl_band *band, const pgl_frag_clear *clear);

@@ -173,19 +173,20 @@ static void draw_units(pgl_context *ctx, const pgl_geometry_setup *setup,
 typedef struct local_sink {
     const pgl_band *band;
     pgl_frag_state frag;
+    int wide;                   /* the fragment stage's eight-wide loops (fragment.h) */
 } local_sink;
 
 static void apply_local(void *user, const pgl_span *span)
 {
     const local_sink *l = user;
-    pgl_frag_apply_span(l->band, &l->frag, span);
+    pgl_frag_apply_span(l->band, &l->frag, span, l->wide);
 }
 
-static void replay_local(pgl_context *ctx, PGLframestats *st)
+static void replay_local(pgl_context *ctx, int wide, PGLframestats *st)
 {
     const pgl_band *band = &ctx->band;
     pgl_geometry_setup setup;
-    local_sink sink = {.band = band};
+    local_sink sink = {.band = band, .wide = wide};
     const pgl_draw_state *state = NULL;
 
     for (const pgl_cmd *cmd = ctx->stream.head; cmd; cmd = cmd->next) {
@@ -223,6 +224,7 @@ static void replay_local(pgl_context *ctx, PGLframestats *st)
 typedef struct owner_ctx {
     const pgl_band *band;
     const pgl_segment_table *segments;
+    int wide;                   /* the fragment stage's eight-wide loops (fragment.h) */
 } owner_ctx;
 
 static void owner_apply(void *user, const pgl_span *spans, uint32_t n)
@@ -232,7 +234,8 @@ static void owner_apply(void *user, const pgl_span *spans, uint32_t n)
         const pgl_span *span = &spans[i];
         if (span->segment >= o->segments->count)
             continue; /* not a segment of this frame: a malformed span */
-        pgl_frag_apply_span(o->band, &o->segments->items[span->segment].coop.frag, span);
+        pgl_frag_apply_span(o->band, &o->segments->items[span->segment].coop.frag, span,
+                            o->wide);
     }
 }
 
@@ -247,7 +250,7 @@ static void owner_event(void *user, uint32_t segment)
 }
 
 static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, const pgl_config *cfg,
-                            PGLframestats *st)
+                            int wide, PGLframestats *st)
 {
     const pgl_band *band = &ctx->band;
     const int p = pgl_comm_size(), rank = pgl_comm_rank();
@@ -255,7 +258,7 @@ static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, const pgl_conf
     pgl_share share; /* which batches are this rank's; the cut is each primitive's own */
     pgl_share_current(&share);
     pgl_exchange *x = fd->exchange;
-    owner_ctx owner = {.band = band, .segments = &fd->segments};
+    owner_ctx owner = {.band = band, .segments = &fd->segments, .wide = wide};
     pgl_exchange_begin_frame(x, owner_apply, owner_event, &owner);
 
     pgl_geometry_setup setup;
@@ -357,7 +360,7 @@ void pgl_frame_finish(pgl_context *ctx)
     int disagreed = 0;
 
     if (ready && p == 1) {
-        replay_local(ctx, &st);
+        replay_local(ctx, process->frag_wide, &st);
         st.render = pgl_comm_time() - t0;
     } else if (ready && pgl_config_agree(fd->message, sizeof fd->message) != 0) {
         /* Checked first: the exchange and the assembly are collective in ways the
@@ -380,7 +383,7 @@ void pgl_frame_finish(pgl_context *ctx)
                 fprintf(stderr, "%s\n", fd->message);
             pgl_error(ctx, GL_INVALID_OPERATION);
         } else {
-            replay_parallel(ctx, fd, cfg, &st);
+            replay_parallel(ctx, fd, cfg, process->frag_wide, &st);
             st.render = pgl_comm_time() - t0 - st.exchange_wait - st.fragment;
         }
     }

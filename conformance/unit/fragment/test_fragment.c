@@ -135,16 +135,16 @@ int main(void)
     memcpy(initial, a.color, pixels * 4);
 
     long spans = 0;
-    const int wide = pgl_frag_set_wide(1);
+    const int wide = pgl_frag_wide_supported();
     printf("eight-wide loops: %s\n", wide ? "yes" : "not on this processor");
     for (int round = 0; round < 40000 && failures < 10; round++) {
-        if (round == 20000)
-            pgl_frag_set_wide(0); /* the second half: the four-wide loops */
+        /* The second half: the four-wide loops. */
+        const int wide_now = round < 20000 && wide;
         pgl_frag_state st;
         pgl_span s;
         random_state(&st);
         random_span(&s, width, height);
-        pgl_frag_apply_span(&a, &st, &s);
+        pgl_frag_apply_span(&a, &st, &s, wide_now);
         pgl_frag_apply_span_general(&b, &st, &s);
         spans++;
         if (memcmp(a.color, b.color, pixels * 4) != 0 ||
