@@ -14,6 +14,7 @@
 
 #include "comm/comm.h"
 #include "context/context.h"
+#include "context/process.h"
 #include "frame/frame.h"
 #include "pgl_visibility.h"
 
@@ -39,6 +40,7 @@ PGL_API OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLi
     if (!ctx)
         return NULL;
     pgl_context_init(ctx);
+    ctx->process = pgl_process_get(); /* the frame layer hands its parts down from here */
     ctx->format = format;
     /* Mesa gives 16 bits for requests up to 16 and 24 bits above. */
     ctx->depth_bits = depthBits == 0 ? 0 : depthBits <= 16 ? 16 : 24;

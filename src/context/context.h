@@ -97,6 +97,9 @@ struct osmesa_context {
      * PGL_GET_CONTEXT names it, and the last message. */
     const char *entry;
     pgl_debug debug;
+    /* The process the context renders in (context/process.h), set at creation; the
+     * frame layer hands its parts down from here. */
+    struct pgl_process *process;
 };
 
 typedef struct osmesa_context pgl_context;
