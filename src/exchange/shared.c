@@ -21,6 +21,7 @@
 
 #include "comm/comm.h"
 #include "exchange/exchange_impl.h"
+#include "exchange/fault.h"
 
 #define SHM_MAGIC 0x4D48534C50ull /* "PLSHM" */
 
@@ -85,7 +86,9 @@ static int release(pgl_exchange *x)
     for (int r = 0; r < x->p; r++) {
         inbox *in = &x->in[r];
         if (in->ch) {
-            in->ring = malloc((size_t)x->Q * sizeof(pgl_span));
+            in->ring = pgl_fault_hit(PGL_FAULT_SHM_RELEASE)
+                           ? NULL
+                           : malloc((size_t)x->Q * sizeof(pgl_span));
             ok &= in->ring != NULL;
             in->ch = NULL;
             in->head = in->count = 0;
@@ -94,7 +97,9 @@ static int release(pgl_exchange *x)
         }
         for (int b = 0; r != x->rank && x->out[r].buf && b < x->nbuf; b++) {
             if (!x->out[r].buf[b]) {
-                x->out[r].buf[b] = malloc(message_bytes(x->L));
+                x->out[r].buf[b] = pgl_fault_hit(PGL_FAULT_SHM_RELEASE)
+                                      ? NULL
+                                      : malloc(message_bytes(x->L));
                 ok &= x->out[r].buf[b] != NULL;
                 x->buffer_bytes += message_bytes(x->L);
             }
@@ -125,7 +130,9 @@ void pgl_shm_setup(pgl_exchange *x)
     if (pgl_comm_any(root[0] != mine[0] || root[1] != mine[1]))
         return;
     const size_t bytes = stage_offset(x->p, x->Q) + align64(x->cfg.stage_bytes);
-    pgl_comm_shared *shm = pgl_comm_shared_create(bytes);
+    /* The segments fail on every rank alike, so the fault does too (fault.h). */
+    pgl_comm_shared *shm =
+        pgl_fault_hit(PGL_FAULT_SHM_CREATE) ? NULL : pgl_comm_shared_create(bytes);
     if (!shm) {
         if (!remade) {
             /* Neither shared memory nor the private buffers: nothing left to render
@@ -138,7 +145,9 @@ void pgl_shm_setup(pgl_exchange *x)
     shm_out *out = calloc((size_t)x->p, sizeof *out);
     int ok = out != NULL;
     for (int r = 0; ok && r < x->p; r++)
-        if (r != x->rank && !(out[r].stage = malloc((size_t)x->L * sizeof(pgl_span))))
+        if (r != x->rank && !(out[r].stage = pgl_fault_hit(PGL_FAULT_SHM_STAGE)
+                                                ? NULL
+                                                : malloc((size_t)x->L * sizeof(pgl_span))))
             ok = 0;
     if (pgl_comm_any(!ok)) {
         for (int r = 0; out && r < x->p; r++)

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 
 #include "comm/comm.h"
+#include "exchange/fault.h"
 
 enum { SETTINGS = 7 };
 
@@ -61,7 +62,7 @@ int pgl_config_agree(char *msg, size_t msg_size)
         return 0;
     int64_t mine[SETTINGS];
     values_of(pgl_config_get(), mine);
-    int64_t *all = malloc((size_t)p * sizeof mine);
+    int64_t *all = pgl_fault_hit(PGL_FAULT_SETTINGS) ? NULL : malloc((size_t)p * sizeof mine);
     if (!all) {
         /* A rank that leaves the collective below would hang the others. */
         fprintf(stderr, "pgl[%d]: out of memory comparing settings\n", pgl_comm_rank());

@@ -29,6 +29,7 @@
 #include <string.h>
 
 #include "comm/comm.h"
+#include "exchange/fault.h"
 #include "frame/config.h"
 #include "frame/frame_data.h"
 #include "geometry/geometry.h"
@@ -339,6 +340,7 @@ void pgl_frame_finish(pgl_context *ctx)
         st.frame = fd->stats.frame + 1;
         st.record = fd->last_frame_end > 0.0 ? t0 - fd->last_frame_end : 0.0;
     }
+    pgl_fault_frame(st.frame); /* tests only (exchange/fault.h) */
     st.stream_bytes = ctx->stream.bytes;
     const int drew = ctx->stream.commands > 0; /* before the stream is reset */
     int disagreed = 0;

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "comm/comm.h"
+#include "exchange/fault.h"
 
 void pgl_coop_from_state(const pgl_draw_state *s, const pgl_band *band, pgl_coop_state *c)
 {
@@ -81,7 +82,9 @@ static int push(pgl_segment_table *t, const pgl_segment *s)
 {
     if (t->count == t->capacity) {
         size_t cap = t->capacity ? t->capacity * 2 : 16;
-        pgl_segment *items = realloc(t->items, cap * sizeof *items);
+        pgl_segment *items = pgl_fault_hit(PGL_FAULT_SEGMENT_LIST)
+                                 ? NULL
+                                 : realloc(t->items, cap * sizeof *items);
         if (!items)
             return -1;
         t->items = items;
@@ -268,7 +271,7 @@ int pgl_segments_agree(const pgl_segment_table *t, int width, int height, char *
         return 0;
     summary mine = {hash_bytes(0xcbf29ce484222325ull, t->items, t->count * sizeof *t->items),
                     t->count, width, height, t->drew, 0};
-    summary *all = malloc((size_t)p * sizeof *all);
+    summary *all = pgl_fault_hit(PGL_FAULT_SEGMENTS) ? NULL : malloc((size_t)p * sizeof *all);
     difference *diffs = malloc((size_t)p * sizeof *diffs);
     int agree = 1;
     if (!all || !diffs) {

@@ -1,0 +1,44 @@
+/* Fault injection for tests only, in the spirit of Lua's ltests.c: a failing allocator
+ * at a few named sites of the frame end, so that the tests can reach the paths PGL takes
+ * when memory is short, under real mpirun.
+ *
+ * PGL_TEST_FAIL_ALLOC=<site>:<frame>[:<rank>][,<site>:<frame>[:<rank>]...] makes every
+ * allocation at <site> fail during the <frame>-th frame end of the current context (as
+ * pglGetFrameStats counts it, from 1), on <rank> only or, without a rank, on every rank.
+ * It is read once, at the first frame end, and is not part of PGL's interface: programs
+ * must not set it. Sites:
+ *   settings      the buffer comparing the ranks' settings (frame/config_agree.c)
+ *   segments      the buffers checking the ranks' cooperative state (frame/segments.c)
+ *   segment_list  growing this frame's list of segments (frame/segments.c)
+ *   shm_release   making again the private queues and message buffers when the
+ *                 shared-memory exchange is set up anew (exchange/shared.c)
+ *   shm_stage     the staging buffers of the shared-memory exchange (exchange/shared.c)
+ *   shm_create    the shared segments themselves: fails on every rank whatever the rank
+ *                 given, since the segments are made collectively and fail on every rank
+ *                 alike (comm/comm.h)
+ *
+ * It lives in src/exchange/, the lowest layer with a site, so that frame/ can use it too.
+ * Unarmed, each site costs one predictable branch; none is on a per-span path. */
+#ifndef PGL_FAULT_H
+#define PGL_FAULT_H
+
+#include <stdint.h>
+
+typedef enum pgl_fault_site {
+    PGL_FAULT_SETTINGS,
+    PGL_FAULT_SEGMENTS,
+    PGL_FAULT_SEGMENT_LIST,
+    PGL_FAULT_SHM_RELEASE,
+    PGL_FAULT_SHM_STAGE,
+    PGL_FAULT_SHM_CREATE,
+    PGL_FAULT_SITES
+} pgl_fault_site;
+
+/* A frame end begins: frame is its number (pglGetFrameStats's). Reads the variable the
+ * first time. */
+void pgl_fault_frame(uint64_t frame);
+
+/* Whether an allocation at site must fail now. */
+int pgl_fault_hit(pgl_fault_site site);
+
+#endif
