@@ -153,3 +153,17 @@ pgl_parallel_compare(two_step_partitioned partitioned split
 add_executable(par_setter_first setter_first.c)
 target_link_libraries(par_setter_first PRIVATE pgl)
 pgl_parallel_test(setter_first 3 setter_first TIMEOUT 60)
+# Out of memory at a frame end, through the test-only failing allocator
+# (src/exchange/fault.h, PGL_TEST_FAIL_ALLOC=<site>:<frame>[:<rank>]): frame 2 fails on
+# every rank with GL_OUT_OF_MEMORY and a message naming the failure, and frame 3 gives
+# frame 1's bytes; or, where shared memory cannot be had, frame 2 falls back on messages.
+# At one rank no site exists and every frame renders.
+pgl_parallel_program(oom)
+foreach(np 1 2 3)
+  pgl_parallel_test(oom_settings_${np} ${np} oom oom 1 "comparing settings" TIMEOUT 30
+    ENV PGL_TEST_FAIL_ALLOC=settings:2:1)
+  pgl_parallel_test(oom_segments_${np} ${np} oom oom 0 "checking cooperative state"
+    TIMEOUT 30 ENV PGL_TEST_FAIL_ALLOC=segments:2)
+  pgl_parallel_test(oom_segment_list_${np} ${np} oom oom 1 "listing segments" TIMEOUT 30
+    ENV PGL_TEST_FAIL_ALLOC=segment_list:2:1)
+endforeach()

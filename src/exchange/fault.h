@@ -7,8 +7,10 @@
  * pglGetFrameStats counts it, from 1), on <rank> only or, without a rank, on every rank.
  * It is read once, at the first frame end, and is not part of PGL's interface: programs
  * must not set it. Sites:
- *   settings      the buffer comparing the ranks' settings (frame/config_agree.c)
- *   segments      the buffers checking the ranks' cooperative state (frame/segments.c)
+ *   settings      the buffer comparing the ranks' settings (frame/frame.c, for
+ *                 frame/config_agree.c)
+ *   segments      the buffer checking the ranks' cooperative state (frame/frame.c, for
+ *                 frame/segments.c)
  *   segment_list  growing this frame's list of segments (frame/segments.c)
  *   shm_release   making again the private queues and message buffers when the
  *                 shared-memory exchange is set up anew (exchange/shared.c)

@@ -25,7 +25,10 @@ pgl_config *pgl_config_get(void);
 
 /* Collective: 0 when every rank of the communicator has the same settings (statistics
  * aside); else -1 on every rank, with msg naming each differing rank's first setting and
- * both values. */
-int pgl_config_agree(char *msg, size_t msg_size);
+ * both values. scratch holds pgl_config_agree_bytes(p) bytes (malloc's alignment): the
+ * caller allocates it, so that every rank knows beforehand that every other can take
+ * part (frame/frame.c). */
+size_t pgl_config_agree_bytes(int p);
+int pgl_config_agree(void *scratch, char *msg, size_t msg_size);
 
 #endif

@@ -7,10 +7,8 @@
 
 #include <inttypes.h>
 #include <stdio.h>
-#include <stdlib.h>
 
 #include "comm/comm.h"
-#include "exchange/fault.h"
 
 enum { SETTINGS = 7 };
 
@@ -55,19 +53,19 @@ static const char *value_text(const setting *s, int64_t v, char *buf, size_t siz
     return buf;
 }
 
-int pgl_config_agree(char *msg, size_t msg_size)
+size_t pgl_config_agree_bytes(int p)
+{
+    return (size_t)p * SETTINGS * sizeof(int64_t);
+}
+
+int pgl_config_agree(void *scratch, char *msg, size_t msg_size)
 {
     const int p = pgl_comm_size();
     if (p == 1)
         return 0;
     int64_t mine[SETTINGS];
     values_of(pgl_config_get(), mine);
-    int64_t *all = pgl_fault_hit(PGL_FAULT_SETTINGS) ? NULL : malloc((size_t)p * sizeof mine);
-    if (!all) {
-        /* A rank that leaves the collective below would hang the others. */
-        fprintf(stderr, "pgl[%d]: out of memory comparing settings\n", pgl_comm_rank());
-        abort();
-    }
+    int64_t *all = scratch;
     pgl_comm_allgather(mine, sizeof mine, all);
     int len = 0, differ = 0;
     for (int r = 1; r < p; r++) {
@@ -87,6 +85,5 @@ int pgl_config_agree(char *msg, size_t msg_size)
             break; /* a rank's first difference is enough to name it */
         }
     }
-    free(all);
     return differ ? -1 : 0;
 }

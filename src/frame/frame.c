@@ -323,6 +323,40 @@ void pgl_frame_finish_before_rebind(pgl_context *ctx)
         pgl_frame_finish(ctx);
 }
 
+/* What a rank can run out of memory for before the first collective step of a frame
+ * end; the message names it. */
+enum { SHORT_NONE, SHORT_SETTINGS, SHORT_SEGMENTS, SHORT_SEGMENT_LIST, SHORT_KINDS };
+static const char *const short_of[SHORT_KINDS] = {
+    "", "for comparing settings", "for checking cooperative state", "for listing segments",
+};
+
+/* Collective: the lowest rank whose what is not SHORT_NONE, and in *what its kind, the
+ * same on every rank; -1 when no rank is short. One allreduce of one double, which holds
+ * (p - rank) * SHORT_KINDS + kind exactly. */
+static int lowest_short(int *what)
+{
+    const int p = pgl_comm_size();
+    double v = *what ? (double)(p - pgl_comm_rank()) * SHORT_KINDS + *what : 0.0;
+    pgl_comm_max(&v, 1);
+    if (v <= 0.0)
+        return -1;
+    const long k = (long)v;
+    *what = (int)(k % SHORT_KINDS);
+    return p - (int)(k / SHORT_KINDS);
+}
+
+/* Every rank skips the frame together, having run out of memory (GL 1.1 section 2.5:
+ * GL_OUT_OF_MEMORY, and the command has no effect); the same text on every rank, which
+ * rank 0 prints, as for disagreeing settings. */
+static void skip_short(pgl_context *ctx, pgl_frame_data *fd, int rank, const char *what)
+{
+    snprintf(fd->message, sizeof fd->message,
+             "pgl: out of memory on rank %d %s; every rank skipped the frame", rank, what);
+    if (pgl_comm_rank() == 0)
+        fprintf(stderr, "%s\n", fd->message);
+    pgl_error(ctx, GL_OUT_OF_MEMORY);
+}
+
 static int receives_image(void)
 {
     return pgl_config_get()->streams == PGL_REPLICATED || pgl_comm_rank() == 0;
@@ -343,25 +377,42 @@ void pgl_frame_finish(pgl_context *ctx)
     pgl_fault_frame(st.frame); /* tests only (exchange/fault.h) */
     st.stream_bytes = ctx->stream.bytes;
     const int drew = ctx->stream.commands > 0; /* before the stream is reset */
-    int disagreed = 0;
+    int disagreed = 0; /* the ranks skip this frame together: disagreement or no memory */
 
     if (ready && p == 1) {
         replay_local(ctx, &st);
         st.render = pgl_comm_time() - t0;
-    } else if (ready && pgl_config_agree(fd->message, sizeof fd->message) != 0) {
-        /* Checked first: the exchange and the assembly are collective in ways the
-         * settings decide. Every rank skips the frame, as for cooperative state below. */
-        disagreed = 1;
-        if (pgl_comm_rank() == 0)
-            fprintf(stderr, "%s\n", fd->message);
-        pgl_error(ctx, GL_INVALID_OPERATION);
     } else if (ready) {
-        if (pgl_segments_build(&fd->segments, &ctx->stream, &ctx->band) != 0) {
-            pgl_error(ctx, GL_OUT_OF_MEMORY);
-            fd->segments.count = 0;
-        }
-        if (pgl_segments_agree(&fd->segments, ctx->band.width, ctx->band.height,
-                               fd->message, sizeof fd->message) != 0) {
+        /* Everything this rank needs for the collective steps below is allocated first,
+         * and one allreduce tells every rank whether every other has it: a rank that
+         * left a collective the others entered would hang them. When one is short,
+         * every rank skips the frame together; the next frame allocates afresh. */
+        int what = SHORT_NONE;
+        void *settings = pgl_fault_hit(PGL_FAULT_SETTINGS)
+                             ? NULL
+                             : malloc(pgl_config_agree_bytes(p));
+        void *coop = pgl_fault_hit(PGL_FAULT_SEGMENTS) ? NULL
+                                                        : malloc(pgl_segments_agree_bytes(p));
+        if (!settings)
+            what = SHORT_SETTINGS;
+        else if (!coop)
+            what = SHORT_SEGMENTS;
+        else if (pgl_segments_build(&fd->segments, &ctx->stream, &ctx->band) != 0)
+            what = SHORT_SEGMENT_LIST;
+        const int short_rank = lowest_short(&what);
+        if (short_rank >= 0) {
+            disagreed = 1;
+            skip_short(ctx, fd, short_rank, short_of[what]);
+        } else if (pgl_config_agree(settings, fd->message, sizeof fd->message) != 0) {
+            /* Checked before anything else is compared: the exchange and the assembly
+             * are collective in ways the settings decide. Every rank skips the frame,
+             * as for cooperative state below. */
+            disagreed = 1;
+            if (pgl_comm_rank() == 0)
+                fprintf(stderr, "%s\n", fd->message);
+            pgl_error(ctx, GL_INVALID_OPERATION);
+        } else if (pgl_segments_agree(&fd->segments, ctx->band.width, ctx->band.height, coop,
+                                      fd->message, sizeof fd->message) != 0) {
             /* Every rank learns the same and skips the frame together, assembly too:
              * with framebuffers of different sizes the ranks' gathers would not match. */
             disagreed = 1;
@@ -372,6 +423,8 @@ void pgl_frame_finish(pgl_context *ctx)
             replay_parallel(ctx, fd, &st);
             st.render = pgl_comm_time() - t0 - st.exchange_wait - st.fragment;
         }
+        free(settings);
+        free(coop);
     }
     pgl_stream_reset(&ctx->stream);
     pgl_context_trim_begin_buffer(ctx);

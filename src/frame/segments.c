@@ -263,23 +263,23 @@ static int first_field(const pgl_segment *a, const pgl_segment *b, difference *d
     return 0;
 }
 
-int pgl_segments_agree(const pgl_segment_table *t, int width, int height, char *msg,
-                       size_t msg_size)
+/* Summaries first, then differences: both have 8-byte alignment and sizes. */
+size_t pgl_segments_agree_bytes(int p)
+{
+    return (size_t)p * (sizeof(summary) + sizeof(difference));
+}
+
+int pgl_segments_agree(const pgl_segment_table *t, int width, int height, void *scratch,
+                       char *msg, size_t msg_size)
 {
     const int p = pgl_comm_size(), rank = pgl_comm_rank();
     if (p == 1)
         return 0;
     summary mine = {hash_bytes(0xcbf29ce484222325ull, t->items, t->count * sizeof *t->items),
                     t->count, width, height, t->drew, 0};
-    summary *all = pgl_fault_hit(PGL_FAULT_SEGMENTS) ? NULL : malloc((size_t)p * sizeof *all);
-    difference *diffs = malloc((size_t)p * sizeof *diffs);
+    summary *all = scratch;
+    difference *diffs = (difference *)(void *)(all + p);
     int agree = 1;
-    if (!all || !diffs) {
-        /* A rank that cannot take part in the collective calls below would hang the
-         * others; a few bytes per rank are missing, so nothing else would work either. */
-        fprintf(stderr, "pgl[%d]: out of memory checking cooperative state\n", rank);
-        abort();
-    }
     pgl_comm_allgather(&mine, sizeof mine, all);
     /* A frame in which no rank drew or cleared anything shows nothing: no state of it
      * can be wrong (an empty frame ends at every rebinding with several ranks). */
@@ -290,19 +290,23 @@ int pgl_segments_agree(const pgl_segment_table *t, int width, int height, char *
         if (all[r].hash != all[0].hash || all[r].count != all[0].count ||
             all[r].width != all[0].width || all[r].height != all[0].height)
             agree = 0;
-    if (agree) {
-        free(all);
-        free(diffs);
+    if (agree)
         return 0;
-    }
 
     /* Everyone compares itself with rank 0's segments and reports its first difference. */
     uint64_t root_count = all[0].count;
     pgl_segment *root = calloc(root_count ? root_count : 1, sizeof *root);
-    if (root && rank == 0)
+    /* The broadcast is collective: a rank without room for it would leave the others
+     * waiting in it. Then no rank compares segments, and the message says so. */
+    const int rootless = pgl_comm_any(root == NULL);
+    if (!rootless && rank == 0)
         memcpy(root, t->items, root_count * sizeof *root);
-    if (root)
+    if (!rootless)
         pgl_comm_bcast(root, root_count * sizeof *root, 0);
+    if (rootless) {
+        free(root);
+        root = NULL;
+    }
     difference d;
     memset(&d, 0, sizeof d);
     d.segment = -1;
@@ -347,7 +351,8 @@ int pgl_segments_agree(const pgl_segment_table *t, int width, int height, char *
                         diffs[r].field, diffs[r].mine, diffs[r].root,
                         (long long)diffs[r].segment);
     }
-    free(all);
-    free(diffs);
+    if (rootless && len >= 0 && (size_t)len < msg_size)
+        snprintf(msg + len, msg_size - (size_t)len,
+                 " (a rank ran out of memory comparing the segments themselves)");
     return -1;
 }

@@ -63,8 +63,11 @@ uint32_t pgl_segment_cursor_step(pgl_segment_cursor *cur, const pgl_cmd *cmd,
 
 /* With more than one rank: checks that every rank has the same segments and the same
  * framebuffer size. Collective. Returns 0 when they agree; otherwise writes a message
- * naming the state and the ranks into msg and returns -1 on every rank. */
-int pgl_segments_agree(const pgl_segment_table *t, int width, int height, char *msg,
-                       size_t msg_size);
+ * naming the state and the ranks into msg and returns -1 on every rank. scratch holds
+ * pgl_segments_agree_bytes(p) bytes (malloc's alignment), allocated by the caller so that
+ * every rank knows beforehand that every other can take part (frame/frame.c). */
+size_t pgl_segments_agree_bytes(int p);
+int pgl_segments_agree(const pgl_segment_table *t, int width, int height, void *scratch,
+                       char *msg, size_t msg_size);
 
 #endif
