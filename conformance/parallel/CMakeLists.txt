@@ -166,4 +166,20 @@ foreach(np 1 2 3)
     TIMEOUT 30 ENV PGL_TEST_FAIL_ALLOC=segments:2)
   pgl_parallel_test(oom_segment_list_${np} ${np} oom oom 1 "listing segments" TIMEOUT 30
     ENV PGL_TEST_FAIL_ALLOC=segment_list:2:1)
+  # Shared memory set up anew (the last rank's exchange was remade), rank 0 short of
+  # memory for its private queues, and no shared memory: nothing to render with.
+  pgl_parallel_test(oom_shm_create_${np} ${np} oom oom 0 "message buffers" TIMEOUT 30
+    ENV PGL_TEST_FAIL_ALLOC=shm_release:2:0,shm_create:2)
+  pgl_parallel_test(oom_shm_stage_${np} ${np} oom oom 0 "message buffers" TIMEOUT 30
+    ENV PGL_TEST_FAIL_ALLOC=shm_release:2:0,shm_stage:2:1)
+endforeach()
+foreach(np 2 3)
+  # No shared memory (or no staging buffers), but the private queues are there: messages.
+  pgl_parallel_test(oom_shm_fallback_${np} ${np} oom ok TIMEOUT 30
+    ENV PGL_TEST_FAIL_ALLOC=shm_create:2)
+  pgl_parallel_test(oom_shm_stage_fallback_${np} ${np} oom ok TIMEOUT 30
+    ENV PGL_TEST_FAIL_ALLOC=shm_stage:2:0)
+  # Short of private queues, but the shared segments replace them.
+  pgl_parallel_test(oom_shm_release_${np} ${np} oom ok TIMEOUT 30
+    ENV PGL_TEST_FAIL_ALLOC=shm_release:2:0)
 endforeach()

@@ -200,8 +200,8 @@ int pgl_exchange_check_relay(const void *msg, size_t bytes, int max_spans, int m
     return 0;
 }
 
-void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
-                              pgl_exchange_event_fn event, void *user)
+int pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
+                             pgl_exchange_event_fn event, void *user)
 {
     x->apply = apply;
     x->event = event;
@@ -214,7 +214,9 @@ void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
     if (!x->relay && x->cfg.transport != PGL_TRANSPORT_MESSAGES && x->p > 1 &&
         pgl_comm_any(!x->shm_tried)) {
         x->frame = 0;
-        pgl_shm_setup(x);
+        const int short_rank = pgl_shm_setup(x);
+        if (short_rank)
+            return short_rank;
     }
     x->frame++;
     memset(&x->stats, 0, sizeof x->stats);
@@ -236,6 +238,7 @@ void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
     }
     if (x->relay)
         pgl_relay_begin_frame(x);
+    return 0;
 }
 
 static uint64_t frontier(const pgl_exchange *x)

@@ -116,8 +116,12 @@ int pgl_exchange_shared(const pgl_exchange *x);
  * every rank can read, and its size in *bytes; else NULL. */
 void *pgl_exchange_stage(const pgl_exchange *x, int rank, size_t *bytes);
 
-void pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
-                              pgl_exchange_event_fn event, void *user);
+/* Collective. Returns 0; or, on every rank alike, 1 + the lowest rank that ran out of
+ * memory setting the transport up (neither shared memory nor its private queues and
+ * message buffers): then the frame cannot run, nothing has begun, and the next
+ * begin_frame tries again from the start. */
+int pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
+                             pgl_exchange_event_fn event, void *user);
 
 /* Source progress: every span this rank sends from now on has a key >= (segment, order).
  * Also the moment to receive and apply what has arrived. */

@@ -163,8 +163,9 @@ int pgl_xchg_finished_as_owner(const pgl_exchange *x);
 
 /* Shared memory (shared.c). pgl_shm_setup is collective, made at the first frame: it
  * moves the queues of every other source into the shared segment, or leaves everything
- * to messages (on every rank alike). */
-void pgl_shm_setup(pgl_exchange *x);
+ * to messages (on every rank alike); returns 0, or as pgl_exchange_begin_frame when some
+ * rank can do neither. */
+int pgl_shm_setup(pgl_exchange *x);
 void pgl_shm_free(pgl_exchange *x);
 void pgl_shm_send(pgl_exchange *x, int dest, const pgl_span *span);
 /* Publishes every owner's spans written so far, with this rank's watermark. */

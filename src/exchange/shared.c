@@ -76,72 +76,94 @@ void *pgl_exchange_stage(const pgl_exchange *x, int rank, size_t *bytes)
     return seg ? seg + stage_offset(x->p, x->Q) : NULL;
 }
 
-/* Gives back the shared segment and makes the private queues and message buffers again,
- * as pgl_exchange_create made them. -1 when memory is short. */
+/* Gives back the shared segment, if any, and makes again whatever private queue or
+ * message buffer is missing: pgl_exchange_create made them, shared memory replaced them,
+ * or an earlier call here ran out of memory (this one then makes the rest). -1 while any
+ * is missing. */
 static int release(pgl_exchange *x)
 {
-    if (!x->shm)
-        return 0;
+    if (x->shm) {
+        for (int r = 0; r < x->p; r++) {
+            inbox *in = &x->in[r];
+            if (in->ch) {
+                in->ring = NULL; /* in the segment */
+                in->ch = NULL;
+                in->head = in->count = 0;
+                in->consumed = 0;
+                in->broken = 0;
+            }
+            if (r != x->rank) {
+                free(x->shm_out[r].stage);
+                x->buffer_bytes -= (size_t)x->L * sizeof(pgl_span);
+            }
+        }
+        x->buffer_bytes -= rings_offset(x->p);
+        pgl_comm_shared_free(x->shm);
+        x->shm = NULL;
+        free(x->shm_out);
+        x->shm_out = NULL;
+    }
     int ok = 1;
     for (int r = 0; r < x->p; r++) {
         inbox *in = &x->in[r];
-        if (in->ch) {
+        if (!in->ring) {
             in->ring = pgl_fault_hit(PGL_FAULT_SHM_RELEASE)
                            ? NULL
                            : malloc((size_t)x->Q * sizeof(pgl_span));
             ok &= in->ring != NULL;
-            in->ch = NULL;
-            in->head = in->count = 0;
-            in->consumed = 0;
-            in->broken = 0;
         }
         for (int b = 0; r != x->rank && x->out[r].buf && b < x->nbuf; b++) {
-            if (!x->out[r].buf[b]) {
-                x->out[r].buf[b] = pgl_fault_hit(PGL_FAULT_SHM_RELEASE)
-                                      ? NULL
-                                      : malloc(message_bytes(x->L));
-                ok &= x->out[r].buf[b] != NULL;
+            if (x->out[r].buf[b])
+                continue;
+            x->out[r].buf[b] = pgl_fault_hit(PGL_FAULT_SHM_RELEASE)
+                                  ? NULL
+                                  : malloc(message_bytes(x->L));
+            if (x->out[r].buf[b])
                 x->buffer_bytes += message_bytes(x->L);
-            }
+            else
+                ok = 0;
         }
-        if (r != x->rank)
-            x->buffer_bytes -= (size_t)x->L * sizeof(pgl_span);
-        if (r != x->rank)
-            free(x->shm_out[r].stage);
     }
-    x->buffer_bytes -= rings_offset(x->p);
-    pgl_comm_shared_free(x->shm);
-    x->shm = NULL;
-    free(x->shm_out);
-    x->shm_out = NULL;
     return ok ? 0 : -1;
 }
 
-void pgl_shm_setup(pgl_exchange *x)
+/* Shared memory is not to be had, on every rank alike: the spans go by messages, the
+ * fallback the exchange has always had (a rank on another node, no segments). That needs
+ * every rank's private queues and message buffers; a rank that could not make them again
+ * (release) could not take part, and the others would wait for it forever. Then, rather
+ * than end the program, no rank runs this frame (the caller gives GL_OUT_OF_MEMORY), and
+ * the next frame sets up again from the start, shared memory first. Returns as
+ * pgl_shm_setup. */
+static int fall_back(pgl_exchange *x, int remade)
+{
+    double v = remade ? 0.0 : (double)(x->p - x->rank); /* the lowest short rank wins */
+    pgl_comm_max(&v, 1);
+    if (v <= 0.0)
+        return 0;
+    x->shm_tried = 0;
+    return x->p - (int)v + 1;
+}
+
+/* Collective. A rank short of its private queues when shared memory works needs none:
+ * the shared segments replace them, so only fall_back has to ask. */
+int pgl_shm_setup(pgl_exchange *x)
 {
     x->shm_tried = 1;
     if (x->relay || x->cfg.transport == PGL_TRANSPORT_MESSAGES || x->p < 2)
-        return;
+        return 0;
     /* Set up before (another rank made its exchange anew): start again from nothing. */
     const int remade = release(x) == 0;
     /* Every rank must size the queues alike, since a source writes into the owner's. */
     uint64_t mine[2] = {x->Q, x->L}, root[2] = {x->Q, x->L};
     pgl_comm_bcast(root, sizeof root, 0);
     if (pgl_comm_any(root[0] != mine[0] || root[1] != mine[1]))
-        return;
+        return fall_back(x, remade);
     const size_t bytes = stage_offset(x->p, x->Q) + align64(x->cfg.stage_bytes);
     /* The segments fail on every rank alike, so the fault does too (fault.h). */
     pgl_comm_shared *shm =
         pgl_fault_hit(PGL_FAULT_SHM_CREATE) ? NULL : pgl_comm_shared_create(bytes);
-    if (!shm) {
-        if (!remade) {
-            /* Neither shared memory nor the private buffers: nothing left to render
-             * with, and the other ranks would wait for this one forever. */
-            fprintf(stderr, "pgl[%d]: out of memory for the exchange's buffers\n", x->rank);
-            exit(EXIT_FAILURE);
-        }
-        return;
-    }
+    if (!shm)
+        return fall_back(x, remade);
     shm_out *out = calloc((size_t)x->p, sizeof *out);
     int ok = out != NULL;
     for (int r = 0; ok && r < x->p; r++)
@@ -154,11 +176,7 @@ void pgl_shm_setup(pgl_exchange *x)
             free(out[r].stage);
         free(out);
         pgl_comm_shared_free(shm);
-        if (!remade) {
-            fprintf(stderr, "pgl[%d]: out of memory for the exchange's buffers\n", x->rank);
-            exit(EXIT_FAILURE);
-        }
-        return;
+        return fall_back(x, remade);
     }
     void *own = pgl_comm_shared_base(shm, x->rank);
     shm_header h = {SHM_MAGIC, (uint64_t)x->p, x->Q};
@@ -191,6 +209,7 @@ void pgl_shm_setup(pgl_exchange *x)
     x->shm = shm;
     x->shm_out = out;
     x->buffer_bytes += rings_offset(x->p);
+    return 0;
 }
 
 void pgl_shm_free(pgl_exchange *x)

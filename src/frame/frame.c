@@ -237,7 +237,9 @@ static void owner_event(void *user, uint32_t segment)
         pgl_frag_apply_clear(o->band, &s->clear);
 }
 
-static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, PGLframestats *st)
+/* Returns 0; or, when the exchange could not be set up for this frame (on every rank
+ * alike, before anything was drawn), 1 + the lowest rank that ran out of memory. */
+static int replay_parallel(pgl_context *ctx, pgl_frame_data *fd, PGLframestats *st)
 {
     const pgl_config *cfg = pgl_config_get();
     const pgl_band *band = &ctx->band;
@@ -247,7 +249,9 @@ static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, PGLframestats 
     pgl_share_current(&share);
     pgl_exchange *x = fd->exchange;
     owner_ctx owner = {.band = band, .segments = &fd->segments};
-    pgl_exchange_begin_frame(x, owner_apply, owner_event, &owner);
+    const int short_rank = pgl_exchange_begin_frame(x, owner_apply, owner_event, &owner);
+    if (short_rank)
+        return short_rank;
 
     pgl_geometry_setup setup;
     const pgl_draw_state *state = NULL;
@@ -307,6 +311,7 @@ static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, PGLframestats 
     st->exchange_wait = xs->wait_seconds;
     st->fragment = xs->apply_seconds;
     st->message_spans = pgl_exchange_message_spans(x);
+    return 0;
 }
 
 void pgl_frame_finish_before_rebind(pgl_context *ctx)
@@ -400,6 +405,7 @@ void pgl_frame_finish(pgl_context *ctx)
         else if (pgl_segments_build(&fd->segments, &ctx->stream, &ctx->band) != 0)
             what = SHORT_SEGMENT_LIST;
         const int short_rank = lowest_short(&what);
+        int exchange_short = 0;
         if (short_rank >= 0) {
             disagreed = 1;
             skip_short(ctx, fd, short_rank, short_of[what]);
@@ -419,8 +425,13 @@ void pgl_frame_finish(pgl_context *ctx)
             if (pgl_comm_rank() == 0)
                 fprintf(stderr, "%s\n", fd->message);
             pgl_error(ctx, GL_INVALID_OPERATION);
+        } else if ((exchange_short = replay_parallel(ctx, fd, &st)) != 0) {
+            /* Neither shared memory nor private queues on some rank (exchange.h). */
+            disagreed = 1;
+            skip_short(ctx, fd, exchange_short - 1,
+                       "for the exchange's private queues and message buffers (shared "
+                       "memory could not be set up)");
         } else {
-            replay_parallel(ctx, fd, &st);
             st.render = pgl_comm_time() - t0 - st.exchange_wait - st.fragment;
         }
         free(settings);
