@@ -24,6 +24,7 @@ typedef struct pgl_comm_state {
     int initialised_by_pgl;     /* PGL called MPI_Init_thread, and finalises MPI at exit */
     int rank, size;             /* 0 and 1 until ready */
     uint64_t handle[2];         /* the MPI_Comm, opaque outside src/comm/ */
+    unsigned shared_made;       /* shared-memory segment sets made: their names' counter */
 } pgl_comm_state;
 
 /* Before pgl_comm_init: one rank, no communicator. */

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "comm/comm.h"
+#include "context/process.h"
 #include "comm/comm_mpi.h"
 
 struct pgl_comm_shared {
@@ -71,10 +72,10 @@ pgl_comm_shared *pgl_comm_shared_create(size_t bytes)
     const int p = pgl_comm_size(), rank = pgl_comm_rank();
     if (p < 2 || bytes == 0 || !all_on_this_node())
         return NULL;
-    /* A name unique to this job and this call: rank 0's pid and a counter of its own. */
-    static unsigned calls;
+    /* A name unique to this job and this call: rank 0's pid and the process's count. */
     char prefix[64];
-    snprintf(prefix, sizeof prefix, "/pgl-%ld-%u", (long)getpid(), calls++);
+    snprintf(prefix, sizeof prefix, "/pgl-%ld-%u", (long)getpid(),
+             pgl_process_get()->comm.shared_made++);
     pgl_comm_bcast(prefix, sizeof prefix, 0);
     prefix[sizeof prefix - 1] = '\0';
 

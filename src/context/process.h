@@ -11,6 +11,7 @@
 #define PGL_CONTEXT_PROCESS_H
 
 #include "comm/comm.h"
+#include "exchange/fault.h"
 #include "frame/config.h"
 #include "frame/stats.h"
 #include "output/output.h"
@@ -35,6 +36,8 @@ typedef struct pgl_process {
     /* Whether the fragment stage takes its eight-wide loops: a property of the processor,
      * asked once (fragment/fragment.h). */
     int frag_wide;
+    /* PGL_TEST_FAIL_ALLOC, the tests' failing allocator, read once (exchange/fault.h). */
+    pgl_fault_state faults;
 } pgl_process;
 
 /* The process's structure. For the API edge only; everything below it is handed what it

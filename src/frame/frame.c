@@ -30,6 +30,7 @@
 
 #include "comm/comm.h"
 #include "context/process.h"
+#include "exchange/fault.h"
 #include "frame/config.h"
 #include "frame/frame_data.h"
 #include "geometry/geometry.h"
@@ -240,8 +241,10 @@ static void owner_event(void *user, uint32_t segment)
         pgl_frag_apply_clear(o->band, &s->clear);
 }
 
-static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, const pgl_config *cfg,
-                            int wide, PGLframestats *st)
+/* Returns 0; or, when the exchange could not be set up for this frame (on every rank
+ * alike, before anything was drawn), 1 + the lowest rank that ran out of memory. */
+static int replay_parallel(pgl_context *ctx, pgl_frame_data *fd, const pgl_config *cfg,
+                           int wide, PGLframestats *st)
 {
     const pgl_band *band = &ctx->band;
     const int p = pgl_comm_size(), rank = pgl_comm_rank();
@@ -250,7 +253,9 @@ static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, const pgl_conf
     pgl_share_current(&share);
     pgl_exchange *x = fd->exchange;
     owner_ctx owner = {.band = band, .segments = &fd->segments, .wide = wide};
-    pgl_exchange_begin_frame(x, owner_apply, owner_event, &owner);
+    const int short_rank = pgl_exchange_begin_frame(x, owner_apply, owner_event, &owner);
+    if (short_rank)
+        return short_rank;
 
     pgl_geometry_setup setup;
     const pgl_draw_state *state = NULL;
@@ -310,6 +315,7 @@ static void replay_parallel(pgl_context *ctx, pgl_frame_data *fd, const pgl_conf
     st->exchange_wait = xs->wait_seconds;
     st->fragment = xs->apply_seconds;
     st->message_spans = pgl_exchange_message_spans(x);
+    return 0;
 }
 
 void pgl_frame_finish_before_rebind(pgl_context *ctx)
@@ -324,6 +330,41 @@ void pgl_frame_finish_before_rebind(pgl_context *ctx)
         pending = pgl_comm_any(pending);
     if (pending)
         pgl_frame_finish(ctx);
+}
+
+/* What a rank can run out of memory for before the first collective step of a frame
+ * end; the message names it. */
+enum { SHORT_NONE, SHORT_SETTINGS, SHORT_SEGMENTS, SHORT_SEGMENT_LIST, SHORT_KINDS };
+static const char *const short_of[SHORT_KINDS] = {
+    "", "for comparing settings", "for checking cooperative state", "for listing segments",
+};
+
+/* Collective: the lowest rank whose what is not SHORT_NONE, and in *what its kind, the
+ * same on every rank; -1 when no rank is short. One allreduce of one double, which holds
+ * (p - rank) * SHORT_KINDS + kind exactly. */
+static int lowest_short(int *what)
+{
+    const int p = pgl_comm_size();
+    double v = *what ? (double)(p - pgl_comm_rank()) * SHORT_KINDS + *what : 0.0;
+    pgl_comm_max(&v, 1);
+    if (v <= 0.0)
+        return -1;
+    const long k = (long)v;
+    *what = (int)(k % SHORT_KINDS);
+    return p - (int)(k / SHORT_KINDS);
+}
+
+/* Every rank skips the frame together, having run out of memory (GL 1.1 section 2.5:
+ * GL_OUT_OF_MEMORY, and the command has no effect); the same text on every rank, which
+ * rank 0 prints, as for disagreeing settings. */
+static void skip_short(pgl_context *ctx, int rank, const char *what)
+{
+    char why[256];
+    snprintf(why, sizeof why, "pgl: out of memory on rank %d %s; every rank skipped the frame",
+             rank, what);
+    if (pgl_comm_rank() == 0)
+        fprintf(stderr, "%s\n", why);
+    pgl_error_why(ctx, GL_OUT_OF_MEMORY, why);
 }
 
 static int receives_image(const pgl_config *cfg)
@@ -346,38 +387,64 @@ void pgl_frame_finish(pgl_context *ctx)
         st.frame = fd->stats.frame + 1;
         st.record = fd->last_frame_end > 0.0 ? t0 - fd->last_frame_end : 0.0;
     }
+    pgl_fault_frame(st.frame); /* tests only (exchange/fault.h) */
     st.stream_bytes = ctx->stream.bytes;
     const int drew = ctx->stream.commands > 0; /* before the stream is reset */
-    int disagreed = 0;
+    int disagreed = 0; /* the ranks skip this frame together: disagreement or no memory */
     char why[sizeof ctx->debug.message]; /* what disagreed, when something did */
 
     if (ready && p == 1) {
         replay_local(ctx, process->frag_wide, &st);
         st.render = pgl_comm_time() - t0;
-    } else if (ready && pgl_config_agree(why, sizeof why) != 0) {
-        /* Checked first: the exchange and the assembly are collective in ways the
-         * settings decide. Every rank skips the frame, as for cooperative state below. */
-        disagreed = 1;
-        if (pgl_comm_rank() == 0)
-            fprintf(stderr, "%s\n", why);
-        pgl_error_why(ctx, GL_INVALID_OPERATION, why);
     } else if (ready) {
-        if (pgl_segments_build(&fd->segments, &ctx->stream, &ctx->band) != 0) {
-            pgl_error(ctx, GL_OUT_OF_MEMORY);
-            fd->segments.count = 0;
-        }
-        if (pgl_segments_agree(&fd->segments, ctx->band.width, ctx->band.height,
-                               why, sizeof why) != 0) {
+        /* Everything this rank needs for the collective steps below is allocated first,
+         * and one allreduce tells every rank whether every other has it: a rank that
+         * left a collective the others entered would hang them. When one is short,
+         * every rank skips the frame together; the next frame allocates afresh. */
+        int what = SHORT_NONE;
+        void *settings = pgl_fault_hit(PGL_FAULT_SETTINGS)
+                             ? NULL
+                             : malloc(pgl_config_agree_bytes(p));
+        void *coop = pgl_fault_hit(PGL_FAULT_SEGMENTS) ? NULL
+                                                        : malloc(pgl_segments_agree_bytes(p));
+        if (!settings)
+            what = SHORT_SETTINGS;
+        else if (!coop)
+            what = SHORT_SEGMENTS;
+        else if (pgl_segments_build(&fd->segments, &ctx->stream, &ctx->band) != 0)
+            what = SHORT_SEGMENT_LIST;
+        const int short_rank = lowest_short(&what);
+        int exchange_short = 0;
+        if (short_rank >= 0) {
+            disagreed = 1;
+            skip_short(ctx, short_rank, short_of[what]);
+        } else if (pgl_config_agree(settings, why, sizeof why) != 0) {
+            /* Checked before anything else is compared: the exchange and the assembly
+             * are collective in ways the settings decide. Every rank skips the frame,
+             * as for cooperative state below. */
+            disagreed = 1;
+            if (pgl_comm_rank() == 0)
+                fprintf(stderr, "%s\n", why);
+            pgl_error_why(ctx, GL_INVALID_OPERATION, why);
+        } else if (pgl_segments_agree(&fd->segments, ctx->band.width, ctx->band.height, coop,
+                                      why, sizeof why) != 0) {
             /* Every rank learns the same and skips the frame together, assembly too:
              * with framebuffers of different sizes the ranks' gathers would not match. */
             disagreed = 1;
             if (pgl_comm_rank() == 0)
                 fprintf(stderr, "%s\n", why);
             pgl_error_why(ctx, GL_INVALID_OPERATION, why);
+        } else if ((exchange_short = replay_parallel(ctx, fd, cfg, process->frag_wide, &st)) != 0) {
+            /* Neither shared memory nor private queues on some rank (exchange.h). */
+            disagreed = 1;
+            skip_short(ctx, exchange_short - 1,
+                       "for the exchange's private queues and message buffers (shared "
+                       "memory could not be set up)");
         } else {
-            replay_parallel(ctx, fd, cfg, process->frag_wide, &st);
             st.render = pgl_comm_time() - t0 - st.exchange_wait - st.fragment;
         }
+        free(settings);
+        free(coop);
     }
     pgl_stream_reset(&ctx->stream);
     pgl_context_trim_begin_buffer(ctx);
@@ -393,7 +460,7 @@ void pgl_frame_finish(pgl_context *ctx)
             int to_all = cfg->streams == PGL_REPLICATED;
             fd->image_valid = pgl_assemble_color(ctx, fd, to_all) == 0 && receives_image(cfg);
             if (!fd->image_valid && receives_image(cfg))
-                pgl_error(ctx, GL_OUT_OF_MEMORY);
+                pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to assemble the image");
         }
         st.assembly = pgl_comm_time() - ta;
     }
