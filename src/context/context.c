@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "context/process.h"
 #include "geometry/geometry.h"
 
 /* Every GL call reads it first, a million times a frame in immediate mode: the
@@ -117,7 +118,7 @@ void pgl_context_trim_begin_buffer(pgl_context *ctx)
 void pgl_begin_cut_start(pgl_context *ctx, GLenum mode)
 {
     ctx->begin_count = ctx->begin_kept = 0;
-    pgl_share_current(&ctx->begin_cut.share);
+    pgl_share_current(&ctx->begin_cut.share, pgl_config_of(ctx->process));
     const pgl_share *s = &ctx->begin_cut.share;
     /* Strips, fans and polygons share vertices between units: kept whole. */
     const uint32_t k = pgl_geometry_unit_vertices(mode);

@@ -34,6 +34,6 @@ pgl_config *pgl_config_get(void);
  * caller allocates it, so that every rank knows beforehand that every other can take
  * part (frame/frame.c). */
 size_t pgl_config_agree_bytes(int p);
-int pgl_config_agree(void *scratch, char *msg, size_t msg_size);
+int pgl_config_agree(const pgl_config *cfg, void *scratch, char *msg, size_t msg_size);
 
 #endif

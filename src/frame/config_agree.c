@@ -58,13 +58,13 @@ size_t pgl_config_agree_bytes(int p)
     return (size_t)p * SETTINGS * sizeof(int64_t);
 }
 
-int pgl_config_agree(void *scratch, char *msg, size_t msg_size)
+int pgl_config_agree(const pgl_config *cfg, void *scratch, char *msg, size_t msg_size)
 {
     const int p = pgl_comm_size();
     if (p == 1)
         return 0;
     int64_t mine[SETTINGS];
-    values_of(pgl_config_get(), mine);
+    values_of(cfg, mine);
     int64_t *all = scratch;
     pgl_comm_allgather(mine, sizeof mine, all);
     int len = 0, differ = 0;

@@ -250,7 +250,7 @@ static int replay_parallel(pgl_context *ctx, pgl_frame_data *fd, const pgl_confi
     const int p = pgl_comm_size(), rank = pgl_comm_rank();
     const int replicated = cfg->streams == PGL_REPLICATED;
     pgl_share share; /* which batches are this rank's; the cut is each primitive's own */
-    pgl_share_current(&share);
+    pgl_share_current(&share, cfg);
     pgl_exchange *x = fd->exchange;
     owner_ctx owner = {.band = band, .segments = &fd->segments, .wide = wide};
     const int short_rank = pgl_exchange_begin_frame(x, owner_apply, owner_event, &owner);
@@ -418,7 +418,7 @@ void pgl_frame_finish(pgl_context *ctx)
         if (short_rank >= 0) {
             disagreed = 1;
             skip_short(ctx, short_rank, short_of[what]);
-        } else if (pgl_config_agree(settings, why, sizeof why) != 0) {
+        } else if (pgl_config_agree(cfg, settings, why, sizeof why) != 0) {
             /* Checked before anything else is compared: the exchange and the assembly
              * are collective in ways the settings decide. Every rank skips the frame,
              * as for cooperative state below. */

@@ -2,6 +2,8 @@
  * list vertices, and vertex sources (record/vsource.h). */
 #include "record/record.h"
 
+#include "context/process.h"
+
 #include <string.h>
 
 void pgl_record_primitive_ref(pgl_context *ctx, GLenum mode, const pgl_rvertex *vertices,
@@ -27,7 +29,7 @@ void pgl_record_primitive_ref(pgl_context *ctx, GLenum mode, const pgl_rvertex *
     /* Shared vertices or the application's arrays: nothing to leave out, only the
      * batches to number (record/share.h), as for a copied primitive. */
     pgl_share share;
-    pgl_share_current(&share);
+    pgl_share_current(&share, pgl_config_of(ctx->process));
     pgl_record_number_batches(ctx, cmd, &share);
     cmd->mine_only = 0;
     pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_PRIMITIVE);

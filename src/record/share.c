@@ -6,9 +6,8 @@
 #include "comm/comm.h"
 #include "frame/config.h"
 
-void pgl_share_current(pgl_share *s)
+void pgl_share_current(pgl_share *s, const pgl_config *cfg)
 {
-    const pgl_config *cfg = pgl_config_get();
     const int p = pgl_comm_size();
     s->rank = (uint32_t)pgl_comm_rank();
     s->size = cfg->streams == PGL_REPLICATED && p > 1 ? (uint32_t)p : 1;

@@ -13,13 +13,15 @@
 
 #include <stdint.h>
 
+struct pgl_config;
+
 typedef struct pgl_share {
     uint32_t rank, size;
     uint32_t batch; /* units per batch, at least 1 */
 } pgl_share;
 
 /* The share in force now (rank, rank count, stream mode and batch size settings). */
-void pgl_share_current(pgl_share *s);
+void pgl_share_current(pgl_share *s, const struct pgl_config *cfg);
 
 static inline int pgl_share_mine(const pgl_share *s, uint64_t batch)
 {
