@@ -113,14 +113,17 @@ PGL_API GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type
     /* OSMesa: a NULL context releases the current one. */
     if (!ctx && !buffer) {
         pgl_context *old = pgl_current_context();
-        if (old)
+        if (old) {
+            old->entry = "OSMesaMakeCurrent"; /* what the frame's end reports under */
             pgl_frame_finish_before_rebind(old);
+        }
         pgl_set_current_context(NULL);
         return GL_TRUE;
     }
     if (!ctx || !buffer || type != GL_UNSIGNED_BYTE || width < 1 || height < 1 ||
         width > PGL_MAX_VIEWPORT || height > PGL_MAX_VIEWPORT)
         return GL_FALSE;
+    ctx->entry = "OSMesaMakeCurrent";
     pgl_frame_finish_before_rebind(ctx);
     if (pgl_frame_bind(ctx, width, height) != 0)
         return GL_FALSE;

@@ -94,11 +94,9 @@ PGL_API GLboolean pglOutputPattern(const char *text)
 
 PGL_API GLboolean pglWriteFrame(const char *path)
 {
-    pgl_context *ctx = pgl_current_context();
-    if (!ctx)
-        return GL_FALSE;
+    PGL_GET_CONTEXT_OR(ctx, GL_FALSE);
     if (ctx->begin_mode != PGL_NO_PRIMITIVE) {
-        pgl_error(ctx, GL_INVALID_OPERATION);
+        pgl_error_why(ctx, GL_INVALID_OPERATION, PGL_WHY_INSIDE_BEGIN_END);
         return GL_FALSE;
     }
     /* Writing observes pixels, so the frame ends first, as at glFinish. */
