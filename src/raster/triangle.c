@@ -104,27 +104,5 @@ void pgl_raster_triangle(const pgl_raster_params *params, const pgl_wvertex *v0,
         }
     }
 
-    pl.f0 = pl.fx = pl.fy = 0.0f;
-    if (params->flags & PGL_SPAN_FOG) {
-        if (params->flags & PGL_SPAN_PERSPECTIVE) {
-            float w0 = v0->inv_w, w1 = v1->inv_w, w2 = v2->inv_w;
-            if (params->flags & PGL_SPAN_FLAT) { /* the q plane was left constant */
-                pl.q0 = w0;
-                pl.qx = (w1 - w0) * ex + (w2 - w0) * fx;
-                pl.qy = (w1 - w0) * ey + (w2 - w0) * fy;
-            }
-            float a0 = v0->fog * w0;
-            float d1 = v1->fog * w1 - a0, d2 = v2->fog * w2 - a0;
-            pl.f0 = a0;
-            pl.fx = d1 * ex + d2 * fx;
-            pl.fy = d1 * ey + d2 * fy;
-        } else {
-            float d1 = v1->fog - v0->fog, d2 = v2->fog - v0->fog;
-            pl.f0 = v0->fog;
-            pl.fx = d1 * ex + d2 * fx;
-            pl.fy = d1 * ey + d2 * fy;
-        }
-    }
-
     pgl_raster_fill(params, x, y, 3, &pl, sink, user);
 }
