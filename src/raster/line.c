@@ -248,16 +248,5 @@ void pgl_raster_line_ydown(const pgl_raster_params *params, const pgl_wvertex *v
         pl.fy = (v1->fog - v0->fog) * gy;
     }
 
-    if (params->flags & PGL_SPAN_PERSPECTIVE) {
-        float f0 = v0->fog * v0->inv_w, f1 = v1->fog * v1->inv_w;
-        pl.f0 = f0;
-        pl.fx = (f1 - f0) * gx;
-        pl.fy = (f1 - f0) * gy;
-    } else {
-        pl.f0 = v0->fog;
-        pl.fx = (v1->fog - v0->fog) * gx;
-        pl.fy = (v1->fog - v0->fog) * gy;
-    }
-
     pgl_raster_fill(params, X, Y, 4, &pl, sink, user);
 }
