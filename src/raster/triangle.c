@@ -13,6 +13,24 @@
 
 #include "raster/fill.h"
 
+/* Gradient weights of (a1 - a0) and (a2 - a0) for an attribute a at the three vertices:
+ * the triangle's shape, computed once and shared by every attribute. */
+typedef struct plane_weights {
+    float ex, ey, fx, fy;
+} plane_weights;
+
+/* The plane through a0, a1, a2 at v0, v1, v2: its value at v0 and its x and y
+ * gradients. Every attribute (z, 1 / w, colour, fog; divided by w or not) is fitted by
+ * this one formula, so all of them round alike. */
+static inline void fit_plane(const plane_weights *w, float a0, float a1, float a2,
+                             float *p0, float *px, float *py)
+{
+    float d1 = a1 - a0, d2 = a2 - a0;
+    *p0 = a0;
+    *px = d1 * w->ex + d2 * w->fx;
+    *py = d1 * w->ey + d2 * w->fy;
+}
+
 void pgl_raster_triangle(const pgl_raster_params *params, const pgl_wvertex *v0,
                          const pgl_wvertex *v1, const pgl_wvertex *v2,
                          pgl_span_sink sink, void *user)
@@ -45,63 +63,45 @@ void pgl_raster_triangle(const pgl_raster_params *params, const pgl_wvertex *v0,
     float dx2 = v2->x - v0->x, dy2 = v2->y - v0->y;
     float det = dx1 * dy2 - dx2 * dy1;
     float inv = det != 0.0f ? 1.0f / det : 0.0f;
-    float ex = dy2 * inv, ey = -dx2 * inv;   /* gradient weights of (a1 - a0) */
-    float fx = -dy1 * inv, fy = dx1 * inv;   /* gradient weights of (a2 - a0) */
+    const plane_weights w = {
+        .ex = dy2 * inv, .ey = -dx2 * inv,
+        .fx = -dy1 * inv, .fy = dx1 * inv,
+    };
 
     pgl_raster_planes pl;
     pl.ox = v0->x;
     pl.oy = v0->y;
-    pl.z0 = v0->z;
-    pl.zx = (v1->z - v0->z) * ex + (v2->z - v0->z) * fx;
-    pl.zy = (v1->z - v0->z) * ey + (v2->z - v0->z) * fy;
+    fit_plane(&w, v0->z, v1->z, v2->z, &pl.z0, &pl.zx, &pl.zy);
+    /* The q plane (1 / w) is what the fragment stage divides smooth colour and fog by
+     * under perspective; flat colour is not divided, so without fog q stays 1. */
     if (params->flags & PGL_SPAN_FLAT) {
-        pl.q0 = 1.0f;
-        pl.qx = pl.qy = 0.0f;
+        if ((params->flags & PGL_SPAN_PERSPECTIVE) && (params->flags & PGL_SPAN_FOG)) {
+            fit_plane(&w, v0->inv_w, v1->inv_w, v2->inv_w, &pl.q0, &pl.qx, &pl.qy);
+        } else {
+            pl.q0 = 1.0f;
+            pl.qx = pl.qy = 0.0f;
+        }
         for (int i = 0; i < 4; i++)
             pl.c0[i] = pl.cx[i] = pl.cy[i] = 0.0f;
     } else if (params->flags & PGL_SPAN_PERSPECTIVE) {
-        float w0 = v0->inv_w, w1 = v1->inv_w, w2 = v2->inv_w;
-        pl.q0 = w0;
-        pl.qx = (w1 - w0) * ex + (w2 - w0) * fx;
-        pl.qy = (w1 - w0) * ey + (w2 - w0) * fy;
-        for (int i = 0; i < 4; i++) {
-            float a0 = v0->c[i] * w0;
-            float d1 = v1->c[i] * w1 - a0, d2 = v2->c[i] * w2 - a0;
-            pl.c0[i] = a0;
-            pl.cx[i] = d1 * ex + d2 * fx;
-            pl.cy[i] = d1 * ey + d2 * fy;
-        }
+        fit_plane(&w, v0->inv_w, v1->inv_w, v2->inv_w, &pl.q0, &pl.qx, &pl.qy);
+        for (int i = 0; i < 4; i++)
+            fit_plane(&w, v0->c[i] * v0->inv_w, v1->c[i] * v1->inv_w, v2->c[i] * v2->inv_w,
+                      &pl.c0[i], &pl.cx[i], &pl.cy[i]);
     } else {
         pl.q0 = 1.0f;
         pl.qx = pl.qy = 0.0f;
-        for (int i = 0; i < 4; i++) {
-            float d1 = v1->c[i] - v0->c[i], d2 = v2->c[i] - v0->c[i];
-            pl.c0[i] = v0->c[i];
-            pl.cx[i] = d1 * ex + d2 * fx;
-            pl.cy[i] = d1 * ey + d2 * fy;
-        }
+        for (int i = 0; i < 4; i++)
+            fit_plane(&w, v0->c[i], v1->c[i], v2->c[i], &pl.c0[i], &pl.cx[i], &pl.cy[i]);
     }
 
     pl.f0 = pl.fx = pl.fy = 0.0f;
     if (params->flags & PGL_SPAN_FOG) {
-        if (params->flags & PGL_SPAN_PERSPECTIVE) {
-            float w0 = v0->inv_w, w1 = v1->inv_w, w2 = v2->inv_w;
-            if (params->flags & PGL_SPAN_FLAT) { /* the q plane was left constant */
-                pl.q0 = w0;
-                pl.qx = (w1 - w0) * ex + (w2 - w0) * fx;
-                pl.qy = (w1 - w0) * ey + (w2 - w0) * fy;
-            }
-            float a0 = v0->fog * w0;
-            float d1 = v1->fog * w1 - a0, d2 = v2->fog * w2 - a0;
-            pl.f0 = a0;
-            pl.fx = d1 * ex + d2 * fx;
-            pl.fy = d1 * ey + d2 * fy;
-        } else {
-            float d1 = v1->fog - v0->fog, d2 = v2->fog - v0->fog;
-            pl.f0 = v0->fog;
-            pl.fx = d1 * ex + d2 * fx;
-            pl.fy = d1 * ey + d2 * fy;
-        }
+        if (params->flags & PGL_SPAN_PERSPECTIVE)
+            fit_plane(&w, v0->fog * v0->inv_w, v1->fog * v1->inv_w, v2->fog * v2->inv_w,
+                      &pl.f0, &pl.fx, &pl.fy);
+        else
+            fit_plane(&w, v0->fog, v1->fog, v2->fog, &pl.f0, &pl.fx, &pl.fy);
     }
 
     pgl_raster_fill(params, x, y, 3, &pl, sink, user);
