@@ -53,6 +53,17 @@ static inline int64_t snap_y(float v)
     return (int64_t)floorf(v * (float)PGL_FIX_ONE + 0.5f);
 }
 
+/* The plane of an attribute that goes from a0 at v0 to a1 at v1 along the line's major
+ * axis: gx, gy are the gradient of the 0..1 parameter, one of them zero. Every attribute
+ * (z, 1 / w, colour, fog; divided by w or not) is fitted by this one formula. */
+static inline void fit_line_plane(float gx, float gy, float a0, float a1, float *p0,
+                                  float *px, float *py)
+{
+    *p0 = a0;
+    *px = (a1 - a0) * gx;
+    *py = (a1 - a0) * gy;
+}
+
 void pgl_raster_line(const pgl_raster_params *params, const pgl_wvertex *v0,
                      const pgl_wvertex *v1, pgl_span_sink sink, void *user)
 {
@@ -214,38 +225,20 @@ void pgl_raster_line_ydown(const pgl_raster_params *params, const pgl_wvertex *v
         gx = 1.0f / (v1->x - v0->x);
     else
         gy = 1.0f / (v1->y - v0->y);
-    pl.z0 = v0->z;
-    pl.zx = (v1->z - v0->z) * gx;
-    pl.zy = (v1->z - v0->z) * gy;
-    pl.q0 = 1.0f;
-    pl.qx = pl.qy = 0.0f;
+    fit_line_plane(gx, gy, v0->z, v1->z, &pl.z0, &pl.zx, &pl.zy);
     if (params->flags & PGL_SPAN_PERSPECTIVE) {
-        pl.q0 = v0->inv_w;
-        pl.qx = (v1->inv_w - v0->inv_w) * gx;
-        pl.qy = (v1->inv_w - v0->inv_w) * gy;
-        for (int i = 0; i < 4; i++) {
-            float c0 = v0->c[i] * v0->inv_w, c1 = v1->c[i] * v1->inv_w;
-            pl.c0[i] = c0;
-            pl.cx[i] = (c1 - c0) * gx;
-            pl.cy[i] = (c1 - c0) * gy;
-        }
+        fit_line_plane(gx, gy, v0->inv_w, v1->inv_w, &pl.q0, &pl.qx, &pl.qy);
+        for (int i = 0; i < 4; i++)
+            fit_line_plane(gx, gy, v0->c[i] * v0->inv_w, v1->c[i] * v1->inv_w, &pl.c0[i],
+                           &pl.cx[i], &pl.cy[i]);
+        fit_line_plane(gx, gy, v0->fog * v0->inv_w, v1->fog * v1->inv_w, &pl.f0, &pl.fx,
+                       &pl.fy);
     } else {
-        for (int i = 0; i < 4; i++) {
-            pl.c0[i] = v0->c[i];
-            pl.cx[i] = (v1->c[i] - v0->c[i]) * gx;
-            pl.cy[i] = (v1->c[i] - v0->c[i]) * gy;
-        }
-    }
-
-    if (params->flags & PGL_SPAN_PERSPECTIVE) {
-        float f0 = v0->fog * v0->inv_w, f1 = v1->fog * v1->inv_w;
-        pl.f0 = f0;
-        pl.fx = (f1 - f0) * gx;
-        pl.fy = (f1 - f0) * gy;
-    } else {
-        pl.f0 = v0->fog;
-        pl.fx = (v1->fog - v0->fog) * gx;
-        pl.fy = (v1->fog - v0->fog) * gy;
+        pl.q0 = 1.0f;
+        pl.qx = pl.qy = 0.0f;
+        for (int i = 0; i < 4; i++)
+            fit_line_plane(gx, gy, v0->c[i], v1->c[i], &pl.c0[i], &pl.cx[i], &pl.cy[i]);
+        fit_line_plane(gx, gy, v0->fog, v1->fog, &pl.f0, &pl.fx, &pl.fy);
     }
 
     pgl_raster_fill(params, X, Y, 4, &pl, sink, user);
