@@ -13,6 +13,7 @@
 #include "api/lighting.h"
 #include "api/state_ops.h"
 #include "context/context.h"
+#include "math/convert.h"
 #include "pgl_visibility.h"
 #include "record/record.h"
 
@@ -97,21 +98,16 @@ static void vertex4(float x, float y, float z, float w)
     v->material = (uint16_t)ctx->begin_material_count;
 }
 
-/* Table 2.6: unsigned b-bit c -> c / (2^b - 1); signed -> (2c + 1) / (2^b - 1). */
-/* Unsigned bytes, the most common colours, by table: three divisions per glColor3ub
- * were most of its cost, and every rank of a replicated stream pays it for every
- * vertex. The compiler folds each entry to exactly what the division gives. */
+/* Table 2.6 (math/convert.h); unsigned bytes, the most common colours, by table: three
+ * divisions per glColor3ub were most of its cost, and every rank of a replicated stream
+ * pays it for every vertex. The compiler folds each entry to exactly what the division
+ * (pgl_ubyte_to_float) gives. */
 #define UB4(c) (float)(c) / 255.0f, (float)((c) + 1) / 255.0f, (float)((c) + 2) / 255.0f, \
                (float)((c) + 3) / 255.0f
 #define UB16(c) UB4(c), UB4((c) + 4), UB4((c) + 8), UB4((c) + 12)
 #define UB64(c) UB16(c), UB16((c) + 16), UB16((c) + 32), UB16((c) + 48)
 static const float ub_table[256] = {UB64(0), UB64(64), UB64(128), UB64(192)};
 static float ub_to_float(GLubyte c) { return ub_table[c]; }
-static float us_to_float(GLushort c) { return (float)c / 65535.0f; }
-static float ui_to_float(GLuint c) { return (float)((double)c / 4294967295.0); }
-static float b_to_float(GLbyte c) { return (2.0f * (float)c + 1.0f) / 255.0f; }
-static float s_to_float(GLshort c) { return (2.0f * (float)c + 1.0f) / 65535.0f; }
-static float i_to_float(GLint c) { return (float)((2.0 * (double)c + 1.0) / 4294967295.0); }
 
 /* The current attributes: the entry points below, and a list's SET_CURRENT. */
 void pgl_current_color(pgl_context *ctx, const float c[4])
@@ -189,22 +185,22 @@ VERTEX_VARIANTS(d, GLdouble)
     PGL_API void glColor4##suffix##v(const type *v)                                       \
     { color4(conv(v[0]), conv(v[1]), conv(v[2]), conv(v[3])); }
 #define AS_FLOAT(c) ((float)(c))
-COLOR_VARIANTS(b, GLbyte, b_to_float)
-COLOR_VARIANTS(s, GLshort, s_to_float)
-COLOR_VARIANTS(i, GLint, i_to_float)
+COLOR_VARIANTS(b, GLbyte, pgl_byte_to_float)
+COLOR_VARIANTS(s, GLshort, pgl_short_to_float)
+COLOR_VARIANTS(i, GLint, pgl_int_to_float)
 COLOR_VARIANTS(f, GLfloat, AS_FLOAT)
 COLOR_VARIANTS(d, GLdouble, AS_FLOAT)
 COLOR_VARIANTS(ub, GLubyte, ub_to_float)
-COLOR_VARIANTS(us, GLushort, us_to_float)
-COLOR_VARIANTS(ui, GLuint, ui_to_float)
+COLOR_VARIANTS(us, GLushort, pgl_ushort_to_float)
+COLOR_VARIANTS(ui, GLuint, pgl_uint_to_float)
 
 /* glNormal3{b,s,i,f,d}[v]: integer normals are signed, table 2.6. */
 #define NORMAL_VARIANTS(suffix, type, conv)                                               \
     PGL_API void glNormal3##suffix(type x, type y, type z) { normal3(conv(x), conv(y), conv(z)); } \
     PGL_API void glNormal3##suffix##v(const type *v) { normal3(conv(v[0]), conv(v[1]), conv(v[2])); }
-NORMAL_VARIANTS(b, GLbyte, b_to_float)
-NORMAL_VARIANTS(s, GLshort, s_to_float)
-NORMAL_VARIANTS(i, GLint, i_to_float)
+NORMAL_VARIANTS(b, GLbyte, pgl_byte_to_float)
+NORMAL_VARIANTS(s, GLshort, pgl_short_to_float)
+NORMAL_VARIANTS(i, GLint, pgl_int_to_float)
 NORMAL_VARIANTS(f, GLfloat, AS_FLOAT)
 NORMAL_VARIANTS(d, GLdouble, AS_FLOAT)
 

@@ -11,6 +11,7 @@
 
 #include "api/state_ops.h"
 #include "context/context.h"
+#include "math/convert.h"
 #include "pgl_visibility.h"
 
 static float clampf01(float v)
@@ -107,6 +108,6 @@ PGL_API void glFogiv(GLenum pname, const GLint *params)
     GLfloat v[4] = {(GLfloat)params[0], 0.0f, 0.0f, 0.0f};
     if (pname == GL_FOG_COLOR)
         for (int i = 0; i < 4; i++)
-            v[i] = (float)((2.0 * (double)params[i] + 1.0) / 4294967295.0);
+            v[i] = pgl_int_to_float(params[i]);
     fog(pname, v);
 }

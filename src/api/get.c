@@ -16,13 +16,13 @@
  * Workload: a few queries per frame at most; the lookup is a linear scan of ~120 rows. */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
-#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
 
 #include "api/enable.h"
 #include "api/state_ops.h"
 #include "context/context.h"
+#include "math/convert.h"
 #include "pgl_visibility.h"
 #include "record/list.h"
 
@@ -313,30 +313,6 @@ static int query(pgl_context *ctx, GLenum pname, void *params, get_values *out)
     return params != NULL;
 }
 
-/* Round to nearest, halves away from zero, saturating; NaN gives 0. */
-static GLint round_to_int(double d)
-{
-    if (!(d == d))
-        return 0;
-    if (d >= 2147483647.0)
-        return 2147483647;
-    if (d <= -2147483648.0)
-        return INT32_MIN;
-    return (GLint)lround(d);
-}
-
-/* A colour, normal or depth value as glGetIntegerv returns it (see the file comment). */
-static GLint norm_to_int(double d)
-{
-    if (!(d == d))
-        return 0;
-    if (d >= 1.0)
-        return 2147483647;
-    if (d <= -1.0)
-        return INT32_MIN;
-    return (GLint)(d * 2147483647.0);
-}
-
 PGL_API void glGetBooleanv(GLenum pname, GLboolean *params)
 {
     PGL_GET_CONTEXT(ctx);
@@ -356,8 +332,8 @@ PGL_API void glGetIntegerv(GLenum pname, GLint *params)
     for (int i = 0; i < values.count; i++) {
         double d = values.v[i];
         switch (values.kind) {
-        case KIND_NORM: params[i] = norm_to_int(d); break;
-        case KIND_FLOAT: params[i] = round_to_int(d); break;
+        case KIND_NORM: params[i] = pgl_norm_to_int(d); break;
+        case KIND_FLOAT: params[i] = pgl_round_to_int(d); break;
         /* Enums above INT_MAX do not exist in GL 1.1; the cast keeps the bits anyway. */
         default: params[i] = d > 2147483647.0 ? (GLint)(GLuint)d : (GLint)d; break;
         }

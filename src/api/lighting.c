@@ -28,7 +28,6 @@
  * (1.0 to the largest integer, truncating), other values round to nearest. */
 #include <GL/gl.h>
 
-#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,6 +35,7 @@
 #include "api/lighting.h"
 #include "api/state_ops.h"
 #include "context/context.h"
+#include "math/convert.h"
 #include "pgl_visibility.h"
 #include "record/record.h"
 
@@ -49,34 +49,6 @@ enum {
     MAT_INDEXES = 1u << 5,
     MAT_BACK_SHIFT = 8,
 };
-
-static float int_to_float(GLint c)
-{
-    return (float)((2.0 * (double)c + 1.0) / 4294967295.0);
-}
-
-/* A colour as glGet*iv returns it. */
-static GLint float_to_int(float f)
-{
-    if (!(f == f))
-        return 0;
-    if (f >= 1.0f)
-        return 2147483647;
-    if (f <= -1.0f)
-        return INT32_MIN;
-    return (GLint)((double)f * 2147483647.0);
-}
-
-static GLint round_to_int(float f)
-{
-    if (!(f == f))
-        return 0;
-    if (f >= 2147483647.0f)
-        return 2147483647;
-    if (f <= -2147483648.0f)
-        return INT32_MIN;
-    return (GLint)lroundf(f);
-}
 
 /* Bits for face (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK), or 0 for a bad face. */
 static unsigned face_bits(GLenum face, unsigned param_bits)
@@ -307,7 +279,7 @@ PGL_API void glMaterialiv(GLenum face, GLenum pname, const GLint *params)
     case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_EMISSION:
     case GL_AMBIENT_AND_DIFFUSE:
         for (int i = 0; i < 4; i++)
-            v[i] = int_to_float(params[i]);
+            v[i] = pgl_int_to_float(params[i]);
         break;
     case GL_COLOR_INDEXES:
         for (int i = 0; i < 3; i++)
@@ -367,7 +339,7 @@ PGL_API void glGetMaterialiv(GLenum face, GLenum pname, GLint *params)
     if (n == 0)
         pgl_error(ctx, GL_INVALID_ENUM);
     for (int i = 0; i < n; i++)
-        params[i] = n == 4 ? float_to_int(v[i]) : round_to_int(v[i]);
+        params[i] = n == 4 ? pgl_norm_to_int(v[i]) : pgl_round_to_int(v[i]);
 }
 
 /* glColorMaterial: face, mode. */
@@ -501,7 +473,7 @@ PGL_API void glLightiv(GLenum which, GLenum pname, const GLint *params)
     switch (pname) {
     case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR:
         for (int i = 0; i < 4; i++)
-            v[i] = int_to_float(params[i]);
+            v[i] = pgl_int_to_float(params[i]);
         break;
     case GL_POSITION:
         for (int i = 0; i < 4; i++)
@@ -567,7 +539,7 @@ PGL_API void glGetLightiv(GLenum which, GLenum pname, GLint *params)
     if (n == 0)
         pgl_error(ctx, GL_INVALID_ENUM);
     for (int i = 0; i < n; i++)
-        params[i] = color ? float_to_int(v[i]) : round_to_int(v[i]);
+        params[i] = color ? pgl_norm_to_int(v[i]) : pgl_round_to_int(v[i]);
 }
 
 /* The light model */
@@ -624,6 +596,6 @@ PGL_API void glLightModeliv(GLenum pname, const GLint *params)
     GLfloat v[4] = {(GLfloat)params[0], 0.0f, 0.0f, 0.0f};
     if (pname == GL_LIGHT_MODEL_AMBIENT)
         for (int i = 0; i < 4; i++)
-            v[i] = int_to_float(params[i]);
+            v[i] = pgl_int_to_float(params[i]);
     light_model(pname, v);
 }

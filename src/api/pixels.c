@@ -13,12 +13,12 @@
  * (GL_INVALID_ENUM, gl.h's rule) rather than made-up values. */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
-#include <math.h>
 #include <stdint.h>
 #include <string.h>
 
 #include "api/pixel_pack.h"
 #include "context/context.h"
+#include "math/convert.h"
 #include "pgl_visibility.h"
 
 /* The parameter pname names in ctx's pack or unpack set, with what kind it is. */
@@ -86,16 +86,7 @@ PGL_API void glPixelStoref(GLenum pname, GLfloat param)
 {
     /* GL 1.1 section 3.6.1: a float becomes an integer by rounding, for the boolean
      * parameters too (Mesa: 0.25 sets GL_FALSE); out of range saturates. */
-    GLint rounded;
-    if (!(param == param))
-        rounded = 0;
-    else if (param >= 2147483647.0f)
-        rounded = 2147483647;
-    else if (param <= -2147483648.0f)
-        rounded = -2147483647 - 1;
-    else
-        rounded = (GLint)lroundf(param);
-    glPixelStorei(pname, rounded);
+    glPixelStorei(pname, pgl_round_to_int(param));
 }
 
 /* A glReadPixels of depth in progress: each gathered window row is packed on its own,

@@ -1,9 +1,10 @@
 /* Converting vertex sources into pgl_rvertex blocks, and drawing them (see vsource.h).
  *
  * Conversions follow GL 1.1: colours of integer types are normalised by table 2.6
- * (unsigned c / (2^b - 1), signed (2c + 1) / (2^b - 1)), as are normals; vertex and
- * texture coordinates are taken as they are. Missing components default to z = 0,
- * w = 1, alpha = 1, t = r = 0, q = 1 (section 2.8). Edge flags are nonzero or zero.
+ * (unsigned c / (2^b - 1), signed (2c + 1) / (2^b - 1); math/convert.h, which the
+ * immediate-mode entry points share), as are normals; vertex and texture coordinates
+ * are taken as they are. Missing components default to z = 0, w = 1, alpha = 1,
+ * t = r = 0, q = 1 (section 2.8). Edge flags are nonzero or zero.
  *
  * Workload: every vertex of every array-drawn primitive passes through here once per
  * frame, so each attribute is converted in a loop specialised by type (the switch is
@@ -12,6 +13,8 @@
 
 #include <stdlib.h>
 #include <string.h>
+
+#include "math/convert.h"
 
 /* Vertices per block for the independent primitives: a multiple of 1, 2, 3 and 4, and
  * some 90 KB of pgl_rvertex, which stays in L2. */
@@ -69,7 +72,7 @@ static void elements(const pgl_vsource *src, uint32_t start, uint32_t n, uint32_
 
 /* Writes comps floats per vertex at out (advancing by one pgl_rvertex) from array a,
  * for the elements e[0..n): components beyond a->size take defaults. norm: integer
- * types are normalised (signed ones as table 2.6's (2c + 1) / (2^b - 1)). */
+ * types are normalised (table 2.6, math/convert.h). */
 #define CONVERT(ctype, expr)                                                          \
     for (uint32_t k = 0; k < n; k++) {                                                \
         const unsigned char *p = a->ptr + (size_t)e[k] * a->stride;                   \
@@ -90,27 +93,27 @@ static void convert(const pgl_varray *a, const uint32_t *e, uint32_t n, float *o
     const int size = a->size < comps ? a->size : comps;
     switch (a->type) {
     case GL_BYTE:
-        if (norm) { CONVERT(GLbyte, (2.0f * (float)v + 1.0f) / 255.0f) }
+        if (norm) { CONVERT(GLbyte, pgl_byte_to_float(v)) }
         else { CONVERT(GLbyte, (float)v) }
         break;
     case GL_UNSIGNED_BYTE:
-        if (norm) { CONVERT(GLubyte, (float)v / 255.0f) }
+        if (norm) { CONVERT(GLubyte, pgl_ubyte_to_float(v)) }
         else { CONVERT(GLubyte, (float)v) }
         break;
     case GL_SHORT:
-        if (norm) { CONVERT(GLshort, (2.0f * (float)v + 1.0f) / 65535.0f) }
+        if (norm) { CONVERT(GLshort, pgl_short_to_float(v)) }
         else { CONVERT(GLshort, (float)v) }
         break;
     case GL_UNSIGNED_SHORT:
-        if (norm) { CONVERT(GLushort, (float)v / 65535.0f) }
+        if (norm) { CONVERT(GLushort, pgl_ushort_to_float(v)) }
         else { CONVERT(GLushort, (float)v) }
         break;
     case GL_INT:
-        if (norm) { CONVERT(GLint, (float)((2.0 * (double)v + 1.0) / 4294967295.0)) }
+        if (norm) { CONVERT(GLint, pgl_int_to_float(v)) }
         else { CONVERT(GLint, (float)v) }
         break;
     case GL_UNSIGNED_INT:
-        if (norm) { CONVERT(GLuint, (float)((double)v / 4294967295.0)) }
+        if (norm) { CONVERT(GLuint, pgl_uint_to_float(v)) }
         else { CONVERT(GLuint, (float)v) }
         break;
     case GL_DOUBLE:
