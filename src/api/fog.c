@@ -14,11 +14,6 @@
 #include "math/convert.h"
 #include "pgl_visibility.h"
 
-static float clampf01(float v)
-{
-    return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-}
-
 static void set_float(pgl_context *ctx, float *dst, float value)
 {
     if (*dst == value)
@@ -74,7 +69,7 @@ GLenum pgl_apply_fog(pgl_context *ctx, const pgl_list_arg *a)
     case GL_FOG_INDEX: set_float(ctx, &f->index, a[1].f); break;
     default: /* GL_FOG_COLOR */
         for (int i = 0; i < 4; i++)
-            set_float(ctx, &f->color[i], clampf01(a[1 + i].f));
+            set_float(ctx, &f->color[i], pgl_clamp01f(a[1 + i].f));
         break;
     }
     return GL_NO_ERROR;

@@ -4,13 +4,9 @@
 
 #include "api/state_ops.h"
 #include "context/context.h"
+#include "math/convert.h"
 #include "pgl_visibility.h"
 #include "record/record.h"
-
-static float clampf01(float v)
-{
-    return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-}
 
 GLenum pgl_check_scissor(const pgl_list_arg *a)
 {
@@ -83,7 +79,7 @@ PGL_API void glColorMask(GLboolean red, GLboolean green, GLboolean blue, GLboole
 GLenum pgl_apply_clear_color(pgl_context *ctx, const pgl_list_arg *a)
 {
     for (int i = 0; i < 4; i++)
-        ctx->gl.color.clear[i] = clampf01(a[i].f);
+        ctx->gl.color.clear[i] = pgl_clamp01f(a[i].f);
     return GL_NO_ERROR;
 }
 

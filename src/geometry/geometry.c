@@ -25,17 +25,13 @@
 #include <math.h>
 #include <string.h>
 
+#include "math/convert.h"
 #include "math/matrix.h"
 
 /* Clipping in x and y is against |x|, |y| <= GUARD_BAND * w: exactly the view volume. */
 #define GUARD_BAND 1.0f
 
 enum { EDGE0 = 1, EDGE1 = 2, EDGE2 = 4 }; /* edges v0-v1, v1-v2, v2-v0 */
-
-static float clampf01(float v)
-{
-    return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-}
 
 void pgl_geometry_setup_init(pgl_geometry_setup *g, const pgl_draw_state *s, int width,
                              int height)
@@ -132,7 +128,7 @@ static void transform(const pgl_geometry_setup *g, int defer_faces, const pgl_rv
                          &out->attr[PGL_ATTR_COLOR], &out->attr[PGL_ATTR_BACK]);
     } else {
         for (int i = 0; i < 4; i++)
-            out->attr[PGL_ATTR_COLOR + i] = clampf01(in->color[i]);
+            out->attr[PGL_ATTR_COLOR + i] = pgl_clamp01f(in->color[i]);
     }
     if (g->fog)
         out->attr[PGL_ATTR_FOG] = fabsf(out->eye[2]);

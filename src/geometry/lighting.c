@@ -24,6 +24,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "math/convert.h"
 #include "math/matrix.h"
 
 static float dot3(const float a[3], const float b[3])
@@ -125,11 +126,6 @@ void pgl_light_setup_init(pgl_light_setup *s, const pgl_lighting_state *l,
     }
 }
 
-static float clampf01(float v)
-{
-    return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-}
-
 /* What one light contributes before the face and material are known. */
 typedef struct light_terms {
     float scale;    /* att * spot */
@@ -181,8 +177,8 @@ static void light_face(const pgl_light_setup *s, int face, float sign, const lig
             c[k] += t[i].scale * term[k];
     }
     for (int k = 0; k < 3; k++)
-        out[k] = clampf01(c[k]);
-    out[3] = clampf01(diffuse[3]);
+        out[k] = pgl_clamp01f(c[k]);
+    out[3] = pgl_clamp01f(diffuse[3]);
 }
 
 void pgl_light_vertex(const pgl_light_setup *s, const float eye[4], const float normal[3],

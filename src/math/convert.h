@@ -6,6 +6,7 @@
  * (1.0 to the most positive integer, truncating in between, saturating outside
  * [-1, 1]), everything else rounded to the nearest, halves away from zero (Mesa's
  * rounding), saturating. glPixelStoref rounds its parameter the same way (section 3.6.1).
+ * And the clamp of colours to [0, 1].
  *
  * One copy for the immediate-mode entry points, the vertex arrays, glFog/glLight/
  * glMaterial and the state queries, so that the same integer means the same float on
@@ -21,6 +22,10 @@
 #include <GL/gl.h>
 #include <math.h>
 #include <stdint.h>
+
+/* The clamp to [0, 1] GL applies to colours wherever they are given (glClearColor,
+ * GL_FOG_COLOR) or computed (lit and current colours); NaN gives 0. */
+static inline float pgl_clamp01f(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 
 /* Table 2.6, signed components. */
 static inline float pgl_byte_to_float(GLbyte c) { return (2.0f * (float)c + 1.0f) / 255.0f; }
