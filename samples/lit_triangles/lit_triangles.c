@@ -27,6 +27,7 @@
 
 #include "rank_report.h"
 #include "sample_util.h"
+#include "splitmix.h"
 
 typedef struct tri {
     float pos[3][3];
@@ -34,21 +35,8 @@ typedef struct tri {
     GLubyte rgb[3][3];
 } tri;
 
+/* The scene's splitmix64 sequence (common/splitmix.h), from a fixed seed. */
 static uint64_t rng_state = 0x9E3779B97F4A7C15ull;
-
-static uint64_t rng_next(void)
-{
-    /* splitmix64: small, fast, and the same on every platform. */
-    uint64_t z = (rng_state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-
-static double rng_unit(void)
-{
-    return (double)(rng_next() >> 11) * (1.0 / 9007199254740992.0);
-}
 
 /* Triangles with legs of 0.02 in the cube [-1, 1]^3, each with its face normal. */
 static void make_scene(tri *t, long count)
@@ -56,9 +44,9 @@ static void make_scene(tri *t, long count)
     for (long i = 0; i < count; i++) {
         double p[3], u[3], v[3];
         for (int k = 0; k < 3; k++) {
-            p[k] = 2.0 * rng_unit() - 1.0;
-            u[k] = 2.0 * rng_unit() - 1.0;
-            v[k] = 2.0 * rng_unit() - 1.0;
+            p[k] = 2.0 * sample_unit(&rng_state) - 1.0;
+            u[k] = 2.0 * sample_unit(&rng_state) - 1.0;
+            v[k] = 2.0 * sample_unit(&rng_state) - 1.0;
         }
         double lu = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) + 1e-9;
         double lv = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + 1e-9;
@@ -74,7 +62,7 @@ static void make_scene(tri *t, long count)
             t[i].normal[k] = (float)(n[k] / ln);
         for (int j = 0; j < 3; j++)
             for (int k = 0; k < 3; k++)
-                t[i].rgb[j][k] = (GLubyte)(rng_next() >> 56);
+                t[i].rgb[j][k] = (GLubyte)(sample_splitmix64(&rng_state) >> 56);
     }
 }
 

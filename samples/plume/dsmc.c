@@ -13,6 +13,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "splitmix.h"
+
 static const double PI = 3.14159265358979323846;
 
 #define NOZZLE_RADIUS 0.12
@@ -21,25 +23,16 @@ static const double PI = 3.14159265358979323846;
  * 0.01 N particles there times C = COLLIDE_K / N times a mean vr of 0.6 times dt. */
 #define COLLIDE_K 2000.0
 
-/* splitmix64: small, fast, the same sequence everywhere. */
-static uint64_t next_u64(plume_sim *s)
-{
-    uint64_t z = (s->rng += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-
-/* Uniform in [0, 1). */
+/* Uniform in [0, 1), from the rank's own splitmix64 sequence. */
 static double unit(plume_sim *s)
 {
-    return (double)(next_u64(s) >> 11) * (1.0 / 9007199254740992.0);
+    return sample_unit(&s->rng);
 }
 
 /* Uniform integer in [0, n), n > 0 (the modulo bias is far below anything visible). */
 static size_t below(plume_sim *s, size_t n)
 {
-    return (size_t)(next_u64(s) % n);
+    return (size_t)(sample_splitmix64(&s->rng) % n);
 }
 
 /* Standard normal (Box-Muller; one of the pair is dropped to keep the state simple). */

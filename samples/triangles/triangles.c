@@ -51,6 +51,7 @@
 #endif
 #include "rank_report.h"
 #include "sample_util.h"
+#include "splitmix.h"
 
 /* The cube is [-1, 1]^3 (edge 2). The legs are 1/50 of the edge: seen from the chosen
  * view a triangle then covers some 60 pixels on average at 1024x1024 (the legs project
@@ -65,27 +66,13 @@ typedef struct {
     GLubyte rgb[3][3];
 } triangle;
 
-/* splitmix64: tiny, fast, and the same sequence on every platform. */
+/* The scene's splitmix64 sequence (common/splitmix.h), seeded by make_scene. */
 static uint64_t rng_state;
-
-static uint64_t rng_next(void)
-{
-    uint64_t z = (rng_state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-
-/* Uniform in [0, 1), from the top 53 bits. */
-static double rng_unit(void)
-{
-    return (double)(rng_next() >> 11) * (1.0 / 9007199254740992.0);
-}
 
 /* Uniform in [lo, hi). */
 static double rng_range(double lo, double hi)
 {
-    return lo + (hi - lo) * rng_unit();
+    return lo + (hi - lo) * sample_unit(&rng_state);
 }
 
 /* Each triangle: its right-angle corner uniform in the cube (kept one leg from the
@@ -139,7 +126,7 @@ static void make_scene(triangle *tris, long count, uint64_t seed, double leg_fra
         }
         for (int j = 0; j < 3; j++)
             for (int k = 0; k < 3; k++)
-                t->rgb[j][k] = (GLubyte)(rng_next() >> 56);
+                t->rgb[j][k] = (GLubyte)(sample_splitmix64(&rng_state) >> 56);
     }
 }
 
