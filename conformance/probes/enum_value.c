@@ -8,8 +8,6 @@
 
 #include "probe.h"
 
-#define BAD_ENUM 0x7777 /* no GL token has this value */
-
 int main(void)
 {
     OSMesaContext ctx = probe_context(32, 32);

@@ -5,8 +5,6 @@
 
 #include "probe.h"
 
-#define BAD_ENUM 0x7777
-
 int main(void)
 {
     OSMesaContext ctx = probe_context(16, 16);

@@ -13,21 +13,6 @@
 
 #include "probe.h"
 
-#define BAD_ENUM 0x7777
-
-/* One bad call compiled alone into list: no error then, its error at each call. */
-#define BAD_CALL(list, what, call)                                    \
-    do {                                                              \
-        glNewList((list), GL_COMPILE);                                \
-        call;                                                         \
-        glEndList();                                                  \
-        probe_error("compiling " what);                               \
-        glCallList(list);                                             \
-        probe_error("calling the list of " what);                     \
-        glCallList(list);                                             \
-        probe_error("calling it again");                              \
-    } while (0)
-
 static void bad_calls(GLuint list)
 {
     static const GLdouble plane[4] = {1, 0, 0, 0};

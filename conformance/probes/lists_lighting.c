@@ -13,8 +13,6 @@
 
 #include "probe.h"
 
-#define BAD_ENUM 0x7777
-
 static void print4(const char *what, const GLfloat *v)
 {
     printf("%s = %g %g %g %g\n", what, (double)v[0], (double)v[1], (double)v[2], (double)v[3]);
@@ -31,19 +29,6 @@ static void material4(GLenum face, GLenum pname, float r, float g, float b, floa
     const GLfloat v[4] = {r, g, b, a};
     glMaterialfv(face, pname, v);
 }
-
-/* One bad call compiled alone into list: no error then, its error at each call. */
-#define BAD_CALL(list, what, call)                                    \
-    do {                                                              \
-        glNewList((list), GL_COMPILE);                                \
-        call;                                                         \
-        glEndList();                                                  \
-        probe_error("compiling " what);                               \
-        glCallList(list);                                             \
-        probe_error("calling the list of " what);                     \
-        glCallList(list);                                             \
-        probe_error("calling it again");                              \
-    } while (0)
 
 static void compiled_errors(GLuint list)
 {

@@ -13,6 +13,9 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+/* An enum no GL token has: what the probes pass where a call must refuse its enum. */
+#define BAD_ENUM 0x7777
+
 /* Name of a GL error code, or "0x...." for anything else. */
 const char *probe_error_name(GLenum error);
 
@@ -28,5 +31,20 @@ OSMesaContext probe_context(int w, int h);
 
 /* Releases what probe_context made. */
 void probe_done(OSMesaContext ctx);
+
+/* One bad call compiled alone into list (a display list name): no error while
+ * compiling, its error at each of two calls of the list, printed under what (a string
+ * literal). */
+#define BAD_CALL(list, what, call)                                    \
+    do {                                                              \
+        glNewList((list), GL_COMPILE);                                \
+        call;                                                         \
+        glEndList();                                                  \
+        probe_error("compiling " what);                               \
+        glCallList(list);                                             \
+        probe_error("calling the list of " what);                     \
+        glCallList(list);                                             \
+        probe_error("calling it again");                              \
+    } while (0)
 
 #endif
