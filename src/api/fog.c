@@ -11,12 +11,8 @@
 
 #include "api/state_ops.h"
 #include "context/context.h"
+#include "math/convert.h"
 #include "pgl_visibility.h"
-
-static float clampf01(float v)
-{
-    return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-}
 
 static void set_float(pgl_context *ctx, float *dst, float value)
 {
@@ -78,7 +74,7 @@ void pgl_apply_fog(pgl_context *ctx, const pgl_list_arg *a)
     case GL_FOG_INDEX: set_float(ctx, &f->index, a[1].f); break;
     default: /* GL_FOG_COLOR */
         for (int i = 0; i < 4; i++)
-            set_float(ctx, &f->color[i], clampf01(a[1 + i].f));
+            set_float(ctx, &f->color[i], pgl_clamp01f(a[1 + i].f));
         break;
     }
 }
@@ -111,6 +107,6 @@ PGL_API void glFogiv(GLenum pname, const GLint *params)
     GLfloat v[4] = {(GLfloat)params[0], 0.0f, 0.0f, 0.0f};
     if (pname == GL_FOG_COLOR)
         for (int i = 0; i < 4; i++)
-            v[i] = (float)((2.0 * (double)params[i] + 1.0) / 4294967295.0);
+            v[i] = pgl_int_to_float(params[i]);
     fog(pname, v);
 }
