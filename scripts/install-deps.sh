@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libopenmpi-dev openmpi-bin libpng-dev
           libosmesa6-dev libglu1-mesa-dev
-          # the image stream and its viewer: codecs compared with the paper's, the GLFW
+          # the image stream and its viewer: codecs compared with Crockett 1994's, the GLFW
           # window, the fuzzers (clang's libFuzzer), and the viewer's tests under Xvfb
           zlib1g-dev liblz4-dev libglfw3-dev clang libclang-rt-14-dev xvfb xdotool
           x11-apps imagemagick

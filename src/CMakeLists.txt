@@ -1,10 +1,10 @@
 # libpgl: one shared library holding GL 1.1, GLU and OSMesa entry points.
 # Every .c file under src/ except the viewer program belongs to it; the folders are the
-# pipeline stages (see DESIGN.md), so adding a file to a stage needs no edit here.
+# pipeline stages (see docs/architecture.md), so adding a file to a stage needs no edit here.
 file(GLOB_RECURSE PGL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 list(FILTER PGL_SOURCES EXCLUDE REGEX "/src/viewer/")
 
-# The image stream's codecs beside the paper's one (src/codec/): zlib and LZ4.
+# The image stream's codecs beside Crockett 1994's (src/codec/): zlib and LZ4.
 # Plain paths, not imported targets: the static copy carries them into test folders.
 find_package(ZLIB REQUIRED)
 find_library(PGL_LZ4_LIBRARY lz4 REQUIRED)

@@ -1,5 +1,5 @@
-/* Disagreeing cooperative state under partitioned streams (DESIGN.md: "a rank that
- * disagrees gets a clear error").
+/* Disagreeing cooperative state under partitioned streams (docs/parallel.md: every rank
+ * gets GL_INVALID_OPERATION and a message naming the state and the ranks).
  *
  * Each case makes one frame in which some ranks set a piece of cooperative state (the
  * depth function, the clear colour, the viewport, the number of clears, the

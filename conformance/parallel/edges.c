@@ -1,4 +1,4 @@
-/* Edge cases of the decomposition, in both stream modes (DESIGN.md "Decomposition"):
+/* Edge cases of the decomposition, in both stream modes (docs/parallel.md):
  *
  *   empty_rank  a rank that draws nothing (partitioned), with and without a clear, and
  *               after a change of cooperative state that only others draw under

@@ -1,5 +1,5 @@
 /* Partitioned streams: each rank draws its own subset of a scene, with the same
- * cooperative state everywhere (DESIGN.md, "Partitioned streams").
+ * cooperative state everywhere (docs/parallel.md, "Partitioned streams").
  *
  *   partitioned split OUT   a scene of rectangles, triangles, lines and points at distinct
  *                           depths; object i is drawn by one rank, chosen differently in

@@ -96,7 +96,7 @@ foreach(run ${runs})
 
   # Every rank ran the whole program and saved its own buffer. A scene is a serial
   # program, so PGL runs it with replicated streams, and then every rank's buffer holds
-  # the image (DESIGN.md): any other rank's picture must be rank 0's, byte for byte.
+  # the image (docs/parallel.md): any other rank's picture must be rank 0's, byte for byte.
   file(GLOB others ${png}.rank*)
   foreach(o ${others})
     execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${png} ${o} RESULT_VARIABLE same)

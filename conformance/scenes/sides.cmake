@@ -39,7 +39,7 @@ option(PGL_SCENES_AGAINST_PGL "Build the image scenes and probes against PGL too
 option(PGL_SCENES_MESA_SELFCHECK
   "Test the harness itself: build the candidate side against Mesa too (takes precedence over PGL)" OFF)
 # Every scene runs on 1 to 4 ranks (oversubscribed on two cores) and must give the same
-# bytes each time (DESIGN.md invariant 2).
+# bytes each time (docs/architecture.md, invariant 2).
 # --allow-run-as-root: these machines work as root; Open MPI refuses it without the flag.
 set(PGL_SCENE_LAUNCH "${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root -np N" CACHE STRING
     "Launcher prefix for the PGL side; N is replaced by the rank count")

@@ -39,7 +39,7 @@ GLAPI void GLAPIENTRY pglArraysStable(GLboolean stable);
 GLAPI int GLAPIENTRY pglSetCommunicator(MPI_Comm comm);
 #endif
 
-/* Stream modes (DESIGN.md): with replicated streams every rank issues the same GL
+/* Stream modes (docs/parallel.md): with replicated streams every rank issues the same GL
  * calls and each processes a share of the primitives; the image is the same on every
  * rank and equals one rank's. With partitioned streams each rank draws its own part of
  * the data; framebuffer and fragment state must be set alike on every rank. Default:
@@ -62,7 +62,7 @@ GLAPI void GLAPIENTRY pglMessageSpans(GLint spans);
 GLAPI void GLAPIENTRY pglExchangeBytes(size_t bytes);
 
 /* How spans travel to the rank owning their row: PGL_DIRECT (every rank sends to every
- * other, the default) or PGL_TWO_STEP (the paper's section 4.7: ranks stand in a grid of
+ * other, the default) or PGL_TWO_STEP (Crockett 1994, section 4.7: ranks stand in a grid of
  * about sqrt p x sqrt p, and spans go through the rank in the source's row and the
  * owner's column, so each rank exchanges messages with O(sqrt p) ranks instead of p;
  * below 4 ranks it is direct). The image is the same either way. Takes effect at the
@@ -110,7 +110,7 @@ typedef struct PGLframestats {
 GLAPI void GLAPIENTRY pglGetFrameStats(PGLframestats *stats);
 
 /* PGL_STATS=1, or pglStatistics(GL_TRUE): rank 0 prints every frame's figures, each
- * the largest over the ranks, and a summary of the run at exit, like the paper's
+ * the largest over the ranks, and a summary of the run at exit, like Crockett 1994's
  * table 1. */
 GLAPI void GLAPIENTRY pglStatistics(GLboolean print);
 
@@ -149,7 +149,7 @@ GLAPI void GLAPIENTRY pglDebugCallback(PGLdebugproc callback, void *user);
 GLAPI GLboolean GLAPIENTRY pglWriteFrame(const char *path);
 GLAPI GLboolean GLAPIENTRY pglOutputPattern(const char *pattern);
 
-/* Live display (the paper's section 5): the image stream to `pgl-view HOST:PORT`.
+/* Live display (Crockett 1994, section 5): the image stream to `pgl-view HOST:PORT`.
  *
  * pglListen(address) makes rank 0 listen for viewers on a TCP address, "PORT" or
  * "HOST:PORT" ("127.0.0.1" unless a host is given; port 0 picks a free one); call it on
@@ -160,7 +160,7 @@ GLAPI GLboolean GLAPIENTRY pglOutputPattern(const char *pattern);
  * Every frame end sends the frame to the viewers that are ready for it; a viewer still
  * receiving an earlier frame misses this one (counted as dropped), and rendering never
  * waits for a viewer. Frames travel compressed, each rank coding its own rows:
- * PGL_CODEC_RLE (the paper's run-length + frame-difference codec, the default), or that
+ * PGL_CODEC_RLE (Crockett 1994's run-length + frame-difference codec, the default), or that
  * followed by zlib level 1 (PGL_CODEC_ZLIB) or LZ4 (PGL_CODEC_LZ4). Environment:
  * PGL_STREAM_CODEC=rle|zlib|lz4. */
 #define PGL_CODEC_RLE 0x9A10

@@ -15,7 +15,7 @@
 #   6. every scene against Mesa at 1, 2 and 4 ranks: scene, resolution, ranks, PGL ms,
 #      Mesa ms, ratio (figure 7, localized, fill-bound, lit, arrays, display list, gears,
 #      the OBJ viewer)
-#   7. the plume at the paper's 176,712 particles, 800x640, and its table 1
+#   7. the plume at Crockett 1994's 176,712 particles, 800x640, and its table 1
 #      (samples/plume/bench.sh)
 #
 # Noise: these machines are shared. Each round runs every configuration once, in an
@@ -266,7 +266,7 @@ for s in $sizes; do
             "su_p2_$s 2 -- $tri/triangles_pgl --size $s ${targs[*]}"
             "su_p4_$s 4 -- $tri/triangles_pgl --size $s ${targs[*]}")
 done
-# At the main size also the paper's SPMD setting (partitioned streams: each rank draws its
+# At the main size also Crockett 1994's SPMD setting (partitioned streams: each rank draws its
 # own contiguous share, --split) and the exchange over MPI messages.
 for p in 1 2 4; do
   configs+=("su_split_p${p}_$size $p -- $tri/triangles_pgl --split --size $size ${targs[*]}")
@@ -508,7 +508,7 @@ $(tri_per_s "$p1_ms") triangles/s. Mesa: $mesa_ms ms, $(tri_per_s "$mesa_ms") tr
 (cap / (4 p) bytes of spans per message, default cap 8 MiB). All ranks are on this one
 machine, so the exchange runs over shared memory, where a message is a publication of
 spans into the owner's queue; the last two columns are the same runs over MPI messages
-(PGL_TRANSPORT=messages), the setting of the paper's figure 6.
+(PGL_TRANSPORT=messages), the setting of Crockett 1994's figure 6.
 
 $sweep_md
 
@@ -526,7 +526,7 @@ Targets (issue 4): 1 -> 2 ranks at 1024x1024 at least 1.8x; 2 ranks at least 2x 
 than llvmpipe. PGL 2 ranks against Mesa at ${size}x$size: $fig7_same% of pixels identical.
 The first rows are an unchanged serial program (replicated streams: every rank makes
 every GL call, so its recording does not shrink with the rank count); "partitioned" is
-the paper's SPMD setting, where each rank draws only its own share of the triangles (the
+Crockett 1994's SPMD setting, where each rank draws only its own share of the triangles (the
 same picture); "over MPI messages" is the first setting with PGL_TRANSPORT=messages.
 
 $su_md

@@ -1,5 +1,5 @@
 # bigframe: a 16384 x 16384 frame written in parallel (PNG and PPM) and every rank's peak
-# memory against DESIGN.md invariant 3. Run it by hand:
+# memory against docs/architecture.md, invariant 3. Run it by hand:
 #   mpirun -np 4 samples/bigframe/bigframe --out /tmp
 # The smoke test runs a small frame on one rank.
 pgl_sample_pgl_executable(bigframe bigframe.c)

@@ -5,7 +5,7 @@
  * Renders one N x N frame (default 16384, the largest OSMesa window) of large and small
  * triangles, then writes it with pglWriteFrame as DIR/bigframe.png and DIR/bigframe.ppm
  * (each rank writes its own rows; no rank holds the image). Every rank reports its peak
- * resident memory (getrusage) against DESIGN.md invariant 3: its framebuffer share
+ * resident memory (getrusage) against docs/architecture.md, invariant 3: its framebuffer share
  * W x ceil(H / p) x bytes per pixel (colour 4, depth 4 when there is one), plus the
  * exchange cap, plus its recorded geometry, plus the process's baseline before the first
  * context (MPI and the libraries). The program initialises MPI itself, so streams are

@@ -1,4 +1,4 @@
-# localized: geometry crowded into one corner of the screen (the paper's figure 5), one
+# localized: geometry crowded into one corner of the screen (Crockett 1994's figure 5), one
 # source built against PGL and against Mesa; samples/bench compares interleaved rows with
 # strips on it.
 pgl_sample_pgl_executable(localized_pgl localized.c)

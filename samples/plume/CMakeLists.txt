@@ -1,4 +1,4 @@
-# plume: the paper's DSMC demonstration (section 5.1): an SPMD particle simulation in
+# plume: Crockett 1994's DSMC demonstration (section 5.1): an SPMD particle simulation in
 # which every rank draws its own particles each step. plume is built against PGL;
 # plume_mesa is the same source drawing through Mesa's OSMesa on one rank, for
 # bench.sh's PGL-against-Mesa figure. Both call MPI themselves.

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# bench.sh: the plume (the paper's section 5.1 DSMC demo) drawn by PGL against the same
-# source drawn by Mesa's llvmpipe, and the paper's table 1 for each run.
+# bench.sh: the plume (Crockett 1994, section 5.1 DSMC demo) drawn by PGL against the same
+# source drawn by Mesa's llvmpipe, and Crockett 1994's table 1 for each run.
 #
 #   bench.sh [-b BUILD_DIR] [-n PARTICLES] [-W WIDTH] [-H HEIGHT] [-s STEPS] [-f FILL]
 #            [-r ROUNDS] [-p "RANKS..."] [-o OUT_DIR]
-#   defaults: 176712 particles, 800x640, 100 steps (the paper's run) of which the first
+#   defaults: 176712 particles, 800x640, 100 steps (Crockett 1994's run) of which the first
 #             40 fill the box, 3 rounds, PGL ranks "1 2", files in ./plume-bench
 #
 # BUILD_DIR is the CMake build tree; without it the programs are looked for next to this

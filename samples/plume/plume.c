@@ -1,4 +1,4 @@
-/* plume: the paper's DSMC demonstration in small (Crockett, section 5.1, figure 9 and
+/* plume: Crockett 1994's DSMC demonstration in small (Crockett, section 5.1, figure 9 and
  * table 1). A jet fires gas into a box; the gas flies, collides and leaves through the
  * far end; every timestep each MPI rank draws the particles of its own slab of the box
  * as points coloured by speed, and PGL puts the frame together.
@@ -6,15 +6,15 @@
  *   mpirun -np 2 plume [--particles N] [--size W H] [--steps S] [--fill F] [--seed S]
  *                      [--frames PATTERN] [--png FILE] [--listen ADDR] [--codec C]
  *                      [--check] [--quiet]
- *   defaults: 176712 particles (the paper's), 800x640, 100 steps, fill 40, seed 1
+ *   defaults: 176712 particles (Crockett 1994's), 800x640, 100 steps, fill 40, seed 1
  *
  * --particles is the population of the full plume: the jet injects N / F particles a
  * step until N are in the box, then as many as leave it, so the count grows from 0 and
- * then holds at N, as in the paper's run. --frames writes every step's frame (a
+ * then holds at N, as in Crockett 1994's run. --frames writes every step's frame (a
  * pglOutputPattern such as frames/plume%04d.png), --png the last one; --listen streams
  * to pgl-view (drags turn the box, the wheel zooms, Q ends the run). --check verifies
  * every step that collisions conserve momentum and energy and that migration loses no
- * particle (exit status 3 if not). At the end rank 0 prints the paper's table 1.
+ * particle (exit status 3 if not). At the end rank 0 prints Crockett 1994's table 1.
  *
  * An SPMD program: it calls MPI_Init itself, so PGL renders partitioned streams (each
  * rank's own particles; the cooperative state alike on every rank). The same source

@@ -81,7 +81,7 @@ void plume_table1_report(plume_table1 *tb, const plume_run_info *run, MPI_Comm c
            "(%llu collisions, %llu particles left through the open end)\n",
            run->gl, run->ranks, run->ranks == 1 ? "" : "s", run->width, run->height, n, last,
            run->collisions, run->left_box);
-    printf("Table 1 (as in the paper's section 5.1): cumulative time, slowest rank per step\n");
+    printf("Table 1 (as in Crockett 1994, section 5.1): cumulative time, slowest rank per step\n");
     printf("  %-58s %10s %12s\n", "operation", "seconds", "ms per step");
     static const char *names[] = {
         "Simulation (DSMC: inject, move, migrate, collide)",

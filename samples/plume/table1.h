@@ -1,4 +1,4 @@
-/* table1.h: the run's timings, printed like the paper's table 1 (Crockett, section 5.1).
+/* table1.h: the run's timings, printed like Crockett 1994's table 1 (Crockett, section 5.1).
  *
  * The paper's table gives cumulative seconds for modelling (the graphics calls that
  * describe the scene), rendering, display (the image to the workstation and to an
@@ -6,7 +6,7 @@
  * step: the simulation (inject, move, migrate, collide), the modelling (its GL calls up
  * to the frame end), the rendering and the display (display.h splits the frame end).
  * The report takes, per step, the slowest rank's figure of each, sums them over the
- * steps (cumulative, as the paper) and gives their medians over the steps whose
+ * steps (cumulative, as Crockett 1994) and gives their medians over the steps whose
  * population was full (the steady state the benchmark compares). */
 #ifndef PLUME_TABLE1_H
 #define PLUME_TABLE1_H

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # bench.sh: the image stream's speed. The spin sample turns its scene continuously at
-# 1280x1024 (the paper's demanding case: 30 frames per second) under mpirun and streams
+# 1280x1024 (Crockett 1994's demanding case: 30 frames per second) under mpirun and streams
 # it over loopback to pgl-view; for each codec: frames per second delivered to the
 # viewer, bytes per frame, frames dropped; then the codecs against zlib and LZ4 on one
 # run's recorded frames (codec_bench).

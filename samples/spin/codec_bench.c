@@ -5,7 +5,7 @@
  *
  * For each method: the compression ratio (raw RGBA bytes / coded bytes) over the whole
  * sequence, and encode and decode speeds in MB/s of raw image (10^6 bytes). Methods:
- *   rle       the paper's RLE + frame difference per row (PGL's default, key frame first)
+ *   rle       Crockett 1994's RLE + frame difference per row (PGL's default, key frame first)
  *   rle+zlib  the same rows, the segment then compressed by zlib level 1 (PGL option)
  *   rle+lz4   the same rows, then LZ4 (PGL option)
  *   zlib-1    each frame on its own through zlib level 1

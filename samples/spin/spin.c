@@ -1,4 +1,4 @@
-/* spin: the paper's interactive geometry viewer, in small. A lit scene (a ring of
+/* spin: Crockett 1994's interactive geometry viewer, in small. A lit scene (a ring of
  * coloured quads around a sphere, on a grid floor) rendered by every rank together and
  * streamed to pgl-view; the viewer turns it (drag with the left button, or the arrow
  * keys), zooms it (wheel, or + and -), pauses its turning (space), resets it (R), and

@@ -1,4 +1,4 @@
-# triangles: the paper's figure-7 benchmark, one source built against PGL
+# triangles: Crockett 1994's figure-7 benchmark, one source built against PGL
 # (triangles_pgl) and against Mesa's OSMesa (triangles_mesa); bench.sh runs both and
 # pixel_share compares their pictures.
 pgl_sample_pgl_executable(triangles_pgl triangles.c)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# bench.sh: PGL against Mesa's llvmpipe on the paper's random-triangle scene (figure 7).
+# bench.sh: PGL against Mesa's llvmpipe on Crockett 1994's random-triangle scene (figure 7).
 #
 #   bench.sh [-b BUILD_DIR] [-s SIZE] [-n TRIANGLES] [-f FRAMES] [-r ROUNDS]
 #            [-p "RANKS..."] [-o OUT_DIR]

@@ -2,7 +2,7 @@
  *
  * A cube filled with small isosceles right triangles, each placed and oriented at
  * random, Gouraud-shaded from random vertex colours and z-buffered: statistically a
- * uniform scene, the one the paper uses to check its performance models. The scene is
+ * uniform scene, the one Crockett 1994 uses to check its performance models. The scene is
  * drawn once to warm up and then for a number of timed frames, each ended by glFinish;
  * the median time per frame and the peak resident memory are printed, and the last
  * frame is written as a PNG. How the triangles are given (--mode):
@@ -12,7 +12,7 @@
  *   list       one display list compiled before the first frame, called every frame
  * --nocopy (PGL only) calls pglArraysStable(GL_TRUE): the arrays mode's stream then
  * references the arrays instead of copying them. --split (PGL only) turns to partitioned
- * streams, the paper's SPMD setting: rank r of p draws only its own contiguous p-th of
+ * streams, Crockett 1994's SPMD setting: rank r of p draws only its own contiguous p-th of
  * the triangles, where by default (replicated streams, an unchanged serial program)
  * every rank makes every call. --report makes every rank print its
  * peak memory, PGL's memory accounting and its stage times (samples/common/rank_report.h)

@@ -1,4 +1,4 @@
-/* viewer: the paper's interactive geometry viewer (section 5.1): loads a mesh from an
+/* viewer: Crockett 1994's interactive geometry viewer (section 5.1): loads a mesh from an
  * OBJ file, draws it lit, and is turned and zoomed from pgl-view while it runs.
  *
  *   mpirun -np 2 viewer [--obj FILE.obj] [--size W H] [--frames N] [--out last.png]
@@ -7,7 +7,7 @@
  *   defaults: the wing-and-body mesh generated at build time, 800x640, 60 frames
  *             (with --listen: until Q from the viewer), a display list
  *
- * Partitioned streams, as the paper's PGL is used (section 4.4 and 5: SPMD, the object
+ * Partitioned streams, as Crockett 1994's PGL is used (section 4.4 and 5: SPMD, the object
  * database distributed over the processors, "operations which set global state ... must
  * be performed cooperatively"): every rank reads the file, but keeps and draws only its
  * own contiguous share of the triangles, so recording, transform and lighting each cost

@@ -1,4 +1,4 @@
-/* The image stream's codecs (DESIGN.md stage 7; the paper's section 5): pure functions
+/* The image stream's codecs (docs/architecture.md, stage 7; Crockett 1994, section 5): pure functions
  * of rows of RGBA8 pixels, no MPI, no sockets, so that the rendering side, the viewer,
  * the tests and the fuzzers all share them.
  *
@@ -30,7 +30,7 @@
 
 /* Codec identifiers as they travel in the stream's frame header. */
 enum {
-    PGL_CODEC_ID_RLE = 1,   /* the paper's RLE + frame difference */
+    PGL_CODEC_ID_RLE = 1,   /* Crockett 1994's RLE + frame difference */
     PGL_CODEC_ID_ZLIB = 2,  /* the RLE segment, then zlib level 1 */
     PGL_CODEC_ID_LZ4 = 3,   /* the RLE segment, then LZ4 */
 };

@@ -1,4 +1,4 @@
-/* PGL's view of its communicator. Only src/comm/ includes <mpi.h> (DESIGN.md invariant
+/* PGL's view of its communicator. Only src/comm/ includes <mpi.h> (docs/architecture.md, invariant
  * 4); the rest of the library sees ranks as plain integers and messages as bytes.
  *
  * Point-to-point messages are tagged by module (PGL_TAG_*), so that a module's traffic

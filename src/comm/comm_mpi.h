@@ -1,5 +1,5 @@
 /* PGL's communicator as an MPI handle, for the other files of src/comm/ only (the rest of
- * the library never sees <mpi.h>, DESIGN.md invariant 4). */
+ * the library never sees <mpi.h>, docs/architecture.md, invariant 4). */
 #ifndef PGL_COMM_MPI_H
 #define PGL_COMM_MPI_H
 

@@ -1,4 +1,4 @@
-/* The span exchange: the sort in the middle of rasterization (DESIGN.md stage 5).
+/* The span exchange: the sort in the middle of rasterization (docs/architecture.md, stage 5).
  *
  * Every rank is a source (it rasterizes its share of the frame's primitives and hands
  * each span to pgl_exchange_send) and an owner (it applies the spans of the rows it owns,

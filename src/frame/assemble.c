@@ -1,4 +1,4 @@
-/* Assembly (DESIGN.md stage 7): the bands of all ranks into the application's buffer,
+/* Assembly (docs/architecture.md, stage 7): the bands of all ranks into the application's buffer,
  * and the depth buffer on demand, in bounded memory.
  *
  * Invariant 3 allows a rank its band plus bounded buffers, so no whole-image copy is

@@ -1,7 +1,7 @@
 /* The frame: from the recorded command stream to pixels in the application's buffer.
  *
  * At the frame's end every command is replayed through geometry, rasterization and
- * fragments (DESIGN.md stages 3-6), then the image is assembled into the application's
+ * fragments (docs/architecture.md, stages 3-6), then the image is assembled into the application's
  * buffer (stage 7). This is the only layer that knows how rows are divided among ranks. */
 #ifndef PGL_FRAME_H
 #define PGL_FRAME_H

@@ -1,7 +1,7 @@
 /* Segments: the frame cut at its cooperative events.
  *
  * Framebuffer and fragment state (viewport, scissor, depth and colour masks, depth
- * function, clear values) is cooperative (DESIGN.md): every rank sets it the same. Each
+ * function, clear values) is cooperative (docs/architecture.md): every rank sets it the same. Each
  * change of it, and each glClear, opens a new segment of the frame. Segment k's
  * fragment state applies to every span of the segment, and its event (the clear, if it
  * is one) is applied by each owner after every span of segment k - 1 and before any of

@@ -1,4 +1,4 @@
-/* Frame statistics printed with PGL_STATS (the paper's table 1 per frame and for the
+/* Frame statistics printed with PGL_STATS (Crockett 1994's table 1 per frame and for the
  * run): times are the largest over the ranks (the frame takes as long as its slowest
  * rank), counts the sum. Printing is rank 0's; the reductions are collective, and every
  * rank takes part since the setting is the same everywhere. While the image stream is

@@ -1,5 +1,5 @@
 /* PNG encoding in independent pieces, so that ranks can compress their rows in parallel
- * (after the paper's section 4.8: each processor writes its own segment of the image).
+ * (after Crockett 1994, section 4.8: each processor writes its own segment of the image).
  *
  * A PNG file is a signature, an IHDR chunk, IDAT chunks whose data concatenated form one
  * zlib stream of the filtered rows (top row first), and IEND. A zlib stream is a 2-byte

@@ -1,4 +1,4 @@
-/* Writing the framebuffer to a file, every rank its own rows (DESIGN.md stage 7). */
+/* Writing the framebuffer to a file, every rank its own rows (docs/architecture.md, stage 7). */
 #ifndef PGL_OUTPUT_WRITE_H
 #define PGL_OUTPUT_WRITE_H
 

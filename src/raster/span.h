@@ -3,7 +3,7 @@
  * A span is the part of one primitive that lies on one scanline: a run of n pixels
  * starting at (x, y), with the values of the interpolated attributes at the first pixel's
  * centre and their per-pixel steps along x. It is also PGL's wire format: the exchange
- * sends spans, not pixels, to the rank that owns row y (DESIGN.md, stage 5), so the
+ * sends spans, not pixels, to the rank that owns row y (docs/architecture.md, stage 5), so the
  * struct is plain old data with fixed-width fields and no pointers.
  *
  * Conventions: window coordinates, y up (row 0 is the bottom row), pixel (x, y) has its

@@ -1,4 +1,4 @@
-/* The image stream's rendering side (DESIGN.md stage 7, the paper's section 5): at each
+/* The image stream's rendering side (docs/architecture.md, stage 7, Crockett 1994, section 5): at each
  * frame end every rank codes its own rows (codec/codec.h) and rank 0 gathers the
  * segments and writes them to the connected viewers (stream/protocol.h), and hands every
  * rank the input events the viewers sent. */

@@ -1,4 +1,4 @@
-# pgl-view, the remote display (the paper's section 5), and pgl_wire: the stream's pure
+# pgl-view, the remote display (Crockett 1994, section 5), and pgl_wire: the stream's pure
 # parts (codecs and protocol, no MPI) that the viewer shares with the rendering side's
 # tests and fuzzers. libpgl compiles the same sources itself, with hidden visibility.
 file(GLOB PGL_WIRE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/codec/*.c)

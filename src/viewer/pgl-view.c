@@ -1,4 +1,4 @@
-/* pgl-view: the remote display of a PGL program (the paper's section 5).
+/* pgl-view: the remote display of a PGL program (Crockett 1994, section 5).
  *
  *   pgl-view [-v] [--retry SECONDS] [--frames N] [--dump FILE.ppm] [--record FILE]
  *            [--stats] [--headless] [--key-after N:KEY] HOST:PORT
