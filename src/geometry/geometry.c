@@ -4,7 +4,9 @@
  * quad decides how colour is interpolated across it):
  *   strip triangle i: (i, i+1, i+2), odd i: (i+1, i, i+2)
  *   fan triangle i:   (0, i+1, i+2)           polygon: the same fan
- *   quad (a,b,c,d):   (a, b, c), (a, c, d)     quad strip: quad (i, i+1, i+3, i+2)
+ *   quad (a,b,c,d):   (a, b, c), (a, c, d), or (a, b, d), (b, c, d) when clipped, lit
+ *                     or outlined (see GL_QUADS below)
+ *   quad strip:       quad (i, i+1, i+3, i+2), cut along i - i+3 always
  * Provoking vertices for flat shading (GL 1.1 table 2.7) are taken from the GL
  * primitive, not from the triangles: the last vertex of a triangle, segment or quad,
  * the first of a polygon.
@@ -303,13 +305,25 @@ static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, in
  * v1-v2, v2-v0) lie on the boundary of the GL primitive; with vertex_flags the vertex
  * edge flags also apply (GL 1.1 section 2.6.2: separate triangles, quads and polygons
  * only; strips and fans ignore them). */
+static void draw_triangle_coded(draw *d, pgl_cvertex *v0, pgl_cvertex *v1, pgl_cvertex *v2,
+                                unsigned c0, unsigned c1, unsigned c2, unsigned edges,
+                                int vertex_flags);
+
 static void draw_triangle(draw *d, pgl_cvertex *v0, pgl_cvertex *v1, pgl_cvertex *v2,
                           unsigned edges, int vertex_flags)
 {
+    const pgl_clip_config *clip = &d->g->clip;
+    draw_triangle_coded(d, v0, v1, v2, pgl_clip_outcode(clip, v0), pgl_clip_outcode(clip, v1),
+                        pgl_clip_outcode(clip, v2), edges, vertex_flags);
+}
+
+/* draw_triangle with the vertices' outcodes c0, c1, c2 already made (quads need them
+ * first to choose their split). */
+static void draw_triangle_coded(draw *d, pgl_cvertex *v0, pgl_cvertex *v1, pgl_cvertex *v2,
+                                unsigned c0, unsigned c1, unsigned c2, unsigned edges,
+                                int vertex_flags)
+{
     const pgl_geometry_setup *g = d->g;
-    unsigned c0 = pgl_clip_outcode(&g->clip, v0);
-    unsigned c1 = pgl_clip_outcode(&g->clip, v1);
-    unsigned c2 = pgl_clip_outcode(&g->clip, v2);
     if (c0 & c1 & c2)
         return;
     pgl_cvertex *const src[3] = {v0, v1, v2};
@@ -498,19 +512,38 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         for (uint32_t i = u0; i < u1; i++) {
             for (int k = 0; k < 4; k++)
                 transform(g, defer, &rv[4 * i + (uint32_t)k], &v[k]);
+            unsigned c[4];
+            for (int k = 0; k < 4; k++)
+                c[k] = pgl_clip_outcode(&g->clip, &v[k]);
+            if (c[0] & c[1] & c[2] & c[3])
+                continue; /* wholly outside one plane: neither triangle shows */
             begin_primitive(&d, &v[3]);
-            if (g->lighting || g->state->polygon.mode_front != GL_FILL ||
+            /* Mesa 22 (llvmpipe) cuts a quad (a, b, c), (a, c, d) when it draws it as
+             * it comes, and (a, b, d), (b, c, d) when its draw module's pipeline
+             * decomposes it: for polygon modes other than GL_FILL, and whenever a vertex
+             * of the draw is outside the view volume or an enabled user plane, lit or
+             * not (measured, conformance/scenes/quad_clip.c). So a quad crossing a clip
+             * boundary changes diagonal in Mesa too, and PGL follows it to keep Mesa's
+             * pixels. Mesa decides for its whole draw (up to 4096 vertices, glBegin/glEnd
+             * pairs of one mode merged); here a quad decides from its own vertices, since
+             * a rank may hold only its batches of a primitive. That is Mesa's answer for
+             * one quad per draw and for draws whose quads all need clipping or none do.
+             * Lit quads keep the second cut whatever their clipping: lit meshes are the
+             * draws that typically mix inside and crossing quads (light_spot's floor,
+             * cut (a, b, d), (b, c, d) throughout by Mesa), at the price of a lone lit
+             * quad wholly inside, which Mesa cuts the first way. The triangles are
+             * clipped one by one either way, so flat shading's provoking vertex (d) and
+             * the edge flags stay the quad's, and the diagonal is never an edge. */
+            if ((c[0] | c[1] | c[2] | c[3]) || g->lighting ||
+                g->state->polygon.mode_front != GL_FILL ||
                 g->state->polygon.mode_back != GL_FILL) {
-                /* Lit quads are cut along the other diagonal, (a, b, d) and (b, c, d):
-                 * measured, Mesa decomposes them so once lighting is on (its draw module
-                 * takes over the split), which shows wherever lit colour varies
-                 * non-linearly, e.g. across a spot light's cone. */
-                draw_triangle(&d, &v[0], &v[1], &v[3], EDGE0 | EDGE2, 1);
-                draw_triangle(&d, &v[1], &v[2], &v[3], EDGE0 | EDGE1, 1);
+                /* (a, b, d) keeps edges a-b and d-a; (b, c, d) keeps b-c, c-d. */
+                draw_triangle_coded(&d, &v[0], &v[1], &v[3], c[0], c[1], c[3], EDGE0 | EDGE2, 1);
+                draw_triangle_coded(&d, &v[1], &v[2], &v[3], c[1], c[2], c[3], EDGE0 | EDGE1, 1);
             } else {
                 /* (a, b, c) keeps edges a-b and b-c of the quad; (a, c, d) keeps c-d, d-a. */
-                draw_triangle(&d, &v[0], &v[1], &v[2], EDGE0 | EDGE1, 1);
-                draw_triangle(&d, &v[0], &v[2], &v[3], EDGE1 | EDGE2, 1);
+                draw_triangle_coded(&d, &v[0], &v[1], &v[2], 0, 0, 0, EDGE0 | EDGE1, 1);
+                draw_triangle_coded(&d, &v[0], &v[2], &v[3], 0, 0, 0, EDGE1 | EDGE2, 1);
             }
         }
         break;
