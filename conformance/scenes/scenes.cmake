@@ -10,6 +10,13 @@ pgl_add_scene(shading_flat SOURCE shading.c ARGS flat)
 set(SMOOTH_COLOURS --min-identical 0 --tolerance 2 --min-within 100)
 pgl_add_scene(shading_smooth SOURCE shading.c ARGS smooth COMPARE ${SMOOTH_COLOURS})
 pgl_add_scene(quad_split COMPARE ${SMOOTH_COLOURS})
+# The same splits once clipping cuts the shape (view volume side, user plane, near plane),
+# filled and outlined (no diagonal may show): issue 13.
+foreach(shape quads strip polygon)
+  pgl_add_scene(quad_clip_${shape} SOURCE quad_clip.c ARGS ${shape} fill COMPARE ${SMOOTH_COLOURS})
+  pgl_add_scene(quad_clip_${shape}_line SOURCE quad_clip.c ARGS ${shape} line
+                COMPARE ${SMOOTH_COLOURS})
+endforeach()
 pgl_add_scene(points_lines)
 pgl_add_scene(polygon_mode)
 pgl_add_scene(culling)
