@@ -1,11 +1,12 @@
 /* Pixel store and glReadPixels (GL 1.1 sections 3.6.1 and 4.3.2).
  *
  * glReadPixels observes pixels, so it ends the frame (collectively: every rank of the
- * context must make the same call, as DESIGN.md's flush rule says) and then packs colour
- * from the application's OSMesa buffer, which the frame's end has just filled (in its
- * format: RGB and BGR buffers have no alpha, which reads as 1.0), and depth from rows
- * the frame stage gathers a bounded chunk at a time (no whole-image copy exists, DESIGN.md
- * invariant 3); the conversion itself is in pixel_pack.c. A call that raises an error has no effect, so it does not end the frame.
+ * context must make the same call, the frame-end rule of docs/parallel.md) and then
+ * packs colour from the application's OSMesa buffer, which the frame's end has just
+ * filled (in its format: RGB and BGR buffers have no alpha, which reads as 1.0), and
+ * depth from rows the frame stage gathers a bounded chunk at a time (no whole-image copy
+ * exists, docs/architecture.md, invariant 3); the conversion itself is in pixel_pack.c.
+ * A call that raises an error has no effect, so it does not end the frame.
  *
  * Formats PGL cannot read answer as Mesa does where the reason is the same (no index
  * mode, no depth buffer, no stencil buffer: GL_INVALID_OPERATION). Stencil storage does

@@ -1,5 +1,5 @@
 /* The geometry stage: recorded primitives to window-space points, lines and triangles
- * handed to the rasterizer (DESIGN.md stage 3, object parallelism).
+ * handed to the rasterizer (docs/architecture.md, stage 3, object parallelism).
  *
  * Pure: it reads a draw state and recorded vertices, and emits spans through a sink. Per
  * primitive it transforms vertices to clip space, decomposes the GL primitive into
