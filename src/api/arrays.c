@@ -240,10 +240,12 @@ static void draw(pgl_context *ctx, GLenum mode, GLint first, GLsizei count,
     pgl_record_primitive_ref(ctx, mode, NULL, (size_t)count, &src);
 }
 
-/* The common part of glDrawArrays and glDrawElements; type 0 for glDrawArrays. */
-static void draw_call(GLenum mode, GLint first, GLsizei count, GLenum type, const void *indices)
+/* The common part of glDrawArrays and glDrawElements. elements tells them apart: a
+ * type of 0 is glDrawElements' bad enum, not glDrawArrays (whose type is 0 too). */
+static void draw_call(int elements, GLenum mode, GLint first, GLsizei count, GLenum type,
+                      const void *indices)
 {
-    PGL_GET_CONTEXT_FOR(ctx, type ? "glDrawElements" : "glDrawArrays");
+    PGL_GET_CONTEXT_FOR(ctx, elements ? "glDrawElements" : "glDrawArrays");
     GLenum error = GL_NO_ERROR;
     const char *why = NULL;
     if (ctx->begin_mode != PGL_NO_PRIMITIVE && !ctx->lists.building)
@@ -252,11 +254,11 @@ static void draw_call(GLenum mode, GLint first, GLsizei count, GLenum type, cons
         error = GL_INVALID_VALUE, why = "count is negative (2.8)";
     else if (mode > GL_POLYGON)
         error = GL_INVALID_ENUM, why = "mode is not one of the ten primitive types (2.8)";
-    else if (type && type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT &&
+    else if (elements && type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT &&
              type != GL_UNSIGNED_INT)
         error = GL_INVALID_ENUM,
         why = "type is not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT (2.8)";
-    if (type && !indices && error == GL_NO_ERROR)
+    if (error == GL_NO_ERROR && elements && !indices)
         return;
     if (ctx->lists.building) {
         if (error != GL_NO_ERROR) {
@@ -277,12 +279,12 @@ static void draw_call(GLenum mode, GLint first, GLsizei count, GLenum type, cons
 
 PGL_API void glDrawArrays(GLenum mode, GLint first, GLsizei count)
 {
-    draw_call(mode, first, count, 0, NULL);
+    draw_call(0, mode, first, count, 0, NULL);
 }
 
 PGL_API void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices)
 {
-    draw_call(mode, 0, count, type, indices);
+    draw_call(1, mode, 0, count, type, indices);
 }
 
 /* GL 1.1 table 2.5: which arrays each interleaved format enables, their sizes, the

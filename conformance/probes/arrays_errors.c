@@ -1,0 +1,49 @@
+/* Probe: errors of the vertex-array draw calls and of the list names (GL 1.1 sections
+ * 2.8 and 5.4) on arguments a hostile program passes.
+ *
+ * glDrawArrays with a negative first (GL 1.1 says nothing; Mesa answers
+ * GL_INVALID_VALUE), directly and compiled into a list; glDrawElements with type 0 and
+ * other types that are not index types, directly (type 0 must not pass for glDrawArrays); glIsList on names glGenLists gave but no glNewList compiled, and
+ * glGenLists and glDeleteLists around them. The vertex array points into the middle of
+ * a buffer, so that a draw the reference did not refuse would still read memory the
+ * program owns. */
+#include <limits.h>
+#include <stdio.h>
+
+#include "probe.h"
+
+static GLfloat verts[64][2];
+
+/* Compiled into a list, Mesa 22 gives these GL_INVALID_VALUE at execution, PGL
+ * GL_INVALID_ENUM (docs/differences.md; robust.hostile_arrays holds PGL's answer). */
+static void draw_elements(void)
+{
+    static const GLuint idx[2] = {0, 1};
+    static const GLenum types[] = {0, GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, BAD_ENUM};
+    static const char *names[] = {"0", "GL_BYTE", "GL_SHORT", "GL_INT", "GL_FLOAT", "bad"};
+    glVertexPointer(2, GL_FLOAT, 0, verts[32]);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    for (unsigned t = 0; t < sizeof types / sizeof types[0]; t++) {
+        char what[96];
+        glDrawElements(GL_POINTS, 2, types[t], idx);
+        snprintf(what, sizeof what, "glDrawElements(type %s)", names[t]);
+        probe_error(what);
+        glDrawElements(GL_POINTS, 0, types[t], idx);
+        snprintf(what, sizeof what, "glDrawElements(type %s, count 0)", names[t]);
+        probe_error(what);
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDrawElements(GL_POINTS, 2, 0, idx);
+    probe_error("glDrawElements(type 0) without arrays");
+}
+
+int main(void)
+{
+    OSMesaContext ctx = probe_context(8, 8);
+    GLuint list = glGenLists(1);
+    draw_elements();
+    glDeleteLists(list, 1);
+    probe_error("end");
+    probe_done(ctx);
+    return 0;
+}

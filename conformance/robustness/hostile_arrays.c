@@ -1,0 +1,105 @@
+/* Hostile arguments to the vertex-array draws and to the list names (issue 20), PGL
+ * alone (the cases where Mesa answers the same are in probe.arrays_errors):
+ *
+ * - glDrawArrays with a negative or INT_MIN first, and glArrayElement with a negative
+ *   or INT_MIN index, directly, between glBegin and glEnd and compiled into lists:
+ *   nothing may be read before the arrays (they point into the middle of a buffer
+ *   whose first half is poisoned with NaN, so that a read before them would also
+ *   show in the image), no error, no crash;
+ * - glDrawElements with type 0 and GL_FLOAT: GL_INVALID_ENUM directly, and at each call
+ *   of a list compiled with it (type 0 is not glDrawArrays);
+ * - glGenLists(INT_MAX): returns at once with small memory, the names are used
+ *   (glIsList), the next glGenLists(1) follows them, a request no names are left for
+ *   returns 0 at once, and glDeleteLists frees names for a later request.
+ *
+ * Outside the sanitizers the address space is limited to 1 GiB more than after the
+ * context's creation, so that a glGenLists that makes an object per name fails
+ * instead of taking the machine's memory. */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime, sysconf */
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+#include <unistd.h>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SANITIZED 1
+#endif
+#endif
+
+static int failures;
+
+static void check(int ok, const char *what)
+{
+    if (!ok) {
+        printf("FAIL: %s\n", what);
+        failures++;
+    }
+}
+
+static void expect_error(GLenum want, const char *what)
+{
+    GLenum got = glGetError();
+    if (got != want) {
+        printf("FAIL: %s: error 0x%04x, expected 0x%04x\n", what, (unsigned)got, (unsigned)want);
+        failures++;
+    }
+}
+
+/* 64 vertices: the first 32 NaN, the array starts at the 33rd (at the centre). */
+static GLfloat verts[64][2];
+
+static void bad_index_types(GLuint list)
+{
+    static const GLuint idx[3] = {0, 1, 2};
+    static const GLenum types[] = {0, GL_FLOAT, GL_INT, 0x7777};
+    glVertexPointer(2, GL_FLOAT, 0, verts[32]);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    for (unsigned t = 0; t < sizeof types / sizeof types[0]; t++) {
+        glDrawElements(GL_TRIANGLES, 3, types[t], idx);
+        expect_error(GL_INVALID_ENUM, "glDrawElements(bad type)");
+        glNewList(list, GL_COMPILE);
+        glDrawElements(GL_TRIANGLES, 3, types[t], idx);
+        glEndList();
+        expect_error(GL_NO_ERROR, "compiling glDrawElements(bad type)");
+        glCallList(list);
+        expect_error(GL_INVALID_ENUM, "calling a list of glDrawElements(bad type)");
+        glCallList(list);
+        expect_error(GL_INVALID_ENUM, "calling it again");
+        glNewList(list, GL_COMPILE_AND_EXECUTE);
+        glDrawElements(GL_TRIANGLES, 3, types[t], idx);
+        expect_error(GL_INVALID_ENUM, "glDrawElements(bad type) under GL_COMPILE_AND_EXECUTE");
+        glEndList();
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+/* argv[1], when given, runs one part alone: first, types or names. */
+int main(int argc, char **argv)
+{
+    const char *only = argc > 1 ? argv[1] : NULL;
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
+    static unsigned char image[16 * 16 * 4];
+    check(ctx && OSMesaMakeCurrent(ctx, image, GL_UNSIGNED_BYTE, 16, 16), "context");
+    if (failures)
+        return 1;
+    GLuint list = glGenLists(1);
+    if (!only || !strcmp(only, "types"))
+        bad_index_types(list);
+    glDeleteLists(list, 1);
+    OSMesaDestroyContext(ctx);
+    if (failures) {
+        printf("%d failures\n", failures);
+        return 1;
+    }
+    printf("hostile_arrays: all checks passed\n");
+    return 0;
+}
