@@ -14,6 +14,30 @@
 
 static GLfloat verts[64][2];
 
+static void draw_arrays(GLuint list)
+{
+    glVertexPointer(2, GL_FLOAT, 0, verts[32]);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glDrawArrays(GL_POINTS, -1, 1);
+    probe_error("glDrawArrays(first -1)");
+    glDrawArrays(GL_POINTS, INT_MIN, 1);
+    probe_error("glDrawArrays(first INT_MIN)");
+    glDrawArrays(GL_POINTS, -1, 0);
+    probe_error("glDrawArrays(first -1, count 0)");
+    glDrawArrays(GL_POINTS, -1, -1);
+    probe_error("glDrawArrays(first -1, count -1)");
+    glDrawArrays(BAD_ENUM, -1, 1);
+    probe_error("glDrawArrays(bad mode, first -1)");
+    glDrawArrays(GL_POINTS, 0, 1);
+    probe_error("glDrawArrays(first 0)");
+    BAD_CALL(list, "glDrawArrays(first -1)", glDrawArrays(GL_POINTS, -1, 1));
+    BAD_CALL(list, "glDrawArrays(first INT_MIN)", glDrawArrays(GL_POINTS, INT_MIN, 1));
+    glDisableClientState(GL_VERTEX_ARRAY);
+    /* Without the vertex array enabled the error is the same. */
+    glDrawArrays(GL_POINTS, -1, 1);
+    probe_error("glDrawArrays(first -1) without arrays");
+}
+
 /* Compiled into a list, Mesa 22 gives these GL_INVALID_VALUE at execution, PGL
  * GL_INVALID_ENUM (docs/differences.md; robust.hostile_arrays holds PGL's answer). */
 static void draw_elements(void)
@@ -41,6 +65,7 @@ int main(void)
 {
     OSMesaContext ctx = probe_context(8, 8);
     GLuint list = glGenLists(1);
+    draw_arrays(list);
     draw_elements();
     glDeleteLists(list, 1);
     probe_error("end");

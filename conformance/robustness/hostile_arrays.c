@@ -57,6 +57,43 @@ static void expect_error(GLenum want, const char *what)
 /* 64 vertices: the first 32 NaN, the array starts at the 33rd (at the centre). */
 static GLfloat verts[64][2];
 
+static void negative_first(GLuint list)
+{
+    for (int i = 0; i < 32; i++)
+        verts[i][0] = verts[i][1] = NAN;
+    glVertexPointer(2, GL_FLOAT, 0, verts[32]);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glColorPointer(4, GL_FLOAT, 0, verts[32]);
+    glEnableClientState(GL_COLOR_ARRAY);
+    static const GLint firsts[] = {-1, -2, -1000000, INT_MIN, INT_MIN + 1};
+    for (unsigned k = 0; k < sizeof firsts / sizeof firsts[0]; k++) {
+        GLint first = firsts[k];
+        glDrawArrays(GL_POINTS, first, 1);
+        glDrawArrays(GL_TRIANGLES, first, 3);
+        expect_error(GL_NO_ERROR, "glDrawArrays(negative first)");
+        glBegin(GL_POINTS);
+        glArrayElement(first);
+        glEnd();
+        expect_error(GL_NO_ERROR, "glArrayElement(negative)");
+        glNewList(list, GL_COMPILE);
+        glDrawArrays(GL_POINTS, first, 2);
+        glBegin(GL_POINTS);
+        glArrayElement(first);
+        glEnd();
+        glEndList();
+        expect_error(GL_NO_ERROR, "compiling them");
+        glCallList(list);
+        expect_error(GL_NO_ERROR, "calling the list");
+        glNewList(list, GL_COMPILE_AND_EXECUTE);
+        glDrawArrays(GL_POINTS, first, 2);
+        glEndList();
+        expect_error(GL_NO_ERROR, "glDrawArrays(negative first) under GL_COMPILE_AND_EXECUTE");
+    }
+    glDisableClientState(GL_COLOR_ARRAY);
+    glFinish();
+    expect_error(GL_NO_ERROR, "glFinish after the negative draws");
+}
+
 static void bad_index_types(GLuint list)
 {
     static const GLuint idx[3] = {0, 1, 2};
@@ -92,6 +129,8 @@ int main(int argc, char **argv)
     if (failures)
         return 1;
     GLuint list = glGenLists(1);
+    if (!only || !strcmp(only, "first"))
+        negative_first(list);
     if (!only || !strcmp(only, "types"))
         bad_index_types(list);
     glDeleteLists(list, 1);

@@ -170,6 +170,11 @@ static void element(const pgl_vsource *src, GLint i)
 PGL_API void glArrayElement(GLint i)
 {
     PGL_GET_CONTEXT(ctx);
+    /* A negative i names no element of an array the program gave (element i is at
+     * ptr + i * stride, i from 0; GL 1.1 section 2.8): nothing is read or sent. Mesa
+     * reads before the array instead (docs/differences.md). */
+    if (i < 0)
+        return;
     pgl_vsource src;
     source_of(ctx, &src);
     element(&src, i);
@@ -259,6 +264,11 @@ static void draw_call(int elements, GLenum mode, GLint first, GLsizei count, GLe
         error = GL_INVALID_ENUM,
         why = "type is not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT (2.8)";
     if (error == GL_NO_ERROR && elements && !indices)
+        return;
+    /* GL 1.1 says nothing of a negative first and Mesa gives no error, but elements
+     * first .. first + count - 1 then start before the array: the call draws nothing
+     * rather than read memory the program did not give (docs/differences.md). */
+    if (error == GL_NO_ERROR && !elements && first < 0)
         return;
     if (ctx->lists.building) {
         if (error != GL_NO_ERROR) {
