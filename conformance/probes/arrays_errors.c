@@ -61,6 +61,38 @@ static void draw_elements(void)
     probe_error("glDrawElements(type 0) without arrays");
 }
 
+static void list_names(void)
+{
+    GLuint base = glGenLists(3);
+    probe_error("glGenLists(3)");
+    printf("glIsList(generated, never compiled) = %s\n", glIsList(base + 1) ? "GL_TRUE" : "GL_FALSE");
+    printf("glIsList(after the range) = %s\n", glIsList(base + 3) ? "GL_TRUE" : "GL_FALSE");
+    GLuint next = glGenLists(2);
+    printf("the next glGenLists(2) follows the range: %s\n", next == base + 3 ? "yes" : "no");
+    glDeleteLists(base + 1, 1);
+    probe_error("glDeleteLists(the middle name)");
+    printf("glIsList(deleted) = %s\n", glIsList(base + 1) ? "GL_TRUE" : "GL_FALSE");
+    printf("glIsList(first, kept) = %s\n", glIsList(base) ? "GL_TRUE" : "GL_FALSE");
+    printf("glIsList(last, kept) = %s\n", glIsList(base + 2) ? "GL_TRUE" : "GL_FALSE");
+    glNewList(base + 1, GL_COMPILE);
+    glEndList();
+    printf("glIsList(deleted, then compiled) = %s\n", glIsList(base + 1) ? "GL_TRUE" : "GL_FALSE");
+    glCallList(base + 2);
+    probe_error("glCallList(generated, never compiled)");
+    glDeleteLists(base, 5);
+    for (GLuint i = 0; i < 5; i++)
+        if (glIsList(base + i))
+            printf("glIsList(base + %u) after deleting all = GL_TRUE\n", i);
+    GLuint again = glGenLists(1);
+    printf("glGenLists(1) after deleting all follows the largest name: %s\n",
+           again == base + 5 ? "yes" : again == base ? "reuses the first" : "other");
+    probe_error("glGenLists(1)");
+    glGenLists(-1);
+    probe_error("glGenLists(-1)");
+    printf("glGenLists(0) = %u\n", glGenLists(0));
+    probe_error("glGenLists(0)");
+}
+
 int main(void)
 {
     OSMesaContext ctx = probe_context(8, 8);
@@ -68,6 +100,7 @@ int main(void)
     draw_arrays(list);
     draw_elements();
     glDeleteLists(list, 1);
+    list_names();
     probe_error("end");
     probe_done(ctx);
     return 0;

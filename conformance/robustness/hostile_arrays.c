@@ -54,6 +54,38 @@ static void expect_error(GLenum want, const char *what)
     }
 }
 
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static long maxrss_kib(void)
+{
+    struct rusage u;
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss;
+}
+
+static void limit_address_space(void)
+{
+#ifndef SANITIZED
+    long pages = 0;
+    FILE *f = fopen("/proc/self/statm", "r");
+    if (f) {
+        if (fscanf(f, "%ld", &pages) != 1)
+            pages = 0;
+        fclose(f);
+    }
+    if (pages > 0) {
+        rlim_t bytes = (rlim_t)pages * (rlim_t)sysconf(_SC_PAGESIZE) + ((rlim_t)1 << 30);
+        struct rlimit r = {bytes, bytes};
+        setrlimit(RLIMIT_AS, &r);
+    }
+#endif
+}
+
 /* 64 vertices: the first 32 NaN, the array starts at the 33rd (at the centre). */
 static GLfloat verts[64][2];
 
@@ -119,6 +151,62 @@ static void bad_index_types(GLuint list)
     glDisableClientState(GL_VERTEX_ARRAY);
 }
 
+static void huge_gen_lists(void)
+{
+    limit_address_space();
+    long before = maxrss_kib();
+    double t0 = now();
+    GLuint base = glGenLists(INT_MAX);
+    double took = now() - t0;
+    expect_error(GL_NO_ERROR, "glGenLists(INT_MAX)");
+    check(base != 0, "glGenLists(INT_MAX) gives names");
+    check(took < 1.0, "glGenLists(INT_MAX) returns under a second");
+    long grew = maxrss_kib() - before;
+    if (grew > 64 * 1024)
+        printf("FAIL: glGenLists(INT_MAX) grew the resident size by %ld KiB\n", grew), failures++;
+    if (!base)
+        return;
+    check(glIsList(base) && glIsList(base + INT_MAX / 2) && glIsList(base + INT_MAX - 1),
+          "the names glGenLists(INT_MAX) gave are used");
+    check(!glIsList(base + INT_MAX), "the name after them is not");
+    GLuint next = glGenLists(1);
+    check(next == base + INT_MAX, "the next glGenLists(1) follows the range");
+    /* A list compiled under a reserved name, called and deleted. */
+    glNewList(base + 5, GL_COMPILE);
+    glPointSize(3.0f);
+    glEndList();
+    glCallList(base + 5);
+    glCallList(base + 6);
+    expect_error(GL_NO_ERROR, "a list compiled under a reserved name, and one not");
+    GLfloat size = 0;
+    glGetFloatv(GL_POINT_SIZE, &size);
+    check(size == 3.0f, "the list compiled under a reserved name ran");
+    glPointSize(1.0f);
+    /* The rest of the name space; then only the names below base are unused, so a
+     * request for base names returns 0, at once. */
+    GLuint rest = glGenLists((GLsizei)(UINT_MAX - next));
+    check(rest == next + 1, "glGenLists takes the rest of the name space");
+    t0 = now();
+    GLuint none = glGenLists((GLsizei)base);
+    check(none == 0, "glGenLists with too few names unused returns 0");
+    check(now() - t0 < 1.0, "and at once");
+    expect_error(GL_NO_ERROR, "glGenLists with too few names unused");
+    /* Deleting names in the middle of a range makes room there. */
+    glDeleteLists(base + 1000, 10);
+    check(!glIsList(base + 1000) && !glIsList(base + 1009), "deleted names are unused");
+    check(glIsList(base + 999) && glIsList(base + 1010), "their neighbours are still used");
+    t0 = now();
+    GLuint gap = glGenLists(10);
+    check(gap == (base > 10 ? 1 : base + 1000), "glGenLists(10) finds the first gap");
+    check(now() - t0 < 1.0, "and at once");
+    glDeleteLists(1, INT_MAX);
+    glDeleteLists((GLuint)INT_MAX + 1, INT_MAX);
+    glDeleteLists(UINT_MAX, 1);
+    check(!glIsList(base) && !glIsList(next) && !glIsList(UINT_MAX), "every name deleted");
+    expect_error(GL_NO_ERROR, "glDeleteLists of them");
+    check(maxrss_kib() - before < 64 * 1024, "memory stayed small");
+}
+
 /* argv[1], when given, runs one part alone: first, types or names. */
 int main(int argc, char **argv)
 {
@@ -134,6 +222,8 @@ int main(int argc, char **argv)
     if (!only || !strcmp(only, "types"))
         bad_index_types(list);
     glDeleteLists(list, 1);
+    if (!only || !strcmp(only, "names"))
+        huge_gen_lists();
     OSMesaDestroyContext(ctx);
     if (failures) {
         printf("%d failures\n", failures);

@@ -151,18 +151,13 @@ PGL_API void glListBase(GLuint base)
 }
 
 /* The first of range consecutive unused names: after the largest name in use when
- * there is room, as Mesa answers; else the first gap big enough. */
-static GLuint free_block(const pgl_list_table *t, GLuint range)
+ * there is room, as Mesa answers; else the first gap big enough, or 0. */
+static GLuint free_block(pgl_context *ctx, GLuint range)
 {
+    const pgl_list_table *t = &ctx->lists.table;
     if (t->max_name <= UINT_MAX - range)
         return t->max_name + 1;
-    GLuint run = 0;
-    for (GLuint name = 1; name != 0; name++) {
-        run = pgl_list_lookup(t, name) ? 0 : run + 1;
-        if (run == range)
-            return name - range + 1;
-    }
-    return 0;
+    return pgl_list_find_gap(ctx, range);
 }
 
 PGL_API GLuint glGenLists(GLsizei range)
@@ -175,19 +170,13 @@ PGL_API GLuint glGenLists(GLsizei range)
     }
     if (range == 0)
         return 0;
-    GLuint first = free_block(&ctx->lists.table, (GLuint)range);
+    GLuint first = free_block(ctx, (GLuint)range);
     if (first == 0)
         return 0;
-    /* Each name becomes an empty list, so that the names are used. */
-    for (GLuint i = 0; i < (GLuint)range; i++) {
-        pgl_list *l = pgl_list_new(first + i);
-        if (!l || pgl_list_insert(ctx, l) != 0) {
-            free(l);
-            for (GLuint k = 0; k < i; k++)
-                pgl_list_remove(ctx, first + k);
-            pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the display lists asked for");
-            return 0;
-        }
+    /* The names become used as one reserved range: no list exists until glNewList. */
+    if (pgl_list_reserve(&ctx->lists.table, first, first + (GLuint)range - 1) != 0) {
+        pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the display list names asked for");
+        return 0;
     }
     return first;
 }
@@ -210,5 +199,7 @@ PGL_API GLboolean glIsList(GLuint list)
 {
     PGL_GET_CONTEXT_OR(ctx, GL_FALSE);
     PGL_OUTSIDE_BEGIN_END_OR(ctx, GL_FALSE);
-    return pgl_list_lookup(&ctx->lists.table, list) ? GL_TRUE : GL_FALSE;
+    /* Mesa answers GL_TRUE for a name glGenLists gave and no list was compiled under
+     * (probe.arrays_errors): such a name is used (5.4). */
+    return list && pgl_list_name_used(&ctx->lists.table, list) ? GL_TRUE : GL_FALSE;
 }

@@ -4,6 +4,7 @@
  * is looked up at every glCallList and is a flat open-addressed hash. */
 #include "record/list.h"
 
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -145,9 +146,121 @@ void pgl_list_remove(pgl_context *ctx, GLuint name)
     }
 }
 
+int pgl_list_reserve(pgl_list_table *t, GLuint first, GLuint last)
+{
+    if (last > t->max_name)
+        t->max_name = last;
+    /* Repeated glGenLists(1) calls extend one range rather than add one each. */
+    if (t->reserved_count && t->reserved[t->reserved_count - 1].last + 1 == first &&
+        first != 0) {
+        t->reserved[t->reserved_count - 1].last = last;
+        return 0;
+    }
+    if (t->reserved_count == t->reserved_capacity) {
+        size_t cap = t->reserved_capacity ? 2 * t->reserved_capacity : 8;
+        pgl_name_range *r = realloc(t->reserved, cap * sizeof *r);
+        if (!r)
+            return -1;
+        t->reserved = r;
+        t->reserved_capacity = cap;
+    }
+    t->reserved[t->reserved_count++] = (pgl_name_range){first, last};
+    return 0;
+}
+
+static const pgl_name_range *reserved_range(const pgl_list_table *t, GLuint name)
+{
+    for (size_t i = 0; i < t->reserved_count; i++)
+        if (name >= t->reserved[i].first && name <= t->reserved[i].last)
+            return &t->reserved[i];
+    return NULL;
+}
+
+int pgl_list_name_used(const pgl_list_table *t, GLuint name)
+{
+    return pgl_list_lookup(t, name) || reserved_range(t, name);
+}
+
+static int by_first(const void *a, const void *b)
+{
+    const pgl_name_range *x = a, *y = b;
+    return x->first < y->first ? -1 : x->first > y->first;
+}
+
+GLuint pgl_list_find_gap(pgl_context *ctx, GLuint range)
+{
+    pgl_list_table *t = &ctx->lists.table;
+    /* The used names as intervals, in order; the gaps between them are the unused
+     * names. Linear in the lists and ranges, not in the 2^32 names. */
+    size_t n = t->reserved_count + t->count;
+    pgl_name_range *u = malloc((n ? n : 1) * sizeof *u);
+    if (!u) {
+        pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to look for unused list names");
+        return 0;
+    }
+    size_t k = 0;
+    for (size_t i = 0; i < t->reserved_count; i++)
+        u[k++] = t->reserved[i];
+    for (size_t i = 0; i < t->capacity; i++) {
+        pgl_list *l = t->slots[i];
+        if (l && l != PGL_LIST_TOMBSTONE)
+            u[k++] = (pgl_name_range){l->name, l->name};
+    }
+    qsort(u, k, sizeof *u, by_first);
+    GLuint end = 0; /* names 1 .. end are behind; 0 is never a list's name */
+    GLuint found = 0;
+    for (size_t i = 0; i < k && !found; i++) {
+        if (u[i].first > end && u[i].first - 1 - end >= range)
+            found = end + 1;
+        if (u[i].last > end)
+            end = u[i].last;
+    }
+    if (!found && UINT_MAX - end >= range)
+        found = end + 1;
+    free(u);
+    return found;
+}
+
+/* Takes first .. last out of the reserved ranges. A range with names left on both
+ * sides is split; when there is no memory for the second half, the whole range stays
+ * reserved (its names still used, as glGenLists left them) and the error says so. */
+static void unreserve(pgl_context *ctx, GLuint first, GLuint last)
+{
+    pgl_list_table *t = &ctx->lists.table;
+    for (size_t i = 0; i < t->reserved_count;) {
+        pgl_name_range r = t->reserved[i];
+        if (r.last < first || r.first > last) {
+            i++;
+            continue;
+        }
+        GLuint lo = r.first > first ? r.first : first;
+        GLuint hi = r.last < last ? r.last : last;
+        if (r.first < lo && r.last > hi) {
+            GLuint max = t->max_name; /* the split leaves the largest name as it was */
+            if (pgl_list_reserve(t, hi + 1, r.last) != 0) {
+                pgl_error_why(ctx, GL_OUT_OF_MEMORY,
+                              "no memory to split the range of names glGenLists gave; "
+                              "its names stay in use");
+                i++;
+                continue;
+            }
+            t->max_name = max;
+            t->reserved[i].last = lo - 1;
+            i++;
+        } else if (r.first < lo) {
+            t->reserved[i++].last = lo - 1;
+        } else if (r.last > hi) {
+            t->reserved[i++].first = hi + 1;
+        } else {
+            t->reserved[i] = t->reserved[--t->reserved_count];
+        }
+    }
+}
+
 void pgl_list_remove_range(pgl_context *ctx, GLuint first, GLuint last)
 {
     pgl_list_table *t = &ctx->lists.table;
+    unreserve(ctx, first, last);
     if ((size_t)(last - first) < t->capacity) {
         for (GLuint name = first;; name++) {
             pgl_list_remove(ctx, name);
@@ -174,6 +287,7 @@ void pgl_lists_free(pgl_context *ctx)
         if (t->slots[i] && t->slots[i] != PGL_LIST_TOMBSTONE)
             list_free(t->slots[i]);
     free(t->slots);
+    free(t->reserved);
     if (ctx->lists.compile.list)
         list_free(ctx->lists.compile.list);
     memset(&ctx->lists, 0, sizeof ctx->lists);

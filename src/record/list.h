@@ -87,11 +87,20 @@ typedef struct pgl_list_compile {
     uint32_t run_inherit[4];
 } pgl_list_compile;
 
-/* Names to lists: open addressing, linear probing, power-of-two capacity. */
+/* Names first .. last that glGenLists made used without a list behind them yet. */
+typedef struct pgl_name_range {
+    GLuint first, last;
+} pgl_name_range;
+
+/* Names to lists: open addressing, linear probing, power-of-two capacity. Names
+ * glGenLists hands out are kept as ranges, so that a name costs nothing until a list
+ * is compiled under it (glGenLists(INT_MAX) must not make INT_MAX objects). */
 typedef struct pgl_list_table {
     pgl_list **slots;           /* NULL: empty; PGL_LIST_TOMBSTONE: deleted */
     size_t capacity, count, tombstones;
     GLuint max_name;            /* the largest name ever used */
+    pgl_name_range *reserved;   /* disjoint ranges, in no order */
+    size_t reserved_count, reserved_capacity;
 } pgl_list_table;
 
 typedef struct pgl_lists {
@@ -110,8 +119,16 @@ pgl_list *pgl_list_lookup(const pgl_list_table *t, GLuint name);
  * Returns -1 when out of memory. */
 int pgl_list_insert(pgl_list_context *ctx, pgl_list *list);
 void pgl_list_remove(pgl_list_context *ctx, GLuint name);
-/* Removes every list named first ... last. */
+/* Removes every list named first ... last, and makes those names unused. */
 void pgl_list_remove_range(pgl_list_context *ctx, GLuint first, GLuint last);
+/* Makes the unused names first ... last used (glGenLists); -1 when out of memory. */
+int pgl_list_reserve(pgl_list_table *t, GLuint first, GLuint last);
+/* Whether name is used: a list, or reserved by glGenLists (GL 1.1 section 5.4). */
+int pgl_list_name_used(const pgl_list_table *t, GLuint name);
+/* The first of range consecutive unused names, the lowest such block; 0 when there is
+ * none, or when out of memory (which it records). */
+GLuint pgl_list_find_gap(pgl_list_context *ctx, GLuint range);
+
 pgl_list *pgl_list_new(GLuint name);
 /* Releases a list now, or at the end of the frame when the frame drew from it. */
 void pgl_list_release(pgl_list_context *ctx, pgl_list *list);
