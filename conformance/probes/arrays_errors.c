@@ -1,13 +1,15 @@
 /* Probe: errors of the vertex-array draw calls and of the list names (GL 1.1 sections
  * 2.8 and 5.4) on arguments a hostile program passes.
  *
- * glDrawArrays with a negative first (GL 1.1 says nothing; Mesa answers
- * GL_INVALID_VALUE), directly and compiled into a list; glDrawElements with type 0 and
- * other types that are not index types, directly (type 0 must not pass for glDrawArrays); glIsList on names glGenLists gave but no glNewList compiled, and
- * glGenLists and glDeleteLists around them. The vertex array points into the middle of
- * a buffer, so that a draw the reference did not refuse would still read memory the
- * program owns. */
+ * glDrawArrays with a negative first (GL 1.1 says nothing; Mesa 22 gives no error),
+ * directly and compiled into a list; glDrawElements with type 0 and other types that
+ * are not index types, directly (type 0 must not pass for glDrawArrays); enabled
+ * arrays with a NULL pointer drawn from; glIsList on names glGenLists gave but no
+ * glNewList compiled, and glGenLists and glDeleteLists around them. The vertex array
+ * points into the middle of a buffer, so that a draw the reference did not refuse
+ * would still read memory the program owns. */
 #include <limits.h>
+#include <stdint.h>
 #include <stdio.h>
 
 #include "probe.h"
@@ -61,6 +63,46 @@ static void draw_elements(void)
     probe_error("glDrawElements(type 0) without arrays");
 }
 
+/* Enabled arrays with a NULL pointer, drawn from directly (compiled, Mesa crashes:
+ * robust.hostile_arrays holds PGL's answer), and glInterleavedArrays from NULL: its
+ * pointers are the offsets. */
+static void null_arrays(void)
+{
+    static const GLuint idx[3] = {0, 1, 2};
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, NULL);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    probe_error("glDrawArrays from a NULL vertex array");
+    glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, idx);
+    probe_error("glDrawElements from a NULL vertex array");
+    glVertexPointer(2, GL_FLOAT, 0, verts[32]);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(4, GL_FLOAT, 0, NULL);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    probe_error("glDrawArrays from a NULL colour array");
+    glDisableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glNormalPointer(GL_FLOAT, 0, NULL);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    probe_error("glDrawArrays from a NULL normal array");
+    glDisableClientState(GL_NORMAL_ARRAY);
+    static const GLenum formats[] = {GL_V3F, GL_C4UB_V3F, GL_T2F_C4F_N3F_V3F};
+    for (unsigned f = 0; f < sizeof formats / sizeof formats[0]; f++) {
+        glInterleavedArrays(formats[f], 0, NULL);
+        probe_error("glInterleavedArrays(NULL)");
+        GLvoid *v = NULL;
+        glGetPointerv(GL_VERTEX_ARRAY_POINTER, &v);
+        printf("its vertex pointer = %lu\n", (unsigned long)(uintptr_t)v);
+        /* Mesa reads from the small pointers of the other formats and crashes. */
+        if (formats[f] == GL_V3F) {
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            probe_error("glDrawArrays from it");
+        }
+    }
+    glInterleavedArrays(GL_V3F, 0, verts);
+    glDisableClientState(GL_VERTEX_ARRAY);
+}
+
 static void list_names(void)
 {
     GLuint base = glGenLists(3);
@@ -100,6 +142,7 @@ int main(void)
     draw_arrays(list);
     draw_elements();
     glDeleteLists(list, 1);
+    null_arrays();
     list_names();
     probe_error("end");
     probe_done(ctx);

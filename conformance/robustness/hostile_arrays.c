@@ -8,6 +8,9 @@
  *   show in the image), no error, no crash;
  * - glDrawElements with type 0 and GL_FLOAT: GL_INVALID_ENUM directly, and at each call
  *   of a list compiled with it (type 0 is not glDrawArrays);
+ * - enabled arrays with a NULL pointer (also from glInterleavedArrays(format, 0,
+ *   NULL)) drawn from directly, compiled and through glArrayElement: nothing drawn,
+ *   no error, no crash (Mesa crashes compiling them);
  * - glGenLists(INT_MAX): returns at once with small memory, the names are used
  *   (glIsList), the next glGenLists(1) follows them, a request no names are left for
  *   returns 0 at once, and glDeleteLists frees names for a later request.
@@ -151,6 +154,57 @@ static void bad_index_types(GLuint list)
     glDisableClientState(GL_VERTEX_ARRAY);
 }
 
+static void null_arrays(GLuint list)
+{
+    static const GLuint idx[3] = {0, 1, 2};
+    static const int which[] = {GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY,
+                                GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY};
+    for (unsigned w = 0; w < sizeof which / sizeof which[0]; w++) {
+        glVertexPointer(2, GL_FLOAT, 0, which[w] == GL_VERTEX_ARRAY ? NULL : verts[32]);
+        glColorPointer(4, GL_FLOAT, 0, NULL);
+        glNormalPointer(GL_FLOAT, 0, NULL);
+        glTexCoordPointer(2, GL_FLOAT, 0, NULL);
+        glEdgeFlagPointer(0, NULL);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(which[w]);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, idx);
+        glBegin(GL_TRIANGLES);
+        glArrayElement(0);
+        glArrayElement(1);
+        glArrayElement(2);
+        glEnd();
+        expect_error(GL_NO_ERROR, "drawing from a NULL array");
+        glNewList(list, GL_COMPILE_AND_EXECUTE);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, idx);
+        glBegin(GL_TRIANGLES);
+        glArrayElement(0);
+        glEnd();
+        glEndList();
+        glCallList(list);
+        expect_error(GL_NO_ERROR, "drawing from a NULL array, compiled");
+        glDisableClientState(which[w]);
+    }
+    static const GLenum formats[] = {GL_V2F, GL_C4UB_V3F, GL_N3F_V3F, GL_T2F_V3F,
+                                     GL_T4F_C4F_N3F_V4F};
+    for (unsigned f = 0; f < sizeof formats / sizeof formats[0]; f++) {
+        glInterleavedArrays(formats[f], 0, NULL);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glNewList(list, GL_COMPILE);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glEndList();
+        glCallList(list);
+        expect_error(GL_NO_ERROR, "drawing from glInterleavedArrays(NULL)");
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glFinish();
+    expect_error(GL_NO_ERROR, "glFinish after the NULL draws");
+}
+
 static void huge_gen_lists(void)
 {
     limit_address_space();
@@ -207,7 +261,7 @@ static void huge_gen_lists(void)
     check(maxrss_kib() - before < 64 * 1024, "memory stayed small");
 }
 
-/* argv[1], when given, runs one part alone: first, types or names. */
+/* argv[1], when given, runs one part alone: first, types, null or names. */
 int main(int argc, char **argv)
 {
     const char *only = argc > 1 ? argv[1] : NULL;
@@ -221,6 +275,8 @@ int main(int argc, char **argv)
         negative_first(list);
     if (!only || !strcmp(only, "types"))
         bad_index_types(list);
+    if (!only || !strcmp(only, "null"))
+        null_arrays(list);
     glDeleteLists(list, 1);
     if (!only || !strcmp(only, "names"))
         huge_gen_lists();

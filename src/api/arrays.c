@@ -146,6 +146,18 @@ static void source_of(const pgl_context *ctx, pgl_vsource *src)
     memcpy(src->arrays, ctx->arrays.arrays, sizeof src->arrays);
 }
 
+/* Whether an enabled array has a NULL pointer: GL 1.1 has no buffer objects, so it
+ * points at nothing the program gave, and a draw from it draws nothing (Mesa draws
+ * nothing and gives no error for such a glDrawArrays, and crashes compiling it or in
+ * glArrayElement: docs/differences.md). */
+static int reads_null(const pgl_varray *arrays)
+{
+    for (int a = 0; a < PGL_VATTR_COUNT; a++)
+        if (arrays[a].enabled && !arrays[a].ptr)
+            return 1;
+    return 0;
+}
+
 /* Element i through the attribute and vertex entry points, as glArrayElement is
  * defined: so that compiling and glBegin/glEnd see ordinary calls. */
 static void element(const pgl_vsource *src, GLint i)
@@ -173,7 +185,7 @@ PGL_API void glArrayElement(GLint i)
     /* A negative i names no element of an array the program gave (element i is at
      * ptr + i * stride, i from 0; GL 1.1 section 2.8): nothing is read or sent. Mesa
      * reads before the array instead (docs/differences.md). */
-    if (i < 0)
+    if (i < 0 || reads_null(ctx->arrays.arrays))
         return;
     pgl_vsource src;
     source_of(ctx, &src);
@@ -268,7 +280,7 @@ static void draw_call(int elements, GLenum mode, GLint first, GLsizei count, GLe
     /* GL 1.1 says nothing of a negative first and Mesa gives no error, but elements
      * first .. first + count - 1 then start before the array: the call draws nothing
      * rather than read memory the program did not give (docs/differences.md). */
-    if (error == GL_NO_ERROR && !elements && first < 0)
+    if (error == GL_NO_ERROR && ((!elements && first < 0) || reads_null(ctx->arrays.arrays)))
         return;
     if (ctx->lists.building) {
         if (error != GL_NO_ERROR) {
@@ -342,21 +354,24 @@ PGL_API void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *po
                       "format is not one of the 14 interleaved formats (2.8, table 2.5)");
         return;
     }
-    const unsigned char *p = pointer;
+    /* The pointers are computed as integers: a NULL pointer gives the offsets
+     * themselves, as Mesa's glGetPointerv answers, without arithmetic on NULL. The
+     * array at offset 0 is then NULL, so a draw from them draws nothing. */
+    uintptr_t p = (uintptr_t)pointer;
     GLsizei s = stride ? stride : f->stride;
     pgl_array_state *st = &ctx->arrays;
     st->arrays[PGL_VATTR_EDGE].enabled = 0;
     st->arrays[PGL_VATTR_TEXCOORD].enabled = f->tsize != 0;
     if (f->tsize)
-        glTexCoordPointer(f->tsize, GL_FLOAT, s, p);
+        glTexCoordPointer(f->tsize, GL_FLOAT, s, (const void *)p);
     st->arrays[PGL_VATTR_COLOR].enabled = f->csize != 0;
     if (f->csize)
-        glColorPointer(f->csize, f->ctype, s, p + f->pc);
+        glColorPointer(f->csize, f->ctype, s, (const void *)(p + f->pc));
     st->arrays[PGL_VATTR_NORMAL].enabled = f->normal;
     if (f->normal)
-        glNormalPointer(GL_FLOAT, s, p + f->pn);
+        glNormalPointer(GL_FLOAT, s, (const void *)(p + f->pn));
     st->arrays[PGL_VATTR_VERTEX].enabled = 1;
-    glVertexPointer(f->vsize, GL_FLOAT, s, p + f->pv);
+    glVertexPointer(f->vsize, GL_FLOAT, s, (const void *)(p + f->pv));
 }
 
 PGL_API void glGetPointerv(GLenum pname, GLvoid **params)
