@@ -4,7 +4,7 @@
  * glDrawArrays with a negative first (GL 1.1 says nothing; Mesa 22 gives no error),
  * directly and compiled into a list; glDrawElements with type 0 and other types that
  * are not index types, directly (type 0 must not pass for glDrawArrays); enabled
- * arrays with a NULL pointer drawn from; glIsList on names glGenLists gave but no
+ * arrays with a NULL pointer drawn from, and the NULL arguments Mesa survives; glIsList on names glGenLists gave but no
  * glNewList compiled, and glGenLists and glDeleteLists around them. The vertex array
  * points into the middle of a buffer, so that a draw the reference did not refuse
  * would still read memory the program owns. */
@@ -103,6 +103,27 @@ static void null_arrays(void)
     glDisableClientState(GL_VERTEX_ARRAY);
 }
 
+/* The NULL arguments Mesa survives, directly (the others: robust.null_pointers). */
+static void null_arguments(void)
+{
+    glCallLists(3, GL_UNSIGNED_INT, NULL);
+    probe_error("glCallLists(NULL)");
+    glLoadMatrixf(NULL);
+    probe_error("glLoadMatrixf(NULL)");
+    glLoadMatrixd(NULL);
+    probe_error("glLoadMatrixd(NULL)");
+    glMultMatrixf(NULL);
+    probe_error("glMultMatrixf(NULL)");
+    glMultMatrixd(NULL);
+    probe_error("glMultMatrixd(NULL)");
+    GLfloat m[16];
+    glGetFloatv(GL_MODELVIEW_MATRIX, m);
+    printf("the modelview matrix is still the identity: %s\n",
+           m[0] == 1 && m[5] == 1 && m[10] == 1 && m[15] == 1 && m[12] == 0 ? "yes" : "no");
+    glReadPixels(0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    probe_error("glReadPixels(NULL)");
+}
+
 static void list_names(void)
 {
     GLuint base = glGenLists(3);
@@ -143,6 +164,7 @@ int main(void)
     draw_elements();
     glDeleteLists(list, 1);
     null_arrays();
+    null_arguments();
     list_names();
     probe_error("end");
     probe_done(ctx);

@@ -162,18 +162,20 @@ static void texcoord4(float s, float t, float r, float q)
     pgl_current_texcoord(ctx, tc);
 }
 
-/* glVertex{234}{sifd}[v] */
+/* glVertex{234}{sifd}[v]. A NULL v (here and in the colour, normal, texture
+ * coordinate, edge flag and rectangle calls) holds no values: the call does nothing,
+ * where Mesa crashes (docs/differences.md). */
 #define VERTEX_VARIANTS(suffix, type)                                                     \
     PGL_API void glVertex2##suffix(type x, type y) { vertex4((float)x, (float)y, 0.0f, 1.0f); } \
     PGL_API void glVertex3##suffix(type x, type y, type z)                                \
     { vertex4((float)x, (float)y, (float)z, 1.0f); }                                      \
     PGL_API void glVertex4##suffix(type x, type y, type z, type w)                        \
     { vertex4((float)x, (float)y, (float)z, (float)w); }                                  \
-    PGL_API void glVertex2##suffix##v(const type *v) { vertex4((float)v[0], (float)v[1], 0.0f, 1.0f); } \
+    PGL_API void glVertex2##suffix##v(const type *v) { if (v) vertex4((float)v[0], (float)v[1], 0.0f, 1.0f); } \
     PGL_API void glVertex3##suffix##v(const type *v)                                      \
-    { vertex4((float)v[0], (float)v[1], (float)v[2], 1.0f); }                             \
+    { if (v) vertex4((float)v[0], (float)v[1], (float)v[2], 1.0f); }                             \
     PGL_API void glVertex4##suffix##v(const type *v)                                      \
-    { vertex4((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
+    { if (v) vertex4((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
 VERTEX_VARIANTS(s, GLshort)
 VERTEX_VARIANTS(i, GLint)
 VERTEX_VARIANTS(f, GLfloat)
@@ -184,9 +186,9 @@ VERTEX_VARIANTS(d, GLdouble)
     PGL_API void glColor3##suffix(type r, type g, type b) { color4(conv(r), conv(g), conv(b), 1.0f); } \
     PGL_API void glColor4##suffix(type r, type g, type b, type a)                         \
     { color4(conv(r), conv(g), conv(b), conv(a)); }                                       \
-    PGL_API void glColor3##suffix##v(const type *v) { color4(conv(v[0]), conv(v[1]), conv(v[2]), 1.0f); } \
+    PGL_API void glColor3##suffix##v(const type *v) { if (v) color4(conv(v[0]), conv(v[1]), conv(v[2]), 1.0f); } \
     PGL_API void glColor4##suffix##v(const type *v)                                       \
-    { color4(conv(v[0]), conv(v[1]), conv(v[2]), conv(v[3])); }
+    { if (v) color4(conv(v[0]), conv(v[1]), conv(v[2]), conv(v[3])); }
 #define AS_FLOAT(c) ((float)(c))
 COLOR_VARIANTS(b, GLbyte, pgl_byte_to_float)
 COLOR_VARIANTS(s, GLshort, pgl_short_to_float)
@@ -200,7 +202,7 @@ COLOR_VARIANTS(ui, GLuint, pgl_uint_to_float)
 /* glNormal3{b,s,i,f,d}[v]: integer normals are signed, table 2.6. */
 #define NORMAL_VARIANTS(suffix, type, conv)                                               \
     PGL_API void glNormal3##suffix(type x, type y, type z) { normal3(conv(x), conv(y), conv(z)); } \
-    PGL_API void glNormal3##suffix##v(const type *v) { normal3(conv(v[0]), conv(v[1]), conv(v[2])); }
+    PGL_API void glNormal3##suffix##v(const type *v) { if (v) normal3(conv(v[0]), conv(v[1]), conv(v[2])); }
 NORMAL_VARIANTS(b, GLbyte, pgl_byte_to_float)
 NORMAL_VARIANTS(s, GLshort, pgl_short_to_float)
 NORMAL_VARIANTS(i, GLint, pgl_int_to_float)
@@ -216,12 +218,12 @@ NORMAL_VARIANTS(d, GLdouble, AS_FLOAT)
     { texcoord4((float)s, (float)t, (float)r, 1.0f); }                                    \
     PGL_API void glTexCoord4##suffix(type s, type t, type r, type q)                      \
     { texcoord4((float)s, (float)t, (float)r, (float)q); }                                \
-    PGL_API void glTexCoord1##suffix##v(const type *v) { texcoord4((float)v[0], 0.0f, 0.0f, 1.0f); } \
-    PGL_API void glTexCoord2##suffix##v(const type *v) { texcoord4((float)v[0], (float)v[1], 0.0f, 1.0f); } \
+    PGL_API void glTexCoord1##suffix##v(const type *v) { if (v) texcoord4((float)v[0], 0.0f, 0.0f, 1.0f); } \
+    PGL_API void glTexCoord2##suffix##v(const type *v) { if (v) texcoord4((float)v[0], (float)v[1], 0.0f, 1.0f); } \
     PGL_API void glTexCoord3##suffix##v(const type *v)                                    \
-    { texcoord4((float)v[0], (float)v[1], (float)v[2], 1.0f); }                           \
+    { if (v) texcoord4((float)v[0], (float)v[1], (float)v[2], 1.0f); }                           \
     PGL_API void glTexCoord4##suffix##v(const type *v)                                    \
-    { texcoord4((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
+    { if (v) texcoord4((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
 TEXCOORD_VARIANTS(s, GLshort)
 TEXCOORD_VARIANTS(i, GLint)
 TEXCOORD_VARIANTS(f, GLfloat)
@@ -238,7 +240,8 @@ PGL_API void glEdgeFlag(GLboolean flag)
 
 PGL_API void glEdgeFlagv(const GLboolean *flag)
 {
-    glEdgeFlag(*flag);
+    if (flag)
+        glEdgeFlag(*flag);
 }
 
 /* glRect (section 2.8): exactly glBegin(GL_POLYGON) with the four corners in
@@ -265,13 +268,23 @@ PGL_API void glRectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2)
 {
     rect((float)x1, (float)y1, (float)x2, (float)y2);
 }
-PGL_API void glRectsv(const GLshort *a, const GLshort *b) { rect(a[0], a[1], b[0], b[1]); }
+PGL_API void glRectsv(const GLshort *a, const GLshort *b)
+{
+    if (a && b)
+        rect(a[0], a[1], b[0], b[1]);
+}
 PGL_API void glRectiv(const GLint *a, const GLint *b)
 {
-    rect((float)a[0], (float)a[1], (float)b[0], (float)b[1]);
+    if (a && b)
+        rect((float)a[0], (float)a[1], (float)b[0], (float)b[1]);
 }
-PGL_API void glRectfv(const GLfloat *a, const GLfloat *b) { rect(a[0], a[1], b[0], b[1]); }
+PGL_API void glRectfv(const GLfloat *a, const GLfloat *b)
+{
+    if (a && b)
+        rect(a[0], a[1], b[0], b[1]);
+}
 PGL_API void glRectdv(const GLdouble *a, const GLdouble *b)
 {
-    rect((float)a[0], (float)a[1], (float)b[0], (float)b[1]);
+    if (a && b)
+        rect((float)a[0], (float)a[1], (float)b[0], (float)b[1]);
 }

@@ -83,6 +83,8 @@ void pgl_apply_fog(pgl_context *ctx, const pgl_list_arg *a)
 static void fog(GLenum pname, const GLfloat *params)
 {
     PGL_GET_CONTEXT_FOR(ctx, "glFog");
+    if (!params) /* NULL holds no values: nothing to do, where Mesa crashes */
+        return;
     pgl_state_call_fv(ctx, PGL_LOP_FOG, 1, pname, 0, params, fog_count(pname));
 }
 
@@ -104,6 +106,10 @@ PGL_API void glFogi(GLenum pname, GLint param)
 
 PGL_API void glFogiv(GLenum pname, const GLint *params)
 {
+    if (!params) {
+        fog(pname, NULL);
+        return;
+    }
     GLfloat v[4] = {(GLfloat)params[0], 0.0f, 0.0f, 0.0f};
     if (pname == GL_FOG_COLOR)
         for (int i = 0; i < 4; i++)

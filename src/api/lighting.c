@@ -256,6 +256,8 @@ void pgl_apply_material(pgl_context *ctx, const pgl_list_arg *a)
 static void material(GLenum face, GLenum pname, const GLfloat *params)
 {
     PGL_GET_CONTEXT_FOR(ctx, "glMaterial");
+    if (!params) /* NULL holds no values: nothing to do, where Mesa crashes */
+        return;
     pgl_state_call_fv(ctx, PGL_LOP_MATERIAL, 2, face, pname, params, material_count(pname));
 }
 
@@ -277,6 +279,10 @@ PGL_API void glMateriali(GLenum face, GLenum pname, GLint param)
 
 PGL_API void glMaterialiv(GLenum face, GLenum pname, const GLint *params)
 {
+    if (!params) {
+        material(face, pname, NULL);
+        return;
+    }
     GLfloat v[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     switch (pname) {
     case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_EMISSION:
@@ -328,7 +334,7 @@ PGL_API void glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params)
     int n = m ? material_values(m, pname, &v) : -1;
     if (n == 0)
         pgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a material parameter (6.1.3)");
-    for (int i = 0; i < n; i++)
+    for (int i = 0; params && i < n; i++) /* NULL: the errors only */
         params[i] = v[i];
 }
 
@@ -341,7 +347,7 @@ PGL_API void glGetMaterialiv(GLenum face, GLenum pname, GLint *params)
     int n = m ? material_values(m, pname, &v) : -1;
     if (n == 0)
         pgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a material parameter (6.1.3)");
-    for (int i = 0; i < n; i++)
+    for (int i = 0; params && i < n; i++) /* NULL: the errors only */
         params[i] = n == 4 ? pgl_norm_to_int(v[i]) : pgl_round_to_int(v[i]);
 }
 
@@ -461,6 +467,8 @@ void pgl_apply_light(pgl_context *ctx, const pgl_list_arg *a)
 static void light(GLenum which, GLenum pname, const GLfloat *params)
 {
     PGL_GET_CONTEXT_FOR(ctx, "glLight");
+    if (!params) /* as in material() */
+        return;
     pgl_state_call_fv(ctx, PGL_LOP_LIGHT, 2, which, pname, params, light_count(pname));
 }
 
@@ -482,6 +490,10 @@ PGL_API void glLighti(GLenum which, GLenum pname, GLint param)
 
 PGL_API void glLightiv(GLenum which, GLenum pname, const GLint *params)
 {
+    if (!params) {
+        light(which, pname, NULL);
+        return;
+    }
     GLfloat v[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     switch (pname) {
     case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR:
@@ -535,7 +547,7 @@ PGL_API void glGetLightfv(GLenum which, GLenum pname, GLfloat *params)
     int n = light_values(l, pname, &v, &color);
     if (n == 0)
         pgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a light parameter (6.1.3)");
-    for (int i = 0; i < n; i++)
+    for (int i = 0; params && i < n; i++) /* NULL: the errors only */
         params[i] = v[i];
 }
 
@@ -551,7 +563,7 @@ PGL_API void glGetLightiv(GLenum which, GLenum pname, GLint *params)
     int n = light_values(l, pname, &v, &color);
     if (n == 0)
         pgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a light parameter (6.1.3)");
-    for (int i = 0; i < n; i++)
+    for (int i = 0; params && i < n; i++) /* NULL: the errors only */
         params[i] = color ? pgl_norm_to_int(v[i]) : pgl_round_to_int(v[i]);
 }
 
@@ -586,6 +598,8 @@ void pgl_apply_light_model(pgl_context *ctx, const pgl_list_arg *a)
 static void light_model(GLenum pname, const GLfloat *params)
 {
     PGL_GET_CONTEXT_FOR(ctx, "glLightModel");
+    if (!params) /* as in material() */
+        return;
     pgl_state_call_fv(ctx, PGL_LOP_LIGHT_MODEL, 1, pname, 0, params, light_model_count(pname));
 }
 
@@ -607,6 +621,10 @@ PGL_API void glLightModeli(GLenum pname, GLint param)
 
 PGL_API void glLightModeliv(GLenum pname, const GLint *params)
 {
+    if (!params) {
+        light_model(pname, NULL);
+        return;
+    }
     GLfloat v[4] = {(GLfloat)params[0], 0.0f, 0.0f, 0.0f};
     if (pname == GL_LIGHT_MODEL_AMBIENT)
         for (int i = 0; i < 4; i++)

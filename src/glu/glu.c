@@ -99,6 +99,9 @@ PGL_API GLint GLAPIENTRY gluProject(GLdouble objX, GLdouble objY, GLdouble objZ,
                                     const GLint *view, GLdouble *winX, GLdouble *winY,
                                     GLdouble *winZ)
 {
+    /* A NULL argument cannot be read or written: failure, where Mesa's GLU crashes. */
+    if (!model || !proj || !view || !winX || !winY || !winZ)
+        return GL_FALSE;
     const double obj[4] = { objX, objY, objZ, 1.0 };
     double eye[4], clip[4];
 
@@ -155,6 +158,8 @@ PGL_API GLint GLAPIENTRY gluUnProject(GLdouble winX, GLdouble winY, GLdouble win
                                       const GLint *view, GLdouble *objX, GLdouble *objY,
                                       GLdouble *objZ)
 {
+    if (!model || !proj || !view || !objX || !objY || !objZ) /* as in gluProject */
+        return GL_FALSE;
     double pm[16], inv[16];
 
     /* pm = proj * model */
