@@ -4,10 +4,10 @@
  * glDrawArrays with a negative first (GL 1.1 says nothing; Mesa 22 gives no error),
  * directly and compiled into a list; glDrawElements with type 0 and other types that
  * are not index types, directly (type 0 must not pass for glDrawArrays); enabled
- * arrays with a NULL pointer drawn from, and the NULL arguments Mesa survives; glIsList on names glGenLists gave but no
- * glNewList compiled, and glGenLists and glDeleteLists around them. The vertex array
- * points into the middle of a buffer, so that a draw the reference did not refuse
- * would still read memory the program owns. */
+ * arrays with a NULL pointer drawn from, and the NULL arguments Mesa survives;
+ * glIsList on names glGenLists gave but no glNewList compiled, and glGenLists and
+ * glDeleteLists around them. The vertex array points into the middle of a buffer, so
+ * that a draw the reference did not refuse would still read memory the program owns. */
 #include <limits.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -128,7 +128,8 @@ static void list_names(void)
 {
     GLuint base = glGenLists(3);
     probe_error("glGenLists(3)");
-    printf("glIsList(generated, never compiled) = %s\n", glIsList(base + 1) ? "GL_TRUE" : "GL_FALSE");
+    printf("glIsList(generated, never compiled) = %s\n",
+           glIsList(base + 1) ? "GL_TRUE" : "GL_FALSE");
     printf("glIsList(after the range) = %s\n", glIsList(base + 3) ? "GL_TRUE" : "GL_FALSE");
     GLuint next = glGenLists(2);
     printf("the next glGenLists(2) follows the range: %s\n", next == base + 3 ? "yes" : "no");
