@@ -16,6 +16,57 @@ static void check(int ok, const char *what)
     }
 }
 
+/* Whether the pixel at (x, y) is not black. */
+static int lit(int x, int y)
+{
+    GLubyte p[4] = {0, 0, 0, 0};
+    glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    return p[0] || p[1] || p[2];
+}
+
+/* A list whose glBegin/glEnd is split by a glMaterial, called between glBegin and
+ * glEnd, is replayed call by call (GL 1.1 section 5.4): its glBegin is
+ * GL_INVALID_OPERATION, its four vertices join the open GL_TRIANGLES after the two
+ * given there (two triangles: the open one's two vertices with the square's first,
+ * then the square's upper right half) and its glEnd ends the primitive, so that the
+ * last glVertex goes nowhere and the last glEnd is GL_INVALID_OPERATION too. Mesa's
+ * loopback of such a list draws the first of those triangles and loses the second. */
+static void split_primitive_in_begin_end(void)
+{
+    static unsigned char buffer[32 * 32 * 4];
+    static const GLfloat red[4] = {1.0f, 0.0f, 0.0f, 1.0f};
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 32, 32), "a 32 x 32 context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0.0, 32.0, 0.0, 32.0, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glBegin(GL_QUADS);
+    glVertex2f(0.25f, 0.25f);
+    glVertex2f(16.25f, 0.25f);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, red);
+    glVertex2f(16.25f, 16.25f);
+    glVertex2f(0.25f, 16.25f);
+    glEnd();
+    glEndList();
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(1.0f, 1.0f, 1.0f);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(20.0f, 20.0f);
+    glVertex2f(30.0f, 20.0f);
+    glCallList(list);
+    glVertex2f(20.0f, 30.0f);
+    glEnd();
+    check(glGetError() == GL_INVALID_OPERATION, "the split list's glBegin is refused");
+    check(lit(4, 14), "the square's last vertices make a triangle of the open primitive");
+    check(!lit(22, 22), "the list's glEnd ended the open primitive: the last vertex went nowhere");
+    glDeleteLists(list, 1);
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -40,6 +91,7 @@ int main(void)
     const char *ext = (const char *)glGetString(GL_EXTENSIONS);
     check(ext && strcmp(ext, "") == 0, "GL_EXTENSIONS is empty");
     OSMesaDestroyContext(ctx);
+    split_primitive_in_begin_end();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

@@ -14,6 +14,12 @@
  *                    begun in a list and finished by glVertex calls (with replicated
  *                    streams and batches of one or two triangles, glBegin's cut of the
  *                    primitive between the ranks falls inside the lists)
+ *   lists forbidden  lists holding commands not allowed between glBegin and glEnd
+ *                    (glRect, glDrawArrays, glDrawElements, a whole glBegin/glEnd, a
+ *                    glBegin/glEnd split by glMaterial, glClear) called between glBegin and glEnd: each is an error and
+ *                    draws nothing, as the same call made there directly; the colour
+ *                    the list sets outside the forbidden command still takes effect,
+ *                    and the open triangles around the calls are drawn whole
  * Coordinates are window pixels, flat shading, vertices a quarter pixel off the grid,
  * so only coverage and colours are compared, strictly. */
 #include <GL/gl.h>
@@ -256,10 +262,73 @@ static void open_primitive(void)
     glDeleteLists(base, 6);
 }
 
+/* The lists of the forbidden variant, each drawing a 16 x 16 square at the origin
+ * (were it drawn) in a colour of its own, then setting the current colour. */
+static const GLfloat forbidden_square[8] = {0.25f, 0.25f, 16.25f, 0.25f, 16.25f, 16.25f,
+                                            0.25f, 16.25f};
+static const GLubyte forbidden_order[4] = {0, 1, 2, 3};
+
+static void forbidden_list(int which)
+{
+    glColor3f(0.9f, 0.1f, 0.1f);
+    switch (which) {
+    case 0: glRectf(0.25f, 0.25f, 16.25f, 16.25f); break;
+    case 1: glDrawArrays(GL_QUADS, 0, 4); break;
+    case 2: glDrawElements(GL_QUADS, 4, GL_UNSIGNED_BYTE, forbidden_order); break;
+    case 3: square(16.0f); break;
+    default:
+        /* A glClear: a state command, refused there too. */
+        glClearColor(0.9f, 0.9f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+        break;
+    }
+    glColor3f(0.2f, 0.4f + 0.1f * (float)which, 0.9f);
+}
+
+static void forbidden(void)
+{
+    enum { KINDS = 5 };
+    GLuint base = glGenLists(KINDS);
+    glVertexPointer(2, GL_FLOAT, 0, forbidden_square);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    for (int i = 0; i < KINDS; i++) {
+        glNewList(base + (GLuint)i, GL_COMPILE);
+        forbidden_list(i);
+        glEndList();
+    }
+    /* The squares drawn properly, outside glBegin/glEnd, in the top row: the lists
+     * work there. */
+    for (int i = 0; i < KINDS - 1; i++) {
+        glLoadIdentity();
+        glTranslatef(5.0f + 25.0f * (float)i, 95.0f, 0.0f);
+        glCallList(base + (GLuint)i);
+    }
+    /* Each list between a glBegin and glEnd: two vertices before, one after; the
+     * triangle takes the colour the list set last. */
+    for (int row = 0; row < 2; row++)
+        for (int i = 0; i < KINDS; i++) {
+            const float x = 5.0f + 25.0f * (float)i, y = 10.0f + 40.0f * (float)row;
+            glLoadIdentity();
+            glColor3f(0.5f, 0.5f, 0.5f);
+            glBegin(row ? GL_TRIANGLE_STRIP : GL_TRIANGLES);
+            glVertex2f(x, y);
+            glVertex2f(x + 20.0f, y);
+            glTranslatef(0.0f, 0.0f, 0.0f); /* refused too: the triangle goes on */
+            glCallList(base + (GLuint)i);
+            glVertex2f(x + 2.0f, y + 30.0f);
+            glEnd();
+        }
+    glDisableClientState(GL_VERTEX_ARRAY);
+    while (glGetError() != GL_NO_ERROR)
+        continue; /* the errors are the probe lists_begin_end's */
+    glDeleteLists(base, KINDS);
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 3) {
-        fprintf(stderr, "usage: %s out.png nested|execute|regen|types|open\n", argv[0]);
+        fprintf(stderr, "usage: %s out.png nested|execute|regen|types|open|forbidden\n", argv[0]);
         return 2;
     }
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
@@ -287,6 +356,8 @@ int main(int argc, char **argv)
         types();
     else if (!strcmp(argv[2], "open"))
         open_primitive();
+    else if (!strcmp(argv[2], "forbidden"))
+        forbidden();
     else
         return 2;
     glFinish();

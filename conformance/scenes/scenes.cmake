@@ -66,9 +66,10 @@ pgl_add_scene(batches_material SOURCE lighting.c ARGS material_begin_end
               COMPARE ${SMOOTH_COLOURS} VARIANTS ${PGL_BATCH_VARIANTS})
 pgl_add_scene(batches_lists SOURCE lists.c ARGS types VARIANTS ${PGL_BATCH_VARIANTS})
 pgl_add_scene(batches_lists_open SOURCE lists.c ARGS open VARIANTS ${PGL_BATCH_VARIANTS})
+pgl_add_scene(batches_lists_forbidden SOURCE lists.c ARGS forbidden VARIANTS ${PGL_BATCH_VARIANTS})
 pgl_add_scene(batches_arrays SOURCE arrays.c ARGS types VARIANTS ${PGL_BATCH_VARIANTS})
 # Display lists, vertex arrays, attribute stacks (flat shading: strict).
-foreach(variant nested execute regen types)
+foreach(variant nested execute regen types forbidden)
   pgl_add_scene(lists_${variant} SOURCE lists.c ARGS ${variant})
 endforeach()
 foreach(variant types interleaved elements lists nocopy)

@@ -99,11 +99,17 @@ static void r_primitive(pgl_context *ctx, pgl_list *l, const pgl_list_arg *a, ui
     const pgl_rvertex *v = l->vertices + a[1].u;
     uint32_t count = a[2].u;
     if (ctx->begin_mode != PGL_NO_PRIMITIVE) {
-        /* As the calls would: glBegin fails, the vertices join the open primitive and
-         * glEnd closes it. */
-        pgl_error_why(ctx, GL_INVALID_OPERATION, "glBegin between glBegin and glEnd (2.6.3)");
-        append_open(ctx, v, count, a + 3);
-        pgl_state_execute(ctx, PGL_LOP_END, NULL, GL_NO_ERROR, NULL);
+        /* A primitive the list holds whole: a glRect, glDrawArrays or glDrawElements,
+         * or a glBegin/glEnd with only vertices and their attributes between. Each is
+         * one drawing command, refused between glBegin and glEnd and then without any
+         * effect, as glRect or glDrawArrays made there directly: the primitive open
+         * at the call goes on untouched. Mesa does the same (also for a compiled
+         * glBegin/glEnd, where the letter of 5.4 would have its vertices join the
+         * open primitive: docs/differences.md). A glBegin whose primitive the list
+         * splits is a BEGIN op instead, replayed call by call. */
+        pgl_error_why(ctx, GL_INVALID_OPERATION,
+                      "a list run between glBegin and glEnd draws a primitive (glBegin, "
+                      "glRect, glDrawArrays or glDrawElements) (2.6.3, 5.4)");
         return;
     }
     if (count == 0)
