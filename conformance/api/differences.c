@@ -88,6 +88,16 @@ int main(void)
         return 1;
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
     check(stencil == 0, "asking for stencil bits still gives 0");
+    /* Capabilities whose features other issues bring: refused until then (Mesa takes
+     * them), so that a program learns they do nothing. */
+    static const GLenum later[] = {GL_LINE_SMOOTH, GL_POINT_SMOOTH, GL_POLYGON_SMOOTH,
+                                   GL_AUTO_NORMAL};
+    for (size_t i = 0; i < sizeof later / sizeof later[0]; i++) {
+        glEnable(later[i]);
+        check(glGetError() == GL_INVALID_ENUM, "glEnable of a smoothing or GL_AUTO_NORMAL cap");
+        check(glIsEnabled(later[i]) == GL_FALSE && glGetError() == GL_INVALID_ENUM,
+              "glIsEnabled of a smoothing or GL_AUTO_NORMAL cap");
+    }
     const char *ext = (const char *)glGetString(GL_EXTENSIONS);
     check(ext && strcmp(ext, "") == 0, "GL_EXTENSIONS is empty");
     OSMesaDestroyContext(ctx);

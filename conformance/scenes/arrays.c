@@ -10,6 +10,10 @@
  *                       contents are taken at the call)
  *   arrays lists        draw calls compiled into display lists, arrays changed and
  *                       freed after compiling
+ *   arrays enable       legacy programs' glEnable(GL_VERTEX_ARRAY), glEnable(GL_COLOR_ARRAY)
+ *                       (Mesa takes them as glEnableClientState): drawn, glDisable'd,
+ *                       left alone by glPopAttrib(GL_ENABLE_BIT), and through a list
+ *                       whose compiled glEnable runs when it is called
  *   arrays nocopy       "types" and "elements" again; against PGL with
  *                       pglArraysStable(GL_TRUE), the arrays left untouched until the
  *                       frame ends (the Mesa side draws the same without it)
@@ -284,6 +288,45 @@ static void elements(void)
     glDisableClientState(GL_VERTEX_ARRAY);
 }
 
+static void enable_arrays(void)
+{
+    float *v = scratch(12 * 2 * sizeof *v);
+    GLubyte *c = scratch(12 * 3);
+    grid(10.5f, 10.5f, v, c);
+    glVertexPointer(2, GL_FLOAT, 0, v);
+    glColorPointer(3, GL_UNSIGNED_BYTE, 0, c);
+    glEnable(GL_VERTEX_ARRAY);
+    glEnable(GL_COLOR_ARRAY);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 8);
+    /* The colour array off: the current colour. */
+    glDisable(GL_COLOR_ARRAY);
+    glColor3f(0.9f, 0.6f, 0.1f);
+    glTranslatef(60.0f, 0.0f, 0.0f);
+    glDrawArrays(GL_TRIANGLE_STRIP, 4, 8);
+    /* GL_ENABLE_BIT does not hold the arrays: the colour array stays on after the pop. */
+    glPushAttrib(GL_ENABLE_BIT);
+    glEnable(GL_COLOR_ARRAY);
+    glPopAttrib();
+    glTranslatef(60.0f, 0.0f, 0.0f);
+    glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, (const GLubyte[]){0, 1, 5, 5, 4, 0});
+    /* glDisable(GL_VERTEX_ARRAY): nothing drawn. */
+    glDisable(GL_VERTEX_ARRAY);
+    glTranslatef(-120.0f, 50.0f, 0.0f);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 8);
+    /* A list's glEnable runs when the list is called, not when it is compiled. */
+    glNewList(3, GL_COMPILE);
+    glEnable(GL_VERTEX_ARRAY);
+    glDisable(GL_COLOR_ARRAY);
+    glEndList();
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 8); /* still disabled: nothing */
+    glCallList(3);
+    glTranslatef(60.0f, 0.0f, 0.0f);
+    glColor3f(0.2f, 0.5f, 1.0f);
+    glDrawArrays(GL_TRIANGLE_STRIP, 2, 8);
+    glDeleteLists(3, 1);
+    glDisable(GL_VERTEX_ARRAY);
+}
+
 static void lists(void)
 {
     float *v = malloc(12 * 2 * sizeof *v);
@@ -325,7 +368,7 @@ static void lists(void)
 int main(int argc, char **argv)
 {
     if (argc < 3) {
-        fprintf(stderr, "usage: %s out.png types|interleaved|elements|lists|nocopy\n", argv[0]);
+        fprintf(stderr, "usage: %s out.png types|interleaved|elements|lists|enable|nocopy\n", argv[0]);
         return 2;
     }
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
@@ -351,6 +394,8 @@ int main(int argc, char **argv)
         elements();
     } else if (!strcmp(argv[2], "lists")) {
         lists();
+    } else if (!strcmp(argv[2], "enable")) {
+        enable_arrays();
     } else if (!strcmp(argv[2], "nocopy")) {
         stable = 1;
 #ifdef PGL_H

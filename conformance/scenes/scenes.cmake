@@ -72,7 +72,7 @@ pgl_add_scene(batches_arrays SOURCE arrays.c ARGS types VARIANTS ${PGL_BATCH_VAR
 foreach(variant nested execute regen types forbidden)
   pgl_add_scene(lists_${variant} SOURCE lists.c ARGS ${variant})
 endforeach()
-foreach(variant types interleaved elements lists nocopy)
+foreach(variant types interleaved elements lists enable nocopy)
   pgl_add_scene(arrays_${variant} SOURCE arrays.c ARGS ${variant})
 endforeach()
 pgl_add_scene(attrib)

@@ -111,16 +111,27 @@ PGL_API void glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr)
     set_pointer(PGL_VATTR_EDGE, 1, GL_UNSIGNED_BYTE, stride, ptr);
 }
 
-int *pgl_client_state_flag(pgl_context *ctx, GLenum cap)
+int pgl_client_array_of(GLenum cap)
 {
     switch (cap) {
-    case GL_VERTEX_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_VERTEX].enabled;
-    case GL_COLOR_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_COLOR].enabled;
-    case GL_NORMAL_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_NORMAL].enabled;
-    case GL_TEXTURE_COORD_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_TEXCOORD].enabled;
-    case GL_EDGE_FLAG_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_EDGE].enabled;
-    default: return NULL; /* GL_INDEX_ARRAY: no colour-index mode */
+    case GL_VERTEX_ARRAY: return PGL_VATTR_VERTEX;
+    case GL_COLOR_ARRAY: return PGL_VATTR_COLOR;
+    case GL_NORMAL_ARRAY: return PGL_VATTR_NORMAL;
+    case GL_TEXTURE_COORD_ARRAY: return PGL_VATTR_TEXCOORD;
+    case GL_EDGE_FLAG_ARRAY: return PGL_VATTR_EDGE;
+    case GL_INDEX_ARRAY: return PGL_VATTR_COUNT;
+    default: return -1;
     }
+}
+
+int *pgl_client_state_flag(pgl_context *ctx, GLenum cap)
+{
+    const int attr = pgl_client_array_of(cap);
+    if (attr < 0)
+        return NULL;
+    /* The index array is state like the others (GL 1.1 section 2.8, table 6.6), but
+     * without colour-index mode nothing reads it. */
+    return attr == PGL_VATTR_COUNT ? &ctx->arrays.index_enabled : &ctx->arrays.arrays[attr].enabled;
 }
 
 static void client_state(GLenum cap, int enabled)

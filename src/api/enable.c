@@ -1,6 +1,14 @@
 /* glEnable, glDisable, glIsEnabled (GL 1.1 sections 2.10.3 ... 4.1, 6.1.1) over the one
  * list of capabilities in pgl_enable_flag.
  *
+ * The client arrays (GL_VERTEX_ARRAY ... GL_INDEX_ARRAY) are taken by glEnable and
+ * glDisable too, as glEnableClientState and glDisableClientState, because Mesa takes
+ * them so and legacy programs rely on it (GL 1.1 section 2.8 names only the client
+ * calls: docs/differences.md). As Mesa: such a glEnable is compiled into a display list
+ * like any other (where glEnableClientState is executed at once), it is refused between
+ * glBegin and glEnd, and GL_ENABLE_BIT does not hold the arrays (glPushClientAttrib
+ * does), for they are not in pgl_gl_state.
+ *
  * Setting a cap to the value it has changes nothing and leaves the draw state clean, so
  * that redundant glEnable calls, common in real programs, cost no state capture. */
 #include "api/enable.h"
@@ -56,6 +64,12 @@ int pgl_enable_get(pgl_context *ctx, GLenum cap, GLboolean *enabled)
 
 GLenum pgl_enable_set(pgl_context *ctx, GLenum cap, GLboolean enabled)
 {
+    /* Client state: what a draw call reads when it is made, not draw state. */
+    int *client = pgl_client_state_flag(ctx, cap);
+    if (client) {
+        *client = enabled ? 1 : 0;
+        return GL_NO_ERROR;
+    }
     unsigned clip_bit;
     GLboolean *flag = pgl_enable_flag(ctx, cap, &clip_bit);
     if (flag) {
@@ -84,7 +98,8 @@ GLenum pgl_check_enable(const pgl_list_arg *a, const char **why)
 {
     pgl_gl_state any;
     unsigned clip_bit;
-    if (!state_flag(&any, a[0].u, &clip_bit) && !clip_bit)
+    if (!state_flag(&any, a[0].u, &clip_bit) && !clip_bit &&
+        pgl_client_array_of(a[0].u) < 0)
         return pgl_reject(why, GL_INVALID_ENUM,
                           "cap is not a capability PGL implements (2.5; table in README)");
     return GL_NO_ERROR;

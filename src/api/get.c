@@ -243,6 +243,7 @@ static const get_entry get_table[] = {
     { GL_TEXTURE_COORD_ARRAY_STRIDE, ONE(ST_INT, arrays.user_stride[PGL_VATTR_TEXCOORD]) },
     { GL_EDGE_FLAG_ARRAY, ONE(ST_INT, arrays.arrays[PGL_VATTR_EDGE].enabled) },
     { GL_EDGE_FLAG_ARRAY_STRIDE, ONE(ST_INT, arrays.user_stride[PGL_VATTR_EDGE]) },
+    { GL_INDEX_ARRAY, ONE(ST_INT, arrays.index_enabled) },
 };
 
 /* Reads pname's values into out. Returns 0 for a pname PGL does not know. */

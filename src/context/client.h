@@ -20,6 +20,7 @@
 typedef struct pgl_array_state {
     pgl_varray arrays[PGL_VATTR_COUNT];
     GLsizei user_stride[PGL_VATTR_COUNT];
+    int index_enabled;          /* GL_INDEX_ARRAY: kept and answered, read by nothing */
 } pgl_array_state;
 
 typedef struct pgl_attrib_level {

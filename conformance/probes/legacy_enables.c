@@ -1,0 +1,123 @@
+/* Probe: the capabilities legacy programs pass to glEnable that GL 1.1's own list does
+ * not hold, as Mesa answers them.
+ *
+ * The client arrays (GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_INDEX_ARRAY,
+ * GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY) through glEnable and glDisable: accepted
+ * as glEnableClientState, seen by glIsEnabled and glGetBooleanv, left alone by
+ * glPushAttrib(GL_ENABLE_BIT) and restored by glPushClientAttrib; compiled into a
+ * display list (where glEnableClientState is executed at once); refused between glBegin
+ * and glEnd. */
+#include <stdio.h>
+
+#include "probe.h"
+
+static void state(const char *what, GLenum cap)
+{
+    GLboolean got = 7;
+    GLboolean on = glIsEnabled(cap);
+    glGetBooleanv(cap, &got);
+    printf("%s: glIsEnabled %d, glGetBooleanv %d", what, on, got);
+    probe_error("");
+}
+
+static const struct { GLenum cap; const char *name; } arrays[] = {
+    {GL_VERTEX_ARRAY, "GL_VERTEX_ARRAY"}, {GL_NORMAL_ARRAY, "GL_NORMAL_ARRAY"},
+    {GL_COLOR_ARRAY, "GL_COLOR_ARRAY"}, {GL_INDEX_ARRAY, "GL_INDEX_ARRAY"},
+    {GL_TEXTURE_COORD_ARRAY, "GL_TEXTURE_COORD_ARRAY"},
+    {GL_EDGE_FLAG_ARRAY, "GL_EDGE_FLAG_ARRAY"},
+};
+
+int main(void)
+{
+    OSMesaContext ctx = probe_context(8, 8);
+    char what[160];
+    for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
+        const GLenum cap = arrays[i].cap;
+        const char *name = arrays[i].name;
+        snprintf(what, sizeof what, "%s at first", name);
+        state(what, cap);
+        glEnable(cap);
+        snprintf(what, sizeof what, "glEnable(%s)", name);
+        probe_error(what);
+        state("  then", cap);
+        glDisable(cap);
+        snprintf(what, sizeof what, "glDisable(%s)", name);
+        probe_error(what);
+        state("  then", cap);
+        glEnableClientState(cap);
+        snprintf(what, sizeof what, "glEnableClientState(%s)", name);
+        probe_error(what);
+        state("  then", cap);
+        glDisable(cap);
+        state("  glDisable then", cap);
+
+        /* The attribute stacks. */
+        glPushAttrib(GL_ENABLE_BIT);
+        glEnable(cap);
+        glPopAttrib();
+        state("  enabled inside glPushAttrib(GL_ENABLE_BIT)/glPopAttrib", cap);
+        glPushAttrib(GL_ENABLE_BIT);
+        glDisable(cap);
+        glPopAttrib();
+        state("  disabled inside glPushAttrib(GL_ENABLE_BIT)/glPopAttrib", cap);
+        glPushAttrib(GL_TRANSFORM_BIT);
+        glEnable(cap);
+        glPopAttrib();
+        state("  enabled inside glPushAttrib(GL_TRANSFORM_BIT)/glPopAttrib", cap);
+        glPushAttrib(GL_LIGHTING_BIT);
+        glDisable(cap);
+        glPopAttrib();
+        state("  disabled inside glPushAttrib(GL_LIGHTING_BIT)/glPopAttrib", cap);
+        glPushAttrib(GL_ALL_ATTRIB_BITS);
+        glEnable(cap);
+        glPopAttrib();
+        state("  enabled inside glPushAttrib(GL_ALL_ATTRIB_BITS)/glPopAttrib", cap);
+        glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+        glDisable(cap);
+        glPopClientAttrib();
+        state("  disabled inside glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT)/pop", cap);
+        glDisable(cap);
+
+        /* Display lists. */
+        GLuint list = glGenLists(1);
+        glNewList(list, GL_COMPILE);
+        glEnable(cap);
+        glEndList();
+        probe_error("  compiling glEnable into a list");
+        state("  after compiling", cap);
+        glCallList(list);
+        probe_error("  calling the list");
+        state("  after calling it", cap);
+        glNewList(list, GL_COMPILE);
+        glDisable(cap);
+        glEndList();
+        state("  after compiling glDisable", cap);
+        glCallList(list);
+        state("  after calling it", cap);
+        glNewList(list, GL_COMPILE_AND_EXECUTE);
+        glEnable(cap);
+        glEndList();
+        state("  after GL_COMPILE_AND_EXECUTE of glEnable", cap);
+        glDisable(cap);
+        glCallList(list);
+        state("  after calling it", cap);
+        glDisable(cap);
+
+        /* Between glBegin and glEnd: refused, directly and from the list. */
+        glBegin(GL_POINTS);
+        glEnable(cap);
+        glEnd();
+        probe_error("  glEnable between glBegin and glEnd");
+        state("  then", cap);
+        glBegin(GL_POINTS);
+        glCallList(list);
+        glEnd();
+        probe_error("  the list between glBegin and glEnd");
+        state("  then", cap);
+        glDeleteLists(list, 1);
+        glDisable(cap);
+    }
+    probe_error("end");
+    probe_done(ctx);
+    return 0;
+}
