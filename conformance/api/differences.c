@@ -99,7 +99,8 @@ int main(void)
               "glIsEnabled of a smoothing or GL_AUTO_NORMAL cap");
     }
     const char *ext = (const char *)glGetString(GL_EXTENSIONS);
-    check(ext && strcmp(ext, "") == 0, "GL_EXTENSIONS is empty");
+    check(ext && strcmp(ext, "GL_EXT_rescale_normal") == 0,
+          "GL_EXTENSIONS names the one extension PGL has");
     OSMesaDestroyContext(ctx);
     split_primitive_in_begin_end();
     if (failures)

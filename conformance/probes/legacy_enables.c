@@ -6,10 +6,14 @@
  * as glEnableClientState, seen by glIsEnabled and glGetBooleanv, left alone by
  * glPushAttrib(GL_ENABLE_BIT) and restored by glPushClientAttrib; compiled into a
  * display list (where glEnableClientState is executed at once); refused between glBegin
- * and glEnd. */
+ * and glEnd. GL_RESCALE_NORMAL_EXT (EXT_rescale_normal): glEnable, glIsEnabled,
+ * glGet, saved by GL_ENABLE_BIT and GL_TRANSFORM_BIT (not GL_LIGHTING_BIT), compiled
+ * into lists, and named in GL_EXTENSIONS. */
 #include <stdio.h>
+#include <string.h>
 
 #include "probe.h"
+
 
 static void state(const char *what, GLenum cap)
 {
@@ -24,7 +28,7 @@ static const struct { GLenum cap; const char *name; } arrays[] = {
     {GL_VERTEX_ARRAY, "GL_VERTEX_ARRAY"}, {GL_NORMAL_ARRAY, "GL_NORMAL_ARRAY"},
     {GL_COLOR_ARRAY, "GL_COLOR_ARRAY"}, {GL_INDEX_ARRAY, "GL_INDEX_ARRAY"},
     {GL_TEXTURE_COORD_ARRAY, "GL_TEXTURE_COORD_ARRAY"},
-    {GL_EDGE_FLAG_ARRAY, "GL_EDGE_FLAG_ARRAY"},
+    {GL_EDGE_FLAG_ARRAY, "GL_EDGE_FLAG_ARRAY"}, {GL_RESCALE_NORMAL_EXT, "GL_RESCALE_NORMAL_EXT"},
 };
 
 int main(void)
@@ -44,12 +48,14 @@ int main(void)
         snprintf(what, sizeof what, "glDisable(%s)", name);
         probe_error(what);
         state("  then", cap);
-        glEnableClientState(cap);
-        snprintf(what, sizeof what, "glEnableClientState(%s)", name);
-        probe_error(what);
-        state("  then", cap);
-        glDisable(cap);
-        state("  glDisable then", cap);
+        if (cap != GL_RESCALE_NORMAL_EXT) {
+            glEnableClientState(cap);
+            snprintf(what, sizeof what, "glEnableClientState(%s)", name);
+            probe_error(what);
+            state("  then", cap);
+            glDisable(cap);
+            state("  glDisable then", cap);
+        }
 
         /* The attribute stacks. */
         glPushAttrib(GL_ENABLE_BIT);
@@ -117,6 +123,9 @@ int main(void)
         glDeleteLists(list, 1);
         glDisable(cap);
     }
+    const char *extensions = (const char *)glGetString(GL_EXTENSIONS);
+    printf("GL_EXTENSIONS names GL_EXT_rescale_normal: %s\n",
+           extensions && strstr(extensions, "GL_EXT_rescale_normal") ? "yes" : "no");
     probe_error("end");
     probe_done(ctx);
     return 0;

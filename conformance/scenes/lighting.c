@@ -13,6 +13,10 @@
  *   cm_ambient, cm_diffuse, cm_specular, cm_emission, cm_ambient_and_diffuse, cm_back
  *                GL_COLOR_MATERIAL in each mode (cm_back: GL_BACK, two-sided)
  *   normalize    non-unit normals and a scaled modelview, without and with GL_NORMALIZE
+ *   rescale      GL_RESCALE_NORMAL_EXT (EXT_rescale_normal) under uniformly scaled
+ *                modelviews (1.6 and 0.6): unit normals without it, with it, with it
+ *                and GL_NORMALIZE (which takes precedence), short normals with it (it
+ *                rescales, it does not normalize), and enabled from a display list
  *   flat         lit spheres under GL_FLAT: the provoking vertex's lit colour
  *   material_begin_end  glMaterial between glBegin and glEnd, per vertex and per quad
  *
@@ -28,6 +32,7 @@
 #include <string.h>
 
 #include "scene_png.h"
+
 
 enum { W = 192, H = 128 };
 
@@ -304,6 +309,30 @@ static int scene(const char *v)
             glScalef(2.0f, 0.8f, 1.0f);
             sphere(24, 16, 2.0f);
         }
+    } else if (!strcmp(v, "rescale")) {
+        default_light();
+        material4(GL_FRONT, GL_SPECULAR, 0.6f, 0.6f, 0.6f, 1.0f);
+        glMaterialf(GL_FRONT, GL_SHININESS, 20.0f);
+        GLuint list = glGenLists(1);
+        glNewList(list, GL_COMPILE);
+        glEnable(GL_RESCALE_NORMAL_EXT);
+        glEndList();
+        for (int row = 0; row < 2; row++) {
+            const float s = row ? 0.6f : 1.6f, y = row ? -1.8f : 1.4f;
+            for (int col = 0; col < 5; col++) {
+                switch (col) {
+                case 1: glEnable(GL_RESCALE_NORMAL_EXT); break;
+                case 2: glEnable(GL_NORMALIZE); break;
+                case 3: glDisable(GL_NORMALIZE); break;
+                case 4: glDisable(GL_RESCALE_NORMAL_EXT); glCallList(list); break;
+                default: break;
+                }
+                at(-6.0f + 3.0f * (float)col, y, -12.0f, s);
+                sphere(24, 16, col == 3 ? 0.6f : 1.0f);
+            }
+            glDisable(GL_RESCALE_NORMAL_EXT);
+        }
+        glDeleteLists(list, 1);
     } else if (!strcmp(v, "flat")) {
         default_light();
         glShadeModel(GL_FLAT);

@@ -83,7 +83,7 @@ pgl_add_scene(attrib)
 # +-2). Fog factors likewise (section 3.9 computes f in floating point).
 foreach(v directional positional spot multi shininess local_viewer two_side one_side
           two_side_clipped cm_ambient cm_diffuse cm_specular cm_emission cm_ambient_and_diffuse cm_back
-          normalize flat material_begin_end)
+          normalize rescale flat material_begin_end)
   pgl_add_scene(light_${v} SOURCE lighting.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
 endforeach()
 foreach(v linear exp exp2 linear_lit)

@@ -575,6 +575,12 @@ typedef double GLclampd;
 #define GL_ALL_CLIENT_ATTRIB_BITS                0xFFFFFFFF
 #define GL_CLIENT_ALL_ATTRIB_BITS                0xFFFFFFFF
 
+/* The extensions PGL implements, each named in GL_EXTENSIONS. EXT_rescale_normal (core
+ * in GL 1.2 as GL_RESCALE_NORMAL, the same value): programs of the GL 1.1 era enable it
+ * without asking for the extension. */
+#define GL_EXT_rescale_normal 1
+#define GL_RESCALE_NORMAL_EXT                    0x803A
+
 /* Chapter 2: begin/end and the current vertex attributes (2.6, 2.7). */
 GLAPI void GLAPIENTRY glBegin(GLenum mode);
 GLAPI void GLAPIENTRY glEnd(void);

@@ -33,6 +33,7 @@ static GLboolean *state_flag(pgl_gl_state *gl, GLenum cap, unsigned *clip_bit)
     case GL_LIGHT4: case GL_LIGHT5: case GL_LIGHT6: case GL_LIGHT7:
         return &gl->lighting.light[cap - GL_LIGHT0].enabled;
     case GL_NORMALIZE: return &gl->transform.normalize;
+    case GL_RESCALE_NORMAL_EXT: return &gl->transform.rescale_normal;
     case GL_COLOR_MATERIAL: return &gl->lighting.color_material;
     case GL_FOG: return &gl->fog.enabled;
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:

@@ -136,6 +136,7 @@ static const get_entry get_table[] = {
     { GL_FRONT_FACE, ONE(ST_ENUM, gl.polygon.front_face) },
     { GL_POLYGON_MODE, TWO(ST_ENUM, gl.polygon.mode_front, gl.polygon.mode_back) },
     { GL_NORMALIZE, ENABLE },
+    { GL_RESCALE_NORMAL_EXT, ENABLE },
     /* GL_LIGHTING_BIT (glGetLight and glGetMaterial read lights and materials) */
     { GL_SHADE_MODEL, ONE(ST_ENUM, gl.shading.shade_model) },
     { GL_LIGHTING, ENABLE },
@@ -405,7 +406,7 @@ PGL_API const GLubyte *glGetString(GLenum name)
     case GL_VENDOR: return (const GLubyte *)"PGL";
     case GL_RENDERER: return (const GLubyte *)"PGL software span renderer";
     case GL_VERSION: return (const GLubyte *)"1.1 PGL 0.1.0";
-    case GL_EXTENSIONS: return (const GLubyte *)"";
+    case GL_EXTENSIONS: return (const GLubyte *)"GL_EXT_rescale_normal";
     default:
         pgl_error_why(ctx, GL_INVALID_ENUM,
                       "name is not GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS (6.1.11)");

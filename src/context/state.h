@@ -38,6 +38,8 @@ typedef struct pgl_transform_state {
     double clip_plane[PGL_MAX_CLIP_PLANES][4];  /* eye space, as glGetClipPlane returns */
     unsigned clip_enabled;                      /* bit i: GL_CLIP_PLANEi */
     GLboolean normalize;                        /* GL_NORMALIZE */
+    GLboolean rescale_normal;   /* GL_RESCALE_NORMAL_EXT: EXT_rescale_normal puts it in
+                                 * GL_TRANSFORM_BIT and GL_ENABLE_BIT, as GL_NORMALIZE */
 } pgl_transform_state;
 
 /* GL_POINT_BIT, GL_LINE_BIT. */

@@ -61,7 +61,8 @@ void pgl_geometry_setup_init(pgl_geometry_setup *g, const pgl_draw_state *s, int
     g->lighting = s->lighting.enabled;
     g->fog = s->fog.enabled;
     if (g->lighting) {
-        pgl_light_setup_init(&g->light, &s->lighting, s->modelview, s->normalize);
+        pgl_light_setup_init(&g->light, &s->lighting, s->modelview, s->normalize,
+                             s->rescale_normal);
         g->two_side = g->light.faces == 2;
     }
     g->need_eye = s->clip_enabled != 0 || g->lighting || g->fog;

@@ -55,13 +55,27 @@ static unsigned track_bits(GLenum mode)
 }
 
 void pgl_light_setup_init(pgl_light_setup *s, const pgl_lighting_state *l,
-                          const float modelview[16], int normalize)
+                          const float modelview[16], int normalize, int rescale)
 {
     memset(s, 0, sizeof *s);
     s->faces = l->two_side ? 2 : 1;
     s->local_viewer = l->local_viewer;
     s->normalize = normalize;
     pgl_mat4_normal_matrix(s->normal_matrix, modelview);
+    /* EXT_rescale_normal: the transformed normal times f = 1 / |(m31, m32, m33)|, the
+     * third row of the inverse modelview's upper 3 x 3 (the normal matrix's third
+     * column here), which undoes a uniform scale. Folded into the normal matrix, so it
+     * costs nothing per vertex; GL_NORMALIZE, when on too, makes it irrelevant and
+     * takes precedence, as the extension says. */
+    if (rescale && !normalize) {
+        const float *m3 = s->normal_matrix + 6;
+        const float len2 = m3[0] * m3[0] + m3[1] * m3[1] + m3[2] * m3[2];
+        if (len2 > 0.0f) {
+            const float f = 1.0f / sqrtf(len2);
+            for (int i = 0; i < 9; i++)
+                s->normal_matrix[i] *= f;
+        }
+    }
     if (l->color_material) {
         unsigned bits = track_bits(l->color_material_mode);
         if (l->color_material_face != GL_BACK)

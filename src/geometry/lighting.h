@@ -51,9 +51,9 @@ enum {
 };
 
 /* Derives the setup from a lighting state, the modelview matrix primitives are drawn
- * with (for normals) and GL_NORMALIZE. */
+ * with (for normals), GL_NORMALIZE and GL_RESCALE_NORMAL_EXT. */
 void pgl_light_setup_init(pgl_light_setup *setup, const pgl_lighting_state *lighting,
-                          const float modelview[16], int normalize);
+                          const float modelview[16], int normalize, int rescale);
 
 /* Lights one vertex. eye: eye coordinates; normal: object coordinates (transformed
  * here); color: the vertex's colour, for parameters that track it under

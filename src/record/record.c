@@ -25,6 +25,7 @@ static void capture(const pgl_context *ctx, pgl_draw_state *d)
     d->perspective_hint = gl->hint.perspective_correction;
     d->lighting = gl->lighting;
     d->normalize = gl->transform.normalize;
+    d->rescale_normal = gl->transform.rescale_normal;
     d->fog = gl->fog;
     d->materials = NULL;
     d->material_count = 0;

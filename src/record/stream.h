@@ -42,7 +42,7 @@ typedef struct pgl_draw_state {
     /* Lighting and fog. materials[k - 1] is the front and back material of vertices
      * whose material is k (glMaterial between glBegin and glEnd); NULL when none. */
     pgl_lighting_state lighting;
-    GLboolean normalize;
+    GLboolean normalize, rescale_normal;
     pgl_fog_state fog;
     const pgl_material (*materials)[2];
     uint32_t material_count;
