@@ -82,6 +82,22 @@ int main(void)
     check(glGetError() == GL_INVALID_OPERATION, "GL_STENCIL_INDEX without stencil bits");
     OSMesaDestroyContext(ctx);
 
+    /* A request PGL cannot satisfy (stencil, accumulation, more depth than 24 bits) is
+     * met as Mesa meets one it cannot: a context with the nearest buffers there are,
+     * here none for stencil and accumulation, and Mesa's depth bits for the request
+     * (probe.osmesa_sizes holds those against Mesa). */
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 64, 16, 64, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4),
+          "a context for depth 64, stencil 16, accumulation 64");
+    if (!ctx)
+        return 1;
+    GLint accum = -1, depth = -1;
+    glGetIntegerv(GL_STENCIL_BITS, &stencil);
+    glGetIntegerv(GL_ACCUM_RED_BITS, &accum);
+    glGetIntegerv(GL_DEPTH_BITS, &depth);
+    check(stencil == 0 && accum == 0, "asking for stencil and accumulation bits gives 0");
+    check(depth == 24, "and the 24 depth bits Mesa gives");
+    OSMesaDestroyContext(ctx);
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
     check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4), "a context asking for stencil");
     if (!ctx)

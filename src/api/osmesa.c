@@ -27,6 +27,20 @@ static int format_supported(GLenum format)
     }
 }
 
+/* The depth bits Mesa 22 gives a request, found by asking it for each size (the
+ * probe.osmesa_sizes test holds it): a request it cannot satisfy is not refused but met
+ * with the nearest buffer it has not above it, so 16 for 16 ... 23, 24 for 24 and more,
+ * and none below 16; and a request with stencil bits gets its one depth-stencil buffer,
+ * 24 depth bits (with 8 of stencil), whatever depth was asked unless none was. */
+static GLint pgl_osmesa_depth_bits(GLint depth, GLint stencil)
+{
+    if (depth == 0)
+        return 0;
+    if (stencil > 0 || depth >= 24)
+        return 24;
+    return depth >= 16 ? 16 : 0;
+}
+
 PGL_API OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
                                              GLint accumBits, OSMesaContext sharelist)
 {
@@ -40,9 +54,11 @@ PGL_API OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLi
         return NULL;
     pgl_context_init(ctx);
     ctx->format = format;
-    /* Mesa gives 16 bits for requests up to 16 and 24 bits above. */
-    ctx->depth_bits = depthBits == 0 ? 0 : depthBits <= 16 ? 16 : 24;
-    ctx->stencil_bits = 0; /* no stencil test yet: report the truth, not Mesa's 8 */
+    ctx->depth_bits = pgl_osmesa_depth_bits(depthBits, stencilBits);
+    /* The same rule for what PGL lacks: there is no stencil or accumulation buffer
+     * yet, so a request for one gets 0 bits, which GL_STENCIL_BITS and
+     * GL_ACCUM_*_BITS report (Mesa's would be 8 and 16: docs/differences.md). */
+    ctx->stencil_bits = 0;
     ctx->accum_bits = 0;
     return ctx;
 }
@@ -85,7 +101,8 @@ PGL_API OSMesaContext OSMesaCreateContextAttribs(const int *attribList, OSMesaCo
 
 PGL_API OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext sharelist)
 {
-    /* Mesa's defaults for the short form: 24 depth bits and 8 stencil bits. */
+    /* Mesa's request for the short form, 24 depth bits and 8 stencil bits: a context
+     * with 24 depth bits and no stencil, as its queries report. */
     return OSMesaCreateContextExt(format, 24, 8, 0, sharelist);
 }
 
