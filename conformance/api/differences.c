@@ -30,8 +30,9 @@ static int lit(int x, int y)
  * given there (two triangles: the open one's two vertices with the square's first,
  * then the square's upper right half) and its glEnd ends the primitive, so that the
  * last glVertex goes nowhere and the last glEnd is GL_INVALID_OPERATION too. Mesa's
- * loopback of such a list draws the first of those triangles and loses the second. */
-static void split_primitive_in_begin_end(void)
+ * loopback of such a list draws the first of those triangles and loses the second.
+ * Then draw calls compiled inside a list's own glBegin/glEnd (below). */
+static void lists_in_begin_end(void)
 {
     static unsigned char buffer[32 * 32 * 4];
     static const GLfloat red[4] = {1.0f, 0.0f, 0.0f, 1.0f};
@@ -63,6 +64,45 @@ static void split_primitive_in_begin_end(void)
     check(glGetError() == GL_INVALID_OPERATION, "the split list's glBegin is refused");
     check(lit(4, 14), "the square's last vertices make a triangle of the open primitive");
     check(!lit(22, 22), "the list's glEnd ended the open primitive: the last vertex went nowhere");
+
+    /* glRect, glDrawArrays, glDrawElements compiled between the list's own glBegin
+     * and glEnd: each keeps its GL_INVALID_OPERATION for the execution and draws
+     * nothing; the list's triangle is drawn. Mesa draws the rectangle (or the array's
+     * quad) and loses the triangle. */
+    static const GLfloat square[8] = {16.25f, 16.25f, 30.25f, 16.25f, 30.25f, 30.25f,
+                                      16.25f, 30.25f};
+    static const GLubyte order[4] = {0, 1, 2, 3};
+    glVertexPointer(2, GL_FLOAT, 0, square);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    for (int which = 0; which < 3; which++) {
+        for (int execute = 0; execute < 2; execute++) {
+            glClear(GL_COLOR_BUFFER_BIT);
+            glNewList(list, execute ? GL_COMPILE_AND_EXECUTE : GL_COMPILE);
+            glBegin(GL_TRIANGLES);
+            glVertex2f(1.0f, 1.0f);
+            glVertex2f(14.0f, 1.0f);
+            if (which == 0)
+                glRectf(16.25f, 16.25f, 30.25f, 30.25f);
+            else if (which == 1)
+                glDrawArrays(GL_QUADS, 0, 4);
+            else
+                glDrawElements(GL_QUADS, 4, GL_UNSIGNED_BYTE, order);
+            glVertex2f(1.0f, 14.0f);
+            glEnd();
+            glEndList();
+            check(glGetError() == (execute ? GL_INVALID_OPERATION : GL_NO_ERROR),
+                  "compiling a draw call inside the list's glBegin/glEnd");
+            if (execute)
+                check(lit(4, 4) && !lit(23, 23),
+                      "GL_COMPILE_AND_EXECUTE: the triangle drawn, the draw call not");
+            glClear(GL_COLOR_BUFFER_BIT);
+            glCallList(list);
+            check(glGetError() == GL_INVALID_OPERATION, "the draw call errs at each execution");
+            check(lit(4, 4), "the list's triangle is drawn");
+            check(!lit(23, 23), "the draw call inside it is not");
+        }
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
     glDeleteLists(list, 1);
     OSMesaDestroyContext(ctx);
 }
@@ -118,7 +158,7 @@ int main(void)
     check(ext && strcmp(ext, "GL_EXT_rescale_normal") == 0,
           "GL_EXTENSIONS names the one extension PGL has");
     OSMesaDestroyContext(ctx);
-    split_primitive_in_begin_end();
+    lists_in_begin_end();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

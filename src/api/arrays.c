@@ -257,7 +257,12 @@ static void draw_call(GLenum mode, GLint first, GLsizei count, GLenum type, cons
     PGL_GET_CONTEXT_FOR(ctx, type ? "glDrawElements" : "glDrawArrays");
     GLenum error = GL_NO_ERROR;
     const char *why = NULL;
-    if (ctx->begin_mode != PGL_NO_PRIMITIVE && !ctx->lists.building)
+    /* While compiling, between a glBegin and glEnd of the list: there the call will be
+     * executed, so it is kept as that error (and under GL_COMPILE_AND_EXECUTE the list's
+     * glBegin has been executed too, so the call also errs now). */
+    const int inside = ctx->lists.building ? ctx->lists.compile.open == 1
+                                           : ctx->begin_mode != PGL_NO_PRIMITIVE;
+    if (inside)
         error = GL_INVALID_OPERATION, why = PGL_WHY_INSIDE_BEGIN_END;
     else if (count < 0)
         error = GL_INVALID_VALUE, why = "count is negative (2.8)";

@@ -246,10 +246,15 @@ PGL_API void glEdgeFlagv(const GLboolean *flag)
 }
 
 /* glRect (section 2.8): exactly glBegin(GL_POLYGON) with the four corners in
- * counter-clockwise order from (x1, y1), z = 0. */
+ * counter-clockwise order from (x1, y1), z = 0. Compiled between a glBegin and glEnd
+ * of the list, it is kept as its error, which it will meet there at each execution
+ * (it would otherwise become a glBegin whose vertices join the list's primitive). */
 static void rect(float x1, float y1, float x2, float y2)
 {
     PGL_GET_CONTEXT_FOR(ctx, "glRect");
+    if (ctx->lists.building && ctx->lists.compile.open == 1 &&
+        !pgl_list_save_error(ctx, GL_INVALID_OPERATION, 1, PGL_WHY_INSIDE_BEGIN_END))
+        return;
     PGL_OUTSIDE_BEGIN_END(ctx);
     glBegin(GL_POLYGON);
     vertex4(x1, y1, 0.0f, 1.0f);
