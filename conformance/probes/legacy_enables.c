@@ -6,7 +6,7 @@
  * as glEnableClientState, seen by glIsEnabled and glGetBooleanv, left alone by
  * glPushAttrib(GL_ENABLE_BIT) and restored by glPushClientAttrib; compiled into a
  * display list (where glEnableClientState is executed at once); refused between glBegin
- * and glEnd. GL_RESCALE_NORMAL_EXT (EXT_rescale_normal): glEnable, glIsEnabled,
+ * and glEnd, as the client-state calls themselves are. GL_RESCALE_NORMAL_EXT (EXT_rescale_normal): glEnable, glIsEnabled,
  * glGet, saved by GL_ENABLE_BIT and GL_TRANSFORM_BIT (not GL_LIGHTING_BIT), compiled
  * into lists, and named in GL_EXTENSIONS. */
 #include <stdio.h>
@@ -123,6 +123,48 @@ int main(void)
         glDeleteLists(list, 1);
         glDisable(cap);
     }
+    /* The client-state calls between glBegin and glEnd (section 2.6.3). */
+    static GLfloat xy[8];
+    glBegin(GL_POINTS);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnd();
+    probe_error("glEnableClientState between glBegin and glEnd");
+    state("  then", GL_COLOR_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glBegin(GL_POINTS);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glEnd();
+    probe_error("glDisableClientState between glBegin and glEnd");
+    state("  then", GL_COLOR_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glBegin(GL_POINTS);
+    glVertexPointer(2, GL_FLOAT, 0, xy);
+    glEnd();
+    probe_error("glVertexPointer between glBegin and glEnd");
+    GLvoid *pointer = NULL;
+    glGetPointerv(GL_VERTEX_ARRAY_POINTER, &pointer);
+    printf("  the pointer set: %s\n", pointer == (GLvoid *)xy ? "yes" : "no");
+    glBegin(GL_POINTS);
+    glInterleavedArrays(GL_V2F, 0, xy);
+    glEnd();
+    probe_error("glInterleavedArrays between glBegin and glEnd");
+    state("  GL_VERTEX_ARRAY then", GL_VERTEX_ARRAY);
+    glBegin(GL_POINTS);
+    glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    glEnd();
+    probe_error("glPushClientAttrib between glBegin and glEnd");
+    GLint depth = -1;
+    glGetIntegerv(GL_CLIENT_ATTRIB_STACK_DEPTH, &depth);
+    probe_int("  GL_CLIENT_ATTRIB_STACK_DEPTH", depth);
+    glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    glBegin(GL_POINTS);
+    glPopClientAttrib();
+    glEnd();
+    probe_error("glPopClientAttrib between glBegin and glEnd");
+    glGetIntegerv(GL_CLIENT_ATTRIB_STACK_DEPTH, &depth);
+    probe_int("  GL_CLIENT_ATTRIB_STACK_DEPTH", depth);
+    glPopClientAttrib();
+
     const char *extensions = (const char *)glGetString(GL_EXTENSIONS);
     printf("GL_EXTENSIONS names GL_EXT_rescale_normal: %s\n",
            extensions && strstr(extensions, "GL_EXT_rescale_normal") ? "yes" : "no");

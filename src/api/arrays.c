@@ -13,7 +13,9 @@
  * conversion to floats happens once, at the frame's end, block by block.
  *
  * Errors follow Mesa's order: stride, then type, then size for the pointers; count,
- * then mode, then index type for the draws. */
+ * then mode, then index type for the draws. Client state is not changed between
+ * glBegin and glEnd either: section 2.6.3 allows only the vertex, attribute, material,
+ * list and glArrayElement commands there, and Mesa refuses the others too. */
 #include "api/arrays.h"
 
 #include <GL/gl.h>
@@ -65,6 +67,7 @@ static int size_ok(int attr, GLint size)
 static void set_pointer(int attr, GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
 {
     PGL_GET_CONTEXT_FOR(ctx, "gl*Pointer");
+    PGL_OUTSIDE_BEGIN_END(ctx);
     if (stride < 0) {
         pgl_error_why(ctx, GL_INVALID_VALUE, "stride is negative (2.8)");
         return;
@@ -137,6 +140,7 @@ int *pgl_client_state_flag(pgl_context *ctx, GLenum cap)
 static void client_state(GLenum cap, int enabled)
 {
     PGL_GET_CONTEXT_FOR(ctx, enabled ? "glEnableClientState" : "glDisableClientState");
+    PGL_OUTSIDE_BEGIN_END(ctx);
     int *flag = pgl_client_state_flag(ctx, cap);
     if (!flag) {
         pgl_error_why(ctx, GL_INVALID_ENUM, "array is not a client array (2.8)");
@@ -333,6 +337,7 @@ static const interleaved formats[] = {
 PGL_API void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
     if (stride < 0) {
         pgl_error_why(ctx, GL_INVALID_VALUE, "stride is negative (2.8)");
         return;

@@ -138,6 +138,7 @@ PGL_API void glPopAttrib(void)
 PGL_API void glPushClientAttrib(GLbitfield mask)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx); /* section 2.6.3: not a command allowed there */
     if (ctx->client_depth >= PGL_MAX_CLIENT_ATTRIB_DEPTH) {
         pgl_error_why(ctx, GL_STACK_OVERFLOW, "the client attribute stack is full (6.1.12)");
         return;
@@ -152,6 +153,7 @@ PGL_API void glPushClientAttrib(GLbitfield mask)
 PGL_API void glPopClientAttrib(void)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
     if (ctx->client_depth <= 0) {
         pgl_error_why(ctx, GL_STACK_UNDERFLOW, "the client attribute stack is empty (6.1.12)");
         return;
