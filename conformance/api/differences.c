@@ -16,6 +16,97 @@ static void check(int ok, const char *what)
     }
 }
 
+/* Whether the pixel at (x, y) is not black. */
+static int lit(int x, int y)
+{
+    GLubyte p[4] = {0, 0, 0, 0};
+    glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    return p[0] || p[1] || p[2];
+}
+
+/* A list whose glBegin/glEnd is split by a glMaterial, called between glBegin and
+ * glEnd, is replayed call by call (GL 1.1 section 5.4): its glBegin is
+ * GL_INVALID_OPERATION, its four vertices join the open GL_TRIANGLES after the two
+ * given there (two triangles: the open one's two vertices with the square's first,
+ * then the square's upper right half) and its glEnd ends the primitive, so that the
+ * last glVertex goes nowhere and the last glEnd is GL_INVALID_OPERATION too. Mesa's
+ * loopback of such a list draws the first of those triangles and loses the second.
+ * Then draw calls compiled inside a list's own glBegin/glEnd (below). */
+static void lists_in_begin_end(void)
+{
+    static unsigned char buffer[32 * 32 * 4];
+    static const GLfloat red[4] = {1.0f, 0.0f, 0.0f, 1.0f};
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 32, 32), "a 32 x 32 context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0.0, 32.0, 0.0, 32.0, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glBegin(GL_QUADS);
+    glVertex2f(0.25f, 0.25f);
+    glVertex2f(16.25f, 0.25f);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, red);
+    glVertex2f(16.25f, 16.25f);
+    glVertex2f(0.25f, 16.25f);
+    glEnd();
+    glEndList();
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(1.0f, 1.0f, 1.0f);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(20.0f, 20.0f);
+    glVertex2f(30.0f, 20.0f);
+    glCallList(list);
+    glVertex2f(20.0f, 30.0f);
+    glEnd();
+    check(glGetError() == GL_INVALID_OPERATION, "the split list's glBegin is refused");
+    check(lit(4, 14), "the square's last vertices make a triangle of the open primitive");
+    check(!lit(22, 22), "the list's glEnd ended the open primitive: the last vertex went nowhere");
+
+    /* glRect, glDrawArrays, glDrawElements compiled between the list's own glBegin
+     * and glEnd: each keeps its GL_INVALID_OPERATION for the execution and draws
+     * nothing; the list's triangle is drawn. Mesa draws the rectangle (or the array's
+     * quad) and loses the triangle. */
+    static const GLfloat square[8] = {16.25f, 16.25f, 30.25f, 16.25f, 30.25f, 30.25f,
+                                      16.25f, 30.25f};
+    static const GLubyte order[4] = {0, 1, 2, 3};
+    glVertexPointer(2, GL_FLOAT, 0, square);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    for (int which = 0; which < 3; which++) {
+        for (int execute = 0; execute < 2; execute++) {
+            glClear(GL_COLOR_BUFFER_BIT);
+            glNewList(list, execute ? GL_COMPILE_AND_EXECUTE : GL_COMPILE);
+            glBegin(GL_TRIANGLES);
+            glVertex2f(1.0f, 1.0f);
+            glVertex2f(14.0f, 1.0f);
+            if (which == 0)
+                glRectf(16.25f, 16.25f, 30.25f, 30.25f);
+            else if (which == 1)
+                glDrawArrays(GL_QUADS, 0, 4);
+            else
+                glDrawElements(GL_QUADS, 4, GL_UNSIGNED_BYTE, order);
+            glVertex2f(1.0f, 14.0f);
+            glEnd();
+            glEndList();
+            check(glGetError() == (execute ? GL_INVALID_OPERATION : GL_NO_ERROR),
+                  "compiling a draw call inside the list's glBegin/glEnd");
+            if (execute)
+                check(lit(4, 4) && !lit(23, 23),
+                      "GL_COMPILE_AND_EXECUTE: the triangle drawn, the draw call not");
+            glClear(GL_COLOR_BUFFER_BIT);
+            glCallList(list);
+            check(glGetError() == GL_INVALID_OPERATION, "the draw call errs at each execution");
+            check(lit(4, 4), "the list's triangle is drawn");
+            check(!lit(23, 23), "the draw call inside it is not");
+        }
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDeleteLists(list, 1);
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -31,15 +122,43 @@ int main(void)
     check(glGetError() == GL_INVALID_OPERATION, "GL_STENCIL_INDEX without stencil bits");
     OSMesaDestroyContext(ctx);
 
+    /* A request PGL cannot satisfy (stencil, accumulation, more depth than 24 bits) is
+     * met as Mesa meets one it cannot: a context with the nearest buffers there are,
+     * here none for stencil and accumulation, and Mesa's depth bits for the request
+     * (probe.osmesa_sizes holds those against Mesa). */
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 64, 16, 64, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4),
+          "a context for depth 64, stencil 16, accumulation 64");
+    if (!ctx)
+        return 1;
+    GLint accum = -1, depth = -1;
+    glGetIntegerv(GL_STENCIL_BITS, &stencil);
+    glGetIntegerv(GL_ACCUM_RED_BITS, &accum);
+    glGetIntegerv(GL_DEPTH_BITS, &depth);
+    check(stencil == 0 && accum == 0, "asking for stencil and accumulation bits gives 0");
+    check(depth == 24, "and the 24 depth bits Mesa gives");
+    OSMesaDestroyContext(ctx);
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
     check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4), "a context asking for stencil");
     if (!ctx)
         return 1;
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
     check(stencil == 0, "asking for stencil bits still gives 0");
+    /* Capabilities whose features other issues bring: refused until then (Mesa takes
+     * them), so that a program learns they do nothing. */
+    static const GLenum later[] = {GL_LINE_SMOOTH, GL_POINT_SMOOTH, GL_POLYGON_SMOOTH,
+                                   GL_AUTO_NORMAL};
+    for (size_t i = 0; i < sizeof later / sizeof later[0]; i++) {
+        glEnable(later[i]);
+        check(glGetError() == GL_INVALID_ENUM, "glEnable of a smoothing or GL_AUTO_NORMAL cap");
+        check(glIsEnabled(later[i]) == GL_FALSE && glGetError() == GL_INVALID_ENUM,
+              "glIsEnabled of a smoothing or GL_AUTO_NORMAL cap");
+    }
     const char *ext = (const char *)glGetString(GL_EXTENSIONS);
-    check(ext && strcmp(ext, "") == 0, "GL_EXTENSIONS is empty");
+    check(ext && strcmp(ext, "GL_EXT_rescale_normal") == 0,
+          "GL_EXTENSIONS names the one extension PGL has");
     OSMesaDestroyContext(ctx);
+    lists_in_begin_end();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

@@ -73,12 +73,13 @@ pgl_add_scene(batches_material SOURCE lighting.c ARGS material_begin_end
               COMPARE ${SMOOTH_COLOURS} VARIANTS ${PGL_BATCH_VARIANTS})
 pgl_add_scene(batches_lists SOURCE lists.c ARGS types VARIANTS ${PGL_BATCH_VARIANTS})
 pgl_add_scene(batches_lists_open SOURCE lists.c ARGS open VARIANTS ${PGL_BATCH_VARIANTS})
+pgl_add_scene(batches_lists_forbidden SOURCE lists.c ARGS forbidden VARIANTS ${PGL_BATCH_VARIANTS})
 pgl_add_scene(batches_arrays SOURCE arrays.c ARGS types VARIANTS ${PGL_BATCH_VARIANTS})
 # Display lists, vertex arrays, attribute stacks (flat shading: strict).
-foreach(variant nested execute regen types)
+foreach(variant nested execute regen types forbidden)
   pgl_add_scene(lists_${variant} SOURCE lists.c ARGS ${variant})
 endforeach()
-foreach(variant types interleaved elements lists nocopy)
+foreach(variant types interleaved elements lists enable nocopy)
   pgl_add_scene(arrays_${variant} SOURCE arrays.c ARGS ${variant})
 endforeach()
 pgl_add_scene(attrib)
@@ -89,7 +90,7 @@ pgl_add_scene(attrib)
 # +-2). Fog factors likewise (section 3.9 computes f in floating point).
 foreach(v directional positional spot multi shininess local_viewer two_side one_side
           two_side_clipped cm_ambient cm_diffuse cm_specular cm_emission cm_ambient_and_diffuse cm_back
-          normalize flat material_begin_end)
+          normalize rescale flat material_begin_end)
   pgl_add_scene(light_${v} SOURCE lighting.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
 endforeach()
 foreach(v linear exp exp2 linear_lit)

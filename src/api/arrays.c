@@ -13,7 +13,9 @@
  * conversion to floats happens once, at the frame's end, block by block.
  *
  * Errors follow Mesa's order: stride, then type, then size for the pointers; count,
- * then mode, then index type for the draws. */
+ * then mode, then index type for the draws. Client state is not changed between
+ * glBegin and glEnd either: section 2.6.3 allows only the vertex, attribute, material,
+ * list and glArrayElement commands there, and Mesa refuses the others too. */
 #include "api/arrays.h"
 
 #include <GL/gl.h>
@@ -65,6 +67,7 @@ static int size_ok(int attr, GLint size)
 static void set_pointer(int attr, GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
 {
     PGL_GET_CONTEXT_FOR(ctx, "gl*Pointer");
+    PGL_OUTSIDE_BEGIN_END(ctx);
     if (stride < 0) {
         pgl_error_why(ctx, GL_INVALID_VALUE, "stride is negative (2.8)");
         return;
@@ -111,21 +114,33 @@ PGL_API void glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr)
     set_pointer(PGL_VATTR_EDGE, 1, GL_UNSIGNED_BYTE, stride, ptr);
 }
 
-int *pgl_client_state_flag(pgl_context *ctx, GLenum cap)
+int pgl_client_array_of(GLenum cap)
 {
     switch (cap) {
-    case GL_VERTEX_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_VERTEX].enabled;
-    case GL_COLOR_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_COLOR].enabled;
-    case GL_NORMAL_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_NORMAL].enabled;
-    case GL_TEXTURE_COORD_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_TEXCOORD].enabled;
-    case GL_EDGE_FLAG_ARRAY: return &ctx->arrays.arrays[PGL_VATTR_EDGE].enabled;
-    default: return NULL; /* GL_INDEX_ARRAY: no colour-index mode */
+    case GL_VERTEX_ARRAY: return PGL_VATTR_VERTEX;
+    case GL_COLOR_ARRAY: return PGL_VATTR_COLOR;
+    case GL_NORMAL_ARRAY: return PGL_VATTR_NORMAL;
+    case GL_TEXTURE_COORD_ARRAY: return PGL_VATTR_TEXCOORD;
+    case GL_EDGE_FLAG_ARRAY: return PGL_VATTR_EDGE;
+    case GL_INDEX_ARRAY: return PGL_VATTR_COUNT;
+    default: return -1;
     }
+}
+
+int *pgl_client_state_flag(pgl_context *ctx, GLenum cap)
+{
+    const int attr = pgl_client_array_of(cap);
+    if (attr < 0)
+        return NULL;
+    /* The index array is state like the others (GL 1.1 section 2.8, table 6.6), but
+     * without colour-index mode nothing reads it. */
+    return attr == PGL_VATTR_COUNT ? &ctx->arrays.index_enabled : &ctx->arrays.arrays[attr].enabled;
 }
 
 static void client_state(GLenum cap, int enabled)
 {
     PGL_GET_CONTEXT_FOR(ctx, enabled ? "glEnableClientState" : "glDisableClientState");
+    PGL_OUTSIDE_BEGIN_END(ctx);
     int *flag = pgl_client_state_flag(ctx, cap);
     if (!flag) {
         pgl_error_why(ctx, GL_INVALID_ENUM, "array is not a client array (2.8)");
@@ -265,7 +280,12 @@ static void draw_call(int elements, GLenum mode, GLint first, GLsizei count, GLe
     PGL_GET_CONTEXT_FOR(ctx, elements ? "glDrawElements" : "glDrawArrays");
     GLenum error = GL_NO_ERROR;
     const char *why = NULL;
-    if (ctx->begin_mode != PGL_NO_PRIMITIVE && !ctx->lists.building)
+    /* While compiling, between a glBegin and glEnd of the list: there the call will be
+     * executed, so it is kept as that error (and under GL_COMPILE_AND_EXECUTE the list's
+     * glBegin has been executed too, so the call also errs now). */
+    const int inside = ctx->lists.building ? ctx->lists.compile.open == 1
+                                           : ctx->begin_mode != PGL_NO_PRIMITIVE;
+    if (inside)
         error = GL_INVALID_OPERATION, why = PGL_WHY_INSIDE_BEGIN_END;
     else if (count < 0)
         error = GL_INVALID_VALUE, why = "count is negative (2.8)";
@@ -341,6 +361,7 @@ static const interleaved formats[] = {
 PGL_API void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
     if (stride < 0) {
         pgl_error_why(ctx, GL_INVALID_VALUE, "stride is negative (2.8)");
         return;

@@ -53,7 +53,8 @@ static const attrib_group groups[] = {
 };
 #undef GROUP
 
-/* Every capability of GL 1.1's glEnable; the ones PGL lacks are skipped at run time. */
+/* Every capability of GL 1.1's glEnable, and GL_RESCALE_NORMAL_EXT, whose extension puts
+ * it in GL_ENABLE_BIT; the ones PGL lacks are skipped at run time. */
 static const GLenum caps[] = {
     GL_ALPHA_TEST, GL_AUTO_NORMAL, GL_BLEND, GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2,
     GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5, GL_COLOR_MATERIAL, GL_CULL_FACE,
@@ -64,7 +65,7 @@ static const GLenum caps[] = {
     GL_MAP1_TEXTURE_COORD_4, GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP2_COLOR_4,
     GL_MAP2_INDEX, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2,
     GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4,
-    GL_NORMALIZE, GL_POINT_SMOOTH, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,
+    GL_NORMALIZE, GL_RESCALE_NORMAL_EXT, GL_POINT_SMOOTH, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,
     GL_POLYGON_OFFSET_POINT, GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE, GL_SCISSOR_TEST,
     GL_STENCIL_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_GEN_Q, GL_TEXTURE_GEN_R,
     GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T,
@@ -137,6 +138,7 @@ PGL_API void glPopAttrib(void)
 PGL_API void glPushClientAttrib(GLbitfield mask)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx); /* section 2.6.3: not a command allowed there */
     if (ctx->client_depth >= PGL_MAX_CLIENT_ATTRIB_DEPTH) {
         pgl_error_why(ctx, GL_STACK_OVERFLOW, "the client attribute stack is full (6.1.12)");
         return;
@@ -151,6 +153,7 @@ PGL_API void glPushClientAttrib(GLbitfield mask)
 PGL_API void glPopClientAttrib(void)
 {
     PGL_GET_CONTEXT(ctx);
+    PGL_OUTSIDE_BEGIN_END(ctx);
     if (ctx->client_depth <= 0) {
         pgl_error_why(ctx, GL_STACK_UNDERFLOW, "the client attribute stack is empty (6.1.12)");
         return;

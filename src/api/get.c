@@ -136,6 +136,7 @@ static const get_entry get_table[] = {
     { GL_FRONT_FACE, ONE(ST_ENUM, gl.polygon.front_face) },
     { GL_POLYGON_MODE, TWO(ST_ENUM, gl.polygon.mode_front, gl.polygon.mode_back) },
     { GL_NORMALIZE, ENABLE },
+    { GL_RESCALE_NORMAL_EXT, ENABLE },
     /* GL_LIGHTING_BIT (glGetLight and glGetMaterial read lights and materials) */
     { GL_SHADE_MODEL, ONE(ST_ENUM, gl.shading.shade_model) },
     { GL_LIGHTING, ENABLE },
@@ -243,6 +244,7 @@ static const get_entry get_table[] = {
     { GL_TEXTURE_COORD_ARRAY_STRIDE, ONE(ST_INT, arrays.user_stride[PGL_VATTR_TEXCOORD]) },
     { GL_EDGE_FLAG_ARRAY, ONE(ST_INT, arrays.arrays[PGL_VATTR_EDGE].enabled) },
     { GL_EDGE_FLAG_ARRAY_STRIDE, ONE(ST_INT, arrays.user_stride[PGL_VATTR_EDGE]) },
+    { GL_INDEX_ARRAY, ONE(ST_INT, arrays.index_enabled) },
 };
 
 /* Reads pname's values into out. Returns 0 for a pname PGL does not know. */
@@ -380,7 +382,7 @@ PGL_API const GLubyte *glGetString(GLenum name)
     case GL_VENDOR: return (const GLubyte *)"PGL";
     case GL_RENDERER: return (const GLubyte *)"PGL software span renderer";
     case GL_VERSION: return (const GLubyte *)"1.1 PGL 0.1.0";
-    case GL_EXTENSIONS: return (const GLubyte *)"";
+    case GL_EXTENSIONS: return (const GLubyte *)"GL_EXT_rescale_normal";
     default:
         pgl_error_why(ctx, GL_INVALID_ENUM,
                       "name is not GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS (6.1.11)");
