@@ -1,4 +1,4 @@
-/* The command stream: one rank's record of a frame (DESIGN.md, stage 1).
+/* The command stream: one rank's record of a frame (docs/architecture.md, stage 1).
  *
  * Commands live in a chunked arena and form a list in call order. A primitive refers to
  * the draw state it is drawn with; draw state is captured by value, once per change, not
