@@ -8,9 +8,10 @@
  * It is read once, at the first frame end, and is not part of PGL's interface: programs
  * must not set it. Sites:
  *   settings      the buffer comparing the ranks' settings (frame/frame.c, for
- *                 frame/config_agree.c)
+ *                 frame/config_agree.c): made once and kept, so the fault makes it
+ *                 missing for that frame end, as if it could not be made
  *   segments      the buffer checking the ranks' cooperative state (frame/frame.c, for
- *                 frame/segments.c)
+ *                 frame/segments.c), the same way
  *   segment_list  growing this frame's list of segments (frame/segments.c)
  *   shm_release   making again the private queues and message buffers when the
  *                 shared-memory exchange is set up anew (exchange/shared.c)

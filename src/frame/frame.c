@@ -144,6 +144,8 @@ void pgl_frame_release(pgl_context *ctx)
         pgl_exchange_destroy(fd->exchange);
         pgl_segments_free(&fd->segments);
         free(fd->gather);
+        free(fd->agree_settings);
+        free(fd->agree_coop);
         free(fd);
         ctx->frame = NULL;
     }
@@ -367,6 +369,19 @@ static void skip_short(pgl_context *ctx, int rank, const char *what)
     pgl_error_why(ctx, GL_OUT_OF_MEMORY, why);
 }
 
+/* The agreement buffers for p ranks, made once (again when p changes); a buffer that
+ * could not be made stays NULL, for the frame end to agree on. */
+static void agree_buffers(pgl_frame_data *fd, int p)
+{
+    if (fd->agree_ranks == p && fd->agree_settings && fd->agree_coop)
+        return;
+    free(fd->agree_settings);
+    free(fd->agree_coop);
+    fd->agree_settings = malloc(pgl_config_agree_bytes(p));
+    fd->agree_coop = malloc(pgl_segments_agree_bytes(p));
+    fd->agree_ranks = p;
+}
+
 static int receives_image(const pgl_config *cfg)
 {
     return cfg->streams == PGL_REPLICATED || pgl_comm_rank() == 0;
@@ -397,16 +412,15 @@ void pgl_frame_finish(pgl_context *ctx)
         replay_local(ctx, process->frag_wide, &st);
         st.render = pgl_comm_time() - t0;
     } else if (ready) {
-        /* Everything this rank needs for the collective steps below is allocated first,
-         * and one allreduce tells every rank whether every other has it: a rank that
-         * left a collective the others entered would hang them. When one is short,
-         * every rank skips the frame together; the next frame allocates afresh. */
+        /* Everything this rank needs for the collective steps below is made first (the
+         * agreement buffers once, kept for later frames), and one allreduce tells every
+         * rank whether every other has it: a rank that left a collective the others
+         * entered would hang them. When one is short, every rank skips the frame
+         * together; the next frame tries again. */
         int what = SHORT_NONE;
-        void *settings = pgl_fault_hit(PGL_FAULT_SETTINGS)
-                             ? NULL
-                             : malloc(pgl_config_agree_bytes(p));
-        void *coop = pgl_fault_hit(PGL_FAULT_SEGMENTS) ? NULL
-                                                        : malloc(pgl_segments_agree_bytes(p));
+        agree_buffers(fd, p);
+        void *settings = pgl_fault_hit(PGL_FAULT_SETTINGS) ? NULL : fd->agree_settings;
+        void *coop = pgl_fault_hit(PGL_FAULT_SEGMENTS) ? NULL : fd->agree_coop;
         if (!settings)
             what = SHORT_SETTINGS;
         else if (!coop)
@@ -443,8 +457,6 @@ void pgl_frame_finish(pgl_context *ctx)
         } else {
             st.render = pgl_comm_time() - t0 - st.exchange_wait - st.fragment;
         }
-        free(settings);
-        free(coop);
     }
     pgl_stream_reset(&ctx->stream);
     pgl_context_trim_begin_buffer(ctx);

@@ -34,6 +34,11 @@ typedef struct pgl_frame_data {
     size_t gather_bytes;
     int image_valid;
 
+    /* The frame end's agreement buffers (the ranks' settings, their cooperative state),
+     * made for agree_ranks ranks and kept, so that a frame end allocates nothing. */
+    void *agree_settings, *agree_coop;
+    int agree_ranks;
+
     PGLframestats stats;
     double last_frame_end;
 } pgl_frame_data;
