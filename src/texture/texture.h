@@ -29,10 +29,12 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* Largest width or height without the border (GL_MAX_TEXTURE_SIZE): Mesa 22's
- * llvmpipe answer for GL 1.1 contexts. Levels 0 ... PGL_MAX_TEXTURE_LEVELS - 1. */
-#define PGL_MAX_TEXTURE_SIZE 2048
-#define PGL_MAX_TEXTURE_LEVELS 12
+/* Largest width or height without the border (GL_MAX_TEXTURE_SIZE). Mesa 22's
+ * llvmpipe says 16384, whose one RGBA level is 1 GiB on every rank; 4096 (64 MiB) keeps
+ * a rank's memory bounded and is far above GL 1.1's minimum of 64 (docs/differences.md).
+ * Levels 0 ... PGL_MAX_TEXTURE_LEVELS - 1. */
+#define PGL_MAX_TEXTURE_SIZE 4096
+#define PGL_MAX_TEXTURE_LEVELS 13
 
 /* Base internal formats (table 3.15). */
 typedef enum pgl_tex_base {
