@@ -137,6 +137,34 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
     }
 }
 
+/* A pixel span (raster/span.h): colours made where the primitive was rasterized, so
+ * only the depth test and the colour mask are left. n beyond what px holds is cut: the
+ * span may come from another rank. */
+static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
+                         const pgl_span *span, const span_cut *cut)
+{
+    uint8_t *color = cut->color;
+    uint32_t *depth = cut->depth;
+    const int test = state->depth_test && depth != NULL;
+    const int write_depth = test && state->depth_write;
+    const int64_t end = cut->end < PGL_SPAN_MAX_PIXELS ? cut->end : PGL_SPAN_MAX_PIXELS;
+    for (int64_t i = cut->first; i < end; i++) {
+        int32_t x = span->x + (int32_t)i;
+        if (test) {
+            float z = span->z + (float)i * span->dz;
+            uint32_t zf = depth_fixed(z, band->depth_max);
+            if (!depth_passes(state->depth_func, zf, depth[x]))
+                continue;
+            if (write_depth)
+                depth[x] = zf;
+        }
+        uint8_t *dst = color + (size_t)x * 4;
+        for (int ch = 0; ch < 4; ch++)
+            if (state->color_write[ch])
+                dst[ch] = span->px[i][ch];
+    }
+}
+
 enum shade { SHADE_FLAT, SHADE_LINEAR, SHADE_PERSPECTIVE };
 
 /* The common shape, for one depth function and one shading, both constants where it is
@@ -396,6 +424,10 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     span_cut cut;
     if (!cut_span(band, span, &cut))
         return;
+    if (span->flags & PGL_SPAN_PIXELS) {
+        apply_pixels(band, state, span, &cut);
+        return;
+    }
     const int test = state->depth_test && cut.depth != NULL;
     const int all_color = state->color_write[0] && state->color_write[1] &&
                           state->color_write[2] && state->color_write[3];
@@ -422,7 +454,11 @@ void pgl_frag_apply_span_general(const pgl_band *band, const pgl_frag_state *sta
                                  const pgl_span *span)
 {
     span_cut cut;
-    if (cut_span(band, span, &cut))
+    if (!cut_span(band, span, &cut))
+        return;
+    if (span->flags & PGL_SPAN_PIXELS)
+        apply_pixels(band, state, span, &cut);
+    else
         apply_general(band, state, span, &cut);
 }
 

@@ -16,7 +16,14 @@
  * Without the flag, colour at pixel i is c + i * dc and q is unused. Values at pixel i are
  * always evaluated as start + i * step (never by repeated addition) so that the result of
  * a pixel does not depend on where its span happens to begin. Under PGL_SPAN_FLAT the
- * colour is c[] for every pixel and dc[] is zero. */
+ * colour is c[] for every pixel and dc[] is zero.
+ *
+ * Pixel spans (PGL_SPAN_PIXELS): a textured primitive's colours are computed where it is
+ * rasterized (texture/stage.c), so its spans carry them instead of interpolants: at most
+ * PGL_SPAN_MAX_PIXELS pixels each, px[i] the final RGBA8 colour of pixel i (after the
+ * texture environment and fog, as the fragment stage would have written it), z and dz as
+ * for any span. A longer run becomes several pixel spans with the same key: 80 bytes carry
+ * 12 pixels, so the wire format and the exchange stay those of every other span. */
 #ifndef PGL_RASTER_SPAN_H
 #define PGL_RASTER_SPAN_H
 
@@ -26,7 +33,10 @@ enum {
     PGL_SPAN_PERSPECTIVE = 1u << 0,
     PGL_SPAN_FLAT = 1u << 1,
     PGL_SPAN_FOG = 1u << 2,     /* f, df carry the fog coordinate (see below) */
+    PGL_SPAN_PIXELS = 1u << 3,  /* px[] carries the pixels' colours (see above) */
 };
+
+#define PGL_SPAN_MAX_PIXELS 12
 
 typedef struct pgl_span {
     int32_t y;          /* row */
@@ -37,11 +47,19 @@ typedef struct pgl_span {
                          * increasing (segment, order), see exchange/exchange.h */
     uint32_t flags;     /* PGL_SPAN_* */
     float z, dz;        /* window depth at the first pixel, step per pixel */
-    float q, dq;        /* 1 / w_clip (only with PGL_SPAN_PERSPECTIVE) */
-    float c[4], dc[4];  /* RGBA (divided by w_clip under PGL_SPAN_PERSPECTIVE) */
-    float f, df;        /* fog coordinate under PGL_SPAN_FOG, interpolated like colour but
-                         * also under PGL_SPAN_FLAT (then q, dq are set for it) */
+    union {
+        struct {
+            float q, dq;        /* 1 / w_clip (only with PGL_SPAN_PERSPECTIVE) */
+            float c[4], dc[4];  /* RGBA (divided by w_clip under PGL_SPAN_PERSPECTIVE) */
+            float f, df;        /* fog coordinate under PGL_SPAN_FOG, interpolated like
+                                 * colour but also under PGL_SPAN_FLAT (then q, dq are set
+                                 * for it) */
+        };
+        uint8_t px[PGL_SPAN_MAX_PIXELS][4]; /* under PGL_SPAN_PIXELS */
+    };
 } pgl_span;
+
+_Static_assert(sizeof(pgl_span) == 80, "a span is 80 bytes on the wire (docs/architecture.md)");
 
 /* A vertex after geometry: window coordinates and the attributes the rasterizer
  * interpolates. */
