@@ -1,0 +1,265 @@
+/* Client images into texels (see unpack.h).
+ *
+ * The steps are section 3.6.3's for glDrawPixels and glTexImage: unpack the groups,
+ * convert each element to float (or to an integer index), colour indices through the
+ * index-to-RGBA maps, RGBA completion (missing R, G, B = 0, A = 1; luminance copied to
+ * R, G, B), then the internal format takes its components (table 3.15: L and I from R,
+ * A from A), clamped to [0, 1], and quantized.
+ *
+ * The conversions GL leaves open are Mesa 22's (llvmpipe), measured with glTexImage2D
+ * and glGetTexImage over ramps of every type into every internal format (the test
+ * conformance/unit/texture_image compares the two at every run):
+ *   - unsigned integers map to c / (2^b - 1), signed ones to max(c / (2^(b-1) - 1), -1)
+ *     (Mesa does not use GL 1.1's (2c + 1) / (2^b - 1)), computed in double and rounded
+ *     to float; negative values clamp to 0;
+ *   - colour indices: a float index is truncated towards zero, a signed one taken as
+ *     its two's-complement bits, then masked by the map size;
+ *   - into 8-bit storage a float rounds to nearest, ties to even, as f * 255 in float;
+ *   - into Mesa's 10- and 16-bit storage, and into its packed formats from GL_FLOAT (and
+ *     colour indices), a float becomes (int)(f * (2^b - 1) + 0.5) in float;
+ *   - into its packed formats from every integer type, Mesa goes through an 8-bit value
+ *     first (rounded as above), then to b bits as (u * (2^b - 1) + 127) / 255;
+ *   - a b-bit texel reads back as 8 bits by repeating its bits when b < 8, and as
+ *     (q * 255 + (2^b - 1) / 2) / (2^b - 1) when b > 8; PGL stores that 8-bit value.
+ *
+ * Client memory may be unaligned (GL_UNPACK_ALIGNMENT 1 with shorts): every element is
+ * read with memcpy. Workload: one call per glTexImage, up to 4096^2 texels, a switch
+ * per element; texture uploads are rare next to the frames that sample them. */
+#include "texture/unpack.h"
+
+#include "api/pixel_pack.h" /* pgl_pack_row_stride, pgl_pack_type_size */
+#include "texture/format.h"
+
+#include <math.h>
+#include <string.h>
+
+static const float zero_map[1] = {0.0f};
+const pgl_tex_index_maps pgl_tex_initial_index_maps = {
+    {1, 1, 1, 1}, {zero_map, zero_map, zero_map, zero_map}};
+
+static int format_components(GLenum format)
+{
+    switch (format) {
+    case GL_COLOR_INDEX: case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA:
+    case GL_LUMINANCE:
+        return 1;
+    case GL_LUMINANCE_ALPHA: return 2;
+    case GL_RGB: return 3;
+    case GL_RGBA: return 4;
+    default: return 0;
+    }
+}
+
+GLenum pgl_tex_check_format_type(GLenum format, GLenum type, const char **why)
+{
+    if (format_components(format) == 0) {
+        *why = "format is not GL_COLOR_INDEX, GL_RED ... GL_RGBA, GL_LUMINANCE or "
+               "GL_LUMINANCE_ALPHA (3.8.1, table 3.5)";
+        return GL_INVALID_ENUM;
+    }
+    if (type == GL_BITMAP) {
+        if (format != GL_COLOR_INDEX) {
+            *why = "type is GL_BITMAP but format is not GL_COLOR_INDEX (3.6.3)";
+            return GL_INVALID_ENUM;
+        }
+        return GL_NO_ERROR;
+    }
+    if (pgl_pack_type_size(type) == 0) {
+        *why = "type is not GL_UNSIGNED_BYTE ... GL_FLOAT or GL_BITMAP (3.6.3, table 3.4)";
+        return GL_INVALID_ENUM;
+    }
+    return GL_NO_ERROR;
+}
+
+/* Bytes from one client row to the next. */
+static size_t row_stride(const pgl_pixel_store *unpack, GLsizei w, GLenum format, GLenum type)
+{
+    if (type != GL_BITMAP)
+        return pgl_pack_row_stride(unpack, w, format_components(format), pgl_pack_type_size(type));
+    /* A bitmap row is ceil(l / 8) bytes padded to the alignment (section 3.6.3). */
+    size_t length = unpack->row_length > 0 ? (size_t)unpack->row_length : (size_t)w;
+    size_t align = unpack->alignment > 0 ? (size_t)unpack->alignment : 1;
+    size_t bytes = (length + 7) / 8;
+    return (bytes + align - 1) / align * align;
+}
+
+size_t pgl_tex_unpack_bytes(const pgl_pixel_store *unpack, GLsizei w, GLsizei h, GLenum format,
+                            GLenum type)
+{
+    if (w <= 0 || h <= 0)
+        return 0;
+    size_t stride = row_stride(unpack, w, format, type);
+    size_t last_row = ((size_t)unpack->skip_rows + (size_t)h - 1) * stride;
+    if (type == GL_BITMAP)
+        return last_row + ((size_t)unpack->skip_pixels + (size_t)w + 7) / 8;
+    size_t group = (size_t)format_components(format) * (size_t)pgl_pack_type_size(type);
+    return last_row + ((size_t)unpack->skip_pixels + (size_t)w) * group;
+}
+
+/* One element of size bytes at p, its bytes reversed when swap, as raw bits. */
+static uint32_t element_bits(const unsigned char *p, int size, int swap)
+{
+    unsigned char b[4];
+    for (int k = 0; k < size; k++)
+        b[k] = swap ? p[size - 1 - k] : p[k];
+    switch (size) {
+    case 1: return b[0];
+    case 2: { uint16_t v; memcpy(&v, b, 2); return v; }
+    default: { uint32_t v; memcpy(&v, b, 4); return v; }
+    }
+}
+
+/* An element as a colour component in float (before clamping). */
+static float element_color(uint32_t bits, GLenum type)
+{
+    switch (type) {
+    case GL_UNSIGNED_BYTE: return (float)((double)bits / 255.0);
+    case GL_BYTE: return (float)fmax((double)(int8_t)bits / 127.0, -1.0);
+    case GL_UNSIGNED_SHORT: return (float)((double)bits / 65535.0);
+    case GL_SHORT: return (float)fmax((double)(int16_t)bits / 32767.0, -1.0);
+    case GL_UNSIGNED_INT: return (float)((double)bits / 4294967295.0);
+    case GL_INT: return (float)fmax((double)(int32_t)bits / 2147483647.0, -1.0);
+    default: { float f; memcpy(&f, &bits, 4); return f; }
+    }
+}
+
+/* An element as a colour index, before masking: integers keep their bits, a float is
+ * truncated towards zero (NaN and values beyond 32 bits saturate). */
+static uint32_t element_index(uint32_t bits, GLenum type)
+{
+    switch (type) {
+    case GL_BYTE: return (uint32_t)(int32_t)(int8_t)bits;
+    case GL_SHORT: return (uint32_t)(int32_t)(int16_t)bits;
+    case GL_FLOAT: {
+        float f;
+        memcpy(&f, &bits, 4);
+        double d = f;
+        if (!(d > -2147483648.0))
+            d = d != d ? 0.0 : -2147483648.0;
+        if (d > 2147483647.0)
+            d = 2147483647.0;
+        return (uint32_t)(int32_t)d;
+    }
+    default: return bits;
+    }
+}
+
+static float clamp01(float f)
+{
+    f = f > 0.0f ? f : 0.0f;
+    return f < 1.0f ? f : 1.0f;
+}
+
+/* A b-bit value with its bits repeated into 8 bits (b < 8). */
+static uint8_t replicate(uint32_t q, int bits)
+{
+    uint32_t r = 0;
+    int filled = 0;
+    while (filled < 8) {
+        r = (r << bits) | q;
+        filled += bits;
+    }
+    return (uint8_t)(r >> (filled - 8));
+}
+
+/* A clamped component as Mesa stores it in bits (packed or not) and reads it back in
+ * 8 bits (see the top of the file). float_source: the value came from GL_FLOAT or a
+ * colour index, not from an integer type. */
+static uint8_t quantize(float f, int bits, int packed, int float_source)
+{
+    if (bits == 8 && !packed)
+        return (uint8_t)nearbyintf(f * 255.0f);
+    uint32_t max = (1u << bits) - 1u;
+    uint32_t q;
+    if (packed && bits < 8 && !float_source) {
+        uint32_t u = (uint32_t)nearbyintf(f * 255.0f);
+        q = (u * max + 127u) / 255u;
+    } else {
+        q = (uint32_t)(f * (float)max + 0.5f);
+    }
+    if (bits < 8)
+        return replicate(q, bits);
+    if (bits == 8)
+        return (uint8_t)q;
+    return (uint8_t)((q * 255u + max / 2u) / max);
+}
+
+void pgl_tex_unpack_mapped(const pgl_pixel_store *unpack, GLsizei w, GLsizei h, GLenum format,
+                           GLenum type, const void *pixels, const pgl_tex_format *fmt,
+                           const pgl_tex_index_maps *maps, uint8_t *dst)
+{
+    if (w <= 0 || h <= 0)
+        return;
+    const int n = format_components(format);
+    const int bitmap = type == GL_BITMAP;
+    const int size = bitmap ? 0 : pgl_pack_type_size(type);
+    const int swap = unpack->swap_bytes != GL_FALSE;
+    const int index = format == GL_COLOR_INDEX;
+    const int float_source = index || type == GL_FLOAT;
+    const size_t stride = row_stride(unpack, w, format, type);
+    const size_t group = (size_t)n * (size_t)size;
+    const pgl_tex_storage st = pgl_tex_format_storage(fmt);
+    const unsigned char *src = pixels;
+
+    for (GLsizei j = 0; j < h; j++) {
+        const unsigned char *row = src + ((size_t)unpack->skip_rows + (size_t)j) * stride;
+        for (GLsizei i = 0; i < w; i++) {
+            float c[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+            if (index) {
+                uint32_t idx;
+                if (bitmap) {
+                    size_t bit = (size_t)unpack->skip_pixels + (size_t)i;
+                    unsigned shift = unpack->lsb_first ? (unsigned)(bit % 8) : 7u - (unsigned)(bit % 8);
+                    idx = (row[bit / 8] >> shift) & 1u;
+                } else {
+                    const unsigned char *p = row + ((size_t)unpack->skip_pixels + (size_t)i) * group;
+                    idx = element_index(element_bits(p, size, swap), type);
+                }
+                for (int k = 0; k < 4; k++) {
+                    const float *map = maps->map[k];
+                    c[k] = map ? map[idx & (uint32_t)(maps->size[k] - 1)] : 0.0f;
+                }
+            } else {
+                const unsigned char *p = row + ((size_t)unpack->skip_pixels + (size_t)i) * group;
+                float e[4];
+                for (int k = 0; k < n; k++)
+                    e[k] = element_color(element_bits(p + (size_t)k * (size_t)size, size, swap), type);
+                switch (format) {
+                case GL_RED: c[0] = e[0]; break;
+                case GL_GREEN: c[1] = e[0]; break;
+                case GL_BLUE: c[2] = e[0]; break;
+                case GL_ALPHA: c[3] = e[0]; break;
+                case GL_RGB: c[0] = e[0]; c[1] = e[1]; c[2] = e[2]; break;
+                case GL_RGBA: c[0] = e[0]; c[1] = e[1]; c[2] = e[2]; c[3] = e[3]; break;
+                case GL_LUMINANCE: c[0] = c[1] = c[2] = e[0]; break;
+                default: c[0] = c[1] = c[2] = e[0]; c[3] = e[1]; break; /* GL_LUMINANCE_ALPHA */
+                }
+            }
+            uint8_t *t = dst + ((size_t)j * (size_t)w + (size_t)i) * 4;
+            uint8_t r = 0, g = 0, b = 0, a = 255;
+            if (fmt->base != PGL_TEX_ALPHA)
+                r = quantize(clamp01(c[0]), st.red, st.packed, float_source);
+            if (fmt->base == PGL_TEX_RGB || fmt->base == PGL_TEX_RGBA) {
+                g = quantize(clamp01(c[1]), st.green, st.packed, float_source);
+                b = quantize(clamp01(c[2]), st.blue, st.packed, float_source);
+            } else {
+                g = b = r;
+            }
+            if (fmt->base == PGL_TEX_ALPHA || fmt->base == PGL_TEX_LUMINANCE_ALPHA ||
+                fmt->base == PGL_TEX_RGBA)
+                a = quantize(clamp01(c[3]), st.alpha, st.packed, float_source);
+            else if (fmt->base == PGL_TEX_INTENSITY)
+                a = r;
+            if (fmt->base == PGL_TEX_ALPHA)
+                r = g = b = 0;
+            t[0] = r; t[1] = g; t[2] = b; t[3] = a;
+        }
+    }
+}
+
+void pgl_tex_unpack(const pgl_pixel_store *unpack, GLsizei w, GLsizei h, GLenum format,
+                    GLenum type, const void *pixels, const pgl_tex_format *fmt, uint8_t *dst)
+{
+    pgl_tex_unpack_mapped(unpack, w, h, format, type, pixels, fmt, &pgl_tex_initial_index_maps,
+                          dst);
+}
