@@ -17,11 +17,12 @@
  * Workload: one lookup per glTexImage; a linear search of 42 entries. */
 #include "texture/format.h"
 
+/* layout: 0 array, 1 packed small, 2 packed 10-10-10-2 (pgl_tex_layout). */
 typedef struct format_entry {
     GLenum internal;
     pgl_tex_base base;
     uint8_t color_bits, blue_bits, alpha_bits; /* Mesa's storage */
-    uint8_t packed;
+    uint8_t layout;                             /* pgl_tex_layout */
 } format_entry;
 
 static const format_entry formats[] = {
@@ -56,7 +57,7 @@ static const format_entry formats[] = {
     {GL_RGB4, PGL_TEX_RGB, 4, 4, 0, 1},
     {GL_RGB5, PGL_TEX_RGB, 5, 5, 0, 1},
     {GL_RGB8, PGL_TEX_RGB, 8, 8, 0, 0},
-    {GL_RGB10, PGL_TEX_RGB, 10, 10, 0, 1},
+    {GL_RGB10, PGL_TEX_RGB, 10, 10, 0, 2},
     {GL_RGB12, PGL_TEX_RGB, 16, 16, 0, 0},
     {GL_RGB16, PGL_TEX_RGB, 16, 16, 0, 0},
     {GL_RGBA, PGL_TEX_RGBA, 8, 8, 8, 0},
@@ -64,7 +65,7 @@ static const format_entry formats[] = {
     {GL_RGBA4, PGL_TEX_RGBA, 4, 4, 4, 1},
     {GL_RGB5_A1, PGL_TEX_RGBA, 5, 5, 1, 1},
     {GL_RGBA8, PGL_TEX_RGBA, 8, 8, 8, 0},
-    {GL_RGB10_A2, PGL_TEX_RGBA, 10, 10, 2, 1},
+    {GL_RGB10_A2, PGL_TEX_RGBA, 10, 10, 2, 2},
     {GL_RGBA12, PGL_TEX_RGBA, 16, 16, 16, 0},
     {GL_RGBA16, PGL_TEX_RGBA, 16, 16, 16, 0},
 };
@@ -105,13 +106,13 @@ int pgl_tex_format_lookup(GLint internalformat, pgl_tex_format *out)
 
 pgl_tex_storage pgl_tex_format_storage(const pgl_tex_format *fmt)
 {
-    pgl_tex_storage s = {8, 8, 8, 8, 0};
+    pgl_tex_storage s = {8, 8, 8, 8, PGL_TEX_LAYOUT_ARRAY};
     const format_entry *e = find((GLint)fmt->internal);
     if (e) {
         s.red = s.green = e->color_bits;
         s.blue = e->blue_bits;
         s.alpha = e->alpha_bits;
-        s.packed = e->packed;
+        s.layout = (pgl_tex_layout)e->layout;
     }
     return s;
 }

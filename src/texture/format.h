@@ -15,14 +15,21 @@
  * GL_INVALID_VALUE). */
 int pgl_tex_format_lookup(GLint internalformat, pgl_tex_format *out);
 
-/* How Mesa stores a format's texels, which decides their rounding (measured, see
- * format.c): the bits of the colour components (R, G, B, or L, or I) and of alpha,
- * 0 for a component the base format lacks; packed: Mesa keeps the texel in a packed
- * format (R3G3B2, 4444, 5551, 10-10-10-2...) rather than one byte or short a
- * component. Blue may have fewer bits than red (R3_G3_B2). */
+/* How Mesa lays a format's texels out, which decides their rounding (texture/unpack.c):
+ * a byte or a short a component, components of up to 5 bits packed into 8 or 16 bits
+ * a texel (R3G3B2, 4444, 5551, 555X, L4A4), or 10-10-10-2 in 32 bits. */
+typedef enum pgl_tex_layout {
+    PGL_TEX_LAYOUT_ARRAY,
+    PGL_TEX_LAYOUT_PACKED_SMALL,
+    PGL_TEX_LAYOUT_PACKED_10,
+} pgl_tex_layout;
+
+/* How Mesa stores a format's texels (measured, see format.c): the bits of the colour
+ * components (R, G, B, or L, or I) and of alpha, 0 for a component the base format
+ * lacks, and the layout. Blue may have fewer bits than red (R3_G3_B2). */
 typedef struct pgl_tex_storage {
     uint8_t red, green, blue, alpha;
-    int packed;
+    pgl_tex_layout layout;
 } pgl_tex_storage;
 
 /* The storage of a format pgl_tex_format_lookup returned. */

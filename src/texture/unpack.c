@@ -15,10 +15,16 @@
  *   - colour indices: a float index is truncated towards zero, a signed one taken as
  *     its two's-complement bits, then masked by the map size;
  *   - into 8-bit storage a float rounds to nearest, ties to even, as f * 255 in float;
- *   - into Mesa's 10- and 16-bit storage, and into its packed formats from GL_FLOAT (and
- *     colour indices), a float becomes (int)(f * (2^b - 1) + 0.5) in float;
- *   - into its packed formats from every integer type, Mesa goes through an 8-bit value
- *     first (rounded as above), then to b bits as (u * (2^b - 1) + 127) / 255;
+ *   - into Mesa's other storage the rounding depends on the way the data takes
+ *     (Mesa converts GL_RGBA client data straight into the texture and every other
+ *     format through a temporary RGBA image, colour indices through the maps):
+ *       packed formats of up to 5 bits a component: from GL_RGBA floats
+ *         (int)(f * (2^b - 1) + 0.5) in float; from anything else through 8 bits: u
+ *         rounded as above, then (u * (2^b - 1) + 127) / 255;
+ *       10-10-10-2 (its 2-bit alpha too): (int)(f * (2^b - 1) + 0.5) in float; from
+ *         colour indices through 8 bits;
+ *       16 bits: (int)(f * (2^b - 1) + 0.5) from GL_RGBA, f * (2^b - 1) rounded to
+ *         nearest even from every other format and from indices;
  *   - a b-bit texel reads back as 8 bits by repeating its bits when b < 8, and as
  *     (q * 255 + (2^b - 1) / 2) / (2^b - 1) when b > 8; PGL stores that 8-bit value.
  *
@@ -162,21 +168,39 @@ static uint8_t replicate(uint32_t q, int bits)
     return (uint8_t)(r >> (filled - 8));
 }
 
-/* A clamped component as Mesa stores it in bits (packed or not) and reads it back in
- * 8 bits (see the top of the file). float_source: the value came from GL_FLOAT or a
- * colour index, not from an integer type. */
-static uint8_t quantize(float f, int bits, int packed, int float_source)
+/* Mesa's ways into a texel: straight from GL_RGBA client data of an integer type or of
+ * GL_FLOAT, or through a temporary RGBA image (every other format), or from colour
+ * indices. They round differently (see the top of the file). */
+enum { PATH_DIRECT_INTEGER, PATH_DIRECT_FLOAT, PATH_TEMPORARY, PATH_INDEX };
+
+/* f (clamped) rounded to nearest, ties to even, in units of 1 / max, in float. */
+static uint32_t round_even(float f, uint32_t max)
 {
-    if (bits == 8 && !packed)
-        return (uint8_t)nearbyintf(f * 255.0f);
+    return (uint32_t)nearbyintf(f * (float)max);
+}
+
+/* f (clamped) rounded half up in units of 1 / max, in float. */
+static uint32_t round_half_up(float f, uint32_t max)
+{
+    return (uint32_t)(f * (float)max + 0.5f);
+}
+
+/* A clamped component as Mesa stores it in bits (packed or not) and reads it back in
+ * 8 bits (see the top of the file). */
+static uint8_t quantize(float f, int bits, pgl_tex_layout layout, int path)
+{
+    if (bits == 8 && layout == PGL_TEX_LAYOUT_ARRAY)
+        return (uint8_t)round_even(f, 255u);
     uint32_t max = (1u << bits) - 1u;
     uint32_t q;
-    if (packed && bits < 8 && !float_source) {
-        uint32_t u = (uint32_t)nearbyintf(f * 255.0f);
-        q = (u * max + 127u) / 255u;
-    } else {
-        q = (uint32_t)(f * (float)max + 0.5f);
-    }
+    int through_8_bits = layout == PGL_TEX_LAYOUT_PACKED_SMALL ? path != PATH_DIRECT_FLOAT
+                         : layout == PGL_TEX_LAYOUT_PACKED_10 ? path == PATH_INDEX : 0;
+    if (through_8_bits)
+        q = (round_even(f, 255u) * max + 127u) / 255u;
+    else if (layout == PGL_TEX_LAYOUT_ARRAY && (path == PATH_TEMPORARY || path == PATH_INDEX))
+        q = round_even(f, max);
+    else
+        q = round_half_up(f, max);
     if (bits < 8)
         return replicate(q, bits);
     if (bits == 8)
@@ -195,7 +219,9 @@ void pgl_tex_unpack_mapped(const pgl_pixel_store *unpack, GLsizei w, GLsizei h, 
     const int size = bitmap ? 0 : pgl_pack_type_size(type);
     const int swap = unpack->swap_bytes != GL_FALSE;
     const int index = format == GL_COLOR_INDEX;
-    const int float_source = index || type == GL_FLOAT;
+    const int path = index ? PATH_INDEX
+                     : format != GL_RGBA ? PATH_TEMPORARY
+                     : type == GL_FLOAT ? PATH_DIRECT_FLOAT : PATH_DIRECT_INTEGER;
     const size_t stride = row_stride(unpack, w, format, type);
     const size_t group = (size_t)n * (size_t)size;
     const pgl_tex_storage st = pgl_tex_format_storage(fmt);
@@ -238,16 +264,16 @@ void pgl_tex_unpack_mapped(const pgl_pixel_store *unpack, GLsizei w, GLsizei h, 
             uint8_t *t = dst + ((size_t)j * (size_t)w + (size_t)i) * 4;
             uint8_t r = 0, g = 0, b = 0, a = 255;
             if (fmt->base != PGL_TEX_ALPHA)
-                r = quantize(clamp01(c[0]), st.red, st.packed, float_source);
+                r = quantize(clamp01(c[0]), st.red, st.layout, path);
             if (fmt->base == PGL_TEX_RGB || fmt->base == PGL_TEX_RGBA) {
-                g = quantize(clamp01(c[1]), st.green, st.packed, float_source);
-                b = quantize(clamp01(c[2]), st.blue, st.packed, float_source);
+                g = quantize(clamp01(c[1]), st.green, st.layout, path);
+                b = quantize(clamp01(c[2]), st.blue, st.layout, path);
             } else {
                 g = b = r;
             }
             if (fmt->base == PGL_TEX_ALPHA || fmt->base == PGL_TEX_LUMINANCE_ALPHA ||
                 fmt->base == PGL_TEX_RGBA)
-                a = quantize(clamp01(c[3]), st.alpha, st.packed, float_source);
+                a = quantize(clamp01(c[3]), st.alpha, st.layout, path);
             else if (fmt->base == PGL_TEX_INTENSITY)
                 a = r;
             if (fmt->base == PGL_TEX_ALPHA)
