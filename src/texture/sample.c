@@ -1,0 +1,354 @@
+/* Texture sampling (see sample.h for the rules and where they come from).
+ *
+ * Two filter paths, chosen once per view as llvmpipe chooses them: an 8-bit fixed-point
+ * one when every wrap is GL_REPEAT (or no filter takes LINEAR texels, where GL_CLAMP
+ * selects texels as clamp-to-edge does), and a float one otherwise. Indices stay in
+ * int32_t: coordinates are clamped into a range where the conversions are defined
+ * before they are converted, so NaN, infinities and huge values sample some texel of
+ * the array instead of invoking undefined behaviour. */
+#include "texture/sample.h"
+
+#include <math.h>
+#include <string.h>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+/* Coordinates beyond this (in texels * 256) carry no sub-texel information left in a
+ * float; clamping there keeps every conversion in range. A multiple of 256 * 4096. */
+#define COORD_LIMIT 536870912.0f   /* 2^29 */
+
+static inline float clamp_coord(float u)
+{
+    if (!(u > -COORD_LIMIT))    /* NaN too */
+        return -COORD_LIMIT;
+    return u < COORD_LIMIT ? u : COORD_LIMIT;
+}
+
+/* floor of a clamped coordinate. */
+static inline int32_t ifloor(float u)
+{
+    int32_t i = (int32_t)u;
+    return i - (u < (float)i);
+}
+
+/* Round to nearest, ties to even (llvmpipe's iround is cvtps2dq). */
+static inline int32_t iround_even(float u)
+{
+#if defined(__SSE2__)
+    return _mm_cvtss_si32(_mm_set_ss(u));
+#else
+    return (int32_t)lrintf(u);
+#endif
+}
+
+static inline int32_t clampi(int32_t i, int32_t lo, int32_t hi)
+{
+    return i < lo ? lo : i > hi ? hi : i;
+}
+
+static inline int filter_takes_mipmaps(GLenum min_filter)
+{
+    return min_filter != GL_NEAREST && min_filter != GL_LINEAR;
+}
+
+int pgl_tex_complete(const pgl_tex_levels *levels, int dims, GLenum min_filter, int *level_count)
+{
+    *level_count = 0;
+    if (!levels)
+        return 0;
+    const pgl_tex_image *base = &levels->level[0];
+    if (!base->texels || base->width <= 0 || base->height <= 0)
+        return 0;
+    if (!filter_takes_mipmaps(min_filter)) {
+        *level_count = 1;
+        return 1;
+    }
+    int32_t w = base->width - 2 * base->border;
+    int32_t h = dims == 1 ? 1 : base->height - 2 * base->border;
+    int n = 1;
+    while (w > 1 || h > 1) {
+        w = w > 1 ? w / 2 : 1;
+        h = h > 1 ? h / 2 : 1;
+        if (n >= PGL_MAX_TEXTURE_LEVELS)
+            return 0;
+        const pgl_tex_image *lv = &levels->level[n];
+        int32_t stored_h = dims == 1 ? 1 : h + 2 * base->border;
+        if (!lv->texels || lv->border != base->border || lv->width != w + 2 * base->border
+            || lv->height != stored_h || lv->format.internal != base->format.internal)
+            return 0;
+        n++;
+    }
+    *level_count = n;
+    return 1;
+}
+
+float pgl_tex_switchover(GLenum min_filter, GLenum mag_filter, int spec_rule)
+{
+    if (spec_rule && mag_filter == GL_LINEAR
+        && (min_filter == GL_NEAREST_MIPMAP_NEAREST || min_filter == GL_NEAREST_MIPMAP_LINEAR))
+        return 0.5f;
+    return 0.0f;
+}
+
+float pgl_tex_fast_log2(float x)
+{
+    uint32_t bits;
+    memcpy(&bits, &x, sizeof bits);
+    if (!(x > 0.0f))
+        return -INFINITY;
+    if (!(x < INFINITY))
+        return INFINITY;
+    int32_t e = (int32_t)((bits >> 23) & 0xffu) - 127;
+    uint32_t mbits = (bits & 0x7fffffu) | 0x3f800000u;   /* m in [1, 2) */
+    float m;
+    memcpy(&m, &mbits, sizeof m);
+    if (e == -127)      /* denormal: far below any level of interest */
+        return -126.0f;
+    return (float)e + (m - 1.0f);
+}
+
+float pgl_tex_lambda(float ux, float vx, float uy, float vy)
+{
+    float rx = ux * ux + vx * vx, ry = uy * uy + vy * vy;
+    float rho2 = rx > ry ? rx : ry;
+    if (!(rho2 < INFINITY))     /* llvmpipe takes an infinite or NaN rho as 0 */
+        rho2 = 0.0f;
+    return 0.5f * pgl_tex_fast_log2(rho2);
+}
+
+void pgl_tex_view_init(pgl_tex_view *view, const pgl_tex_sampler *sampler)
+{
+    const pgl_tex_params *p = &sampler->params;
+    view->dims = sampler->dims;
+    view->level_count = sampler->level_count;
+    view->min_filter = p->min_filter;
+    view->mag_filter = p->mag_filter;
+    view->wrap_s_repeat = p->wrap_s == GL_REPEAT;
+    view->wrap_t_repeat = sampler->dims == 1 || p->wrap_t == GL_REPEAT;
+    int texel_linear = p->mag_filter == GL_LINEAR || p->min_filter == GL_LINEAR
+                    || p->min_filter == GL_LINEAR_MIPMAP_NEAREST
+                    || p->min_filter == GL_LINEAR_MIPMAP_LINEAR;
+    view->fixed_linear = (view->wrap_s_repeat && view->wrap_t_repeat) || !texel_linear;
+    view->switchover = pgl_tex_switchover(p->min_filter, p->mag_filter, PGL_TEX_SPEC_SWITCHOVER);
+    memcpy(view->border_color, p->border_color, sizeof view->border_color);
+    for (int l = 0; l < view->level_count; l++) {
+        const pgl_tex_image *img = &sampler->levels->level[l];
+        pgl_tex_level_view *lv = &view->level[l];
+        int32_t b = img->border;
+        lv->border = b;
+        lv->stride = img->width;
+        lv->width = img->width - 2 * b;
+        lv->height = sampler->dims == 1 ? 1 : img->height - 2 * b;
+        int32_t row0 = sampler->dims == 1 ? 0 : b;
+        lv->origin = img->texels->data + ((size_t)row0 * (size_t)img->width + (size_t)b) * 4;
+        lv->fwidth = (float)lv->width;
+        lv->fheight = (float)lv->height;
+        lv->fwidth256 = (float)(lv->width * 256);
+        lv->fheight256 = (float)(lv->height * 256);
+    }
+}
+
+static inline const uint8_t *texel_at(const pgl_tex_level_view *lv, int32_t i, int32_t j)
+{
+    return lv->origin + ((ptrdiff_t)j * lv->stride + i) * 4;
+}
+
+/* ---- the 8-bit path ---- */
+
+static inline int32_t nearest_index(float u, int32_t size, int repeat)
+{
+    int32_t i = ifloor(clamp_coord(u));
+    return repeat ? (i & (size - 1)) : clampi(i, 0, size - 1);
+}
+
+static inline void nearest_bytes(const pgl_tex_view *v, const pgl_tex_level_view *lv, float s,
+                                 float t, int32_t out[4])
+{
+    int32_t i = nearest_index(s * lv->fwidth, lv->width, v->wrap_s_repeat);
+    int32_t j = v->dims == 1 ? 0 : nearest_index(t * lv->fheight, lv->height, v->wrap_t_repeat);
+    const uint8_t *p = texel_at(lv, i, j);
+    for (int c = 0; c < 4; c++)
+        out[c] = p[c];
+}
+
+/* a + round(w * (b - a) / 256), rounding half up, in exact integer arithmetic. */
+static inline int32_t lerp8(int32_t w, int32_t a, int32_t b)
+{
+    return a + ((w * (b - a) + 128 + 65536) >> 8) - 256;
+}
+
+/* One axis of the 8-bit linear filter (REPEAT). */
+static inline void fixed_axis(float s, float size256, int32_t size, int32_t *i0, int32_t *i1,
+                              int32_t *w)
+{
+    int64_t u = (int64_t)iround_even(clamp_coord(s * size256)) - 128 + (int64_t)COORD_LIMIT * 2;
+    *w = (int32_t)(u & 255);
+    *i0 = (int32_t)((u >> 8) & (size - 1));
+    *i1 = (*i0 + 1) & (size - 1);
+}
+
+static inline void linear_bytes(const pgl_tex_view *v, const pgl_tex_level_view *lv, float s,
+                                float t, int32_t out[4])
+{
+    int32_t i0, i1, ws;
+    fixed_axis(s, lv->fwidth256, lv->width, &i0, &i1, &ws);
+    if (v->dims == 1) {
+        const uint8_t *a = texel_at(lv, i0, 0), *b = texel_at(lv, i1, 0);
+        for (int c = 0; c < 4; c++)
+            out[c] = lerp8(ws, a[c], b[c]);
+        return;
+    }
+    int32_t j0, j1, wt;
+    fixed_axis(t, lv->fheight256, lv->height, &j0, &j1, &wt);
+    const uint8_t *p00 = texel_at(lv, i0, j0), *p10 = texel_at(lv, i1, j0);
+    const uint8_t *p01 = texel_at(lv, i0, j1), *p11 = texel_at(lv, i1, j1);
+    for (int c = 0; c < 4; c++)
+        out[c] = lerp8(wt, lerp8(ws, p00[c], p10[c]), lerp8(ws, p01[c], p11[c]));
+}
+
+static inline void level_bytes(const pgl_tex_view *v, int level, int linear, float s, float t,
+                               int32_t out[4])
+{
+    if (linear)
+        linear_bytes(v, &v->level[level], s, t, out);
+    else
+        nearest_bytes(v, &v->level[level], s, t, out);
+}
+
+/* ---- the float path ---- */
+
+static inline void float_axis(float s, float fsize, int32_t size, int repeat, int32_t *i0,
+                              int32_t *i1, float *a)
+{
+    float u = s * fsize;
+    if (repeat) {
+        u = clamp_coord(u) - 0.5f;
+        int32_t f = ifloor(u);
+        *a = u - (float)f;
+        *i0 = f & (size - 1);
+        *i1 = (f + 1) & (size - 1);
+    } else {
+        u = u > 0.0f ? u : 0.0f;        /* NaN goes to 0 */
+        u = u < fsize ? u : fsize;
+        u -= 0.5f;
+        int32_t f = ifloor(u);
+        *a = u - (float)f;
+        *i0 = f;
+        *i1 = f + 1;
+    }
+}
+
+/* Texel (i, j) as floats; outside the array it is the border texel when the image has
+ * one and the border colour otherwise (GL_CLAMP only reaches one texel beyond). */
+static inline void fetch_float(const pgl_tex_view *v, const pgl_tex_level_view *lv, int32_t i,
+                               int32_t j, float out[4])
+{
+    int outside = i < 0 || i >= lv->width || (v->dims > 1 && (j < 0 || j >= lv->height));
+    if (outside && lv->border == 0) {
+        memcpy(out, v->border_color, sizeof v->border_color);
+        return;
+    }
+    const uint8_t *p = texel_at(lv, i, v->dims == 1 ? 0 : j);
+    for (int c = 0; c < 4; c++)
+        out[c] = (float)p[c] * (1.0f / 255.0f);
+}
+
+static inline float lerpf(float w, float a, float b)
+{
+    return a + w * (b - a);
+}
+
+static void level_float(const pgl_tex_view *v, int level, int linear, float s, float t,
+                        float out[4])
+{
+    const pgl_tex_level_view *lv = &v->level[level];
+    if (!linear) {
+        int32_t i = nearest_index(s * lv->fwidth, lv->width, v->wrap_s_repeat);
+        int32_t j = v->dims == 1 ? 0
+                  : nearest_index(t * lv->fheight, lv->height, v->wrap_t_repeat);
+        fetch_float(v, lv, i, j, out);
+        return;
+    }
+    int32_t i0, i1;
+    float a;
+    float_axis(s, lv->fwidth, lv->width, v->wrap_s_repeat, &i0, &i1, &a);
+    float t00[4], t10[4];
+    if (v->dims == 1) {
+        fetch_float(v, lv, i0, 0, t00);
+        fetch_float(v, lv, i1, 0, t10);
+        for (int c = 0; c < 4; c++)
+            out[c] = lerpf(a, t00[c], t10[c]);
+        return;
+    }
+    int32_t j0, j1;
+    float b;
+    float_axis(t, lv->fheight, lv->height, v->wrap_t_repeat, &j0, &j1, &b);
+    float t01[4], t11[4];
+    fetch_float(v, lv, i0, j0, t00);
+    fetch_float(v, lv, i1, j0, t10);
+    fetch_float(v, lv, i0, j1, t01);
+    fetch_float(v, lv, i1, j1, t11);
+    for (int c = 0; c < 4; c++)
+        out[c] = lerpf(b, lerpf(a, t00[c], t10[c]), lerpf(a, t01[c], t11[c]));
+}
+
+/* ---- level selection ---- */
+
+void pgl_tex_view_sample(const pgl_tex_view *v, float s, float t, float lambda, float out[4])
+{
+    int level0 = 0, level1 = 0, linear;
+    float frac = 0.0f;
+    if (!(lambda > v->switchover)) {        /* magnification (NaN too) */
+        linear = v->mag_filter == GL_LINEAR;
+    } else {
+        GLenum f = v->min_filter;
+        int last = v->level_count - 1;
+        linear = f == GL_LINEAR || f == GL_LINEAR_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_LINEAR;
+        float l = lambda < 64.0f ? lambda : 64.0f;
+        if (f == GL_NEAREST_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_NEAREST) {
+            level0 = clampi((int32_t)ceilf(l + 0.5f) - 1, 0, last);
+            level1 = level0;
+        } else if (f == GL_NEAREST_MIPMAP_LINEAR || f == GL_LINEAR_MIPMAP_LINEAR) {
+            int32_t d = ifloor(l);
+            if (d < 0) {
+                level0 = level1 = 0;
+            } else if (d >= last) {
+                level0 = level1 = last;
+            } else {
+                level0 = d;
+                level1 = d + 1;
+                frac = l - (float)d;
+            }
+        }
+    }
+    if (v->fixed_linear) {
+        int32_t c0[4];
+        level_bytes(v, level0, linear, s, t, c0);
+        int32_t w = (int32_t)(frac * 256.0f);
+        if (level1 != level0 && w > 0) {
+            int32_t c1[4];
+            level_bytes(v, level1, linear, s, t, c1);
+            for (int c = 0; c < 4; c++)
+                c0[c] = lerp8(w, c0[c], c1[c]);
+        }
+        for (int c = 0; c < 4; c++)
+            out[c] = (float)c0[c] * (1.0f / 255.0f);
+        return;
+    }
+    level_float(v, level0, linear, s, t, out);
+    if (level1 != level0 && frac > 0.0f) {
+        float c1[4];
+        level_float(v, level1, linear, s, t, c1);
+        for (int c = 0; c < 4; c++)
+            out[c] = lerpf(frac, out[c], c1[c]);
+    }
+}
+
+void pgl_tex_sample(const pgl_tex_sampler *sampler, float s, float t, float lambda, float out[4])
+{
+    pgl_tex_view view;
+    pgl_tex_view_init(&view, sampler);
+    pgl_tex_view_sample(&view, s, t, lambda, out);
+}
