@@ -355,7 +355,6 @@ static void run(const char *name)
 }
 
 static const float white[4] = {1, 1, 1, 1};
-static const float tinted[4] = {0.9f, 0.6f, 0.8f, 0.7f};
 
 static const char *filter_name(GLenum f)
 {
@@ -422,8 +421,8 @@ static void minified_cases(void)
             for (int k = 0; k < 4; k++) {
                 rect(x + 0.3f, 3.4f, x + sizes[k] + 0.3f, 3.4f + sizes[k], 0.02f, 0.03f, 1.02f,
                      1.03f, white);
-                rect(x + 0.3f, 60.4f, x + sizes[k] + 0.3f, 60.4f + sizes[k] * 1.9f, 0.0f,
-                     0.0f, 2.0f, 3.0f, white);
+                rect(x + 0.3f, 60.4f, x + sizes[k] + 0.3f, 60.4f + sizes[k] * 1.9f, 0.013f,
+                     0.017f, 2.013f, 3.017f, white);
                 x += sizes[k] + 3.0f;
             }
             snprintf(name, sizeof name, "minified %s mag %s", filter_name(min_filters[m]),
