@@ -10,8 +10,8 @@ static inline float blend(float cf, float ct, float cc)
     return cf * (1.0f - ct) + cc * ct;
 }
 
-void pgl_tex_env(GLenum mode, pgl_tex_base base, const float env_color[4], const float tex[4],
-                 float frag[4])
+static inline void env_one(GLenum mode, pgl_tex_base base, const float env_color[4],
+                           const float tex[4], float frag[4])
 {
     int has_color = base != PGL_TEX_ALPHA;      /* L, LA, I, RGB, RGBA give a colour */
     int has_alpha = base == PGL_TEX_ALPHA || base == PGL_TEX_LUMINANCE_ALPHA
@@ -51,5 +51,34 @@ void pgl_tex_env(GLenum mode, pgl_tex_base base, const float env_color[4], const
         break;
     default:
         break;
+    }
+}
+
+void pgl_tex_env(GLenum mode, pgl_tex_base base, const float env_color[4], const float tex[4],
+                 float frag[4])
+{
+    env_one(mode, base, env_color, tex, frag);
+}
+
+/* The common modes get loops of their own (the same expressions as env_one, so the same
+ * values); the rest take env_one per pixel. */
+void pgl_tex_env_run(GLenum mode, pgl_tex_base base, const float env_color[4],
+                     const float (*tex)[4], float (*frag)[4], int32_t n)
+{
+    if (mode == GL_MODULATE && base == PGL_TEX_RGBA) {
+        for (int32_t i = 0; i < n; i++)
+            for (int c = 0; c < 4; c++)
+                frag[i][c] *= tex[i][c];
+    } else if (mode == GL_MODULATE && base == PGL_TEX_RGB) {
+        for (int32_t i = 0; i < n; i++)
+            for (int c = 0; c < 3; c++)
+                frag[i][c] *= tex[i][c];
+    } else if (mode == GL_REPLACE && base == PGL_TEX_RGBA) {
+        for (int32_t i = 0; i < n; i++)
+            for (int c = 0; c < 4; c++)
+                frag[i][c] = tex[i][c];
+    } else {
+        for (int32_t i = 0; i < n; i++)
+            env_one(mode, base, env_color, tex[i], frag[i]);
     }
 }

@@ -10,11 +10,17 @@
 #ifndef PGL_TEXTURE_ENV_H
 #define PGL_TEXTURE_ENV_H
 
+#include <stdint.h>
+
 #include "texture/texture.h"
 
 /* Applies the texture environment: frag[] is the incoming fragment colour (Cf, Af),
  * replaced by the result. */
 void pgl_tex_env(GLenum mode, pgl_tex_base base, const float env_color[4], const float tex[4],
                  float frag[4]);
+
+/* The same for pixels 0 ... n-1, with the mode and format decided once. */
+void pgl_tex_env_run(GLenum mode, pgl_tex_base base, const float env_color[4],
+                     const float (*tex)[4], float (*frag)[4], int32_t n);
 
 #endif

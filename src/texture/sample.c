@@ -179,13 +179,14 @@ static inline int32_t lerp8(int32_t w, int32_t a, int32_t b)
     return a + ((w * (b - a) + 128 + 65536) >> 8) - 256;
 }
 
-/* One axis of the 8-bit linear filter (REPEAT). */
+/* One axis of the 8-bit linear filter (REPEAT). The clamped coordinate plus 2^30 (a
+ * multiple of 256 * size) is positive, so the shift is a floor and the mask a modulo. */
 static inline void fixed_axis(float s, float size256, int32_t size, int32_t *i0, int32_t *i1,
                               int32_t *w)
 {
-    int64_t u = (int64_t)iround_even(clamp_coord(s * size256)) - 128 + (int64_t)COORD_LIMIT * 2;
-    *w = (int32_t)(u & 255);
-    *i0 = (int32_t)((u >> 8) & (size - 1));
+    uint32_t u = (uint32_t)(iround_even(clamp_coord(s * size256)) - 128) + (1u << 30);
+    *w = (int32_t)(u & 255u);
+    *i0 = (int32_t)((u >> 8) & (uint32_t)(size - 1));
     *i1 = (*i0 + 1) & (size - 1);
 }
 
@@ -296,15 +297,15 @@ static void level_float(const pgl_tex_view *v, int level, int linear, float s, f
 
 /* ---- level selection ---- */
 
-void pgl_tex_view_sample(const pgl_tex_view *v, float s, float t, float lambda, float out[4])
+void pgl_tex_view_lod(const pgl_tex_view *v, float lambda, pgl_tex_lod *lod)
 {
-    int level0 = 0, level1 = 0, linear;
+    int32_t level0 = 0, level1 = 0, linear;
     float frac = 0.0f;
     if (!(lambda > v->switchover)) {        /* magnification (NaN too) */
         linear = v->mag_filter == GL_LINEAR;
     } else {
         GLenum f = v->min_filter;
-        int last = v->level_count - 1;
+        int32_t last = v->level_count - 1;
         linear = f == GL_LINEAR || f == GL_LINEAR_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_LINEAR;
         float l = lambda < 64.0f ? lambda : 64.0f;
         if (f == GL_NEAREST_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_NEAREST) {
@@ -323,27 +324,113 @@ void pgl_tex_view_sample(const pgl_tex_view *v, float s, float t, float lambda, 
             }
         }
     }
-    if (v->fixed_linear) {
-        int32_t c0[4];
-        level_bytes(v, level0, linear, s, t, c0);
-        int32_t w = (int32_t)(frac * 256.0f);
-        if (level1 != level0 && w > 0) {
-            int32_t c1[4];
-            level_bytes(v, level1, linear, s, t, c1);
-            for (int c = 0; c < 4; c++)
-                c0[c] = lerp8(w, c0[c], c1[c]);
-        }
+    lod->level0 = level0;
+    lod->level1 = level1;
+    lod->linear = linear;
+    lod->weight8 = level1 != level0 ? (int32_t)(frac * 256.0f) : 0;
+    lod->frac = level1 != level0 ? frac : 0.0f;
+}
+
+/* One sample on the 8-bit path, as four values 0 ... 255. */
+static inline void sample_bytes(const pgl_tex_view *v, const pgl_tex_lod *lod, float s, float t,
+                                int32_t out[4])
+{
+    level_bytes(v, lod->level0, lod->linear, s, t, out);
+    if (lod->weight8 > 0) {
+        int32_t c1[4];
+        level_bytes(v, lod->level1, lod->linear, s, t, c1);
         for (int c = 0; c < 4; c++)
-            out[c] = (float)c0[c] * (1.0f / 255.0f);
+            out[c] = lerp8(lod->weight8, out[c], c1[c]);
+    }
+}
+
+static inline void sample_float(const pgl_tex_view *v, const pgl_tex_lod *lod, float s, float t,
+                                float out[4])
+{
+    level_float(v, lod->level0, lod->linear, s, t, out);
+    if (lod->frac > 0.0f) {
+        float c1[4];
+        level_float(v, lod->level1, lod->linear, s, t, c1);
+        for (int c = 0; c < 4; c++)
+            out[c] = lerpf(lod->frac, out[c], c1[c]);
+    }
+}
+
+#if defined(__SSE2__)
+/* The 8-bit path four channels at a time, as 16-bit lanes 0 ... 3 of the result. A lerp
+ * a + ((w (b - a) + 128) >> 8) is (a (256 - w) + b w + 128) >> 8 (the 256 a term only
+ * moves the floor by a), whose terms stay below 2^16: unsigned 16-bit lanes hold it. */
+static inline __m128i texel_u16(const uint8_t *p)
+{
+    int32_t word;
+    memcpy(&word, p, sizeof word);
+    return _mm_unpacklo_epi8(_mm_cvtsi32_si128(word), _mm_setzero_si128());
+}
+
+/* Lanes 0 ... 3 of a times (256 - w) plus lanes 4 ... 7 times w, + 128, >> 8. */
+static inline __m128i lerp_halves(__m128i ab, int32_t w)
+{
+    __m128i weights = _mm_set_epi16((short)w, (short)w, (short)w, (short)w, (short)(256 - w),
+                                    (short)(256 - w), (short)(256 - w), (short)(256 - w));
+    __m128i m = _mm_mullo_epi16(ab, weights);
+    m = _mm_add_epi16(m, _mm_srli_si128(m, 8));
+    return _mm_srli_epi16(_mm_add_epi16(m, _mm_set1_epi16(128)), 8);
+}
+
+static inline __m128i level_u16(const pgl_tex_view *v, const pgl_tex_level_view *lv, int linear,
+                                float s, float t)
+{
+    if (!linear) {
+        int32_t i = nearest_index(s * lv->fwidth, lv->width, v->wrap_s_repeat);
+        int32_t j = v->dims == 1 ? 0 : nearest_index(t * lv->fheight, lv->height, v->wrap_t_repeat);
+        return texel_u16(texel_at(lv, i, j));
+    }
+    int32_t i0, i1, ws, j0 = 0, j1 = 0, wt = 0;
+    fixed_axis(s, lv->fwidth256, lv->width, &i0, &i1, &ws);
+    if (v->dims > 1)
+        fixed_axis(t, lv->fheight256, lv->height, &j0, &j1, &wt);
+    __m128i r0 = _mm_unpacklo_epi64(texel_u16(texel_at(lv, i0, j0)), texel_u16(texel_at(lv, i1, j0)));
+    __m128i r1 = _mm_unpacklo_epi64(texel_u16(texel_at(lv, i0, j1)), texel_u16(texel_at(lv, i1, j1)));
+    __m128i h0 = lerp_halves(r0, ws), h1 = lerp_halves(r1, ws);
+    return lerp_halves(_mm_unpacklo_epi64(h0, h1), wt);
+}
+#endif
+
+void pgl_tex_view_sample_run(const pgl_tex_view *v, const pgl_tex_lod *lod, const float *s,
+                             const float *t, int32_t n, float (*out)[4])
+{
+    if (!v->fixed_linear) {
+        for (int32_t i = 0; i < n; i++)
+            sample_float(v, &lod[i], s[i], t[i], out[i]);
         return;
     }
-    level_float(v, level0, linear, s, t, out);
-    if (level1 != level0 && frac > 0.0f) {
-        float c1[4];
-        level_float(v, level1, linear, s, t, c1);
-        for (int c = 0; c < 4; c++)
-            out[c] = lerpf(frac, out[c], c1[c]);
+#if defined(__SSE2__)
+    const __m128 scale = _mm_set1_ps(1.0f / 255.0f);
+    for (int32_t i = 0; i < n; i++) {
+        const pgl_tex_lod *l = &lod[i];
+        __m128i c = level_u16(v, &v->level[l->level0], l->linear, s[i], t[i]);
+        if (l->weight8 > 0) {
+            __m128i c1 = level_u16(v, &v->level[l->level1], l->linear, s[i], t[i]);
+            c = lerp_halves(_mm_unpacklo_epi64(c, c1), l->weight8);
+        }
+        __m128 f = _mm_cvtepi32_ps(_mm_unpacklo_epi16(c, _mm_setzero_si128()));
+        _mm_storeu_ps(out[i], _mm_mul_ps(f, scale));
     }
+#else
+    for (int32_t i = 0; i < n; i++) {
+        int32_t c[4];
+        sample_bytes(v, &lod[i], s[i], t[i], c);
+        for (int k = 0; k < 4; k++)
+            out[i][k] = (float)c[k] * (1.0f / 255.0f);
+    }
+#endif
+}
+
+void pgl_tex_view_sample(const pgl_tex_view *v, float s, float t, float lambda, float out[4])
+{
+    pgl_tex_lod lod;
+    pgl_tex_view_lod(v, lambda, &lod);
+    pgl_tex_view_sample_run(v, &lod, &s, &t, 1, (float (*)[4])out);
 }
 
 void pgl_tex_sample(const pgl_tex_sampler *sampler, float s, float t, float lambda, float out[4])

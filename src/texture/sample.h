@@ -104,6 +104,23 @@ typedef struct pgl_tex_view {
 /* Fills view from sampler (which must be complete: level_count >= 1). */
 void pgl_tex_view_init(pgl_tex_view *view, const pgl_tex_sampler *sampler);
 
+/* What lambda selects (per quad): the level or the two levels, the texel filter, and
+ * the weight of level1 (8-bit for the fixed path, float for the other; 0 when one
+ * level). */
+typedef struct pgl_tex_lod {
+    int32_t level0, level1;
+    int32_t linear;
+    int32_t weight8;
+    float frac;
+} pgl_tex_lod;
+
+void pgl_tex_view_lod(const pgl_tex_view *view, float lambda, pgl_tex_lod *lod);
+
+/* Samples pixels 0 ... n-1 at (s[i], t[i]) with lod[i]: the per-pixel loop, kept in one
+ * function so that nothing is called per pixel. */
+void pgl_tex_view_sample_run(const pgl_tex_view *view, const pgl_tex_lod *lod, const float *s,
+                             const float *t, int32_t n, float (*out)[4]);
+
 /* The sample at s, t with level of detail lambda, through a view. */
 void pgl_tex_view_sample(const pgl_tex_view *view, float s, float t, float lambda, float out[4]);
 

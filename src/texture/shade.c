@@ -34,6 +34,9 @@ static float quad_lambda(const pgl_tex_planes *p, int32_t qx, int32_t top, float
                           (s01 - s00) * width, (t01 - t00) * height);
 }
 
+/* Pixels per pass: the coordinates, lods and texels of a pass live on the stack. */
+#define CHUNK 64
+
 void pgl_tex_shade_span(const pgl_tex_unit *unit, const pgl_tex_planes *planes, int32_t x,
                         int32_t y, int32_t n, int32_t fb_height, float (*rgba)[4])
 {
@@ -51,21 +54,31 @@ void pgl_tex_shade_span(const pgl_tex_unit *unit, const pgl_tex_planes *planes, 
     float s_start = plane_at(planes->s0, planes->sx, planes->sy, dx, dy);
     float t_start = plane_at(planes->t0, planes->tx, planes->ty, dx, dy);
     float q_start = plane_at(planes->q0, planes->qx, planes->qy, dx, dy);
+    /* Affine planes (q constant) have one lambda for the whole primitive. */
+    int affine = planes->qx == 0.0f && planes->qy == 0.0f;
 
+    float s[CHUNK], t[CHUNK], tex[CHUNK][4];
+    pgl_tex_lod lod[CHUNK], quad_lod;
     int32_t quad = INT32_MIN;
-    float lambda = 0.0f;
-    for (int32_t i = 0; i < n; i++) {
-        int32_t qx = (x + i) & ~1;
-        if (qx != quad) {
-            quad = qx;
-            lambda = quad_lambda(planes, qx, top, width, height);
+    if (affine)
+        pgl_tex_view_lod(&view, quad_lambda(planes, x & ~1, top, width, height), &quad_lod);
+    for (int32_t first = 0; first < n; first += CHUNK) {
+        int32_t m = n - first < CHUNK ? n - first : CHUNK;
+        for (int32_t k = 0; k < m; k++) {
+            int32_t i = first + k;
+            int32_t qx = (x + i) & ~1;
+            if (!affine && qx != quad) {
+                quad = qx;
+                pgl_tex_view_lod(&view, quad_lambda(planes, qx, top, width, height), &quad_lod);
+            }
+            lod[k] = quad_lod;
+            float fi = (float)i;
+            float r = 1.0f / (q_start + fi * planes->qx);
+            s[k] = (s_start + fi * planes->sx) * r;
+            t[k] = (t_start + fi * planes->tx) * r;
         }
-        float fi = (float)i;
-        float r = 1.0f / (q_start + fi * planes->qx);
-        float s = (s_start + fi * planes->sx) * r;
-        float t = (t_start + fi * planes->tx) * r;
-        float tex[4];
-        pgl_tex_view_sample(&view, s, t, lambda, tex);
-        pgl_tex_env(unit->env_mode, base, unit->env_color, tex, rgba[i]);
+        pgl_tex_view_sample_run(&view, lod, s, t, m, tex);
+        pgl_tex_env_run(unit->env_mode, base, unit->env_color, (const float (*)[4])tex,
+                        rgba + first, m);
     }
 }

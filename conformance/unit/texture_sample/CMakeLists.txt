@@ -32,3 +32,8 @@ if(PGL_TEXSAMPLE_OSMESA)
 else()
   message(STATUS "OSMesa not found: texture_sample.vs_mesa is not built")
 endif()
+
+# Span texturing throughput; built, not run as a test.
+add_executable(texture_bench texture_bench.c ${PGL_TEXSAMPLE_SOURCES})
+target_include_directories(texture_bench PRIVATE ${PGL_SRC})
+target_link_libraries(texture_bench PRIVATE m)
