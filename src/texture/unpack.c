@@ -208,77 +208,113 @@ static uint8_t quantize(float f, int bits, pgl_tex_layout layout, int path)
     return (uint8_t)((q * 255u + max / 2u) / max);
 }
 
+/* What a client image's layout and types make of each group. */
+typedef struct unpack_layout {
+    const pgl_pixel_store *store;
+    GLenum format, type;
+    int components, size, swap;
+    size_t stride, group;
+} unpack_layout;
+
+/* Group i of row j as RGBA in float, before clamping (colour indices through maps). */
+static void fetch_group(const unpack_layout *l, const unsigned char *pixels, GLsizei i,
+                        GLsizei j, const pgl_tex_index_maps *maps, float c[4])
+{
+    const unsigned char *row = pixels + ((size_t)l->store->skip_rows + (size_t)j) * l->stride;
+    size_t column = (size_t)l->store->skip_pixels + (size_t)i;
+    c[0] = c[1] = c[2] = 0.0f;
+    c[3] = 1.0f;
+    if (l->format == GL_COLOR_INDEX) {
+        uint32_t index;
+        if (l->type == GL_BITMAP) {
+            unsigned bit = (unsigned)(column % 8);
+            unsigned shift = l->store->lsb_first ? bit : 7u - bit;
+            index = (row[column / 8] >> shift) & 1u;
+        } else {
+            index = element_index(element_bits(row + column * l->group, l->size, l->swap),
+                                  l->type);
+        }
+        for (int k = 0; k < 4; k++) {
+            const float *map = maps->map[k];
+            c[k] = map ? map[index & (uint32_t)(maps->size[k] - 1)] : 0.0f;
+        }
+        return;
+    }
+    const unsigned char *p = row + column * l->group;
+    float e[4];
+    for (int k = 0; k < l->components; k++)
+        e[k] = element_color(element_bits(p + (size_t)k * (size_t)l->size, l->size, l->swap),
+                             l->type);
+    switch (l->format) {
+    case GL_RED: c[0] = e[0]; break;
+    case GL_GREEN: c[1] = e[0]; break;
+    case GL_BLUE: c[2] = e[0]; break;
+    case GL_ALPHA: c[3] = e[0]; break;
+    case GL_RGB: c[0] = e[0]; c[1] = e[1]; c[2] = e[2]; break;
+    case GL_RGBA: c[0] = e[0]; c[1] = e[1]; c[2] = e[2]; c[3] = e[3]; break;
+    case GL_LUMINANCE: c[0] = c[1] = c[2] = e[0]; break;
+    default: c[0] = c[1] = c[2] = e[0]; c[3] = e[1]; break; /* GL_LUMINANCE_ALPHA */
+    }
+}
+
+/* The internal format's components of c (table 3.15), quantized, stored as
+ * texture/texture.h says. */
+static void store_texel(const float c[4], pgl_tex_base base, const pgl_tex_storage *st,
+                        int path, uint8_t t[4])
+{
+    uint8_t r = 0, g = 0, b = 0, a = 255;
+    switch (base) {
+    case PGL_TEX_ALPHA:
+        a = quantize(clamp01(c[3]), st->alpha, st->layout, path);
+        break;
+    case PGL_TEX_LUMINANCE:
+        r = g = b = quantize(clamp01(c[0]), st->red, st->layout, path);
+        break;
+    case PGL_TEX_LUMINANCE_ALPHA:
+        r = g = b = quantize(clamp01(c[0]), st->red, st->layout, path);
+        a = quantize(clamp01(c[3]), st->alpha, st->layout, path);
+        break;
+    case PGL_TEX_INTENSITY:
+        r = g = b = a = quantize(clamp01(c[0]), st->red, st->layout, path);
+        break;
+    case PGL_TEX_RGB: case PGL_TEX_RGBA:
+        r = quantize(clamp01(c[0]), st->red, st->layout, path);
+        g = quantize(clamp01(c[1]), st->green, st->layout, path);
+        b = quantize(clamp01(c[2]), st->blue, st->layout, path);
+        if (base == PGL_TEX_RGBA)
+            a = quantize(clamp01(c[3]), st->alpha, st->layout, path);
+        break;
+    }
+    t[0] = r;
+    t[1] = g;
+    t[2] = b;
+    t[3] = a;
+}
+
 void pgl_tex_unpack_mapped(const pgl_pixel_store *unpack, GLsizei w, GLsizei h, GLenum format,
                            GLenum type, const void *pixels, const pgl_tex_format *fmt,
                            const pgl_tex_index_maps *maps, uint8_t *dst)
 {
     if (w <= 0 || h <= 0)
         return;
-    const int n = format_components(format);
-    const int bitmap = type == GL_BITMAP;
-    const int size = bitmap ? 0 : pgl_pack_type_size(type);
-    const int swap = unpack->swap_bytes != GL_FALSE;
-    const int index = format == GL_COLOR_INDEX;
-    const int path = index ? PATH_INDEX
+    unpack_layout l;
+    l.store = unpack;
+    l.format = format;
+    l.type = type;
+    l.components = format_components(format);
+    l.size = type == GL_BITMAP ? 0 : pgl_pack_type_size(type);
+    l.swap = unpack->swap_bytes != GL_FALSE;
+    l.stride = row_stride(unpack, w, format, type);
+    l.group = (size_t)l.components * (size_t)l.size;
+    const int path = format == GL_COLOR_INDEX ? PATH_INDEX
                      : format != GL_RGBA ? PATH_TEMPORARY
                      : type == GL_FLOAT ? PATH_DIRECT_FLOAT : PATH_DIRECT_INTEGER;
-    const size_t stride = row_stride(unpack, w, format, type);
-    const size_t group = (size_t)n * (size_t)size;
     const pgl_tex_storage st = pgl_tex_format_storage(fmt);
-    const unsigned char *src = pixels;
-
     for (GLsizei j = 0; j < h; j++) {
-        const unsigned char *row = src + ((size_t)unpack->skip_rows + (size_t)j) * stride;
         for (GLsizei i = 0; i < w; i++) {
-            float c[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-            if (index) {
-                uint32_t idx;
-                if (bitmap) {
-                    size_t bit = (size_t)unpack->skip_pixels + (size_t)i;
-                    unsigned shift = unpack->lsb_first ? (unsigned)(bit % 8) : 7u - (unsigned)(bit % 8);
-                    idx = (row[bit / 8] >> shift) & 1u;
-                } else {
-                    const unsigned char *p = row + ((size_t)unpack->skip_pixels + (size_t)i) * group;
-                    idx = element_index(element_bits(p, size, swap), type);
-                }
-                for (int k = 0; k < 4; k++) {
-                    const float *map = maps->map[k];
-                    c[k] = map ? map[idx & (uint32_t)(maps->size[k] - 1)] : 0.0f;
-                }
-            } else {
-                const unsigned char *p = row + ((size_t)unpack->skip_pixels + (size_t)i) * group;
-                float e[4];
-                for (int k = 0; k < n; k++)
-                    e[k] = element_color(element_bits(p + (size_t)k * (size_t)size, size, swap), type);
-                switch (format) {
-                case GL_RED: c[0] = e[0]; break;
-                case GL_GREEN: c[1] = e[0]; break;
-                case GL_BLUE: c[2] = e[0]; break;
-                case GL_ALPHA: c[3] = e[0]; break;
-                case GL_RGB: c[0] = e[0]; c[1] = e[1]; c[2] = e[2]; break;
-                case GL_RGBA: c[0] = e[0]; c[1] = e[1]; c[2] = e[2]; c[3] = e[3]; break;
-                case GL_LUMINANCE: c[0] = c[1] = c[2] = e[0]; break;
-                default: c[0] = c[1] = c[2] = e[0]; c[3] = e[1]; break; /* GL_LUMINANCE_ALPHA */
-                }
-            }
-            uint8_t *t = dst + ((size_t)j * (size_t)w + (size_t)i) * 4;
-            uint8_t r = 0, g = 0, b = 0, a = 255;
-            if (fmt->base != PGL_TEX_ALPHA)
-                r = quantize(clamp01(c[0]), st.red, st.layout, path);
-            if (fmt->base == PGL_TEX_RGB || fmt->base == PGL_TEX_RGBA) {
-                g = quantize(clamp01(c[1]), st.green, st.layout, path);
-                b = quantize(clamp01(c[2]), st.blue, st.layout, path);
-            } else {
-                g = b = r;
-            }
-            if (fmt->base == PGL_TEX_ALPHA || fmt->base == PGL_TEX_LUMINANCE_ALPHA ||
-                fmt->base == PGL_TEX_RGBA)
-                a = quantize(clamp01(c[3]), st.alpha, st.layout, path);
-            else if (fmt->base == PGL_TEX_INTENSITY)
-                a = r;
-            if (fmt->base == PGL_TEX_ALPHA)
-                r = g = b = 0;
-            t[0] = r; t[1] = g; t[2] = b; t[3] = a;
+            float c[4];
+            fetch_group(&l, pixels, i, j, maps, c);
+            store_texel(c, fmt->base, &st, path, dst + ((size_t)j * (size_t)w + (size_t)i) * 4);
         }
     }
 }

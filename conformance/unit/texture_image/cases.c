@@ -10,8 +10,12 @@
  * setting. Sizes above 8 bits print as 8: PGL stores 8 (docs/differences.md).
  *
  * Known differences, left out of the comparison and listed in docs/differences.md:
- *   - where Mesa stores more than 8 bits (10-, 12- and 16-bit formats), only the
- *     GL_UNSIGNED_BYTE readback is compared (other types would show Mesa's extra bits);
+ *   - where Mesa stores more than 8 bits (10-, 12- and 16-bit formats) or components
+ *     of 3 or 5 bits, only the GL_UNSIGNED_BYTE readback is compared (other types
+ *     would show bits PGL does not keep); its 4-bit packed formats are not compared
+ *     as GL_INT or GL_UNSIGNED_INT (Mesa converts them through a float);
+ *   - GL_LUMINANCE and GL_LUMINANCE_ALPHA as GL_UNSIGNED_INT: Mesa's sum overflows (as in its
+ *     glReadPixels, see src/api/pixel_pack.c);
  *   - RGB and RGBA textures read back as GL_LUMINANCE or GL_LUMINANCE_ALPHA: PGL gives
  *     R + G + B (section 4.3.2), Mesa gives R. */
 #include "cases.h"
@@ -40,12 +44,18 @@ static const GLint internals[] = {
     GL_RGB, GL_R3_G3_B2, GL_RGB4, GL_RGB5, GL_RGB8, GL_RGB10, GL_RGB12, GL_RGB16,
     GL_RGBA, GL_RGBA2, GL_RGBA4, GL_RGB5_A1, GL_RGBA8, GL_RGB10_A2, GL_RGBA12, GL_RGBA16,
 };
-/* Mesa keeps more than 8 bits of these. */
+/* Readbacks of other types than GL_UNSIGNED_BYTE would show bits PGL does not keep:
+ * Mesa keeps more than 8 bits of these, or (R3_G3_B2, RGB5, RGB5_A1) components whose
+ * 8-bit reading is not their exact value (3/7 reads as 109/255). */
 static const GLint wide[] = {
+    GL_R3_G3_B2, GL_RGB5, GL_RGB5_A1,
     GL_ALPHA12, GL_ALPHA16, GL_LUMINANCE12, GL_LUMINANCE16, GL_LUMINANCE12_ALPHA4,
     GL_LUMINANCE12_ALPHA12, GL_LUMINANCE16_ALPHA16, GL_INTENSITY12, GL_INTENSITY16,
     GL_RGB10, GL_RGB12, GL_RGB16, GL_RGB10_A2, GL_RGBA12, GL_RGBA16,
 };
+/* Mesa reads its 4-bit packed formats as GL_INT and GL_UNSIGNED_INT through a float
+ * (0.3 as 0x4ccccd00); PGL repeats the bits (0x4ccccccc). */
+static const GLint packed_4[] = {GL_LUMINANCE4_ALPHA4, GL_RGB4, GL_RGBA2, GL_RGBA4};
 static const GLint rgb_based[] = {
     3, 4, GL_RGB, GL_R3_G3_B2, GL_RGB4, GL_RGB5, GL_RGB8, GL_RGB10, GL_RGB12, GL_RGB16,
     GL_RGBA, GL_RGBA2, GL_RGBA4, GL_RGB5_A1, GL_RGBA8, GL_RGB10_A2, GL_RGBA12, GL_RGBA16,
@@ -68,9 +78,10 @@ static const case_store unpacks[] = {
 /* Colour indices are 64 texels wide and never skipped: Mesa 22 packs colour-index rows
  * (and bitmap rows, bit after bit) without the alignment's padding, applies
  * GL_UNPACK_SKIP_ROWS and GL_UNPACK_SKIP_PIXELS twice and reads past the image with a
- * row length (measured: skip_rows 1 starts two rows in, then garbage). A row of 8
- * of 64 texels needs no padding at any alignment, as bits or as elements. PGL lays indices out as section 3.6.3 says, as it
- * does every other format; pgl_side.c checks a bitmap's layout on its own. */
+ * row length (measured: skip_rows 1 starts two rows in, then garbage). A row of 64
+ * texels needs no padding at any alignment, as bits or as elements. PGL lays indices
+ * out as section 3.6.3 says, as it does every other format; pgl_side.c checks a
+ * bitmap's layout with skips, row lengths and padding on its own. */
 static const case_store index_unpacks[] = {
     {0, 0, 0, 0, 0, 1},
     {1, 0, 0, 0, 0, 2},
@@ -166,10 +177,14 @@ static void print_texels(const side *s, int w)
 }
 
 /* Prints a packed readback buffer element by element: unswapped, floats to 4
- * decimals, untouched elements (still 0xCD...) as "--". */
+ * decimals, untouched elements (still 0xCD...) as "--", the untouched ones at the end
+ * left out. */
 static void print_packed(const unsigned char *buf, size_t bytes, GLenum type, int swap)
 {
     int size = type_size(type);
+    while (bytes > 0 && buf[bytes - 1] == 0xCD)
+        bytes--;
+    bytes = (bytes + (size_t)size - 1) / (size_t)size * (size_t)size;
     for (size_t off = 0; off + (size_t)size <= bytes; off += (size_t)size) {
         unsigned char e[4];
         for (int k = 0; k < size; k++)
@@ -266,11 +281,17 @@ int run_cases(const side *s)
         }
         int is_wide = listed(internals[i], wide, COUNT(wide));
         int is_rgb = listed(internals[i], rgb_based, COUNT(rgb_based));
+        int is_packed_4 = listed(internals[i], packed_4, COUNT(packed_4));
         for (size_t f = 0; f < COUNT(read_formats); f++) {
             if (is_rgb && (read_formats[f] == GL_LUMINANCE || read_formats[f] == GL_LUMINANCE_ALPHA))
                 continue;
             for (size_t t = 0; t < COUNT(read_types); t++) {
-                if (is_wide && read_types[t] != GL_UNSIGNED_BYTE)
+                GLenum rt = read_types[t], rf = read_formats[f];
+                if (is_wide && rt != GL_UNSIGNED_BYTE)
+                    continue;
+                if (is_packed_4 && (rt == GL_INT || rt == GL_UNSIGNED_INT))
+                    continue;
+                if (rt == GL_UNSIGNED_INT && (rf == GL_LUMINANCE || rf == GL_LUMINANCE_ALPHA))
                     continue;
                 for (size_t p = 0; p < COUNT(packs); p++) {
                     static unsigned char dst[2048];

@@ -154,9 +154,89 @@ static int check_claims_tight(void)
     return failures;
 }
 
+/* Sets bit i of row j of a bitmap laid out by store (section 3.6.3: rows of
+ * ceil(l / 8) bytes padded to the alignment, skip_pixels counted in bits). */
+static void put_bit(unsigned char *buf, const pgl_pixel_store *store, int w, int i, int j,
+                    int bit)
+{
+    size_t length = store->row_length > 0 ? (size_t)store->row_length : (size_t)w;
+    size_t a = (size_t)store->alignment;
+    size_t stride = ((length + 7) / 8 + a - 1) / a * a;
+    size_t column = (size_t)store->skip_pixels + (size_t)i;
+    size_t byte = ((size_t)store->skip_rows + (size_t)j) * stride + column / 8;
+    unsigned shift = store->lsb_first ? (unsigned)(column % 8) : 7u - (unsigned)(column % 8);
+    if (bit)
+        buf[byte] |= (unsigned char)(1u << shift);
+}
+
+/* Bitmaps with skips, row lengths and padded rows, which Mesa's colour-index path gets
+ * wrong (cases.c): the same bits laid out tightly (rows of 64 bits, which the
+ * comparison with Mesa covers) and laid out by each store must give the same texels. */
+static int check_bitmap_layout(void)
+{
+    static const pgl_pixel_store stores[] = {
+        {GL_FALSE, GL_FALSE, 0, 0, 0, 1}, {GL_FALSE, GL_FALSE, 0, 0, 0, 2},
+        {GL_FALSE, GL_TRUE, 0, 0, 0, 4}, {GL_FALSE, GL_FALSE, 13, 2, 5, 8},
+        {GL_FALSE, GL_TRUE, 20, 1, 11, 2}, {GL_TRUE, GL_FALSE, 0, 3, 7, 4}};
+    enum { W = 9, H = 3 };
+    pgl_tex_format fmt;
+    pgl_tex_format_lookup(GL_RGBA8, &fmt);
+    pgl_tex_index_maps maps = test_maps();
+    int failures = 0;
+    for (size_t s = 0; s < sizeof stores / sizeof stores[0]; s++) {
+        pgl_pixel_store tight = {GL_FALSE, stores[s].lsb_first, 64, 0, 0, 1};
+        unsigned char tight_bits[8 * H] = {0}, laid_out[256] = {0};
+        uint32_t seed = 777u + (uint32_t)s;
+        for (int j = 0; j < H; j++)
+            for (int i = 0; i < W; i++) {
+                seed = seed * 1103515245u + 12345u;
+                int bit = (int)((seed >> 16) & 1u);
+                put_bit(tight_bits, &tight, W, i, j, bit);
+                put_bit(laid_out, &stores[s], W, i, j, bit);
+            }
+        if (pgl_tex_unpack_bytes(&stores[s], W, H, GL_COLOR_INDEX, GL_BITMAP) > sizeof laid_out)
+            return 1;
+        uint8_t want[W * H * 4], got[W * H * 4];
+        pgl_tex_unpack_mapped(&tight, W, H, GL_COLOR_INDEX, GL_BITMAP, tight_bits, &fmt, &maps,
+                              want);
+        pgl_tex_unpack_mapped(&stores[s], W, H, GL_COLOR_INDEX, GL_BITMAP, laid_out, &fmt,
+                              &maps, got);
+        if (memcmp(want, got, sizeof want) != 0) {
+            fprintf(stderr, "bitmap store %zu: texels differ from the tight layout's\n", s);
+            failures++;
+        }
+    }
+    return failures;
+}
+
+/* An RGB texture read as GL_LUMINANCE is R + G + B clamped (section 4.3.2), which the
+ * comparison leaves out because Mesa returns R. */
+static int check_luminance_sum(void)
+{
+    pgl_tex_image image = {0};
+    pgl_tex_format_lookup(GL_RGB8, &image.format);
+    image.width = 2;
+    image.height = 1;
+    image.texels = pgl_tex_texels_new(8);
+    if (!image.texels)
+        return 1;
+    static const uint8_t texels[8] = {10, 20, 30, 255, 100, 100, 100, 255};
+    memcpy(image.texels->data, texels, 8);
+    pgl_pixel_store pack = {GL_FALSE, GL_FALSE, 0, 0, 0, 1};
+    uint8_t la[4];
+    pgl_tex_readback(&image, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, &pack, la);
+    pgl_tex_texels_release(image.texels);
+    if (la[0] != 60 || la[1] != 255 || la[2] != 255 || la[3] != 255) {
+        fprintf(stderr, "RGB as GL_LUMINANCE_ALPHA: %u %u %u %u, not 60 255 255 255\n", la[0],
+                la[1], la[2], la[3]);
+        return 1;
+    }
+    return 0;
+}
+
 int main(void)
 {
-    if (check_claims_tight() != 0)
+    if (check_claims_tight() != 0 || check_bitmap_layout() != 0 || check_luminance_sum() != 0)
         return 1;
     static const side pgl = {upload, readback, sizes};
     int rc = run_cases(&pgl);
