@@ -81,7 +81,8 @@ GLenum pgl_tex_check_format_type(GLenum format, GLenum type, const char **why)
 static size_t row_stride(const pgl_pixel_store *unpack, GLsizei w, GLenum format, GLenum type)
 {
     if (type != GL_BITMAP)
-        return pgl_pack_row_stride(unpack, w, format_components(format), pgl_pack_type_size(type));
+        return pgl_pack_row_stride(unpack, w, format_components(format),
+                                   pgl_pack_type_size(type));
     /* A bitmap row is ceil(l / 8) bytes padded to the alignment (section 3.6.3). */
     size_t length = unpack->row_length > 0 ? (size_t)unpack->row_length : (size_t)w;
     size_t align = unpack->alignment > 0 ? (size_t)unpack->alignment : 1;

@@ -9,13 +9,18 @@
  * float image in each internal format is read back in every format, type and pack
  * setting. Sizes above 8 bits print as 8: PGL stores 8 (docs/differences.md).
  *
+ * Left out of the comparison, because Mesa 22 gets them wrong (measured, see unpacks
+ * and index_unpacks below): colour-index images with skips, row lengths or padded
+ * rows, and swapped bytes with skips or a row length; pgl_side.c checks PGL's
+ * layout of those on its own.
+ *
  * Known differences, left out of the comparison and listed in docs/differences.md:
  *   - where Mesa stores more than 8 bits (10-, 12- and 16-bit formats) or components
  *     of 3 or 5 bits, only the GL_UNSIGNED_BYTE readback is compared (other types
  *     would show bits PGL does not keep); its 4-bit packed formats are not compared
  *     as GL_INT or GL_UNSIGNED_INT (Mesa converts them through a float);
- *   - GL_LUMINANCE and GL_LUMINANCE_ALPHA as GL_UNSIGNED_INT: Mesa's sum overflows (as in its
- *     glReadPixels, see src/api/pixel_pack.c);
+ *   - GL_LUMINANCE and GL_LUMINANCE_ALPHA as GL_UNSIGNED_INT: Mesa's sum overflows (as
+ *     in its glReadPixels, see src/api/pixel_pack.c);
  *   - RGB and RGBA textures read back as GL_LUMINANCE or GL_LUMINANCE_ALPHA: PGL gives
  *     R + G + B (section 4.3.2), Mesa gives R. */
 #include "cases.h"
@@ -275,7 +280,8 @@ int run_cases(const side *s)
                                         GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT};
     for (size_t i = 0; i < COUNT(internals); i++) {
         fill_client(client, GL_RGBA, GL_FLOAT, 0);
-        if (s->upload(internals[i], W, H, GL_RGBA, GL_FLOAT, &unpacks[0], client) != GL_NO_ERROR) {
+        GLenum err = s->upload(internals[i], W, H, GL_RGBA, GL_FLOAT, &unpacks[0], client);
+        if (err != GL_NO_ERROR) {
             printf("internal 0x%x: upload failed\n", (unsigned)internals[i]);
             continue;
         }
@@ -283,10 +289,11 @@ int run_cases(const side *s)
         int is_rgb = listed(internals[i], rgb_based, COUNT(rgb_based));
         int is_packed_4 = listed(internals[i], packed_4, COUNT(packed_4));
         for (size_t f = 0; f < COUNT(read_formats); f++) {
-            if (is_rgb && (read_formats[f] == GL_LUMINANCE || read_formats[f] == GL_LUMINANCE_ALPHA))
+            GLenum rf = read_formats[f];
+            if (is_rgb && (rf == GL_LUMINANCE || rf == GL_LUMINANCE_ALPHA))
                 continue;
             for (size_t t = 0; t < COUNT(read_types); t++) {
-                GLenum rt = read_types[t], rf = read_formats[f];
+                GLenum rt = read_types[t];
                 if (is_wide && rt != GL_UNSIGNED_BYTE)
                     continue;
                 if (is_packed_4 && (rt == GL_INT || rt == GL_UNSIGNED_INT))
