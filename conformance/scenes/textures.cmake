@@ -93,6 +93,11 @@ foreach(v subimage copyimage copysubimage deferred_subimage deferred_teximage
           deferred_copyteximage deferred_delete deferred_filter deferred_env)
   pgl_add_scene(texture_${v} SOURCE texture_update.c ARGS ${v} COMPARE ${TEXTURE_COLOURS})
 endforeach()
+# Every format and type glTexImage takes, the unpack settings, the 1D image calls
+# (conversion of each type to the internal format's bits: table 2.6, 3.6.4).
+foreach(v types unpack oned)
+  pgl_add_scene(texture_unpack_${v} SOURCE texture_unpack.c ARGS ${v} COMPARE ${TEXTURE_COLOURS})
+endforeach()
 pgl_add_scene(texture_points_lines SOURCE texture_prims.c ARGS points_lines COMPARE ${TEXTURE_COLOURS})
 # GLU's mipmaps, minified with GL_LINEAR_MIPMAP_LINEAR: the level-of-detail bound.
 pgl_add_scene(texture_build_mipmaps SOURCE texture_prims.c ARGS build_mipmaps
