@@ -10,7 +10,8 @@
  * and on unspecified levels; bad targets and pnames of glTexParameter, glTexEnv,
  * glTexGen and glGetTex*; glBindTexture of a name of the other target; texture calls
  * between glBegin and glEnd; every glGetTexLevelParameter, glGetTexParameter,
- * glGetTexEnv and glGetTexGen pname with its initial value; texture objects
+ * glGetTexEnv and glGetTexGen pname with its initial value; glGetTexImage of 8-bit
+ * internal formats, as RGBA bytes and as luminance floats; texture objects
  * (glIsTexture, glAreTexturesResident, glPrioritizeTextures); and the glGet of the
  * enables and bindings. Component sizes are printed as "has" or "none" only: GL
  * lets an implementation keep other sizes than asked (3.8.1), not drop a component.
@@ -398,6 +399,62 @@ static void queries(void)
     glDeleteTextures(1, &tex);
 }
 
+/* glGetTexImage of small images in several internal formats, read back as RGBA bytes
+ * and as luminance floats (6.1.4: luminance reads back as R = L, G = B = 0... then
+ * packed as glReadPixels packs). Only 8-bit internal formats: their texels are the
+ * bytes given. */
+static void readback(void)
+{
+    static const unsigned char img[2 * 2 * 4] = {
+        10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160,
+    };
+    static const struct { GLint format; const char *name; } formats[] = {
+        {GL_RGBA8, "RGBA8"}, {GL_RGB8, "RGB8"}, {GL_LUMINANCE8, "LUMINANCE8"},
+        {GL_LUMINANCE8_ALPHA8, "LUMINANCE8_ALPHA8"}, {GL_INTENSITY8, "INTENSITY8"},
+        {GL_ALPHA8, "ALPHA8"},
+    };
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    for (size_t i = 0; i < sizeof formats / sizeof formats[0]; i++) {
+        unsigned char back[2 * 2 * 4];
+        GLfloat lum[2 * 2];
+        memset(back, 0xAB, sizeof back);
+        glTexImage2D(GL_TEXTURE_2D, 0, formats[i].format, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back);
+        printf("glGetTexImage %s as RGBA bytes =", formats[i].name);
+        for (int k = 0; k < 16; k++)
+            printf(" %d", back[k]);
+        printf("\n");
+        glGetTexImage(GL_TEXTURE_2D, 0, GL_LUMINANCE, GL_FLOAT, lum);
+        printf("  as luminance floats =");
+        for (int k = 0; k < 4; k++)
+            printf(" %.4f", (double)lum[k]);
+        printf("\n");
+        probe_error("  its read-backs");
+    }
+    /* A sub-image, then the level read back; and a 1D level. */
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    static const unsigned char one[4] = {1, 2, 3, 4};
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 1, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, one);
+    unsigned char back[16];
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back);
+    printf("after glTexSubImage2D at (1, 0) =");
+    for (int k = 0; k < 16; k++)
+        printf(" %d", back[k]);
+    printf("\n");
+    glGetTexImage(GL_TEXTURE_2D, 1, GL_RGBA, GL_UNSIGNED_BYTE, back);
+    probe_error("glGetTexImage of an unspecified level");
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB8, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glGetTexImage(GL_TEXTURE_1D, 0, GL_RGB, GL_UNSIGNED_BYTE, back);
+    printf("glGetTexImage 1D RGB8 as RGB bytes =");
+    for (int k = 0; k < 12; k++)
+        printf(" %d", back[k]);
+    printf("\n");
+    probe_error("  its read-back");
+    glDeleteTextures(1, &tex);
+}
+
 static void objects(void)
 {
     GLuint names[4];
@@ -513,6 +570,7 @@ int main(void)
     /* The queries of initial values first, before any call changes them. */
     enables();
     queries();
+    readback();
     objects();
     teximage_errors();
     proxies();
