@@ -72,12 +72,14 @@ int pgl_glu_nearest_power(unsigned value)
 {
     if (value == 0)
         return 0;
-    int power = 1;
+    unsigned long long power = 1;
     while (value != 1 && value != 3) {
         value >>= 1;
         power *= 2;
     }
-    return value == 3 ? power * 4 : power;
+    if (value == 3)
+        power *= 4;
+    return power > 1u << 30 ? 1 << 30 : (int)power; /* beyond any texture size anyway */
 }
 
 int pgl_glu_log2_exact(unsigned value)

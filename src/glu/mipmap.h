@@ -29,7 +29,7 @@ bool pgl_glu_legal_type(GLenum type);
 bool pgl_glu_is_index_format(GLenum format);
 
 /* SGI's rounding of a size to a power of two: down, except that a value whose two
- * leading bits are both set rounds up (3 -> 4, 6 -> 8, 5 -> 4). 0 for 0. */
+ * leading bits are both set rounds up (3 -> 4, 6 -> 8, 5 -> 4). 0 for 0; at most 2^30. */
 int pgl_glu_nearest_power(unsigned value);
 /* log2 of a power of two; -1 for anything else. */
 int pgl_glu_log2_exact(unsigned value);

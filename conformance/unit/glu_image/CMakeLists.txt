@@ -5,7 +5,8 @@
 set(PGL_SRC ${PROJECT_SOURCE_DIR}/src)
 
 add_executable(test_glu_image test_glu_image.c)
-target_include_directories(test_glu_image PRIVATE ${PGL_SRC} ${PROJECT_SOURCE_DIR}/conformance/unit/geometry)
+target_include_directories(test_glu_image PRIVATE ${PGL_SRC}
+  ${PROJECT_SOURCE_DIR}/conformance/unit/geometry)
 target_link_libraries(test_glu_image PRIVATE pgl_core)
 add_test(NAME glu_image.test_glu_image COMMAND test_glu_image)
 set_tests_properties(glu_image.test_glu_image PROPERTIES LABELS unit)

@@ -16,6 +16,17 @@
 #include "check.h"
 #include "glu/mipmap.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+#define UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define UNDER_ASAN 1
+#endif
+#endif
+#ifndef UNDER_ASAN
+#define UNDER_ASAN 0
+#endif
+
 GLint pgltest_gluScaleImage(GLenum, GLsizei, GLsizei, GLenum, const void *, GLsizei, GLsizei,
                             GLenum, GLvoid *);
 GLint pgltest_gluBuild1DMipmaps(GLenum, GLint, GLsizei, GLenum, GLenum, const void *);
@@ -281,10 +292,30 @@ static void compare_build(bool two_d, build_kind kind, GLenum format, GLenum typ
     const size_t bytes = room(w, h, format, type);
     unsigned char *data = malloc(bytes);
     fill_random(data, bytes, type);
+    /* The first level SGI's GLU makes itself (the halved caller's image when that is
+     * level 0 as it is, else the scaled level 0) goes to the GL with the caller's unpack
+     * alignment but unpadded rows, so where rows needed padding Mesa reads the wrong
+     * bytes, past its buffer: that level is not comparable. */
+    const bool as_given = kind == BUILD_LEVELS || ((w & (w - 1)) == 0 && (h & (h - 1)) == 0);
+    const int made_w = as_given ? (w > 1 ? w / 2 : 1)
+                                : w > 0 ? pgl_glu_nearest_power((unsigned)w) : 1;
+    const bool unpadded = type != GL_BITMAP &&
+                          (size_t)made_w * components(format) * type_bytes(type) %
+                                  (size_t)s->alignment != 0;
+    const int made_level = (kind == BUILD_LEVELS ? level : 0) + (as_given ? 1 : 0);
+    const int unreliable = two_d && unpadded ? made_level : -1;
+    /* Under AddressSanitizer, Mesa's overread would stop the test: where it would happen
+     * (the call succeeds and a made level needs padding) Mesa's side is skipped. PGL's
+     * side runs first to tell. */
+    const bool overread = unreliable >= 0 && UNDER_ASAN;
+    bool mesa_ran = false;
     GLuint tex[2];
     glGenTextures(2, tex);
-    GLint rc[2];
-    for (int side = 0; side < 2; side++) {
+    GLint rc[2] = { 0, 0 };
+    for (int side = 1; side >= 0; side--) {
+        if (side == 0 && overread && rc[1] == 0)
+            break;
+        mesa_ran = side == 0;
         glBindTexture(target, tex[side]);
         set_store(false, s);
         const GLint internal = (GLint)internal_of(format);
@@ -304,19 +335,11 @@ static void compare_build(bool two_d, build_kind kind, GLenum format, GLenum typ
         while (glGetError() != GL_NO_ERROR) {
         }
     }
-    CHECK(rc[0] == rc[1], "%s: returns %d, Mesa %d", what, rc[1], rc[0]);
     set_store(false, &stores[0]);
-    /* The first level SGI's GLU makes itself (the halved caller's image when that is
-     * level 0 as it is, else the scaled level 0) goes to the GL with the caller's unpack
-     * alignment but unpadded rows, so where rows needed padding Mesa reads the wrong
-     * bytes, past its buffer: that level is not comparable. */
-    const bool as_given = kind == BUILD_LEVELS || ((w & (w - 1)) == 0 && (h & (h - 1)) == 0);
-    const int made_w = as_given ? (w > 1 ? w / 2 : 1) : pgl_glu_nearest_power((unsigned)w);
-    const bool unpadded = type != GL_BITMAP &&
-                          (size_t)made_w * components(format) * type_bytes(type) %
-                                  (size_t)s->alignment != 0;
-    const int made_level = (kind == BUILD_LEVELS ? level : 0) + (as_given ? 1 : 0);
-    compare_textures(target, tex[0], tex[1], what, two_d && unpadded ? made_level : -1);
+    if (mesa_ran) {
+        CHECK(rc[0] == rc[1], "%s: returns %d, Mesa %d", what, rc[1], rc[0]);
+        compare_textures(target, tex[0], tex[1], what, unreliable);
+    }
     glDeleteTextures(2, tex);
     free(data);
 }

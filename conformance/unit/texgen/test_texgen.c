@@ -114,10 +114,12 @@ static void test_sphere(void)
         random_vec(eye, 3, -10, 10);
         eye[3] = 1;
         random_vec(nn, 3, -1, 1);
-        const double nl = sqrt((double)nn[0] * nn[0] + (double)nn[1] * nn[1] + (double)nn[2] * nn[2]);
+        const double nl =
+            sqrt((double)nn[0] * nn[0] + (double)nn[1] * nn[1] + (double)nn[2] * nn[2]);
         for (int i = 0; i < 3; i++)
             nn[i] = (float)(nn[i] / nl);
-        const double el = sqrt((double)eye[0] * eye[0] + (double)eye[1] * eye[1] + (double)eye[2] * eye[2]);
+        const double el =
+            sqrt((double)eye[0] * eye[0] + (double)eye[1] * eye[1] + (double)eye[2] * eye[2]);
         double u[3], r[3];
         for (int i = 0; i < 3; i++)
             u[i] = eye[i] / el;
