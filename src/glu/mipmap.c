@@ -622,6 +622,15 @@ GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum target, GLint internalFormat, GLs
                                         GLsizei height, GLenum format, GLenum type,
                                         GLint level, GLint base, GLint max,
                                         const void *data);
+/* The texture entry points GLU uses, for the same reason: PGL's gl.h declares an entry
+ * point only once it is implemented. Mesa's prototypes. */
+void GLAPIENTRY glTexImage1D(GLenum target, GLint level, GLint internalFormat, GLsizei width,
+                             GLint border, GLenum format, GLenum type, const GLvoid *pixels);
+void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei width,
+                             GLsizei height, GLint border, GLenum format, GLenum type,
+                             const GLvoid *pixels);
+void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname,
+                                         GLint *params);
 
 static void read_store(pgl_glu_store *s, bool pack)
 {
@@ -711,6 +720,8 @@ static void closest_fit(GLenum target, GLint width, GLint height, GLint internal
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
     w = pgl_glu_nearest_power((unsigned)width);
     h = pgl_glu_nearest_power((unsigned)height);
+    if (max < 1) /* the GL did not answer: no limit to clamp to */
+        max = INT_MAX;
     *fit_width = w > max ? max : w;
     *fit_height = h > max ? max : h;
 }

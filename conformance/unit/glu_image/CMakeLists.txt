@@ -4,7 +4,7 @@
 # does), compared texel by texel at test time.
 set(PGL_SRC ${PROJECT_SOURCE_DIR}/src)
 
-add_executable(test_glu_image test_glu_image.c)
+add_executable(test_glu_image test_glu_image.c pgl_side_mipmap.c)
 target_include_directories(test_glu_image PRIVATE ${PGL_SRC}
   ${PROJECT_SOURCE_DIR}/conformance/unit/geometry)
 target_link_libraries(test_glu_image PRIVATE pgl_core)

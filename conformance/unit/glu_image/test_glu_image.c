@@ -1,8 +1,11 @@
 /* Properties of GLU's pure image arithmetic (src/glu/mipmap.c), without a GL context:
  * box filters keep constant images constant and average 2x2 boxes with SGI's rounding,
  * unpacking and packing invert each other and honour the pixel-store modes, and sizes
- * round to powers of two as SGI's nearestPower defines it. Agreement with Mesa's libGLU
- * itself is test_glu_image_mesa's job. */
+ * round to powers of two as SGI's nearestPower defines it. Then the entry points on
+ * PGL's own GL (compiled in under pgltest_ names, pgl_side_mipmap.c): gluScaleImage reads
+ * PGL's pack and unpack modes, and the builders put the unpack modes back. Agreement
+ * with Mesa's libGLU itself is test_glu_image_mesa's job. */
+#include <GL/osmesa.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -122,6 +125,70 @@ static void test_pack_roundtrip(void)
           "row stride of 7 RGB bytes at alignment 8");
 }
 
+GLint pgltest_gluScaleImage(GLenum, GLsizei, GLsizei, GLenum, const void *, GLsizei, GLsizei,
+                            GLenum, GLvoid *);
+GLint pgltest_gluBuild2DMipmaps(GLenum, GLint, GLsizei, GLsizei, GLenum, GLenum, const void *);
+GLint pgltest_gluBuild1DMipmaps(GLenum, GLint, GLsizei, GLenum, GLenum, const void *);
+
+static void set_store(GLenum first, const pgl_glu_store *s)
+{
+    /* first: GL_PACK_SWAP_BYTES or GL_UNPACK_SWAP_BYTES, the modes follow in enum order */
+    glPixelStorei(first + 0, s->swap_bytes);
+    glPixelStorei(first + 1, s->lsb_first);
+    glPixelStorei(first + 2, s->row_length);
+    glPixelStorei(first + 3, s->skip_rows);
+    glPixelStorei(first + 4, s->skip_pixels);
+    glPixelStorei(first + 5, s->alignment);
+}
+
+static void test_on_pgl(void)
+{
+    static unsigned char color[16 * 16 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
+    CHECK(ctx && OSMesaMakeCurrent(ctx, color, GL_UNSIGNED_BYTE, 16, 16), "PGL context");
+    if (!ctx)
+        return;
+    const pgl_glu_store unpack = { .alignment = 8, .row_length = 11, .skip_rows = 1,
+                                   .skip_pixels = 2, .swap_bytes = 1 };
+    const pgl_glu_store pack = { .alignment = 2, .row_length = 9, .skip_rows = 2,
+                                 .skip_pixels = 1, .lsb_first = 1 };
+    set_store(GL_UNPACK_SWAP_BYTES, &unpack);
+    set_store(GL_PACK_SWAP_BYTES, &pack);
+    static unsigned char in[4096], got[4096], want[4096];
+    for (size_t i = 0; i < sizeof in; i++)
+        in[i] = (unsigned char)(i * 131 + 7);
+    static const GLenum types[][2] = { { GL_UNSIGNED_SHORT, GL_UNSIGNED_BYTE },
+                                       { GL_UNSIGNED_BYTE, GL_BITMAP },
+                                       { GL_SHORT, GL_UNSIGNED_INT } };
+    for (size_t t = 0; t < sizeof types / sizeof *types; t++) {
+        memset(got, 0x5a, sizeof got);
+        memset(want, 0x5a, sizeof want);
+        const GLint rc = pgltest_gluScaleImage(GL_RGB, 7, 5, types[t][0], in, 6, 3, types[t][1],
+                                               got);
+        GLushort a[7 * 5 * 3], b[6 * 3 * 3];
+        pgl_glu_unpack16(&unpack, 7, 5, GL_RGB, types[t][0], in, a);
+        pgl_glu_scale16(3, 7, 5, a, 6, 3, b);
+        pgl_glu_pack16(&pack, 6, 3, GL_RGB, types[t][1], b, want);
+        CHECK(rc == 0 && memcmp(got, want, sizeof got) == 0,
+              "gluScaleImage on PGL (types %#x -> %#x) does not use PGL's pixel-store modes",
+              types[t][0], types[t][1]);
+    }
+    /* the builders hand levels to the GL and put the caller's unpack modes back */
+    CHECK(pgltest_gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB, 5, 3, GL_RGB, GL_UNSIGNED_BYTE, in) ==
+              0, "gluBuild2DMipmaps on PGL");
+    CHECK(pgltest_gluBuild1DMipmaps(GL_TEXTURE_1D, GL_RGB, 6, GL_RGB, GL_SHORT, in) == 0,
+          "gluBuild1DMipmaps on PGL");
+    GLint v[6];
+    for (int i = 0; i < 6; i++)
+        glGetIntegerv(GL_UNPACK_SWAP_BYTES + (GLenum)i, &v[i]);
+    CHECK(v[0] == 1 && v[1] == 0 && v[2] == 11 && v[3] == 1 && v[4] == 2 && v[5] == 8,
+          "unpack modes after the builders: %d %d %d %d %d %d", v[0], v[1], v[2], v[3], v[4],
+          v[5]);
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     test_powers();
@@ -129,5 +196,6 @@ int main(void)
     test_halve_typed();
     test_scale_typed_constant();
     test_pack_roundtrip();
+    test_on_pgl();
     return check_result("test_glu_image");
 }
