@@ -43,6 +43,7 @@ static void random_modelview(float m[16], int kind)
 }
 
 static int cases;
+static double worst[2]; /* largest |difference| / scale: linear modes, sphere map */
 
 /* One state: modes[i] per coordinate (0 = not enabled), planes set under plane_mv,
  * points drawn under draw_mv. */
@@ -129,10 +130,12 @@ static void run_case(const GLenum modes[4], const float plane_mv[16], const floa
                 const float *at = modes[i] == GL_OBJECT_LINEAR ? obj[p] : eye;
                 for (int k = 0; k < 4; k++)
                     scale += fabs((double)plane[k] * at[k]);
-            } else if (modes[i] == GL_SPHERE_MAP) {
-                scale = 4; /* 1/m grows where the reflection turns back at the viewer */
-            }
+            } /* sphere map coordinates lie in [0, 1]: the tolerance is absolute there */
             const double mesa = v[8 + i];
+            const double err = fabs(mesa - tex[i]) / scale;
+            double *w = &worst[modes[i] == GL_SPHERE_MAP];
+            if (modes[i] && err > *w)
+                *w = err;
             CHECK(fabs(mesa - tex[i]) <= 1e-5 * scale,
                   "mode %#x coordinate %d point %d: %.9g, Mesa %.9g", modes[i], i, p, tex[i],
                   mesa);
@@ -174,7 +177,8 @@ int main(void)
                     random_modelview(draw_mv, kind);
                     run_case(mode_sets[s], plane_mv, draw_mv, normalize);
                 }
-    printf("%d texgen states compared, %d points each\n", cases, POINTS);
+    printf("%d texgen states compared, %d points each; largest relative differences: "
+           "linear %.3g, sphere map %.3g\n", cases, POINTS, worst[0], worst[1]);
     OSMesaDestroyContext(ctx);
     return check_result("test_texgen_mesa");
 }
