@@ -135,6 +135,7 @@ static double tolerance(GLenum type, bool index)
 }
 
 static int scale_cases;
+static long scale_elements, scale_inexact;
 
 static void compare_scale(GLenum format, GLenum tin, GLenum tout, int wi, int hi, int wo, int ho,
                           const store_case *unpack, const store_case *pack)
@@ -161,6 +162,8 @@ static void compare_scale(GLenum format, GLenum tin, GLenum tout, int wi, int hi
         const double tol = tolerance(tout, format == GL_COLOR_INDEX);
         for (size_t i = 0; i + (size_t)n <= out_bytes; i += (size_t)n) {
             const double va = element(a + i, tout, swap), vb = element(b + i, tout, swap);
+            scale_elements++;
+            scale_inexact += va != vb;
             if (!(va - vb <= tol && vb - va <= tol)) {
                 if (bad++ == 0)
                     CHECK(0, "gluScaleImage %#x %#x->%#x %dx%d->%dx%d store %d/%d: byte %zu "
@@ -220,6 +223,7 @@ static void test_scale_image(void)
 
 /* The texture each side built, level by level: sizes equal, texels within 1. */
 static int levels_compared;
+static long texels_compared, texels_off_by_one;
 
 static void compare_textures(GLenum target, GLuint ta, GLuint tb, const char *what,
                              int unreliable_level)
@@ -248,7 +252,9 @@ static void compare_textures(GLenum target, GLuint ta, GLuint tb, const char *wh
         glBindTexture(target, tb);
         glGetTexImage(target, level, GL_RGBA, GL_UNSIGNED_BYTE, b);
         levels_compared++;
+        texels_compared += (long)n;
         for (size_t i = 0; i < n; i++) {
+            texels_off_by_one += abs(a[i] - b[i]) == 1;
             if (abs(a[i] - b[i]) > 1) {
                 CHECK(0, "%s level %d (%dx%d): byte %zu is %d, Mesa %d", what, level, wa, ha, i,
                       b[i], a[i]);
@@ -417,7 +423,9 @@ int main(void)
     test_sizes();
     test_scale_image();
     test_builders();
-    printf("%d gluScaleImage cases, %d mipmap levels compared\n", scale_cases, levels_compared);
+    printf("%d gluScaleImage cases (%ld elements, %ld not identical), %d mipmap levels "
+           "compared (%ld texel bytes, %ld off by one)\n", scale_cases, scale_elements,
+           scale_inexact, levels_compared, texels_compared, texels_off_by_one);
     OSMesaDestroyContext(ctx);
     return check_result("test_glu_image_mesa");
 }
