@@ -107,6 +107,69 @@ static void lists_in_begin_end(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* Texturing where Mesa 22 answers as a later GL than 1.1 (docs/differences.md). */
+static void textures(void)
+{
+    static unsigned char buffer[8 * 8 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 8, 8), "a texturing context");
+    if (!ctx)
+        return;
+    static unsigned char texels[16 * 16 * 4];
+    for (size_t i = 0; i < sizeof texels; i++)
+        texels[i] = (unsigned char)(i * 7);
+    GLint v = -1;
+    /* Sizes not 2^n + 2 border: GL_INVALID_VALUE, nothing specified (Mesa takes them). */
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 6, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    check(glGetError() == GL_INVALID_VALUE, "a 6 x 8 texture image is GL_INVALID_VALUE");
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 10, 10, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    check(glGetError() == GL_INVALID_VALUE, "a 10 x 10 one without a border too");
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 12, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    check(glGetError() == GL_INVALID_VALUE, "and a 12 x 16 proxy");
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 7, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    check(glGetError() == GL_INVALID_VALUE, "and a 1D image of 7");
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &v);
+    check(v == 0, "the level stays unspecified");
+    /* An unspecified level's internal format is the initial 1 (table 6.14). */
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 3, GL_TEXTURE_COMPONENTS, &v);
+    check(v == 1, "an unspecified level's internal format is 1");
+    /* A proxy too large to be held: all of its state 0 (3.8.1). */
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 8192, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    check(glGetError() == GL_NO_ERROR, "a proxy too wide is no error");
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_COMPONENTS, &v);
+    check(v == 0, "and its internal format is 0");
+    /* A 1-texel border is kept (Mesa drops it): width 10, border 1, a sub-image at -1. */
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 10, 10, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &v);
+    GLint border = -1;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_BORDER, &border);
+    check(glGetError() == GL_NO_ERROR && v == 10 && border == 1, "a bordered level keeps its border");
+    glTexSubImage2D(GL_TEXTURE_2D, 0, -1, -1, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    check(glGetError() == GL_NO_ERROR, "a sub-image may start in the border");
+    /* Depth and stencil are not texture formats in GL 1.1: GL_INVALID_ENUM. */
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_DEPTH_COMPONENT, GL_FLOAT, texels);
+    check(glGetError() == GL_INVALID_ENUM, "GL_DEPTH_COMPONENT pixels are GL_INVALID_ENUM");
+    /* glCopyTexImage: a bad internal format, and 1 ... 4, are GL_INVALID_VALUE. */
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, 3, 0, 0, 4, 4, 0);
+    check(glGetError() == GL_INVALID_VALUE, "glCopyTexImage2D with internal format 3");
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, 0x1234, 0, 0, 4, 4, 0);
+    check(glGetError() == GL_INVALID_VALUE, "glCopyTexImage2D with a bad internal format");
+    /* The scalar glTexGen sets the mode only. */
+    glTexGeni(GL_S, GL_OBJECT_PLANE, 1);
+    check(glGetError() == GL_INVALID_ENUM, "glTexGeni of GL_OBJECT_PLANE");
+    /* GL_LUMINANCE read back from an RGBA level: R + G + B, clamped (4.3.2). */
+    static const unsigned char rgba[4] = {40, 60, 80, 255};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    GLfloat lum = -1.0f;
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_LUMINANCE, GL_FLOAT, &lum);
+    check(glGetError() == GL_NO_ERROR && lum > 0.705f && lum < 0.707f,
+          "glGetTexImage luminance is R + G + B");
+    /* GL_MAX_TEXTURE_SIZE 4096 (Mesa 16384). */
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &v);
+    check(v == 4096, "GL_MAX_TEXTURE_SIZE is 4096");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -159,6 +222,7 @@ int main(void)
           "GL_EXTENSIONS names the one extension PGL has");
     OSMesaDestroyContext(ctx);
     lists_in_begin_end();
+    textures();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

@@ -71,20 +71,20 @@ static void stubs(void)
     if (!ctx)
         return;
     typedef void (*accum_fn)(GLenum, GLfloat);
-    typedef GLboolean (*is_texture_fn)(GLuint);
+    typedef GLint (*render_mode_fn)(GLenum);
     accum_fn accum = (accum_fn)OSMesaGetProcAddress("glAccum");
-    is_texture_fn is_texture = (is_texture_fn)OSMesaGetProcAddress("glIsTexture");
-    check(accum && is_texture, "the stubs of glAccum and glIsTexture are found");
-    if (accum && is_texture) {
-        /* glAccum stays a stub until the accumulation buffer exists: if it became real,
-         * pick another stub here. */
+    render_mode_fn render_mode = (render_mode_fn)OSMesaGetProcAddress("glRenderMode");
+    check(accum && render_mode, "the stubs of glAccum and glRenderMode are found");
+    if (accum && render_mode) {
+        /* glAccum stays a stub until the accumulation buffer exists, glRenderMode until
+         * selection and feedback do: if one became real, pick another stub here. */
         accum(GL_LOAD, 1.0f);
         check(glGetError() == GL_INVALID_OPERATION, "a stub records GL_INVALID_OPERATION");
         check(glGetError() == GL_NO_ERROR, "once");
         check(strstr(pglLastMessage(), "glAccum") != NULL, "pglLastMessage names the stub");
-        check(is_texture(1) == GL_FALSE, "a stub returning GLboolean returns GL_FALSE");
+        check(render_mode(GL_SELECT) == 0, "a stub returning GLint returns 0");
         check(glGetError() == GL_INVALID_OPERATION, "that stub records its error too");
-        check(strstr(pglLastMessage(), "glIsTexture") != NULL, "and names itself");
+        check(strstr(pglLastMessage(), "glRenderMode") != NULL, "and names itself");
     }
     glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);

@@ -104,6 +104,7 @@ typedef struct PGLframestats {
     size_t framebuffer_bytes;       /* this rank's share of the framebuffer */
     size_t stream_bytes;            /* this frame's recorded commands */
     int message_spans;              /* message length in use */
+    size_t texture_bytes;           /* texels of this rank's texture objects, one copy each */
 } PGLframestats;
 
 /* The statistics of the last frame ended on this rank. */

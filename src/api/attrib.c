@@ -6,7 +6,11 @@
  * GL_ENABLE_BIT restores every capability glEnable knows (api/enable.h), wherever its
  * flag lives in pgl_gl_state, so a capability added there is covered without an edit
  * here. A group whose feature PGL lacks (accumulation, stencil, pixel modes,
- * evaluators, texture) is accepted and has nothing to restore.
+ * evaluators) is accepted and has nothing to restore.
+ *
+ * GL_TEXTURE_BIT is the texture struct (enables, bindings, environment, coordinate
+ * generation) and the parameters of the two bound objects, which go back to the objects
+ * bound at the push; one deleted since leaves its target bound to 0.
  *
  * GL_LIGHTING_BIT is two structs (shading, lighting): the shade model, and the lights,
  * materials, light model, colour-material state and the GL_LIGHTING and GL_LIGHTi
@@ -50,6 +54,7 @@ static const attrib_group groups[] = {
     GROUP(GL_COLOR_BUFFER_BIT, color),
     GROUP(GL_HINT_BIT, hint),
     GROUP(GL_LIST_BIT, list),
+    GROUP(GL_TEXTURE_BIT, texture),
 };
 #undef GROUP
 
@@ -75,11 +80,15 @@ static void restore_enables(pgl_context *ctx, const pgl_gl_state *saved)
 {
     const unsigned char *base = (const unsigned char *)&ctx->gl;
     for (size_t i = 0; i < sizeof caps / sizeof caps[0]; i++) {
-        unsigned clip_bit;
-        GLboolean *flag = pgl_enable_flag(ctx, caps[i], &clip_bit);
-        if (clip_bit) {
-            unsigned *mask = &ctx->gl.transform.clip_enabled;
-            *mask = (*mask & ~clip_bit) | (saved->transform.clip_enabled & clip_bit);
+        pgl_enable_bit bit;
+        GLboolean *flag = pgl_enable_flag(ctx, caps[i], &bit);
+        if (bit.mask) {
+            /* The same mask in the saved state. */
+            const size_t offset =
+                (size_t)((const unsigned char *)bit.mask - (const unsigned char *)&ctx->gl);
+            unsigned was;
+            memcpy(&was, (const unsigned char *)saved + offset, sizeof was);
+            *bit.mask = (*bit.mask & ~bit.bit) | (was & bit.bit);
         } else if (flag && (const unsigned char *)flag >= base &&
                    (const unsigned char *)flag < base + sizeof ctx->gl) {
             size_t offset = (size_t)((const unsigned char *)flag - base);
@@ -103,6 +112,20 @@ void pgl_apply_push_attrib(pgl_context *ctx, const pgl_list_arg *a)
     pgl_attrib_level *level = &ctx->attrib_stack[ctx->attrib_depth++];
     level->mask = a[0].u;
     level->saved = ctx->gl;
+    if (level->mask & GL_TEXTURE_BIT)
+        for (int d = 1; d <= 2; d++)
+            level->texture_params[d - 1] = pgl_tex_bound(ctx, d)->params;
+}
+
+static void restore_texture(pgl_context *ctx, const pgl_attrib_level *level)
+{
+    pgl_texture_state *t = &ctx->gl.texture;
+    if (t->binding_1d && !pgl_tex_lookup(&ctx->textures, t->binding_1d))
+        t->binding_1d = 0;
+    if (t->binding_2d && !pgl_tex_lookup(&ctx->textures, t->binding_2d))
+        t->binding_2d = 0;
+    for (int d = 1; d <= 2; d++)
+        pgl_tex_bound(ctx, d)->params = level->texture_params[d - 1];
 }
 
 PGL_API void glPushAttrib(GLbitfield mask)
@@ -126,6 +149,8 @@ void pgl_apply_pop_attrib(pgl_context *ctx, const pgl_list_arg *a)
             memcpy(to + groups[i].offset, from + groups[i].offset, groups[i].size);
     if (level->mask & GL_ENABLE_BIT)
         restore_enables(ctx, &level->saved);
+    if (level->mask & GL_TEXTURE_BIT)
+        restore_texture(ctx, level);
     pgl_draw_state_changed(ctx);
 }
 

@@ -20,9 +20,10 @@
 #include "pgl_visibility.h"
 
 /* The flag of cap in gl (see pgl_enable_flag). */
-static GLboolean *state_flag(pgl_gl_state *gl, GLenum cap, unsigned *clip_bit)
+static GLboolean *state_flag(pgl_gl_state *gl, GLenum cap, pgl_enable_bit *bit)
 {
-    *clip_bit = 0;
+    bit->mask = NULL;
+    bit->bit = 0;
     switch (cap) {
     case GL_DEPTH_TEST: return &gl->depth.test;
     case GL_CULL_FACE: return &gl->polygon.cull_enabled;
@@ -36,28 +37,35 @@ static GLboolean *state_flag(pgl_gl_state *gl, GLenum cap, unsigned *clip_bit)
     case GL_RESCALE_NORMAL_EXT: return &gl->transform.rescale_normal;
     case GL_COLOR_MATERIAL: return &gl->lighting.color_material;
     case GL_FOG: return &gl->fog.enabled;
+    case GL_TEXTURE_1D: return &gl->texture.enabled_1d;
+    case GL_TEXTURE_2D: return &gl->texture.enabled_2d;
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
     case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
-        *clip_bit = 1u << (cap - GL_CLIP_PLANE0);
+        bit->mask = &gl->transform.clip_enabled;
+        bit->bit = 1u << (cap - GL_CLIP_PLANE0);
+        return NULL;
+    case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q:
+        bit->mask = &gl->texture.gen.enabled;
+        bit->bit = 1u << (cap - GL_TEXTURE_GEN_S);
         return NULL;
     default:
         return NULL;
     }
 }
 
-GLboolean *pgl_enable_flag(pgl_context *ctx, GLenum cap, unsigned *clip_bit)
+GLboolean *pgl_enable_flag(pgl_context *ctx, GLenum cap, pgl_enable_bit *bit)
 {
-    return state_flag(&ctx->gl, cap, clip_bit);
+    return state_flag(&ctx->gl, cap, bit);
 }
 
 int pgl_enable_get(pgl_context *ctx, GLenum cap, GLboolean *enabled)
 {
-    unsigned clip_bit;
-    GLboolean *flag = pgl_enable_flag(ctx, cap, &clip_bit);
+    pgl_enable_bit bit;
+    GLboolean *flag = pgl_enable_flag(ctx, cap, &bit);
     if (flag)
         *enabled = *flag ? GL_TRUE : GL_FALSE;
-    else if (clip_bit)
-        *enabled = (ctx->gl.transform.clip_enabled & clip_bit) ? GL_TRUE : GL_FALSE;
+    else if (bit.mask)
+        *enabled = (*bit.mask & bit.bit) ? GL_TRUE : GL_FALSE;
     else
         return 0;
     return 1;
@@ -71,8 +79,8 @@ GLenum pgl_enable_set(pgl_context *ctx, GLenum cap, GLboolean enabled)
         *client = enabled ? 1 : 0;
         return GL_NO_ERROR;
     }
-    unsigned clip_bit;
-    GLboolean *flag = pgl_enable_flag(ctx, cap, &clip_bit);
+    pgl_enable_bit bit;
+    GLboolean *flag = pgl_enable_flag(ctx, cap, &bit);
     if (flag) {
         if (*flag == enabled)
             return GL_NO_ERROR;
@@ -80,12 +88,12 @@ GLenum pgl_enable_set(pgl_context *ctx, GLenum cap, GLboolean enabled)
         /* Enabling colour material makes the tracked parameters the current colour. */
         if (cap == GL_COLOR_MATERIAL && enabled)
             pgl_lighting_track_color(ctx);
-    } else if (clip_bit) {
-        unsigned mask = ctx->gl.transform.clip_enabled;
-        unsigned updated = enabled ? mask | clip_bit : mask & ~clip_bit;
+    } else if (bit.mask) {
+        unsigned mask = *bit.mask;
+        unsigned updated = enabled ? mask | bit.bit : mask & ~bit.bit;
         if (updated == mask)
             return GL_NO_ERROR;
-        ctx->gl.transform.clip_enabled = updated;
+        *bit.mask = updated;
     } else {
         return GL_INVALID_ENUM;
     }
@@ -98,8 +106,8 @@ GLenum pgl_enable_set(pgl_context *ctx, GLenum cap, GLboolean enabled)
 GLenum pgl_check_enable(const pgl_list_arg *a, const char **why)
 {
     pgl_gl_state any;
-    unsigned clip_bit;
-    if (!state_flag(&any, a[0].u, &clip_bit) && !clip_bit &&
+    pgl_enable_bit bit;
+    if (!state_flag(&any, a[0].u, &bit) && !bit.mask &&
         pgl_client_array_of(a[0].u) < 0)
         return pgl_reject(why, GL_INVALID_ENUM,
                           "cap is not a capability PGL implements (2.5; table in README)");

@@ -10,10 +10,16 @@
 
 #include "context/context.h"
 
-/* The GLboolean that holds cap, or NULL. Clip planes live in a bit mask rather than in
- * a GLboolean: for GL_CLIP_PLANEi the result is NULL and *clip_bit is set to 1 << i;
- * for any other cap *clip_bit is set to 0. clip_bit may not be NULL. */
-GLboolean *pgl_enable_flag(pgl_context *ctx, GLenum cap, unsigned *clip_bit);
+/* A cap kept as a bit of a mask (the clip planes, the texture coordinate generators). */
+typedef struct pgl_enable_bit {
+    unsigned *mask;             /* NULL: the cap is not one of these */
+    unsigned bit;
+} pgl_enable_bit;
+
+/* The GLboolean that holds cap, or NULL. GL_CLIP_PLANEi and GL_TEXTURE_GEN_S ... Q live
+ * in bit masks rather than in GLbooleans: for them the result is NULL and *bit says
+ * where; for any other cap bit->mask is set to NULL. bit may not be NULL. */
+GLboolean *pgl_enable_flag(pgl_context *ctx, GLenum cap, pgl_enable_bit *bit);
 
 /* Whether cap is known; if so, its state goes into *enabled. */
 int pgl_enable_get(pgl_context *ctx, GLenum cap, GLboolean *enabled);

@@ -116,6 +116,7 @@ PGL_API void OSMesaDestroyContext(OSMesaContext ctx)
         pgl_set_current_context(NULL);
     pgl_frame_release(ctx);
     pgl_lists_free(ctx);
+    pgl_tex_table_free(&ctx->textures);
     pgl_stream_free(&ctx->stream);
     pgl_vscratch_free(&ctx->vscratch);
     free(ctx->begin_vertices);

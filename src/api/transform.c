@@ -14,9 +14,7 @@
 
 static void changed(pgl_context *ctx)
 {
-    /* Texture matrices do not affect drawing until texturing exists. */
-    if (ctx->gl.transform.matrix_mode != GL_TEXTURE)
-        pgl_draw_state_changed(ctx);
+    pgl_draw_state_changed(ctx);
 }
 
 /* Each call below is a check of its arguments, an apply function (api/state_ops.h)

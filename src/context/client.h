@@ -10,6 +10,7 @@
 #include <GL/gl.h>
 
 #include "context/state.h"
+#include "texture/texture.h"
 #include "record/vsource.h"
 
 #define PGL_MAX_ATTRIB_DEPTH 16
@@ -26,6 +27,9 @@ typedef struct pgl_array_state {
 typedef struct pgl_attrib_level {
     GLbitfield mask;
     pgl_gl_state saved;
+    /* GL_TEXTURE_BIT: the parameters of the 1D and 2D textures bound at the push, which
+     * the pop gives back to those objects (GL 1.1 table 6.13). */
+    pgl_tex_params texture_params[2];
 } pgl_attrib_level;
 
 typedef struct pgl_client_level {

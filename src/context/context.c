@@ -71,6 +71,8 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
     s->color.dither = GL_TRUE;
     s->hint.perspective_correction = s->hint.point_smooth = s->hint.line_smooth =
         s->hint.polygon_smooth = s->hint.fog = GL_DONT_CARE;
+    s->texture.env_mode = GL_MODULATE;
+    pgl_texgen_init(&s->texture.gen);
 }
 
 static void stack_init(pgl_matrix_stack *stack, float (*store)[16], int max_depth)
@@ -95,6 +97,7 @@ void pgl_context_init(pgl_context *ctx)
     ctx->draw_state_dirty = 1;
     ctx->y_up = GL_TRUE;
     pgl_array_state_init(&ctx->arrays);
+    pgl_tex_table_init(&ctx->textures);
 }
 
 /* Growing the buffer again every frame is what costs: a 100,000-triangle glBegin/glEnd

@@ -17,6 +17,7 @@
 #include "record/share.h"
 #include "record/stream.h"
 #include "record/vsource.h"
+#include "texture/object.h"
 
 /* glBegin has not been called (GL's "outside glBegin/glEnd"). */
 #define PGL_NO_PRIMITIVE 0xFFFFu
@@ -47,6 +48,7 @@ struct osmesa_context {
     int client_depth;
     pgl_lists lists;
     pgl_vscratch vscratch;      /* replay-time conversion of vertex sources */
+    pgl_tex_table textures;     /* texture objects (texture/object.h) */
 
     /* glBegin/glEnd in progress: mode, or PGL_NO_PRIMITIVE. begin_count counts the
      * vertices given, begin_kept those stored in begin_vertices: with replicated
@@ -136,6 +138,17 @@ static inline pgl_rvertex *pgl_begin_next_vertex(pgl_context *ctx)
     return slot;
 }
 
+/* The texture object bound to the 1D (dims 1) or 2D (dims 2) target. A deleted bound
+ * object's binding reverts to 0 (texture/object.h), so a binding always names one. */
+static inline pgl_tex_object *pgl_tex_bound(pgl_context *ctx, int dims)
+{
+    const GLuint name = dims == 2 ? ctx->gl.texture.binding_2d : ctx->gl.texture.binding_1d;
+    pgl_tex_object *obj = name ? pgl_tex_lookup(&ctx->textures, name) : NULL;
+    if (obj)
+        return obj;
+    return dims == 2 ? &ctx->textures.default_2d : &ctx->textures.default_1d;
+}
+
 /* The calling thread's current context, or NULL. */
 pgl_context *pgl_current_context(void);
 void pgl_set_current_context(pgl_context *ctx);
@@ -199,5 +212,12 @@ int pgl_frame_color_in_buffer(pgl_context *ctx);
  * rows. Returns 0, or -1 without a depth buffer or memory. */
 typedef void (*pgl_depth_row_fn)(void *user, int32_t y, const uint32_t *values);
 int pgl_frame_read_depth(pgl_context *ctx, int32_t ya, int32_t yb, pgl_depth_row_fn row,
+                         void *user);
+/* The colours of window rows [ya, yb) as RGBA8 (width pixels a row), delivered a row at
+ * a time on every rank, whatever the stream mode (glCopyTexImage: each rank's texture
+ * takes the whole framebuffer's pixels), gathered in the same bounded chunks.
+ * Collective; every rank passes the same rows. Returns 0, or -1 without memory. */
+typedef void (*pgl_color_row_fn)(void *user, int32_t y, const uint8_t *rgba);
+int pgl_frame_read_color(pgl_context *ctx, int32_t ya, int32_t yb, pgl_color_row_fn row,
                          void *user);
 #endif

@@ -9,6 +9,8 @@
 #include <GL/gl.h>
 #include <stdint.h>
 
+#include "geometry/texgen.h"
+
 #define PGL_MAX_MODELVIEW_DEPTH 32
 #define PGL_MAX_PROJECTION_DEPTH 32
 #define PGL_MAX_TEXTURE_DEPTH 10
@@ -123,6 +125,16 @@ typedef struct pgl_hint_state {
     GLenum perspective_correction, point_smooth, line_smooth, polygon_smooth, fog;
 } pgl_hint_state;
 
+/* GL_TEXTURE_BIT, and the texture enables of GL_ENABLE_BIT. The bound objects live in
+ * the context's texture table (texture/object.h); their parameters are per object. */
+typedef struct pgl_texture_state {
+    GLboolean enabled_1d, enabled_2d;   /* GL_TEXTURE_1D, GL_TEXTURE_2D */
+    GLuint binding_1d, binding_2d;      /* 0: the default object of the target */
+    GLenum env_mode;                    /* GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE */
+    float env_color[4];                 /* clamped to [0, 1] */
+    pgl_texgen gen;                     /* glTexGen, GL_TEXTURE_GEN_S ... Q */
+} pgl_texture_state;
+
 /* GL_LIST_BIT. */
 typedef struct pgl_list_state { GLuint base; } pgl_list_state;
 
@@ -148,6 +160,7 @@ typedef struct pgl_gl_state {
     pgl_color_state color;
     pgl_hint_state hint;
     pgl_list_state list;
+    pgl_texture_state texture;
 } pgl_gl_state;
 
 void pgl_state_init(pgl_gl_state *state, int width, int height);

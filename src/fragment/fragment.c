@@ -26,14 +26,9 @@ static inline uint32_t depth_fixed(double z, uint32_t depth_max)
     return (uint32_t)((v + 0x1.8p52) - 0x1.8p52); /* not folded: C forbids it without fast-math */
 }
 
-/* Colour rounds to nearest with ties to even, in float, as Mesa's llvmpipe does
- * (measured: a clear or a fragment of 0.5/255 gives 0 and one of 1.5/255 gives 2), by
- * the same trick with 1.5 * 2^23. */
 static inline uint8_t color_ubyte(float c)
 {
-    c = c > 0.0f ? c : 0.0f;
-    c = c < 1.0f ? c : 1.0f;
-    return (uint8_t)((c * 255.0f + 0x1.8p23f) - 0x1.8p23f);
+    return pgl_frag_ubyte(c);
 }
 
 uint32_t pgl_frag_depth_to_fixed(double z, uint32_t depth_max)
@@ -70,16 +65,7 @@ static inline void write_color(uint8_t *dst, const float rgba[4], const uint8_t 
 
 static inline void span_color(const pgl_span *span, int32_t i, float out[4])
 {
-    if (span->flags & PGL_SPAN_FLAT) {
-        memcpy(out, span->c, sizeof span->c);
-    } else if (span->flags & PGL_SPAN_PERSPECTIVE) {
-        float w = 1.0f / (span->q + (float)i * span->dq);
-        for (int ch = 0; ch < 4; ch++)
-            out[ch] = (span->c[ch] + (float)i * span->dc[ch]) * w;
-    } else {
-        for (int ch = 0; ch < 4; ch++)
-            out[ch] = span->c[ch] + (float)i * span->dc[ch];
-    }
+    pgl_frag_span_color(span, i, out);
 }
 
 /* A span cut to the framebuffer and to this band: pixels [first, end) of the span, i
@@ -138,8 +124,8 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
 }
 
 /* A pixel span (raster/span.h): colours made where the primitive was rasterized, so
- * only the depth test and the colour mask are left. n beyond what px holds is cut: the
- * span may come from another rank. */
+ * only the depth test and the colour mask are left. Its pixels are [first, first + 12)
+ * of the span, cut to the span and the band: the span may come from another rank. */
 static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
                          const pgl_span *span, const span_cut *cut)
 {
@@ -147,8 +133,11 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
     uint32_t *depth = cut->depth;
     const int test = state->depth_test && depth != NULL;
     const int write_depth = test && state->depth_write;
-    const int64_t end = cut->end < PGL_SPAN_MAX_PIXELS ? cut->end : PGL_SPAN_MAX_PIXELS;
-    for (int64_t i = cut->first; i < end; i++) {
+    const int64_t first = PGL_SPAN_PIXELS_FIRST(span->flags);
+    const int64_t begin = cut->first > first ? cut->first : first;
+    const int64_t end = cut->end < first + PGL_SPAN_MAX_PIXELS ? cut->end
+                                                                : first + PGL_SPAN_MAX_PIXELS;
+    for (int64_t i = begin; i < end; i++) {
         int32_t x = span->x + (int32_t)i;
         if (test) {
             float z = span->z + (float)i * span->dz;
@@ -161,7 +150,7 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
         uint8_t *dst = color + (size_t)x * 4;
         for (int ch = 0; ch < 4; ch++)
             if (state->color_write[ch])
-                dst[ch] = span->px[i][ch];
+                dst[ch] = span->px[i - first][ch];
     }
 }
 

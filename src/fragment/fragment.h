@@ -59,6 +59,32 @@ static inline int32_t pgl_band_row(const pgl_band *band, int32_t y)
     return d < band->rows ? d : -1;
 }
 
+/* Colour rounds to nearest with ties to even, in float, as Mesa's llvmpipe does
+ * (measured: a clear or a fragment of 0.5/255 gives 0 and one of 1.5/255 gives 2), by
+ * adding and removing 1.5 * 2^23. Inline: every written pixel comes here. */
+static inline uint8_t pgl_frag_ubyte(float c)
+{
+    c = c > 0.0f ? c : 0.0f;
+    c = c < 1.0f ? c : 1.0f;
+    return (uint8_t)((c * 255.0f + 0x1.8p23f) - 0x1.8p23f);
+}
+
+/* The colour of pixel i of a span (raster/span.h: flat, linear or perspective). */
+static inline void pgl_frag_span_color(const pgl_span *span, int32_t i, float out[4])
+{
+    if (span->flags & PGL_SPAN_FLAT) {
+        for (int ch = 0; ch < 4; ch++)
+            out[ch] = span->c[ch];
+    } else if (span->flags & PGL_SPAN_PERSPECTIVE) {
+        float w = 1.0f / (span->q + (float)i * span->dq);
+        for (int ch = 0; ch < 4; ch++)
+            out[ch] = (span->c[ch] + (float)i * span->dc[ch]) * w;
+    } else {
+        for (int ch = 0; ch < 4; ch++)
+            out[ch] = span->c[ch] + (float)i * span->dc[ch];
+    }
+}
+
 /* Window depth in [0, 1] to depth-buffer units, as the depth test compares them. */
 uint32_t pgl_frag_depth_to_fixed(double z, uint32_t depth_max);
 

@@ -223,8 +223,9 @@ int pgl_assemble_color(pgl_context *ctx, pgl_frame_data *fd, int to_all)
     return gather_rows(ctx, fd, to_all, 0, ctx->band.height, &job);
 }
 
-static void convert_depth(const pgl_context *ctx, const uint8_t *src, uint8_t *dst,
-                          int32_t width)
+/* Depth and RGBA8 colour planes are both 4 bytes a pixel, gathered as they are. */
+static void copy_plane_row(const pgl_context *ctx, const uint8_t *src, uint8_t *dst,
+                           int32_t width)
 {
     (void)ctx;
     memcpy(dst, src, (size_t)width * 4);
@@ -250,11 +251,36 @@ int pgl_assemble_depth(pgl_context *ctx, pgl_frame_data *fd, int to_all, int32_t
     gather_job job = {
         .plane = (const uint8_t *)ctx->band.depth,
         .out_bpp = 4,
-        .convert = convert_depth,
+        .convert = copy_plane_row,
         .place = place_depth,
         .user = &d,
     };
     return gather_rows(ctx, fd, to_all, ya, yb, &job);
+}
+
+typedef struct color_user {
+    pgl_color_row_fn row;
+    void *user;
+} color_user;
+
+static void place_color(void *user, int32_t y, const uint8_t *row)
+{
+    const color_user *c = user;
+    c->row(c->user, y, row);
+}
+
+int pgl_assemble_color_rows(pgl_context *ctx, pgl_frame_data *fd, int32_t ya, int32_t yb,
+                            pgl_color_row_fn row, void *user)
+{
+    color_user c = {row, user};
+    gather_job job = {
+        .plane = ctx->band.color,
+        .out_bpp = 4,
+        .convert = copy_plane_row,
+        .place = place_color,
+        .user = &c,
+    };
+    return gather_rows(ctx, fd, 1, ya, yb, &job);
 }
 
 void pgl_write_app_buffer(pgl_context *ctx, const uint8_t *image)

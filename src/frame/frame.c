@@ -404,6 +404,7 @@ void pgl_frame_finish(pgl_context *ctx)
     }
     pgl_fault_frame(st.frame); /* tests only (exchange/fault.h) */
     st.stream_bytes = ctx->stream.bytes;
+    st.texture_bytes = pgl_tex_table_bytes(&ctx->textures);
     const int drew = ctx->stream.commands > 0; /* before the stream is reset */
     int disagreed = 0; /* the ranks skip this frame together: disagreement or no memory */
     char why[sizeof ctx->debug.message]; /* what disagreed, when something did */
@@ -513,6 +514,22 @@ int pgl_frame_read_depth(pgl_context *ctx, int32_t ya, int32_t yb, pgl_depth_row
     }
     const pgl_config *cfg = pgl_config_of(ctx->process);
     return pgl_assemble_depth(ctx, fd, cfg->streams == PGL_REPLICATED, ya, yb, row, user);
+}
+
+int pgl_frame_read_color(pgl_context *ctx, int32_t ya, int32_t yb, pgl_color_row_fn row,
+                         void *user)
+{
+    pgl_frame_data *fd = ctx->frame;
+    if (!fd || !ctx->band.color)
+        return -1;
+    if (pgl_comm_size() == 1) {
+        if (ya < 0)
+            ya = 0;
+        for (int32_t y = ya; y < yb && y < ctx->band.height; y++)
+            row(user, y, ctx->band.color + (size_t)y * (size_t)ctx->band.width * 4);
+        return 0;
+    }
+    return pgl_assemble_color_rows(ctx, fd, ya, yb, row, user);
 }
 
 /* Depth rows into OSMesa's layout (2 bytes a value for 16 bits, else 4). */

@@ -29,6 +29,7 @@
 
 #include "math/convert.h"
 #include "math/matrix.h"
+#include "texture/stage.h"
 
 /* Clipping in x and y is against |x|, |y| <= GUARD_BAND * w: exactly the view volume. */
 #define GUARD_BAND 1.0f
@@ -64,6 +65,24 @@ void pgl_geometry_setup_init(pgl_geometry_setup *g, const pgl_draw_state *s, int
         g->two_side = g->light.faces == 2;
     }
     g->need_eye = s->clip_enabled != 0 || g->lighting || g->fog;
+    g->textured = s->texture.sampler.levels != NULL;
+    if (g->textured) {
+        float identity[16];
+        pgl_mat4_identity(identity);
+        g->texture_matrix = memcmp(identity, s->texture_matrix, sizeof identity) != 0;
+        for (int i = 0; i < 4; i++) {
+            if (!(s->texgen.enabled & (1u << i)))
+                continue;
+            if (s->texgen.mode[i] != GL_OBJECT_LINEAR)
+                g->need_eye = 1;
+            if (s->texgen.mode[i] == GL_SPHERE_MAP)
+                g->texgen_normal = 1;
+        }
+        if (g->texgen_normal) {
+            pgl_mat4_normal_matrix(g->normal_matrix, s->modelview);
+            g->normalize = s->normalize;
+        }
+    }
 
     pgl_raster_params *r = &g->raster;
     r->clip_x0 = 0;
@@ -95,6 +114,34 @@ static const pgl_material *vertex_material(const pgl_geometry_setup *g, const pg
     const pgl_draw_state *s = g->state;
     return in->material && in->material <= s->material_count ? s->materials[in->material - 1]
                                                              : NULL;
+}
+
+/* The texture coordinates of a vertex: its own, or generated (GL 1.1 section 2.10.4),
+ * then transformed by the texture matrix. */
+static void texture_coords(const pgl_geometry_setup *g, const pgl_rvertex *in, pgl_cvertex *out)
+{
+    const pgl_draw_state *s = g->state;
+    float tex[4] = {in->texcoord[0], in->texcoord[1], in->texcoord[2], in->texcoord[3]};
+    if (s->texgen.enabled) {
+        float n[3] = {0.0f, 0.0f, 1.0f};
+        if (g->texgen_normal) {
+            const float *m = g->normal_matrix;
+            for (int r = 0; r < 3; r++)
+                n[r] = m[r] * in->normal[0] + m[3 + r] * in->normal[1] + m[6 + r] * in->normal[2];
+            if (g->normalize) {
+                float len = sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+                if (len > 0.0f)
+                    for (int r = 0; r < 3; r++)
+                        n[r] /= len;
+            }
+        }
+        pgl_texgen_vertex(&s->texgen, in->obj, out->eye, n, tex);
+    }
+    float *dst = &out->attr[PGL_ATTR_TEX];
+    if (g->texture_matrix)
+        pgl_mat4_transform(dst, s->texture_matrix, tex);
+    else
+        memcpy(dst, tex, sizeof tex);
 }
 
 /* Recorded vertex to clip space; lit, or its colour clamped as GL 1.1 section 2.13.9
@@ -135,6 +182,8 @@ static void transform(const pgl_geometry_setup *g, int defer_faces, const pgl_rv
     }
     if (g->fog)
         out->attr[PGL_ATTR_FOG] = fabsf(out->eye[2]);
+    if (g->textured)
+        texture_coords(g, in, out);
     out->edge = in->edge;
 }
 
@@ -192,6 +241,7 @@ static void to_window(const pgl_geometry_setup *g, const pgl_cvertex *in, int fu
     for (int i = 0; i < 4; i++)
         out->w.c[i] = in->attr[PGL_ATTR_COLOR + i];
     out->w.fog = in->attr[PGL_ATTR_FOG];
+    memcpy(out->w.tex, &in->attr[PGL_ATTR_TEX], sizeof out->w.tex);
 }
 
 /* Whether the clipper passed v through unchanged, rather than making it. */
@@ -429,6 +479,13 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
     draw d = {.g = g, .raster = g->raster, .sink = sink, .user = user};
     d.raster.segment = segment;
     d.raster.order = order;
+    pgl_tex_stage stage;
+    if (g->textured) {
+        pgl_tex_stage_init(&stage, g->state, g->fb_height, sink, user);
+        d.sink = pgl_tex_stage_sink;
+        d.user = &stage;
+        d.raster.tex_planes = &stage.planes;
+    }
     enum { ALL = EDGE0 | EDGE1 | EDGE2 };
     pgl_cvertex v[4];
     pgl_cvertex first; /* fans and polygons keep vertex 0; loops close on it */

@@ -30,6 +30,15 @@ typedef struct pgl_geometry_setup {
     int two_side;               /* back-facing polygons take the back colour */
     int fog;                    /* GL_FOG: vertices carry the fog coordinate */
     pgl_light_setup light;      /* with lighting */
+    /* Texturing (state->texture.sampler.levels set): vertices carry texture coordinates,
+     * generated where texgen says, transformed by the texture matrix unless it is the
+     * identity; sphere maps need the eye-space normal (normal_matrix, normalized under
+     * GL_NORMALIZE as lighting does). */
+    int textured;
+    int texture_matrix;
+    int texgen_normal;
+    int normalize;
+    float normal_matrix[9];
 } pgl_geometry_setup;
 
 /* Derives the setup for drawing with state into a width x height framebuffer. */

@@ -14,7 +14,9 @@ enum {
     PGL_ATTR_COLOR = 0,     /* RGBA, 4 floats: the front colour when lit */
     PGL_ATTR_BACK = 4,      /* RGBA, 4 floats: the back colour under two-sided lighting */
     PGL_ATTR_FOG = 8,       /* the fog coordinate: |z_eye|, 1 float */
-    PGL_ATTR_COUNT = 9,
+    PGL_ATTR_TEX = 9,       /* texture coordinates s, t, r, q after texgen and the texture
+                             * matrix, 4 floats (only when textured) */
+    PGL_ATTR_COUNT = 13,
 };
 
 /* Faces whose lit colour a vertex may still lack (pgl_cvertex.unlit). */

@@ -597,41 +597,6 @@ void pgl_glu_scale_typed(const pgl_glu_typed *in, int width_out, int height_out,
 
 /* --- The entry points --------------------------------------------------------------- */
 
-/* Until api/entries.def marks gluScaleImage and gluBuild{1,2}DMipmap{s,Levels}
- * IMPLEMENTED, its stubs define those names in the library, so the definitions below are
- * compiled only where asked for (the tests, and the library once the table says so). */
-#ifndef PGL_GLU_MIPMAP_ENTRY_POINTS
-#define PGL_GLU_MIPMAP_ENTRY_POINTS 0
-#endif
-
-#if PGL_GLU_MIPMAP_ENTRY_POINTS
-
-/* Declared here too until PGL's glu.h declares them; the same prototypes as Mesa's. */
-GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn,
-                               const void *dataIn, GLsizei wOut, GLsizei hOut,
-                               GLenum typeOut, GLvoid *dataOut);
-GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width,
-                                   GLenum format, GLenum type, const void *data);
-GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width,
-                                   GLsizei height, GLenum format, GLenum type,
-                                   const void *data);
-GLint GLAPIENTRY gluBuild1DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width,
-                                        GLenum format, GLenum type, GLint level, GLint base,
-                                        GLint max, const void *data);
-GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width,
-                                        GLsizei height, GLenum format, GLenum type,
-                                        GLint level, GLint base, GLint max,
-                                        const void *data);
-/* The texture entry points GLU uses, for the same reason: PGL's gl.h declares an entry
- * point only once it is implemented. Mesa's prototypes. */
-void GLAPIENTRY glTexImage1D(GLenum target, GLint level, GLint internalFormat, GLsizei width,
-                             GLint border, GLenum format, GLenum type, const GLvoid *pixels);
-void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei width,
-                             GLsizei height, GLint border, GLenum format, GLenum type,
-                             const GLvoid *pixels);
-void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname,
-                                         GLint *params);
-
 static void read_store(pgl_glu_store *s, bool pack)
 {
     /* the GL's initial modes stand when there is no context to ask */
@@ -964,4 +929,3 @@ PGL_API GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat, 
                         type, 0, 0, max_log2(fit_width, fit_height), data);
 }
 
-#endif /* PGL_GLU_MIPMAP_ENTRY_POINTS */

@@ -240,6 +240,17 @@ void pgl_raster_line_ydown(const pgl_raster_params *params, const pgl_wvertex *v
             fit_line_plane(gx, gy, v0->c[i], v1->c[i], &pl.c0[i], &pl.cx[i], &pl.cy[i]);
         fit_line_plane(gx, gy, v0->fog, v1->fog, &pl.f0, &pl.fx, &pl.fy);
     }
+    if (params->tex_planes) {
+        pgl_tex_planes *tp = params->tex_planes;
+        tp->ox = v0->x;
+        tp->oy = v0->y;
+        fit_line_plane(gx, gy, v0->tex[0] * v0->inv_w, v1->tex[0] * v1->inv_w, &tp->s0,
+                       &tp->sx, &tp->sy);
+        fit_line_plane(gx, gy, v0->tex[1] * v0->inv_w, v1->tex[1] * v1->inv_w, &tp->t0,
+                       &tp->tx, &tp->ty);
+        fit_line_plane(gx, gy, v0->tex[3] * v0->inv_w, v1->tex[3] * v1->inv_w, &tp->q0,
+                       &tp->qx, &tp->qy);
+    }
 
     pgl_raster_fill(params, X, Y, 4, &pl, sink, user);
 }

@@ -51,6 +51,13 @@ void pgl_raster_point(const pgl_raster_params *params, const pgl_wvertex *v,
     if (x0 >= x1 || y0 >= y1)
         return;
 
+    if (params->tex_planes) {
+        /* Constant over the point: its derivatives are zero (magnification). */
+        *params->tex_planes = (pgl_tex_planes){
+            .ox = v->x, .oy = v->y, .s0 = v->tex[0], .t0 = v->tex[1], .q0 = v->tex[3],
+        };
+    }
+
     pgl_span s;
     s.x = (int32_t)x0;
     s.n = (int32_t)(x1 - x0);

@@ -19,11 +19,13 @@
  * colour is c[] for every pixel and dc[] is zero.
  *
  * Pixel spans (PGL_SPAN_PIXELS): a textured primitive's colours are computed where it is
- * rasterized (texture/stage.c), so its spans carry them instead of interpolants: at most
- * PGL_SPAN_MAX_PIXELS pixels each, px[i] the final RGBA8 colour of pixel i (after the
- * texture environment and fog, as the fragment stage would have written it), z and dz as
- * for any span. A longer run becomes several pixel spans with the same key: 80 bytes carry
- * 12 pixels, so the wire format and the exchange stay those of every other span. */
+ * rasterized (texture/stage.c), so its spans carry them instead of interpolants. A span
+ * of n pixels becomes pieces with the same key, x, n, z and dz; a piece carries pixels
+ * [first, first + PGL_SPAN_MAX_PIXELS) of it (fewer at its end), first being
+ * PGL_SPAN_PIXELS_FIRST(flags), px[i - first] the final RGBA8 colour of pixel i (after
+ * the texture environment and fog, as the fragment stage would have written it). So
+ * depth is still z + i dz for the span's own i, and 80 bytes carry 12 pixels: the wire
+ * format and the exchange stay those of every other span. */
 #ifndef PGL_RASTER_SPAN_H
 #define PGL_RASTER_SPAN_H
 
@@ -37,6 +39,8 @@ enum {
 };
 
 #define PGL_SPAN_MAX_PIXELS 12
+#define PGL_SPAN_PIXELS_FIRST(flags) ((uint32_t)(flags) >> 16)
+#define PGL_SPAN_PIXELS_FLAGS(first) (PGL_SPAN_PIXELS | ((uint32_t)(first) << 16))
 
 typedef struct pgl_span {
     int32_t y;          /* row */
@@ -68,7 +72,18 @@ typedef struct pgl_wvertex {
     float inv_w;        /* 1 / w_clip, for perspective-correct interpolation */
     float c[4];         /* RGBA, clamped to [0, 1] */
     float fog;          /* fog coordinate (used under PGL_SPAN_FOG) */
+    float tex[4];       /* texture coordinates s, t, r, q (used with tex_planes) */
 } pgl_wvertex;
+
+/* Texture-coordinate planes of a textured primitive, in window space like the attribute
+ * planes of raster/fill.h: a(px, py) = a0 + ax (px + 0.5 - ox) + ay (py + 0.5 - oy).
+ * s, t and q are the texture coordinates divided by w_clip, so that s / q and t / q at a
+ * pixel are its perspective-correct coordinates (w_clip cancels). Lines vary along their
+ * major axis only, points not at all, as their other attributes do. */
+typedef struct pgl_tex_planes {
+    float ox, oy;
+    float s0, sx, sy, t0, tx, ty, q0, qx, qy;
+} pgl_tex_planes;
 
 /* Everything the rasterizer needs besides the vertices. No GL state here: the geometry
  * stage fills this in from the primitive's recorded state. */
@@ -80,6 +95,9 @@ typedef struct pgl_raster_params {
     uint32_t segment, order;    /* copied into every span */
     uint16_t flags;             /* PGL_SPAN_PERSPECTIVE, PGL_SPAN_FLAT, PGL_SPAN_FOG */
     float flat_color[4];        /* the provoking vertex's colour, used under PGL_SPAN_FLAT */
+    /* A textured primitive: where the rasterizer leaves its texture planes before the
+     * first span goes to the sink, which reads them (texture/stage.c); NULL otherwise. */
+    pgl_tex_planes *tex_planes;
 } pgl_raster_params;
 
 /* Where spans go. The one-rank frame applies them to the framebuffer at once; the

@@ -104,5 +104,17 @@ void pgl_raster_triangle(const pgl_raster_params *params, const pgl_wvertex *v0,
             fit_plane(&w, v0->fog, v1->fog, v2->fog, &pl.f0, &pl.fx, &pl.fy);
     }
 
+    if (params->tex_planes) {
+        pgl_tex_planes *tp = params->tex_planes;
+        tp->ox = v0->x;
+        tp->oy = v0->y;
+        fit_plane(&w, v0->tex[0] * v0->inv_w, v1->tex[0] * v1->inv_w, v2->tex[0] * v2->inv_w,
+                  &tp->s0, &tp->sx, &tp->sy);
+        fit_plane(&w, v0->tex[1] * v0->inv_w, v1->tex[1] * v1->inv_w, v2->tex[1] * v2->inv_w,
+                  &tp->t0, &tp->tx, &tp->ty);
+        fit_plane(&w, v0->tex[3] * v0->inv_w, v1->tex[3] * v1->inv_w, v2->tex[3] * v2->inv_w,
+                  &tp->q0, &tp->qx, &tp->qy);
+    }
+
     pgl_raster_fill(params, x, y, 3, &pl, sink, user);
 }

@@ -29,6 +29,9 @@ static void list_free(void *object)
     pgl_list *l = object;
     free(l->ops);
     free(l->vertices);
+    for (size_t i = 0; i < l->blob_count; i++)
+        free(l->blobs[i]);
+    free(l->blobs);
     free(l);
 }
 
@@ -386,6 +389,30 @@ int pgl_list_save(pgl_context *ctx, pgl_list_opcode code, const pgl_list_arg *ar
     if (code == PGL_LOP_CALL_LIST || code == PGL_LOP_CALL_LISTS || code == PGL_LOP_POP_ATTRIB)
         c->known = 0;
     return executes(ctx);
+}
+
+const void *pgl_list_keep_data(pgl_context *ctx, const void *data, size_t bytes)
+{
+    pgl_list *l = ctx->lists.building;
+    if (l->blob_count == l->blob_capacity) {
+        size_t cap = l->blob_capacity ? 2 * l->blob_capacity : 4;
+        void **b = realloc(l->blobs, cap * sizeof *b);
+        if (!b) {
+            pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to keep the pixels in the list");
+            return NULL;
+        }
+        l->blobs = b;
+        l->blob_capacity = cap;
+    }
+    void *copy = malloc(bytes ? bytes : 1);
+    if (!copy) {
+        pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to keep the pixels in the list");
+        return NULL;
+    }
+    if (bytes)
+        memcpy(copy, data, bytes);
+    l->blobs[l->blob_count++] = copy;
+    return copy;
 }
 
 int pgl_list_save_error(pgl_context *ctx, GLenum error, int outside_only, const char *why)

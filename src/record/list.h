@@ -45,6 +45,8 @@ typedef union pgl_list_arg {
     GLint i;
     GLuint u;
     const char *why;    /* an ERROR op's reason (context/debug.h): a static string */
+    const void *p;      /* client data (pixels): the application's in an immediate call,
+                         * the list's own copy (pgl_list.blobs) in a compiled one */
 } pgl_list_arg;
 
 /* Opcodes, PGL_LOP_<NAME>, one for each PGL_LIST_OP row of the entry table
@@ -70,6 +72,8 @@ typedef struct pgl_list {
     pgl_rvertex *vertices;
     size_t vertex_count, vertex_capacity;
     uint64_t drawn_in;          /* stream frame + 1 in which its vertices were referenced */
+    void **blobs;               /* copies of client data its operations point at */
+    size_t blob_count, blob_capacity;
 } pgl_list;
 
 /* The attributes a list knows, as bits 1 << PGL_VATTR_* (record/vsource.h). */
@@ -138,6 +142,9 @@ void pgl_lists_free(pgl_list_context *ctx);
  * the call now (GL_COMPILE_AND_EXECUTE), after recording it. */
 int pgl_list_save(pgl_list_context *ctx, pgl_list_opcode code, const pgl_list_arg *args,
                   uint32_t n);
+/* Gives the list being built a copy of bytes bytes of client data (glTexImage's pixels),
+ * freed with the list. The copy, or NULL when out of memory (which it records). */
+const void *pgl_list_keep_data(pgl_list_context *ctx, const void *data, size_t bytes);
 int pgl_list_save_attr(pgl_list_context *ctx, int attr, const float *value);
 int pgl_list_save_vertex(pgl_list_context *ctx, const float obj[4]);
 /* A glBegin whose check found error (GL_NO_ERROR or GL_INVALID_ENUM, for why). */

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "geometry/geometry.h"
+#include "texture/sample.h"
 
 static void capture(const pgl_context *ctx, pgl_draw_state *d)
 {
@@ -29,6 +30,44 @@ static void capture(const pgl_context *ctx, pgl_draw_state *d)
     d->fog = gl->fog;
     d->materials = NULL;
     d->material_count = 0;
+    d->texture.sampler.levels = NULL;
+    d->texgen = gl->texture.gen;
+    memcpy(d->texture_matrix, ctx->texture.m[ctx->texture.depth - 1], sizeof d->texture_matrix);
+}
+
+static void release_levels(void *levels)
+{
+    pgl_tex_levels_release(levels);
+}
+
+/* The texture a primitive is drawn with (GL 1.1 section 3.8.10: the 2D texture when
+ * GL_TEXTURE_2D is enabled, else the 1D one), referenced until the frame ends; none when
+ * texturing is off or the texture is not complete. -1 when out of memory. */
+static int capture_texture(pgl_context *ctx, pgl_draw_state *d)
+{
+    const pgl_texture_state *ts = &ctx->gl.texture;
+    const pgl_tex_object *obj = NULL;
+    int dims = 0;
+    if (ts->enabled_2d) {
+        obj = pgl_tex_bound(ctx, 2);
+        dims = 2;
+    } else if (ts->enabled_1d) {
+        obj = pgl_tex_bound(ctx, 1);
+        dims = 1;
+    }
+    int count = 0;
+    if (!obj || !obj->levels || !pgl_tex_complete(obj->levels, dims, obj->params.min_filter, &count))
+        return 0;
+    if (pgl_stream_defer(&ctx->stream, release_levels, obj->levels) != 0)
+        return -1;
+    pgl_tex_levels_ref(obj->levels);
+    d->texture.sampler.levels = obj->levels;
+    d->texture.sampler.dims = dims;
+    d->texture.sampler.level_count = count;
+    d->texture.sampler.params = obj->params;
+    d->texture.env_mode = ts->env_mode;
+    memcpy(d->texture.env_color, ts->env_color, sizeof d->texture.env_color);
+    return 0;
 }
 
 static void out_of_memory(pgl_context *ctx)
@@ -47,6 +86,10 @@ int pgl_record_draw_state(pgl_context *ctx)
         return -1;
     }
     capture(ctx, &cmd->state);
+    if (capture_texture(ctx, &cmd->state) != 0) {
+        out_of_memory(ctx);
+        return -1;
+    }
     pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_STATE);
     ctx->draw_state_dirty = 0;
     return 0;

@@ -61,6 +61,7 @@ void pgl_stream_reset(pgl_stream *stream)
         stream->start = stream->last_state->state;
         stream->start.materials = NULL;
         stream->start.material_count = 0;
+        stream->start.texture.sampler.levels = NULL; /* released with the frame */
         stream->has_start = 1;
     }
     stream->last_state = NULL;

@@ -20,18 +20,8 @@
 
 #include <stdint.h>
 
+#include "raster/span.h"  /* pgl_tex_planes */
 #include "texture/texture.h"
-
-/* Texture-coordinate planes of a primitive, in window space as raster/fill.h's planes:
- * each of s, t, q is the texture coordinate divided by w_clip (so perspective-correct),
- * and a(px,py) = a0 + ax*(px+0.5-ox) + ay*(py+0.5-oy). The coordinate used at a pixel
- * is s/q, t/q (the q of the texture coordinate divided by w_clip, so w_clip cancels).
- * Points and lines use the same planes: their derivatives (zero for a point's constant
- * coordinates) give the level of detail the same way. */
-typedef struct pgl_tex_planes {
-    float ox, oy;
-    float s0, sx, sy, t0, tx, ty, q0, qx, qy;
-} pgl_tex_planes;
 
 /* Textures pixels x .. x+n-1 of row y (window y up; fb_height is the framebuffer height,
  * for llvmpipe's y-down quads): rgba[i] holds pixel i's incoming colour and receives the

@@ -5,5 +5,4 @@
 #define gluBuild2DMipmaps pgltest_gluBuild2DMipmaps
 #define gluBuild1DMipmapLevels pgltest_gluBuild1DMipmapLevels
 #define gluBuild2DMipmapLevels pgltest_gluBuild2DMipmapLevels
-#define PGL_GLU_MIPMAP_ENTRY_POINTS 1
 #include "glu/mipmap.c"

@@ -1,0 +1,56 @@
+/* The texture stage (see stage.h).
+ *
+ * Workload: every pixel of every textured primitive, on the rank that rasterized it.
+ * A span is worked in pieces of PGL_SPAN_MAX_PIXELS, the size of a pixel span, so the
+ * colours of a piece stay in a small array on the stack: no allocation. */
+#include "texture/stage.h"
+
+#include "fragment/fog.h"
+#include "texture/shade.h"
+
+void pgl_tex_stage_init(pgl_tex_stage *stage, const pgl_draw_state *state, int32_t fb_height,
+                        pgl_span_sink next, void *next_user)
+{
+    stage->unit = &state->texture;
+    stage->planes = (pgl_tex_planes){0};
+    stage->fog = (pgl_frag_state){0};
+    const pgl_fog_state *f = &state->fog;
+    pgl_frag_fog_setup(&stage->fog, f->enabled, f->mode, f->density, f->start, f->end,
+                       f->color);
+    stage->fb_height = fb_height;
+    stage->next = next;
+    stage->next_user = next_user;
+}
+
+void pgl_tex_stage_sink(void *user, const pgl_span *span)
+{
+    const pgl_tex_stage *stage = user;
+    const int fog = stage->fog.fog != PGL_FOG_OFF && (span->flags & PGL_SPAN_FOG);
+    pgl_span out;
+    out.y = span->y;
+    out.x = span->x;
+    out.n = span->n;
+    out.segment = span->segment;
+    out.order = span->order;
+    out.z = span->z;
+    out.dz = span->dz;
+    /* A piece's first pixel lives in 16 bits of its flags; spans are at most a
+     * framebuffer row, far shorter. */
+    const int32_t n = span->n < 0xFFFF ? span->n : 0xFFFF;
+    for (int32_t first = 0; first < n; first += PGL_SPAN_MAX_PIXELS) {
+        const int32_t k = n - first < PGL_SPAN_MAX_PIXELS ? n - first : PGL_SPAN_MAX_PIXELS;
+        float rgba[PGL_SPAN_MAX_PIXELS][4];
+        for (int32_t i = 0; i < k; i++)
+            pgl_frag_span_color(span, first + i, rgba[i]);
+        pgl_tex_shade_span(stage->unit, &stage->planes, span->x + first, span->y, k,
+                           stage->fb_height, rgba);
+        for (int32_t i = 0; i < k; i++) {
+            if (fog)
+                pgl_frag_fog(&stage->fog, pgl_frag_fog_coord(span, first + i), rgba[i]);
+            for (int ch = 0; ch < 4; ch++)
+                out.px[i][ch] = pgl_frag_ubyte(rgba[i][ch]);
+        }
+        out.flags = PGL_SPAN_PIXELS_FLAGS(first);
+        stage->next(stage->next_user, &out);
+    }
+}
