@@ -183,3 +183,4 @@ foreach(np 2 3)
   pgl_parallel_test(oom_shm_release_${np} ${np} oom ok TIMEOUT 30
     ENV PGL_TEST_FAIL_ALLOC=shm_release:2:0)
 endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/textures.cmake)

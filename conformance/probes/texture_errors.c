@@ -23,7 +23,14 @@
  * and GL_STENCIL_INDEX as a texture image's format (Mesa GL_INVALID_OPERATION, GL 1.1
  * GL_INVALID_ENUM), and anything that needs the border kept (Mesa 22 drops it: a 10x10
  * level with border 1 answers width 8, border 0, and glTexSubImage at -1,-1 is refused).
- * PGL's answers to those belong in a test of its own against the GL 1.1 rules. */
+ * Also left out, where Mesa 22 answers as a later GL: the internal format of an
+ * unspecified level (Mesa GL_RGBA, GL 1.1 table 6.14 the initial 1) and of a proxy that
+ * was refused (Mesa GL_RGBA, 3.8.1 "all of the image state" 0); glCopyTexImage's bad
+ * internal formats and 1 ... 4 (Mesa GL_INVALID_ENUM, the GL 1.1 reference page
+ * GL_INVALID_VALUE); glTexGeni with GL_OBJECT_PLANE (Mesa no error, GL 1.1 only
+ * GL_TEXTURE_GEN_MODE for the scalar forms: GL_INVALID_ENUM); and GL_LUMINANCE read
+ * back from an RGB or RGBA level (Mesa R, GL 1.1 4.3.2 R + G + B). PGL's answers to all
+ * of these are held by api.differences (docs/differences.md). */
 #include <stdio.h>
 #include <string.h>
 
@@ -111,8 +118,7 @@ static void proxies(void)
     printf("its internal format = 0x%04x\n", (unsigned)f);
     TRY("proxy 2D too wide", glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, max * 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
     level_size("proxy 2D too wide", GL_PROXY_TEXTURE_2D, 0);
-    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_COMPONENTS, &f);
-    printf("its internal format = %d\n", (int)f);
+    /* Its internal format: left out (see the header). */
     TRY("proxy 1D 32", glTexImage1D(GL_PROXY_TEXTURE_1D, 0, GL_RGB, 32, 0, GL_RGB, GL_UNSIGNED_BYTE, NULL));
     level_size("proxy 1D 32", GL_PROXY_TEXTURE_1D, 0);
     TRY("proxy 1D too wide", glTexImage1D(GL_PROXY_TEXTURE_1D, 0, GL_RGB, max * 2, 0, GL_RGB, GL_UNSIGNED_BYTE, NULL));
@@ -156,8 +162,7 @@ static void subimage_errors(void)
     level_size("after glCopyTexImage2D", T, 0);
     TRY("glCopyTexImage2D border 2", glCopyTexImage2D(T, 0, GL_RGB, 0, 0, 20, 20, 2));
     TRY("glCopyTexImage2D level -1", glCopyTexImage2D(T, -1, GL_RGB, 0, 0, 16, 16, 0));
-    TRY("glCopyTexImage2D internal format bad", glCopyTexImage2D(T, 0, BAD_ENUM, 0, 0, 16, 16, 0));
-    TRY("glCopyTexImage2D internal format 3", glCopyTexImage2D(T, 0, 3, 0, 0, 16, 16, 0));
+    /* Bad internal formats, 3 included: left out (see the header). */
     TRY("glCopyTexImage2D target bad", glCopyTexImage2D(BAD_ENUM, 0, GL_RGB, 0, 0, 16, 16, 0));
     TRY("glCopyTexImage2D target proxy", glCopyTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGB, 0, 0, 16, 16, 0));
     TRY("glCopyTexSubImage2D inside", glCopyTexSubImage2D(T, 0, 4, 4, 0, 0, 8, 8));
@@ -191,7 +196,7 @@ static void parameter_errors(void)
     TRY("glTexGeni R GL_SPHERE_MAP", glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP));
     TRY("glTexGeni Q GL_SPHERE_MAP", glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP));
     TRY("glTexGeni T GL_SPHERE_MAP", glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP));
-    TRY("glTexGeni plane (not a scalar)", glTexGeni(GL_S, GL_OBJECT_PLANE, 1));
+    /* glTexGeni of a plane: left out (see the header). */
     GLint iv[4];
     GLfloat fv[4];
     TRY("glGetTexParameteriv bad target", glGetTexParameteriv(BAD_ENUM, GL_TEXTURE_MIN_FILTER, iv));
@@ -278,6 +283,8 @@ static void level_queries(GLenum target, GLint level, const char *what)
         glGetTexLevelParameterfv(target, level, pnames[i].pname, &f);
         if (pnames[i].size)
             printf(" %s %s", pnames[i].name, v > 0 ? "has" : "none");
+        else if (pnames[i].pname == GL_TEXTURE_COMPONENTS && !strncmp(what, "unspecified", 11))
+            printf(" %s (see the header)", pnames[i].name);
         else
             printf(" %s %d", pnames[i].name, (int)v);
         if ((GLfloat)v != f)
@@ -426,6 +433,11 @@ static void readback(void)
         for (int k = 0; k < 16; k++)
             printf(" %d", back[k]);
         printf("\n");
+        /* Luminance from red, green and blue: left out (see the header). */
+        if (formats[i].format == GL_RGBA8 || formats[i].format == GL_RGB8) {
+            probe_error("  its read-backs");
+            continue;
+        }
         glGetTexImage(GL_TEXTURE_2D, 0, GL_LUMINANCE, GL_FLOAT, lum);
         printf("  as luminance floats =");
         for (int k = 0; k < 4; k++)

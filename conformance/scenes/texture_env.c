@@ -9,8 +9,9 @@
  *
  * An 8 x 8 texture whose every texel differs in every channel (texture_scene.h, given as
  * RGBA bytes: the internal format keeps what table 3.15 says of them) textures three
- * quads with smooth, partly transparent vertex colours, drawn with blending over
- * coloured stripes so that the alpha the environment produces shows. GL_NEAREST
+ * quads with smooth, partly transparent vertex colours, drawn over coloured stripes;
+ * the alpha the environment produces goes to the framebuffer's alpha, which the
+ * comparison checks (blending, issue 15, is not used). GL_NEAREST
  * magnification keeps the texels themselves on the screen, so that the environment's
  * arithmetic, not the filter, is what is compared; BLEND uses a texture environment
  * colour of its own. With a sized format the texels are kept in the bits the
@@ -108,8 +109,6 @@ int main(int argc, char **argv)
     static const GLfloat env_colour[4] = {0.2f, 0.6f, 1.0f, 0.3f};
     glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env_colour);
     glEnable(GL_TEXTURE_2D);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
 
     static const float opaque_white[4][4] = {
         {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1},

@@ -7,7 +7,8 @@
  *           ALPHA, RGB, RGBA, LUMINANCE, LUMINANCE_ALPHA) and seven types (UNSIGNED_BYTE,
  *           BYTE, UNSIGNED_SHORT, SHORT, UNSIGNED_INT, INT, FLOAT): 56 quads. Signed
  *           types convert by (2c + 1) / (2^b - 1) (table 2.6), so they come out a little
- *           brighter. Drawn over white with blending, so that alpha shows.
+ *           brighter. Alpha goes to the framebuffer's alpha, which the comparison
+ *           checks (blending, issue 15, would show it over a background).
  *   unpack  GL_UNPACK_ALIGNMENT 1, 2, 4 and 8 on 3-byte texels (rows of 12 bytes and
  *           of 9 bytes, padded differently), GL_UNPACK_ROW_LENGTH, SKIP_PIXELS and
  *           SKIP_ROWS picking a window out of a larger array, GL_UNPACK_SWAP_BYTES on
@@ -201,14 +202,8 @@ static void unpack(void)
     glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 4, 4, 0, GL_RGB, GL_BYTE,
                  encoded(GL_RGB, GL_BYTE, &row));
     cell(4, 2, 6, 4);
-    /* Pixel transfer applies too (3.6.3): scale and bias of red. */
-    glPixelTransferf(GL_RED_SCALE, 0.5f);
-    glPixelTransferf(GL_BLUE_BIAS, 0.3f);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 encoded(GL_RGBA, GL_UNSIGNED_BYTE, &row));
-    glPixelTransferf(GL_RED_SCALE, 1.0f);
-    glPixelTransferf(GL_BLUE_BIAS, 0.0f);
-    cell(5, 2, 6, 4);
+    /* Pixel transfer (3.6.3: scale and bias apply to texture images too) joins this
+     * scene with glPixelTransfer (issue 16). */
 }
 
 static void oned(void)
@@ -264,8 +259,6 @@ int main(int argc, char **argv)
     tex_scene_pixels(&s);
     glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glEnable(GL_TEXTURE_2D);
     tex_env_mode(GL_REPLACE);
     tex_filters(GL_TEXTURE_2D, GL_NEAREST, GL_NEAREST);

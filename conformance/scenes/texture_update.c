@@ -97,7 +97,11 @@ static int deferred(const char *v)
                 glColor3f(1.0f, 1.0f, 1.0f);
                 glEnable(GL_TEXTURE_2D);
             }
-            glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 10, 90, 32, 16, 0);
+            /* 16 x 16 on a 48-pixel quad: 3 pixels a texel, so no pixel centre falls on
+             * a texel edge, where GL_NEAREST's choice hangs on the last bit of the
+             * interpolated coordinate (with 32 texels, every third pixel would: 2.1.1
+             * lets two implementations round it either way). */
+            glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 10, 90, 16, 16, 0);
         } else if (!strcmp(v, "deferred_delete")) {
             glDeleteTextures(1, &name);
             glBindTexture(GL_TEXTURE_2D, name);

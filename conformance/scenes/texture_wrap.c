@@ -5,7 +5,7 @@
  *   clamp         GL_CLAMP in s and t, NEAREST on the left quad and LINEAR on the
  *                 right: outside [0, 1] the edge texels stretch, and under LINEAR the
  *                 last half texel blends with the border colour (here the default,
- *                 transparent black, drawn over a grey background with blending)
+ *                 transparent black: its alpha reaches the framebuffer's alpha)
  *   repeat_clamp  GL_REPEAT in s, GL_CLAMP in t
  *   border_colour GL_CLAMP with GL_TEXTURE_BORDER_COLOR set: LINEAR blends the edge
  *                 texels half and half with it beyond [0, 1]
@@ -109,8 +109,6 @@ int main(int argc, char **argv)
     tex_scene_pixels(&s);
     glClearColor(0.5f, 0.5f, 0.5f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glEnable(GL_TEXTURE_2D);
     tex_env_mode(GL_REPLACE);
     if (!strcmp(v, "repeat")) {
