@@ -2,7 +2,7 @@
 # bench.sh: PGL against Mesa's llvmpipe on Crockett 1994's random-triangle scene (figure 7).
 #
 #   bench.sh [-b BUILD_DIR] [-s SIZE] [-n TRIANGLES] [-f FRAMES] [-r ROUNDS]
-#            [-p "RANKS..."] [-o OUT_DIR]
+#            [-p "RANKS..."] [-o OUT_DIR] [-x "EXTRA PROGRAM OPTIONS"]
 #   defaults: 1024, 100000 triangles, 5 timed frames per run, 3 rounds, ranks "1 2",
 #             pictures in ./triangles-bench
 #
@@ -18,8 +18,8 @@ set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
 bin=""
-size=1024 count=100000 frames=5 rounds=3 ranks="1 2" out="$PWD/triangles-bench"
-while getopts "b:s:n:f:r:p:o:h" opt; do
+size=1024 count=100000 frames=5 rounds=3 ranks="1 2" out="$PWD/triangles-bench" extra=""
+while getopts "b:s:n:f:r:p:o:x:h" opt; do
   case $opt in
     b) bin="$OPTARG/samples/triangles" ;;
     s) size=$OPTARG ;;
@@ -28,7 +28,8 @@ while getopts "b:s:n:f:r:p:o:h" opt; do
     r) rounds=$OPTARG ;;
     p) ranks=$OPTARG ;;
     o) out=$OPTARG ;;
-    *) sed -n '2,8p' "$0"; exit 2 ;;
+    x) extra=$OPTARG ;;
+    *) sed -n '2,9p' "$0"; exit 2 ;;
   esac
 done
 [ -n "$bin" ] || bin="$here"
@@ -45,7 +46,10 @@ if [ "$(id -u)" = 0 ]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 fi
 mpirun="${MPIRUN:-mpirun}"
-args=(--size "$size" --count "$count" --frames "$frames")
+# EXTRA (-x) goes to both builds alike: "--texture" is the textured variant, "--leg 0.5
+# --count 300" the fill-bound scene.
+read -r -a extra_args <<<"$extra"
+args=(--size "$size" --count "$count" --frames "$frames" "${extra_args[@]}")
 
 # Runs one program, prints its median_ms, fails loudly if it printed none.
 median_of() {

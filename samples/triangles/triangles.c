@@ -16,11 +16,14 @@
  * the triangles, where by default (replicated streams, an unchanged serial program)
  * every rank makes every call. --report makes every rank print its
  * peak memory, PGL's memory accounting and its stage times (samples/common/rank_report.h)
- * for samples/bench.
+ * for samples/bench. --texture textures every triangle from one 256x256 RGBA texture
+ * (GL_LINEAR_MIPMAP_LINEAR, GL_MODULATE, levels made here by averaging 2x2 texels), with
+ * texture coordinates (0, 0), (1, 0), (0, 1) at its corners: the textured variant of
+ * issue 14's benchmark.
  *
  *   triangles [--size N | --width W --height H] [--count T] [--frames F]
  *             [--seed S] [--leg L] [--mode immediate|arrays|list] [--nocopy]
- *             [--split] [--report] [--out file.png]
+ *             [--split] [--report] [--texture] [--out file.png]
  *   defaults: 1024x1024, 100000 triangles, 5 frames, seed 1, legs 1/50 of the cube's
  *   edge, immediate, no picture
  * --leg L sets the legs to L times the edge: a few hundred triangles with L = 0.5 make
@@ -132,22 +135,68 @@ static void make_scene(triangle *tris, long count, uint64_t seed, double leg_fra
 
 enum mode { IMMEDIATE, ARRAYS, LIST };
 
-static void draw_immediate(const triangle *tris, long count)
+/* Texture coordinates of a triangle's corners under --texture. */
+static const float corner_st[3][2] = {{0.0f, 0.0f}, {1.0f, 0.0f}, {0.0f, 1.0f}};
+
+static void draw_immediate(const triangle *tris, long count, int textured)
 {
     glBegin(GL_TRIANGLES);
     for (long i = 0; i < count; i++)
         for (int j = 0; j < 3; j++) {
             glColor3ubv(tris[i].rgb[j]);
+            if (textured)
+                glTexCoord2fv(corner_st[j]);
             glVertex3fv(tris[i].pos[j]);
         }
     glEnd();
 }
 
-static void draw_frame(const triangle *tris, long count, enum mode mode, GLuint list)
+/* --texture: a 256 x 256 RGBA image (rings over a checker, so every level differs) and
+ * its mipmaps down to 1 x 1, each level the 2 x 2 average of the one above. */
+static int load_texture(void)
+{
+    enum { N = 256 };
+    GLubyte *img = malloc((size_t)N * N * 4), *half = malloc((size_t)N * N);
+    if (!img || !half)
+        return -1;
+    for (int y = 0; y < N; y++)
+        for (int x = 0; x < N; x++) {
+            GLubyte *t = img + ((size_t)y * N + (size_t)x) * 4;
+            double r = sqrt((double)((x - N / 2) * (x - N / 2) + (y - N / 2) * (y - N / 2)));
+            int ring = (int)(r / 12.0) & 1, check = ((x >> 5) ^ (y >> 5)) & 1;
+            t[0] = (GLubyte)(ring ? 255 : 60);
+            t[1] = (GLubyte)(check ? 230 : 90);
+            t[2] = (GLubyte)(128 + (x - y) / 4);
+            t[3] = 255;
+        }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    for (int level = 0, n = N; n >= 1; level++, n /= 2) {
+        glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        int m = n / 2;
+        for (int y = 0; y < m; y++)
+            for (int x = 0; x < m; x++)
+                for (int c = 0; c < 4; c++) {
+                    const GLubyte *a = img + ((size_t)(2 * y) * (size_t)n + (size_t)(2 * x)) * 4;
+                    const GLubyte *b = a + (size_t)n * 4;
+                    half[((size_t)y * (size_t)m + (size_t)x) * 4 + (size_t)c] =
+                        (GLubyte)((a[c] + a[4 + c] + b[c] + b[4 + c] + 2) / 4);
+                }
+        memcpy(img, half, (size_t)m * (size_t)m * 4);
+    }
+    glEnable(GL_TEXTURE_2D);
+    free(img);
+    free(half);
+    return 0;
+}
+
+static void draw_frame(const triangle *tris, long count, enum mode mode, GLuint list,
+                       int textured)
 {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (mode == IMMEDIATE)
-        draw_immediate(tris, count);
+        draw_immediate(tris, count, textured);
     else if (mode == ARRAYS)
         glDrawArrays(GL_TRIANGLES, 0, (GLsizei)(3 * count));
     else
@@ -155,19 +204,25 @@ static void draw_frame(const triangle *tris, long count, enum mode mode, GLuint 
     glFinish();
 }
 
-/* The vertex arrays of the arrays mode: positions and colours, one per vertex. */
-static int make_arrays(const triangle *tris, long count, float **pos, GLubyte **rgb)
+/* The vertex arrays of the arrays mode: positions, colours and texture coordinates,
+ * one per vertex. */
+static int make_arrays(const triangle *tris, long count, float **pos, GLubyte **rgb,
+                       float **st)
 {
     *pos = malloc((size_t)(count ? count : 1) * 9 * sizeof **pos);
     *rgb = malloc((size_t)(count ? count : 1) * 9);
-    if (!*pos || !*rgb)
+    *st = malloc((size_t)(count ? count : 1) * 6 * sizeof **st);
+    if (!*pos || !*rgb || !*st)
         return -1;
     for (long i = 0; i < count; i++)
-        for (int j = 0; j < 3; j++)
+        for (int j = 0; j < 3; j++) {
             for (int k = 0; k < 3; k++) {
                 (*pos)[(i * 3 + j) * 3 + k] = tris[i].pos[j][k];
                 (*rgb)[(i * 3 + j) * 3 + k] = tris[i].rgb[j][k];
             }
+            (*st)[(i * 3 + j) * 2] = corner_st[j][0];
+            (*st)[(i * 3 + j) * 2 + 1] = corner_st[j][1];
+        }
     return 0;
 }
 
@@ -187,7 +242,7 @@ static int usage(const char *prog)
     fprintf(stderr,
             "usage: %s [--size N | --width W --height H] [--count T] [--frames F]\n"
             "          [--seed S] [--leg L] [--mode immediate|arrays|list] [--nocopy]\n"
-            "          [--split] [--report] [--out file.png]\n",
+            "          [--split] [--report] [--texture] [--out file.png]\n",
             prog);
     return 2;
 }
@@ -199,7 +254,7 @@ int main(int argc, char **argv)
     const char *out = NULL;
     double leg_fraction = DEFAULT_LEG_FRACTION;
     enum mode mode = IMMEDIATE;
-    int nocopy = 0, report = 0, split = 0;
+    int nocopy = 0, report = 0, split = 0, textured = 0;
     for (int i = 1; i < argc; i++) {
         const char *opt = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(opt, "--nocopy")) {
@@ -212,6 +267,10 @@ int main(int argc, char **argv)
         }
         if (!strcmp(opt, "--split")) {
             split = 1;
+            continue;
+        }
+        if (!strcmp(opt, "--texture")) {
+            textured = 1;
             continue;
         }
         if (!val)
@@ -294,11 +353,15 @@ int main(int argc, char **argv)
         drawn_count = b - a;
     }
 #endif
-    float *pos = NULL;
+    float *pos = NULL, *st = NULL;
     GLubyte *rgb = NULL;
     GLuint list = 0;
+    if (textured && load_texture() != 0) {
+        fprintf(stderr, "triangles: out of memory\n");
+        return 1;
+    }
     if (mode == ARRAYS) {
-        if (make_arrays(drawn, drawn_count, &pos, &rgb) != 0) {
+        if (make_arrays(drawn, drawn_count, &pos, &rgb, &st) != 0) {
             fprintf(stderr, "triangles: out of memory\n");
             return 1;
         }
@@ -306,10 +369,14 @@ int main(int argc, char **argv)
         glEnableClientState(GL_COLOR_ARRAY);
         glVertexPointer(3, GL_FLOAT, 0, pos);
         glColorPointer(3, GL_UNSIGNED_BYTE, 0, rgb);
+        if (textured) {
+            glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+            glTexCoordPointer(2, GL_FLOAT, 0, st);
+        }
     } else if (mode == LIST) {
         list = glGenLists(1);
         glNewList(list, GL_COMPILE);
-        draw_immediate(drawn, drawn_count);
+        draw_immediate(drawn, drawn_count, textured);
         glEndList();
     }
 #ifdef PGL_H
@@ -320,11 +387,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "triangles: --nocopy needs PGL; ignored\n");
 #endif
 
-    draw_frame(drawn, drawn_count, mode, list); /* warm-up: first-touch of buffers, JIT */
+    draw_frame(drawn, drawn_count, mode, list, textured); /* warm-up: first-touch of buffers, JIT */
     /* Under PGL glFinish is collective, so rank 0's clock measures the whole frame. */
     for (long f = 0; f < frames; f++) {
         double t0 = sample_now_ms();
-        draw_frame(drawn, drawn_count, mode, list);
+        draw_frame(drawn, drawn_count, mode, list, textured);
         times[f] = sample_now_ms() - t0;
         rank_report_frame(&rr, f);
     }
@@ -344,9 +411,9 @@ int main(int argc, char **argv)
         getrusage(RUSAGE_SELF, &ru);
         static const char *const names[] = {"immediate", "arrays", "list"};
         printf("renderer=%s size=%ldx%ld triangles=%ld leg=%g frames=%ld mode=%s nocopy=%d "
-               "split=%d median_ms=%.3f min_ms=%.3f max_ms=%.3f maxrss_kb=%ld\n",
+               "split=%d texture=%d median_ms=%.3f min_ms=%.3f max_ms=%.3f maxrss_kb=%ld\n",
                (const char *)glGetString(GL_RENDERER), width, height, count, leg_fraction, frames,
-               names[mode], nocopy, split, median, times[0], times[frames - 1], ru.ru_maxrss);
+               names[mode], nocopy, split, textured, median, times[0], times[frames - 1], ru.ru_maxrss);
         if (out && sample_write_png(out, pixels, (int)width, (int)height) != 0)
             status = 1;
     }
@@ -361,6 +428,7 @@ int main(int argc, char **argv)
     OSMesaDestroyContext(ctx);
     free(pos);
     free(rgb);
+    free(st);
     free(pixels);
     free(times);
     free(tris);
