@@ -309,7 +309,11 @@ void pgl_tex_view_lod(const pgl_tex_view *v, float lambda, pgl_tex_lod *lod)
         linear = f == GL_LINEAR || f == GL_LINEAR_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_LINEAR;
         float l = lambda < 64.0f ? lambda : 64.0f;
         if (f == GL_NEAREST_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_NEAREST) {
-            level0 = clampi((int32_t)ceilf(l + 0.5f) - 1, 0, last);
+            /* ceil(x) - 1 is floor(x), or x - 1 when x is an integer. */
+            float x = l + 0.5f;
+            int32_t d = ifloor(x);
+            d -= (float)d == x;
+            level0 = clampi(d, 0, last);
             level1 = level0;
         } else if (f == GL_NEAREST_MIPMAP_LINEAR || f == GL_LINEAR_MIPMAP_LINEAR) {
             int32_t d = ifloor(l);
@@ -367,6 +371,24 @@ static inline __m128i texel_u16(const uint8_t *p)
     return _mm_unpacklo_epi8(_mm_cvtsi32_si128(word), _mm_setzero_si128());
 }
 
+/* Texels p and q as 16-bit lanes 0 ... 3 and 4 ... 7. */
+static inline __m128i texel_pair_u16(const uint8_t *p, const uint8_t *q)
+{
+    int32_t a, b;
+    memcpy(&a, p, sizeof a);
+    memcpy(&b, q, sizeof b);
+    __m128i ab = _mm_unpacklo_epi32(_mm_cvtsi32_si128(a), _mm_cvtsi32_si128(b));
+    return _mm_unpacklo_epi8(ab, _mm_setzero_si128());
+}
+
+/* (a (256 - w) + b w + 128) >> 8 lane by lane. */
+static inline __m128i lerp_pair(__m128i a, __m128i b, __m128i w)
+{
+    __m128i m = _mm_add_epi16(_mm_mullo_epi16(a, _mm_sub_epi16(_mm_set1_epi16(256), w)),
+                              _mm_mullo_epi16(b, w));
+    return _mm_srli_epi16(_mm_add_epi16(m, _mm_set1_epi16(128)), 8);
+}
+
 /* Lanes 0 ... 3 of a times (256 - w) plus lanes 4 ... 7 times w, + 128, >> 8. */
 static inline __m128i lerp_halves(__m128i ab, int32_t w)
 {
@@ -394,43 +416,162 @@ static inline __m128i level_u16(const pgl_tex_view *v, const pgl_tex_level_view 
     __m128i h0 = lerp_halves(r0, ws), h1 = lerp_halves(r1, ws);
     return lerp_halves(_mm_unpacklo_epi64(h0, h1), wt);
 }
+
+/* ---- four pixels of one lod at a time: coordinates to indices in SSE2 lanes, the same
+ * operations lane by lane as the scalar functions above, so the same texels ---- */
+
+static inline __m128 clamp_coord4(__m128 u)
+{
+    /* maxps returns its second operand when the first is NaN, as clamp_coord does. */
+    u = _mm_max_ps(u, _mm_set1_ps(-COORD_LIMIT));
+    return _mm_min_ps(u, _mm_set1_ps(COORD_LIMIT));
+}
+
+static inline __m128i ifloor4(__m128 u)
+{
+    __m128i i = _mm_cvttps_epi32(u);
+    __m128 below = _mm_cmplt_ps(u, _mm_cvtepi32_ps(i));
+    return _mm_add_epi32(i, _mm_castps_si128(below));     /* the mask is -1 */
+}
+
+static inline __m128i clamp_index4(__m128i i, int32_t size)
+{
+    __m128i zero = _mm_setzero_si128(), last = _mm_set1_epi32(size - 1);
+    i = _mm_andnot_si128(_mm_cmplt_epi32(i, zero), i);
+    __m128i over = _mm_cmpgt_epi32(i, last);
+    return _mm_or_si128(_mm_and_si128(over, last), _mm_andnot_si128(over, i));
+}
+
+static inline __m128i nearest_index4(__m128 u, int32_t size, int repeat)
+{
+    __m128i i = ifloor4(clamp_coord4(u));
+    return repeat ? _mm_and_si128(i, _mm_set1_epi32(size - 1)) : clamp_index4(i, size);
+}
+
+static inline void fixed_axis4(__m128 s, float size256, int32_t size, __m128i *i0, __m128i *i1,
+                               __m128i *w)
+{
+    __m128i u = _mm_cvtps_epi32(clamp_coord4(_mm_mul_ps(s, _mm_set1_ps(size256))));
+    u = _mm_add_epi32(u, _mm_set1_epi32((1 << 30) - 128));
+    __m128i mask = _mm_set1_epi32(size - 1);
+    *w = _mm_and_si128(u, _mm_set1_epi32(255));
+    *i0 = _mm_and_si128(_mm_srli_epi32(u, 8), mask);
+    *i1 = _mm_and_si128(_mm_add_epi32(*i0, _mm_set1_epi32(1)), mask);
+}
+
+static inline void level4_u16(const pgl_tex_view *v, const pgl_tex_level_view *lv, int linear,
+                              __m128 s, __m128 t, __m128i c[4])
+{
+    int32_t i0[4], j0[4];
+    if (!linear) {
+        _mm_storeu_si128((__m128i *)i0, nearest_index4(_mm_mul_ps(s, _mm_set1_ps(lv->fwidth)),
+                                                       lv->width, v->wrap_s_repeat));
+        if (v->dims > 1)
+            _mm_storeu_si128((__m128i *)j0, nearest_index4(_mm_mul_ps(t, _mm_set1_ps(lv->fheight)),
+                                                           lv->height, v->wrap_t_repeat));
+        else
+            memset(j0, 0, sizeof j0);
+        for (int k = 0; k < 4; k++)
+            c[k] = texel_u16(texel_at(lv, i0[k], j0[k]));
+        return;
+    }
+    int32_t i1[4], j1[4];
+    __m128i a, b, ws, wt = _mm_setzero_si128();
+    fixed_axis4(s, lv->fwidth256, lv->width, &a, &b, &ws);
+    _mm_storeu_si128((__m128i *)i0, a);
+    _mm_storeu_si128((__m128i *)i1, b);
+    if (v->dims > 1) {
+        fixed_axis4(t, lv->fheight256, lv->height, &a, &b, &wt);
+        _mm_storeu_si128((__m128i *)j0, a);
+        _mm_storeu_si128((__m128i *)j1, b);
+    } else {
+        memset(j0, 0, sizeof j0);
+        memset(j1, 0, sizeof j1);
+    }
+    /* Two pixels per register: weights w0 x4, w1 x4 (and w2, w3) as 16-bit lanes. */
+    __m128i ws16 = _mm_packs_epi32(ws, ws), wt16 = _mm_packs_epi32(wt, wt);
+    ws16 = _mm_unpacklo_epi16(ws16, ws16);
+    wt16 = _mm_unpacklo_epi16(wt16, wt16);
+    __m128i wsp[2] = {_mm_unpacklo_epi32(ws16, ws16), _mm_unpackhi_epi32(ws16, ws16)};
+    __m128i wtp[2] = {_mm_unpacklo_epi32(wt16, wt16), _mm_unpackhi_epi32(wt16, wt16)};
+    for (int p = 0; p < 2; p++) {
+        int k0 = 2 * p, k1 = 2 * p + 1;
+        __m128i x0 = texel_pair_u16(texel_at(lv, i0[k0], j0[k0]), texel_at(lv, i0[k1], j0[k1]));
+        __m128i x1 = texel_pair_u16(texel_at(lv, i1[k0], j0[k0]), texel_at(lv, i1[k1], j0[k1]));
+        __m128i y0 = texel_pair_u16(texel_at(lv, i0[k0], j1[k0]), texel_at(lv, i0[k1], j1[k1]));
+        __m128i y1 = texel_pair_u16(texel_at(lv, i1[k0], j1[k0]), texel_at(lv, i1[k1], j1[k1]));
+        __m128i r = lerp_pair(lerp_pair(x0, x1, wsp[p]), lerp_pair(y0, y1, wsp[p]), wtp[p]);
+        c[k0] = r;
+        c[k1] = _mm_srli_si128(r, 8);
+    }
+}
+
+/* Pixels that sample the same levels with the same filter (their weights may differ). */
+static inline int same_lod(const pgl_tex_lod *a, const pgl_tex_lod *b)
+{
+    return a->level0 == b->level0 && a->level1 == b->level1 && a->linear == b->linear;
+}
+
+static inline void store_u16(__m128i c, float *out)
+{
+    __m128 f = _mm_cvtepi32_ps(_mm_unpacklo_epi16(c, _mm_setzero_si128()));
+    _mm_storeu_ps(out, _mm_mul_ps(f, _mm_set1_ps(1.0f / 255.0f)));
+}
 #endif
 
-void pgl_tex_view_sample_run(const pgl_tex_view *v, const pgl_tex_lod *lod, const float *s,
-                             const float *t, int32_t n, float (*out)[4])
+void pgl_tex_view_sample_run(const pgl_tex_view *v, const pgl_tex_lod *quad_lod, int32_t parity,
+                             const float *s, const float *t, int32_t n, float (*out)[4])
 {
+#define LOD_OF(i) (&quad_lod[(parity + (i)) >> 1])
     if (!v->fixed_linear) {
         for (int32_t i = 0; i < n; i++)
-            sample_float(v, &lod[i], s[i], t[i], out[i]);
+            sample_float(v, LOD_OF(i), s[i], t[i], out[i]);
         return;
     }
 #if defined(__SSE2__)
-    const __m128 scale = _mm_set1_ps(1.0f / 255.0f);
-    for (int32_t i = 0; i < n; i++) {
-        const pgl_tex_lod *l = &lod[i];
-        __m128i c = level_u16(v, &v->level[l->level0], l->linear, s[i], t[i]);
-        if (l->weight8 > 0) {
-            __m128i c1 = level_u16(v, &v->level[l->level1], l->linear, s[i], t[i]);
-            c = lerp_halves(_mm_unpacklo_epi64(c, c1), l->weight8);
+    int32_t i = 0;
+    while (i < n) {
+        const pgl_tex_lod *l = LOD_OF(i);
+        if (i + 4 > n || !same_lod(l, LOD_OF(i + 1)) || !same_lod(l, LOD_OF(i + 3))) {
+            __m128i c = level_u16(v, &v->level[l->level0], l->linear, s[i], t[i]);
+            if (l->weight8 > 0) {
+                __m128i c1 = level_u16(v, &v->level[l->level1], l->linear, s[i], t[i]);
+                c = lerp_halves(_mm_unpacklo_epi64(c, c1), l->weight8);
+            }
+            store_u16(c, out[i]);
+            i++;
+            continue;
         }
-        __m128 f = _mm_cvtepi32_ps(_mm_unpacklo_epi16(c, _mm_setzero_si128()));
-        _mm_storeu_ps(out[i], _mm_mul_ps(f, scale));
+        __m128 s4 = _mm_loadu_ps(s + i), t4 = _mm_loadu_ps(t + i);
+        __m128i c[4];
+        level4_u16(v, &v->level[l->level0], l->linear, s4, t4, c);
+        if (l->level1 != l->level0) {
+            /* A weight of 0 gives level0's value exactly: (256 c + 128) >> 8 = c. */
+            __m128i c1[4];
+            level4_u16(v, &v->level[l->level1], l->linear, s4, t4, c1);
+            for (int k = 0; k < 4; k++)
+                c[k] = lerp_halves(_mm_unpacklo_epi64(c[k], c1[k]), LOD_OF(i + k)->weight8);
+        }
+        for (int k = 0; k < 4; k++)
+            store_u16(c[k], out[i + k]);
+        i += 4;
     }
 #else
     for (int32_t i = 0; i < n; i++) {
         int32_t c[4];
-        sample_bytes(v, &lod[i], s[i], t[i], c);
+        sample_bytes(v, LOD_OF(i), s[i], t[i], c);
         for (int k = 0; k < 4; k++)
             out[i][k] = (float)c[k] * (1.0f / 255.0f);
     }
 #endif
+#undef LOD_OF
 }
 
 void pgl_tex_view_sample(const pgl_tex_view *v, float s, float t, float lambda, float out[4])
 {
     pgl_tex_lod lod;
     pgl_tex_view_lod(v, lambda, &lod);
-    pgl_tex_view_sample_run(v, &lod, &s, &t, 1, (float (*)[4])out);
+    pgl_tex_view_sample_run(v, &lod, 0, &s, &t, 1, (float (*)[4])out);
 }
 
 void pgl_tex_sample(const pgl_tex_sampler *sampler, float s, float t, float lambda, float out[4])

@@ -116,10 +116,11 @@ typedef struct pgl_tex_lod {
 
 void pgl_tex_view_lod(const pgl_tex_view *view, float lambda, pgl_tex_lod *lod);
 
-/* Samples pixels 0 ... n-1 at (s[i], t[i]) with lod[i]: the per-pixel loop, kept in one
- * function so that nothing is called per pixel. */
-void pgl_tex_view_sample_run(const pgl_tex_view *view, const pgl_tex_lod *lod, const float *s,
-                             const float *t, int32_t n, float (*out)[4]);
+/* Samples pixels 0 ... n-1 at (s[i], t[i]), pixel i with quad_lod[(parity + i) / 2] (the
+ * lods of the 2x2 quads the run crosses; parity 1 when pixel 0 is the right pixel of its
+ * quad): the per-pixel loop, kept in one function so that nothing is called per pixel. */
+void pgl_tex_view_sample_run(const pgl_tex_view *view, const pgl_tex_lod *quad_lod, int32_t parity,
+                             const float *s, const float *t, int32_t n, float (*out)[4]);
 
 /* The sample at s, t with level of detail lambda, through a view. */
 void pgl_tex_view_sample(const pgl_tex_view *view, float s, float t, float lambda, float out[4]);
