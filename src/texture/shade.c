@@ -8,6 +8,8 @@
 #include "texture/env.h"
 #include "texture/sample.h"
 
+#include <math.h>
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -24,22 +26,6 @@ static float quad_lambda(const pgl_tex_planes *p, int32_t qx, int32_t top, float
 {
     float dx0 = (float)qx + 0.5f - p->ox, dx1 = dx0 + 1.0f;
     float dyt = (float)top + 0.5f - p->oy, dyb = dyt - 1.0f;
-#if defined(__SSE2__)
-    /* Lanes: top-left, top-right, lower-left (and the top-left again); the same
-     * operations as the scalar code below, lane by lane. */
-    __m128 dx = _mm_setr_ps(dx0, dx1, dx0, dx0), dy = _mm_setr_ps(dyt, dyt, dyb, dyt);
-    __m128 q = _mm_add_ps(_mm_add_ps(_mm_set1_ps(p->q0), _mm_mul_ps(_mm_set1_ps(p->qx), dx)),
-                          _mm_mul_ps(_mm_set1_ps(p->qy), dy));
-    __m128 r = _mm_div_ps(_mm_set1_ps(1.0f), q);
-    __m128 s = _mm_add_ps(_mm_add_ps(_mm_set1_ps(p->s0), _mm_mul_ps(_mm_set1_ps(p->sx), dx)),
-                          _mm_mul_ps(_mm_set1_ps(p->sy), dy));
-    __m128 t = _mm_add_ps(_mm_add_ps(_mm_set1_ps(p->t0), _mm_mul_ps(_mm_set1_ps(p->tx), dx)),
-                          _mm_mul_ps(_mm_set1_ps(p->ty), dy));
-    float sv[4], tv[4];
-    _mm_storeu_ps(sv, _mm_mul_ps(s, r));
-    _mm_storeu_ps(tv, _mm_mul_ps(t, r));
-    float s00 = sv[0], s10 = sv[1], s01 = sv[2], t00 = tv[0], t10 = tv[1], t01 = tv[2];
-#else
     float q00 = plane_at(p->q0, p->qx, p->qy, dx0, dyt);
     float q10 = plane_at(p->q0, p->qx, p->qy, dx1, dyt);
     float q01 = plane_at(p->q0, p->qx, p->qy, dx0, dyb);
@@ -50,10 +36,59 @@ static float quad_lambda(const pgl_tex_planes *p, int32_t qx, int32_t top, float
     float t00 = plane_at(p->t0, p->tx, p->ty, dx0, dyt) * r00;
     float t10 = plane_at(p->t0, p->tx, p->ty, dx1, dyt) * r10;
     float t01 = plane_at(p->t0, p->tx, p->ty, dx0, dyb) * r01;
-#endif
     return pgl_tex_lambda((s10 - s00) * width, (t10 - t00) * height,
                           (s01 - s00) * width, (t01 - t00) * height);
 }
+
+#if defined(__SSE2__)
+static inline __m128 plane4(float a0, float ax, float ay, __m128 dx, __m128 dy)
+{
+    return _mm_add_ps(_mm_add_ps(_mm_set1_ps(a0), _mm_mul_ps(_mm_set1_ps(ax), dx)),
+                      _mm_mul_ps(_mm_set1_ps(ay), dy));
+}
+
+/* quad_lambda of the quads at qx, qx + 2, qx + 4, qx + 6, one per lane: the same
+ * operations lane by lane, and pgl_tex_lambda's (sample.c) with its edge cases, so the
+ * same values. */
+static void quad_lambda4(const pgl_tex_planes *p, int32_t qx, int32_t top, float width,
+                         float height, float out[4])
+{
+    __m128 fx = _mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(qx), _mm_setr_epi32(0, 2, 4, 6)));
+    __m128 dx0 = _mm_sub_ps(_mm_add_ps(fx, _mm_set1_ps(0.5f)), _mm_set1_ps(p->ox));
+    __m128 dx1 = _mm_add_ps(dx0, _mm_set1_ps(1.0f));
+    float dyt_s = (float)top + 0.5f - p->oy;
+    __m128 dyt = _mm_set1_ps(dyt_s), dyb = _mm_set1_ps(dyt_s - 1.0f);
+    __m128 one = _mm_set1_ps(1.0f);
+    __m128 r00 = _mm_div_ps(one, plane4(p->q0, p->qx, p->qy, dx0, dyt));
+    __m128 r10 = _mm_div_ps(one, plane4(p->q0, p->qx, p->qy, dx1, dyt));
+    __m128 r01 = _mm_div_ps(one, plane4(p->q0, p->qx, p->qy, dx0, dyb));
+    __m128 s00 = _mm_mul_ps(plane4(p->s0, p->sx, p->sy, dx0, dyt), r00);
+    __m128 s10 = _mm_mul_ps(plane4(p->s0, p->sx, p->sy, dx1, dyt), r10);
+    __m128 s01 = _mm_mul_ps(plane4(p->s0, p->sx, p->sy, dx0, dyb), r01);
+    __m128 t00 = _mm_mul_ps(plane4(p->t0, p->tx, p->ty, dx0, dyt), r00);
+    __m128 t10 = _mm_mul_ps(plane4(p->t0, p->tx, p->ty, dx1, dyt), r10);
+    __m128 t01 = _mm_mul_ps(plane4(p->t0, p->tx, p->ty, dx0, dyb), r01);
+    __m128 w = _mm_set1_ps(width), h = _mm_set1_ps(height);
+    __m128 ux = _mm_mul_ps(_mm_sub_ps(s10, s00), w), vx = _mm_mul_ps(_mm_sub_ps(t10, t00), h);
+    __m128 uy = _mm_mul_ps(_mm_sub_ps(s01, s00), w), vy = _mm_mul_ps(_mm_sub_ps(t01, t00), h);
+    __m128 rx = _mm_add_ps(_mm_mul_ps(ux, ux), _mm_mul_ps(vx, vx));
+    __m128 ry = _mm_add_ps(_mm_mul_ps(uy, uy), _mm_mul_ps(vy, vy));
+    /* rx > ry ? rx : ry, NaN included: maxps returns its second operand on NaN. */
+    __m128 rho2 = _mm_max_ps(rx, ry);
+    rho2 = _mm_and_ps(rho2, _mm_cmplt_ps(rho2, _mm_set1_ps(INFINITY)));
+    __m128i bits = _mm_castps_si128(rho2);
+    __m128i e = _mm_sub_epi32(_mm_and_si128(_mm_srli_epi32(bits, 23), _mm_set1_epi32(0xff)),
+                              _mm_set1_epi32(127));
+    __m128 m = _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x7fffff)),
+                                             _mm_set1_epi32(0x3f800000)));
+    __m128 lg = _mm_add_ps(_mm_cvtepi32_ps(e), _mm_sub_ps(m, one));
+    __m128 denormal = _mm_castsi128_ps(_mm_cmpeq_epi32(e, _mm_set1_epi32(-127)));
+    lg = _mm_or_ps(_mm_and_ps(denormal, _mm_set1_ps(-126.0f)), _mm_andnot_ps(denormal, lg));
+    __m128 positive = _mm_cmpgt_ps(rho2, _mm_setzero_ps());
+    lg = _mm_or_ps(_mm_and_ps(positive, lg), _mm_andnot_ps(positive, _mm_set1_ps(-INFINITY)));
+    _mm_storeu_ps(out, _mm_mul_ps(lg, _mm_set1_ps(0.5f)));
+}
+#endif
 
 /* Pixels per pass: the coordinates, lods and texels of a pass live on the stack. */
 #define CHUNK 64
@@ -86,13 +121,24 @@ void pgl_tex_shade_span(const pgl_tex_unit *unit, const pgl_tex_planes *planes, 
         int32_t m = n - first < CHUNK ? n - first : CHUNK;
         int32_t px = x + first, parity = px & 1;
         int32_t quads = (parity + m + 1) / 2;
-        for (int32_t k = 0; k < quads; k++)
-            if (affine)
+        int32_t k = 0;
+        if (affine) {
+            for (k = 1; k < quads; k++)
                 quad_lod[k] = quad_lod[0];
-            else
+        } else {
+#if defined(__SSE2__)
+            for (; k + 4 <= quads; k += 4) {
+                float lambda[4];
+                quad_lambda4(planes, (px & ~1) + 2 * k, top, width, height, lambda);
+                for (int j = 0; j < 4; j++)
+                    pgl_tex_view_lod(&view, lambda[j], &quad_lod[k + j]);
+            }
+#endif
+            for (; k < quads; k++)
                 pgl_tex_view_lod(&view, quad_lambda(planes, (px & ~1) + 2 * k, top, width, height),
                                  &quad_lod[k]);
-        int32_t k = 0;
+        }
+        k = 0;
 #if defined(__SSE2__)
         /* The scalar loop's operations four lanes at a time (the same values). */
         __m128 qs = _mm_set1_ps(q_start), qx = _mm_set1_ps(planes->qx);

@@ -480,6 +480,43 @@ static void test_shade_span(void)
         CHECK(fabsf(rgba[19][0] - (float)(10 + 20 * d) / 255.0f) < 1e-6f,
               "perspective quad level %d expected, got %g", d, rgba[19][0] * 255.0f);
     }
+    /* A row cut into spans anywhere textures every pixel as the whole row does: lambda
+     * belongs to the quad (its lanes or the scalar tail compute the same value), and
+     * with dyadic planes the coordinates are exact wherever a span starts. */
+    {
+        pgl_tex_planes d = {0};
+        d.sx = 1.0f / 32.0f;
+        d.sy = 1.0f / 128.0f;
+        d.tx = 1.0f / 256.0f;
+        d.ty = 1.0f / 16.0f;
+        d.q0 = 1.0f;
+        d.qx = 1.0f / 64.0f;
+        d.qy = 1.0f / 128.0f;
+        static const GLenum filters[3] = {GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR,
+                                          GL_NEAREST_MIPMAP_LINEAR};
+        for (int f = 0; f < 3; f++) {
+            unit.sampler = make_sampler(2, filters[f], GL_LINEAR, GL_REPEAT);
+            for (int row = 20; row < 24; row++) {
+                float whole[150][4], cut[150][4];
+                for (int i = 0; i < 150; i++)
+                    for (int c = 0; c < 4; c++)
+                        whole[i][c] = cut[i][c] = 1.0f;
+                pgl_tex_shade_span(&unit, &d, 0, row, 150, 64, whole);
+                int at = 0;
+                while (at < 150) {
+                    int len = 1 + (int)(rnd() % 37u);
+                    len = at + len > 150 ? 150 - at : len;
+                    pgl_tex_shade_span(&unit, &d, at, row, len, 64, cut + at);
+                    at += len;
+                }
+                int same = 1;
+                for (int i = 0; i < 150; i++)
+                    same &= memcmp(whole[i], cut[i], sizeof whole[i]) == 0;
+                CHECK(same, "filter %d row %d: cut spans differ from the whole row", f, row);
+            }
+        }
+    }
+    unit.sampler = make_sampler(2, GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST, GL_REPEAT);
     /* An incomplete texture leaves the fragments alone. */
     unit.sampler.level_count = 0;
     float keep[4][4] = {{0.1f, 0.2f, 0.3f, 0.4f}};
