@@ -34,11 +34,16 @@
 #include "texture/sample.h"
 #include "texture/shade.h"
 
+/* The framebuffer is drawn at two heights, even and odd: llvmpipe's 2x2 quads are
+ * aligned in its y-down rows, so the pairs of window rows forming a quad change with the
+ * height's parity, and so does every per-quad level of detail. */
 #define W 128
-#define H 128
+#define H_MAX 128
+#define H fb_height
 #define TEX_MAX 64
 
-static unsigned char mesa_buf[W * H * 4], pgl_buf[W * H * 4];
+static int fb_height = H_MAX;
+static unsigned char mesa_buf[W * H_MAX * 4], pgl_buf[W * H_MAX * 4];
 static int verbose;
 
 static uint32_t rng = 987654321u;
@@ -349,8 +354,8 @@ static void run(const char *name)
     if (!ok)
         failed++;
     if (verbose || !ok)
-        printf("%s %-44s px %5ld exact %5.1f%% within2 %6.2f%% worst %3ld\n", ok ? "ok  " : "FAIL",
-               name, covered, covered ? 100.0 * (double)exact / (double)covered : 0.0,
+        printf("%s h%d %-44s px %5ld exact %5.1f%% within2 %6.2f%% worst %3ld\n", ok ? "ok  " : "FAIL",
+               fb_height, name, covered, covered ? 100.0 * (double)exact / (double)covered : 0.0,
                100.0 * frac, worst);
 }
 
@@ -521,16 +526,18 @@ int main(int argc, char **argv)
         if (!strcmp(argv[i], "-v"))
             verbose = 1;
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
-    if (!ctx || !OSMesaMakeCurrent(ctx, mesa_buf, GL_UNSIGNED_BYTE, W, H)) {
-        fprintf(stderr, "sample_vs_mesa: cannot create an OSMesa context\n");
-        return 1;
+    for (fb_height = H_MAX; fb_height >= H_MAX - 1; fb_height--) {
+        if (!ctx || !OSMesaMakeCurrent(ctx, mesa_buf, GL_UNSIGNED_BYTE, W, fb_height)) {
+            fprintf(stderr, "sample_vs_mesa: cannot create an OSMesa context\n");
+            return 1;
+        }
+        glViewport(0, 0, W, fb_height);
+        magnified_cases();
+        minified_cases();
+        receding_cases();
+        one_d_cases();
+        env_cases();
     }
-    glViewport(0, 0, W, H);
-    magnified_cases();
-    minified_cases();
-    receding_cases();
-    one_d_cases();
-    env_cases();
     OSMesaDestroyContext(ctx);
     for (int l = 0; l < PGL_MAX_TEXTURE_LEVELS; l++)
         pgl_tex_texels_release(pgl_texels[l]);
