@@ -1,8 +1,8 @@
 /* Texture sampling (see sample.h for the rules and where they come from).
  *
  * Two filter paths, chosen once per view as llvmpipe chooses them: an 8-bit fixed-point
- * one when every wrap is GL_REPEAT (or no filter takes LINEAR texels, where GL_CLAMP
- * selects texels as clamp-to-edge does), and a float one otherwise. Indices stay in
+ * one when every wrap is GL_REPEAT, and a float one otherwise (GL_CLAMP, even with
+ * NEAREST filters only: measured, llvmpipe blends two NEAREST levels in float then). Indices stay in
  * int32_t: coordinates are clamped into a range where the conversions are defined
  * before they are converted, so NaN, infinities and huge values sample some texel of
  * the array instead of invoking undefined behaviour. */
@@ -127,10 +127,7 @@ void pgl_tex_view_init(pgl_tex_view *view, const pgl_tex_sampler *sampler)
     view->mag_filter = p->mag_filter;
     view->wrap_s_repeat = p->wrap_s == GL_REPEAT;
     view->wrap_t_repeat = sampler->dims == 1 || p->wrap_t == GL_REPEAT;
-    int texel_linear = p->mag_filter == GL_LINEAR || p->min_filter == GL_LINEAR
-                    || p->min_filter == GL_LINEAR_MIPMAP_NEAREST
-                    || p->min_filter == GL_LINEAR_MIPMAP_LINEAR;
-    view->fixed_linear = (view->wrap_s_repeat && view->wrap_t_repeat) || !texel_linear;
+    view->fixed_path = view->wrap_s_repeat && view->wrap_t_repeat;
     view->switchover = pgl_tex_switchover(p->min_filter, p->mag_filter, PGL_TEX_SPEC_SWITCHOVER);
     memcpy(view->border_color, p->border_color, sizeof view->border_color);
     for (int l = 0; l < view->level_count; l++) {
@@ -523,7 +520,7 @@ void pgl_tex_view_sample_run(const pgl_tex_view *v, const pgl_tex_lod *quad_lod,
                              const float *s, const float *t, int32_t n, float (*out)[4])
 {
 #define LOD_OF(i) (&quad_lod[(parity + (i)) >> 1])
-    if (!v->fixed_linear) {
+    if (!v->fixed_path) {
         for (int32_t i = 0; i < n; i++)
             sample_float(v, LOD_OF(i), s[i], t[i], out[i]);
         return;

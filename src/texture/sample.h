@@ -96,7 +96,7 @@ typedef struct pgl_tex_view {
     int dims;
     GLenum min_filter, mag_filter;
     int wrap_s_repeat, wrap_t_repeat;
-    int fixed_linear;           /* LINEAR takes the 8-bit path (all wraps GL_REPEAT) */
+    int fixed_path;             /* the 8-bit filters (all wraps GL_REPEAT) */
     float switchover;           /* c */
     float border_color[4];
 } pgl_tex_view;

@@ -447,8 +447,6 @@ static void receding_cases(void)
     for (int m = 0; m < 6; m++)
         for (int mag = 0; mag < 2; mag++)
             for (int w = 0; w < 2; w++) {
-                if (w && mag == 0 && m != 5)
-                    continue;
                 set_state(min_filters[m], mag ? GL_LINEAR : GL_NEAREST, wraps[w], GL_MODULATE);
                 ntris = 0;
                 /* 64 texels over 128 / rep pixels at the bottom (lambda about

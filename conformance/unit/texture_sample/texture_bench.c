@@ -40,8 +40,12 @@ static void build_chain(void)
     }
 }
 
+static const char *only;     /* argv[1]: run only the shapes whose name contains it */
+
 static void bench(const char *name, GLenum min, GLenum mag, const pgl_tex_planes *p)
 {
+    if (only && !strstr(name, only))
+        return;
     pgl_tex_unit unit;
     memset(&unit, 0, sizeof unit);
     unit.sampler.levels = &chain;
@@ -67,8 +71,9 @@ static void bench(const char *name, GLenum min, GLenum mag, const pgl_tex_planes
     printf("%-36s %6.2f ns/pixel (%g)\n", name, 1e9 * best / (ROWS * COLS), sink > 0 ? 1.0 : 0.0);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    only = argc > 1 ? argv[1] : NULL;
     build_chain();
     pgl_tex_planes mag = {0};
     mag.sx = 0.25f / SIZE;      /* 4 pixels a texel */
