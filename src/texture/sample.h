@@ -3,13 +3,17 @@
  *
  * Workload: one sample per textured fragment, so everything that depends only on the
  * texture (level pointers, sizes, which filter path) is resolved once per span into a
- * pgl_tex_view (pgl_tex_view_init) and the per-pixel functions touch only that.
+ * pgl_tex_view (pgl_tex_view_init), what lambda selects once per 2x2 quad into a
+ * pgl_tex_lod, and the per-pixel loop (pgl_tex_view_sample_run) touches only those,
+ * four pixels at a time in SSE2 lanes where it can.
  *
  * The reference is Mesa 22's llvmpipe, which PGL's pictures are compared with; where
  * the specification leaves a choice, or where llvmpipe departs from GL 1.1, PGL does
- * what llvmpipe does, measured by conformance/unit/texture_sample/sample_vs_mesa.c.
- * The facts (read in gallivm's lp_bld_sample.c, lp_bld_sample_aos.c and
- * lp_bld_sample_soa.c, and confirmed by that test):
+ * what llvmpipe does. The facts were read in gallivm's lp_bld_sample.c,
+ * lp_bld_sample_aos.c and lp_bld_sample_soa.c and measured against Mesa 22.3 by
+ * conformance/unit/texture_sample/sample_vs_mesa.c, where each alternative named below
+ * (exact log2, c = 0.5, per-pixel lambda, other quad alignments, an unrounded lerp, the
+ * 8-bit path under GL_CLAMP) makes cases fail or lose exactness:
  *
  * - Level of detail. lambda = log2(rho) with rho^2 = max(ux^2 + vx^2, uy^2 + vy^2)
  *   (u = s * width, v = t * height of level 0; x and y derivatives), which is the
@@ -19,7 +23,8 @@
  *   of squares; no "brilinear"). The log is llvmpipe's fast one: for
  *   rho^2 = m * 2^e with m in [1, 2), log2(rho^2) ~ e + (m - 1), exact at powers of two,
  *   so the nearest-level thresholds (lambda = k + 1/2) are the exact ones and only the
- *   weight between two levels differs from a true log. See shade.h for the quads.
+ *   weight between two levels differs from a true log. An infinite or NaN rho counts as
+ *   0. See shade.h for the quads.
  * - Minification vs magnification. llvmpipe minifies when lambda > 0 whatever the
  *   filters: the switch-over c is 0 always. GL 1.1 (3.8.3) asks c = 0.5 when the
  *   magnification filter is LINEAR and the minification filter NEAREST_MIPMAP_NEAREST or
@@ -29,21 +34,21 @@
  *   array (3.8.2; llvmpipe rounds to nearest, which differs only on exact ties).
  *   *_MIPMAP_LINEAR: levels floor(lambda) and floor(lambda) + 1, weight frac(lambda),
  *   both clamped to the array (weight 0 at the ends).
- * - NEAREST: texel floor(s * width), floor(t * height); GL_REPEAT masks it with
- *   width - 1 (GL 1.1 sizes are powers of two), GL_CLAMP clamps it to the array, so
- *   NEAREST never reaches the border.
- * - LINEAR, both wraps GL_REPEAT (llvmpipe's 8-bit AoS path): u = round(s * width *
- *   256) - 128 as an integer, i0 = u >> 8, weight = u & 255; each lerp is
- *   a + ((w * (b - a) + 128) >> 8) on 8-bit values, s first then t. Mipmap-linear
- *   blends the two levels' 8-bit results the same way, with weight
- *   trunc(frac(lambda) * 256).
- * - LINEAR with a GL_CLAMP axis (llvmpipe's float SoA path, used for every wrap but
- *   REPEAT and CLAMP_TO_EDGE): u = clamp(s * width, 0, width) - 1/2, i0 = floor(u),
- *   weight u - i0 in float; texels -1 and width are the border texels when the image has
- *   a border and otherwise the border colour (3.8.3 and 3.8.4: GL_CLAMP blends the
- *   border in at the edge). Mesa strips texture borders when the image is specified
- *   (its drivers set StripTextureBorder), so with a border PGL follows the specification
- *   and not Mesa. Mipmap-linear blends the levels in float.
+ * - Two filter paths, as llvmpipe has. With every wrap GL_REPEAT, its 8-bit AoS path:
+ *   NEAREST takes texel floor(s * width) & (width - 1) (GL 1.1 sizes are powers of
+ *   two); LINEAR takes u = round_even(s * width * 256) - 128 as an integer, i0 = u >> 8,
+ *   weight u & 255, and each lerp is a + ((w (b - a) + 128) >> 8) on 8-bit values, s
+ *   first, then t; mipmap-linear blends the two levels' 8-bit results the same way with
+ *   weight trunc(frac(lambda) * 256). With a GL_CLAMP axis, whatever the filters, its
+ *   float SoA path: NEAREST clamps floor(s * width) to the array (never the border);
+ *   LINEAR takes u = clamp(s * width, 0, width) - 1/2, i0 = floor(u), weight u - i0 in
+ *   float, and texels -1 and width are the border texels when the image has a border,
+ *   otherwise the border colour (3.8.3 and 3.8.4: GL_CLAMP blends the border in at the
+ *   edge); mipmap-linear blends the levels in float.
+ * - Borders. Mesa strips texture borders when an image is specified (its gallium
+ *   drivers set StripTextureBorder) and so never samples border texels; PGL keeps them
+ *   and follows the specification, so bordered textures are checked against the
+ *   specification's formulas only (test_sample.c).
  *
  * Texel values are the stored bytes / 255 (texture.h); the result is RGBA in [0, 1]. */
 #ifndef PGL_TEXTURE_SAMPLE_H
