@@ -13,8 +13,10 @@
  * is textured in, so a row's result does not depend on how the primitive was cut.
  *
  * Workload: every textured fragment. Per span: the texture's view (levels resolved
- * once). Per quad: three plane evaluations, three divides and one log. Per pixel: one
- * divide, the sample and the environment. No allocation. */
+ * once); then passes of up to 64 pixels with their coordinates, lods and texels on the
+ * stack (no allocation). Per quad, four quads at a time in SSE2 lanes: three plane
+ * evaluations, three divides, one log and the level choice (once per span for affine
+ * planes). Per pixel, four at a time: one divide, the sample and the environment. */
 #ifndef PGL_TEXTURE_SHADE_H
 #define PGL_TEXTURE_SHADE_H
 
