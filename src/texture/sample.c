@@ -514,6 +514,46 @@ static inline void store_u16(__m128i c, float *out)
     __m128 f = _mm_cvtepi32_ps(_mm_unpacklo_epi16(c, _mm_setzero_si128()));
     _mm_storeu_ps(out, _mm_mul_ps(f, _mm_set1_ps(1.0f / 255.0f)));
 }
+/* ---- the float path with the four channels in SSE2 lanes: fetch_float, lerpf and
+ * level_float's operations lane by lane, so the same values ---- */
+
+static inline __m128 texel_float4(const pgl_tex_view *v, const pgl_tex_level_view *lv, int32_t i,
+                                  int32_t j)
+{
+    int outside = i < 0 || i >= lv->width || (v->dims > 1 && (j < 0 || j >= lv->height));
+    if (outside && lv->border == 0)
+        return _mm_loadu_ps(v->border_color);
+    __m128i x = _mm_unpacklo_epi16(texel_u16(texel_at(lv, i, v->dims == 1 ? 0 : j)),
+                                   _mm_setzero_si128());
+    return _mm_mul_ps(_mm_cvtepi32_ps(x), _mm_set1_ps(1.0f / 255.0f));
+}
+
+static inline __m128 lerp4(float w, __m128 a, __m128 b)
+{
+    return _mm_add_ps(a, _mm_mul_ps(_mm_set1_ps(w), _mm_sub_ps(b, a)));
+}
+
+static inline __m128 level_float4(const pgl_tex_view *v, int level, int linear, float s, float t)
+{
+    const pgl_tex_level_view *lv = &v->level[level];
+    if (!linear) {
+        int32_t i = nearest_index(s * lv->fwidth, lv->width, v->wrap_s_repeat);
+        int32_t j = v->dims == 1 ? 0
+                  : nearest_index(t * lv->fheight, lv->height, v->wrap_t_repeat);
+        return texel_float4(v, lv, i, j);
+    }
+    int32_t i0, i1;
+    float a;
+    float_axis(s, lv->fwidth, lv->width, v->wrap_s_repeat, &i0, &i1, &a);
+    if (v->dims == 1)
+        return lerp4(a, texel_float4(v, lv, i0, 0), texel_float4(v, lv, i1, 0));
+    int32_t j0, j1;
+    float b;
+    float_axis(t, lv->fheight, lv->height, v->wrap_t_repeat, &j0, &j1, &b);
+    __m128 top = lerp4(a, texel_float4(v, lv, i0, j0), texel_float4(v, lv, i1, j0));
+    __m128 bottom = lerp4(a, texel_float4(v, lv, i0, j1), texel_float4(v, lv, i1, j1));
+    return lerp4(b, top, bottom);
+}
 #endif
 
 void pgl_tex_view_sample_run(const pgl_tex_view *v, const pgl_tex_lod *quad_lod, int32_t parity,
@@ -521,8 +561,18 @@ void pgl_tex_view_sample_run(const pgl_tex_view *v, const pgl_tex_lod *quad_lod,
 {
 #define LOD_OF(i) (&quad_lod[(parity + (i)) >> 1])
     if (!v->fixed_path) {
+#if defined(__SSE2__)
+        for (int32_t i = 0; i < n; i++) {
+            const pgl_tex_lod *l = LOD_OF(i);
+            __m128 c = level_float4(v, l->level0, l->linear, s[i], t[i]);
+            if (l->frac > 0.0f)
+                c = lerp4(l->frac, c, level_float4(v, l->level1, l->linear, s[i], t[i]));
+            _mm_storeu_ps(out[i], c);
+        }
+#else
         for (int32_t i = 0; i < n; i++)
             sample_float(v, LOD_OF(i), s[i], t[i], out[i]);
+#endif
         return;
     }
 #if defined(__SSE2__)

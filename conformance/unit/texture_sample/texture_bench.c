@@ -1,6 +1,7 @@
 /* Span texturing throughput: nanoseconds per textured pixel of pgl_tex_shade_span, for
  * the shapes a textured benchmark draws (magnified LINEAR, minified trilinear on a
- * receding plane, NEAREST), on 256-texel RGBA textures with full mipmap chains.
+ * receding plane, NEAREST; GL_REPEAT, and GL_CLAMP's float filters), on 256-texel RGBA
+ * textures with full mipmap chains.
  * Built, not run as a test: `texture_bench` prints one line per shape. */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
@@ -42,7 +43,16 @@ static void build_chain(void)
 
 static const char *only;     /* argv[1]: run only the shapes whose name contains it */
 
+static void bench_wrap(const char *name, GLenum min, GLenum mag, GLenum wrap,
+                       const pgl_tex_planes *p);
+
 static void bench(const char *name, GLenum min, GLenum mag, const pgl_tex_planes *p)
+{
+    bench_wrap(name, min, mag, GL_REPEAT, p);
+}
+
+static void bench_wrap(const char *name, GLenum min, GLenum mag, GLenum wrap,
+                       const pgl_tex_planes *p)
 {
     if (only && !strstr(name, only))
         return;
@@ -52,7 +62,7 @@ static void bench(const char *name, GLenum min, GLenum mag, const pgl_tex_planes
     unit.sampler.dims = 2;
     unit.sampler.params.min_filter = min;
     unit.sampler.params.mag_filter = mag;
-    unit.sampler.params.wrap_s = unit.sampler.params.wrap_t = GL_REPEAT;
+    unit.sampler.params.wrap_s = unit.sampler.params.wrap_t = wrap;
     unit.env_mode = GL_MODULATE;
     pgl_tex_complete(&chain, 2, min, &unit.sampler.level_count);
     static float rgba[COLS][4];
@@ -81,6 +91,7 @@ int main(int argc, char **argv)
     mag.q0 = 1.0f;
     bench("magnified LINEAR", GL_LINEAR, GL_LINEAR, &mag);
     bench("magnified NEAREST", GL_NEAREST, GL_NEAREST, &mag);
+    bench_wrap("magnified LINEAR CLAMP", GL_LINEAR, GL_LINEAR, GL_CLAMP, &mag);
     pgl_tex_planes floor = {0};
     floor.sx = 4.0f / COLS;     /* s / w and 1 / w of a receding plane */
     floor.ty = 8.0f / ROWS;
@@ -89,6 +100,8 @@ int main(int argc, char **argv)
     bench("receding LINEAR_MIPMAP_LINEAR", GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, &floor);
     bench("receding NEAREST_MIPMAP_NEAREST", GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR, &floor);
     bench("receding LINEAR_MIPMAP_NEAREST", GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR, &floor);
+    bench_wrap("receding LINEAR_MIPMAP_LINEAR CLAMP", GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP,
+               &floor);
     for (int l = 0; l < PGL_MAX_TEXTURE_LEVELS; l++)
         pgl_tex_texels_release(chain.level[l].texels);
     return 0;
