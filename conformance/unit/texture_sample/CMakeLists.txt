@@ -11,6 +11,15 @@ target_link_libraries(test_texture_sample PRIVATE m)
 add_test(NAME texture_sample.test_sample COMMAND test_texture_sample)
 set_tests_properties(texture_sample.test_sample PROPERTIES LABELS unit)
 
+# The same tests on the scalar code that machines without SSE2 compile (src/texture has
+# SSE2 paths that must give the same values as the scalar ones).
+add_executable(test_texture_sample_scalar test_sample.c ${PGL_TEXSAMPLE_SOURCES})
+target_include_directories(test_texture_sample_scalar PRIVATE ${PGL_SRC})
+target_compile_options(test_texture_sample_scalar PRIVATE -U__SSE2__)
+target_link_libraries(test_texture_sample_scalar PRIVATE m)
+add_test(NAME texture_sample.test_sample_scalar COMMAND test_texture_sample_scalar)
+set_tests_properties(texture_sample.test_sample_scalar PROPERTIES LABELS unit)
+
 find_package(PkgConfig QUIET)
 if(PKG_CONFIG_FOUND)
   pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
@@ -26,9 +35,15 @@ if(PGL_TEXSAMPLE_OSMESA)
   target_include_directories(sample_vs_mesa PRIVATE ${PGL_SRC})
   target_link_libraries(sample_vs_mesa PRIVATE ${PGL_TEXSAMPLE_OSMESA} m)
   add_test(NAME texture_sample.vs_mesa COMMAND sample_vs_mesa)
-  # Under ASan, LeakSanitizer would blame libOSMesa's own allocations on this test.
-  set_tests_properties(texture_sample.vs_mesa PROPERTIES LABELS unit
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  add_executable(sample_vs_mesa_scalar sample_vs_mesa.c ${PGL_TEXSAMPLE_SOURCES}
+                 ${PGL_TEXSAMPLE_RASTER})
+  target_include_directories(sample_vs_mesa_scalar PRIVATE ${PGL_SRC})
+  target_compile_options(sample_vs_mesa_scalar PRIVATE -U__SSE2__)
+  target_link_libraries(sample_vs_mesa_scalar PRIVATE ${PGL_TEXSAMPLE_OSMESA} m)
+  add_test(NAME texture_sample.vs_mesa_scalar COMMAND sample_vs_mesa_scalar)
+  # Under ASan, LeakSanitizer would blame libOSMesa's own allocations on these tests.
+  set_tests_properties(texture_sample.vs_mesa texture_sample.vs_mesa_scalar PROPERTIES
+    LABELS unit ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 else()
   message(STATUS "OSMesa not found: texture_sample.vs_mesa is not built")
 endif()
