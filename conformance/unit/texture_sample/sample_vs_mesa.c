@@ -412,6 +412,32 @@ static void magnified_cases(void)
         }
 }
 
+/* Texel to pixel just below and above 1:1 (lambda just below and above 0: the switch
+ * between the two filters) and exactly 2:1 and 4:1 (lambda 1 and 2, between two mipmap
+ * levels), the texture a fraction of a texel off the pixel grid so that the filters
+ * differ. Exactly 1:1 is a tie that rounding decides, quad row by quad row, inside
+ * llvmpipe itself (rho^2 comes out 1 plus or minus an ulp), so it is not a case. */
+static void exact_scale_cases(void)
+{
+    char name[96];
+    make_texture(2, 64, 1, 255);
+    upload(GL_RGBA);
+    static const GLenum pairs[4][2] = {{GL_NEAREST, GL_LINEAR}, {GL_LINEAR, GL_NEAREST},
+                                       {GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST},
+                                       {GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR}};
+    static const float scales[4] = {63.0f / 64.0f, 65.0f / 64.0f, 2.0f, 4.0f};
+    for (int k = 0; k < 4; k++)
+        for (int c = 0; c < 4; c++) {
+            set_state(pairs[k][0], pairs[k][1], GL_REPEAT, GL_MODULATE);
+            ntris = 0;
+            float off = 0.3f / 64.0f;
+            rect(0.0f, 0.0f, 64.0f, 64.0f, off, off, off + scales[c], off + scales[c], white);
+            snprintf(name, sizeof name, "scale %g:1 min %s mag %s", (double)scales[c],
+                     filter_name(pairs[k][0]), filter_name(pairs[k][1]));
+            run(name);
+        }
+}
+
 static void minified_cases(void)
 {
     char name[96];
@@ -531,6 +557,7 @@ int main(int argc, char **argv)
         }
         glViewport(0, 0, W, fb_height);
         magnified_cases();
+        exact_scale_cases();
         minified_cases();
         receding_cases();
         one_d_cases();
