@@ -2,7 +2,8 @@
  *
  * Two filter paths, chosen once per view as llvmpipe chooses them: an 8-bit fixed-point
  * one when every wrap is GL_REPEAT, and a float one otherwise (GL_CLAMP, even with
- * NEAREST filters only: measured, llvmpipe blends two NEAREST levels in float then). Indices stay in
+ * NEAREST filters only: measured, llvmpipe blends two NEAREST levels in float then).
+ * Indices stay in
  * int32_t: coordinates are clamped into a range where the conversions are defined
  * before they are converted, so NaN, infinities and huge values sample some texel of
  * the array instead of invoking undefined behaviour. */
@@ -408,8 +409,8 @@ static inline __m128i level_u16(const pgl_tex_view *v, const pgl_tex_level_view 
     fixed_axis(s, lv->fwidth256, lv->width, &i0, &i1, &ws);
     if (v->dims > 1)
         fixed_axis(t, lv->fheight256, lv->height, &j0, &j1, &wt);
-    __m128i r0 = _mm_unpacklo_epi64(texel_u16(texel_at(lv, i0, j0)), texel_u16(texel_at(lv, i1, j0)));
-    __m128i r1 = _mm_unpacklo_epi64(texel_u16(texel_at(lv, i0, j1)), texel_u16(texel_at(lv, i1, j1)));
+    __m128i r0 = texel_pair_u16(texel_at(lv, i0, j0), texel_at(lv, i1, j0));
+    __m128i r1 = texel_pair_u16(texel_at(lv, i0, j1), texel_at(lv, i1, j1));
     __m128i h0 = lerp_halves(r0, ws), h1 = lerp_halves(r1, ws);
     return lerp_halves(_mm_unpacklo_epi64(h0, h1), wt);
 }

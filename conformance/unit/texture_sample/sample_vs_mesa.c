@@ -354,9 +354,9 @@ static void run(const char *name)
     if (!ok)
         failed++;
     if (verbose || !ok)
-        printf("%s h%d %-44s px %5ld exact %5.1f%% within2 %6.2f%% worst %3ld\n", ok ? "ok  " : "FAIL",
-               fb_height, name, covered, covered ? 100.0 * (double)exact / (double)covered : 0.0,
-               100.0 * frac, worst);
+        printf("%s h%d %-44s px %5ld exact %5.1f%% within2 %6.2f%% worst %3ld\n",
+               ok ? "ok  " : "FAIL", fb_height, name, covered,
+               covered ? 100.0 * (double)exact / (double)covered : 0.0, 100.0 * frac, worst);
 }
 
 static const float white[4] = {1, 1, 1, 1};
@@ -403,8 +403,10 @@ static void magnified_cases(void)
             run(name);
             /* Rotated and skewed: coordinates off the texel grid everywhere. */
             ntris = 0;
-            tvert a = tv(10.3f, 20.7f, 1, -0.3f, 0.1f, white), b = tv(100.1f, 4.2f, 1, 1.4f, -0.2f, white);
-            tvert c = tv(120.6f, 110.9f, 1, 1.2f, 1.3f, white), d = tv(15.2f, 124.4f, 1, -0.1f, 1.1f, white);
+            tvert a = tv(10.3f, 20.7f, 1, -0.3f, 0.1f, white);
+            tvert b = tv(100.1f, 4.2f, 1, 1.4f, -0.2f, white);
+            tvert c = tv(120.6f, 110.9f, 1, 1.2f, 1.3f, white);
+            tvert d = tv(15.2f, 124.4f, 1, -0.1f, 1.1f, white);
             quad(&a, &b, &c, &d);
             snprintf(name, sizeof name, "magnified rotated %s %s", filter_name(filt),
                      w ? "CLAMP" : "REPEAT");
@@ -510,8 +512,10 @@ static void one_d_cases(void)
         set_state(min_filters[m], GL_LINEAR, GL_REPEAT, GL_MODULATE);
         ntris = 0;
         rect(1.2f, 1.3f, 126.4f, 40.6f, -0.2f, 0.0f, 1.3f, 0.0f, white);
-        tvert a = tv(0.4f, 50.6f, 1.0f, 0.0f, 0.0f, white), b = tv(127.7f, 50.6f, 7.0f, 9.0f, 0.0f, white);
-        tvert c = tv(127.7f, 126.3f, 7.0f, 9.0f, 0.0f, white), d = tv(0.4f, 126.3f, 1.0f, 0.0f, 0.0f, white);
+        tvert a = tv(0.4f, 50.6f, 1.0f, 0.0f, 0.0f, white);
+        tvert b = tv(127.7f, 50.6f, 7.0f, 9.0f, 0.0f, white);
+        tvert c = tv(127.7f, 126.3f, 7.0f, 9.0f, 0.0f, white);
+        tvert d = tv(0.4f, 126.3f, 1.0f, 0.0f, 0.0f, white);
         quad(&a, &b, &c, &d);
         snprintf(name, sizeof name, "1D %s", filter_name(min_filters[m]));
         run(name);

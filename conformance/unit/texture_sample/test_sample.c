@@ -92,7 +92,8 @@ static void fill_coded(int l, int i, int j, unsigned char *p)
     p[3] = 255;
 }
 
-static void full_chain(int dims, int w, int h, int border, void (*fill)(int, int, int, unsigned char *))
+static void full_chain(int dims, int w, int h, int border,
+                       void (*fill)(int, int, int, unsigned char *))
 {
     clear_chain();
     for (int l = 0;; l++) {
@@ -303,9 +304,10 @@ static void test_wrap_and_filters(void)
                     i = i < 0 ? 0 : i > 3 ? 3 : i;
                     j = j < 0 ? 0 : j > 3 ? 3 : j;
                 }
-                CHECK(fabsf(out[0] - coded(i, j, 0)) < 1e-6f && fabsf(out[1] - coded(i, j, 1)) < 1e-6f,
-                      "NEAREST %s border %d at (%g, %g): texel (%d, %d) expected", w ? "CLAMP" : "REPEAT",
-                      border, ss, tt, i, j);
+                CHECK(fabsf(out[0] - coded(i, j, 0)) < 1e-6f
+                          && fabsf(out[1] - coded(i, j, 1)) < 1e-6f,
+                      "NEAREST %s border %d at (%g, %g): texel (%d, %d) expected",
+                      w ? "CLAMP" : "REPEAT", border, ss, tt, i, j);
             }
             /* LINEAR: the specification's weights (8-bit ones under REPEAT). */
             s = make_sampler(2, GL_LINEAR, GL_LINEAR, wrap);
@@ -315,7 +317,8 @@ static void test_wrap_and_filters(void)
                 pgl_tex_sample(&s, ss, tt, 0.0f, out);
                 for (int ch = 0; ch < 4; ch++) {
                     float e = spec_linear(ss, tt, wrap, border, s.params.border_color, ch);
-                    CHECK(fabsf(out[ch] - e) <= tol, "LINEAR %s border %d at (%g, %g) ch %d: %g, got %g",
+                    CHECK(fabsf(out[ch] - e) <= tol,
+                          "LINEAR %s border %d at (%g, %g) ch %d: %g, got %g",
                           w ? "CLAMP" : "REPEAT", border, ss, tt, ch, e, out[ch]);
                 }
             }
@@ -327,7 +330,8 @@ static void test_wrap_and_filters(void)
     static const float odd[5] = {1e30f, -1e30f, INFINITY, -INFINITY, NAN};
     for (int w = 0; w < 2; w++)
         for (int f = 0; f < 2; f++) {
-            pgl_tex_sampler s = make_sampler(2, f ? GL_LINEAR : GL_NEAREST, f ? GL_LINEAR : GL_NEAREST,
+            GLenum filter = f ? GL_LINEAR : GL_NEAREST;
+            pgl_tex_sampler s = make_sampler(2, filter, filter,
                                              w ? GL_CLAMP : GL_REPEAT);
             for (int a = 0; a < 5; a++) {
                 float out[4];
@@ -410,7 +414,8 @@ static void test_env(void)
                 memcpy(got, cf, sizeof got);
                 pgl_tex_env(modes[m], (pgl_tex_base)b, cc, t, got);
                 for (int c = 0; c < 4; c++)
-                    CHECK(fabsf(got[c] - expect[c]) <= 1e-6f, "env mode %d base %d ch %d: %g, got %g",
+                    CHECK(fabsf(got[c] - expect[c]) <= 1e-6f,
+                          "env mode %d base %d ch %d: %g, got %g",
                           m, b, c, expect[c], got[c]);
             }
 }
