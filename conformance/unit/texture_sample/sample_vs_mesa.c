@@ -13,7 +13,8 @@
  * Cases: magnified NEAREST and LINEAR (GL_REPEAT, GL_CLAMP with a border colour),
  * minified at several scales with each minification filter, receding perspective planes
  * through many visibly different mipmap levels (level l is tinted by l) with each
- * minification filter and both magnification filters, 1D textures, and every
+ * minification filter and both magnification filters, projective texture coordinates
+ * (q differing per vertex), 1D textures, and every
  * environment mode with every base format. A case passes when at least 99% of its
  * pixels are within 2 of Mesa's in every channel (the brief PGL is held to: float
  * evaluation orders differ, so a coordinate within an ulp of a texel edge may pick the
@@ -184,8 +185,9 @@ static void apply_state_mesa(void)
 
 typedef struct tvert {
     float x, y, w;      /* window position, clip w */
-    float s, t;
+    float s, t;         /* texture coordinates as given (q = 1 unless set) */
     float c[4];
+    float q;
 } tvert;
 
 #define MAXT 64
@@ -202,7 +204,7 @@ static void quad(const tvert *a, const tvert *b, const tvert *c, const tvert *d)
 
 static tvert tv(float x, float y, float w, float s, float t, const float c[4])
 {
-    tvert v = {x, y, w, s, t, {c[0], c[1], c[2], c[3]}};
+    tvert v = {x, y, w, s, t, {c[0], c[1], c[2], c[3]}, 1.0f};
     return v;
 }
 
@@ -216,7 +218,7 @@ static void draw_mesa(void)
         for (int k = 0; k < 3; k++) {
             const tvert *v = &tris[i][k];
             glColor4fv(v->c);
-            glTexCoord2f(v->s, v->t);
+            glTexCoord4f(v->s, v->t, 0.0f, v->q);
             float nx = v->x / (float)W * 2.0f - 1.0f, ny = v->y / (float)H * 2.0f - 1.0f;
             glVertex4f(nx * v->w, ny * v->w, 0.0f, v->w);
         }
@@ -299,7 +301,7 @@ static int draw_pgl(void)
             memcpy(wv[k].c, v[k].c, sizeof wv[k].c);
             s[k] = v[k].s * wv[k].inv_w;
             t[k] = v[k].t * wv[k].inv_w;
-            q[k] = wv[k].inv_w;
+            q[k] = v[k].q * wv[k].inv_w;
         }
         planes.ox = v[0].x;
         planes.oy = v[0].y;
@@ -503,6 +505,35 @@ static void receding_cases(void)
     }
 }
 
+/* Projective texture coordinates: q differs per vertex (glTexCoord4), so s / q and
+ * t / q vary projectively across a triangle whose w is 1, and again with w too. */
+static void projective_cases(void)
+{
+    char name[96];
+    make_texture(2, 64, 1, 140);
+    upload(GL_RGBA);
+    for (int m = 0; m < 6; m++)
+        for (int persp = 0; persp < 2; persp++) {
+            set_state(min_filters[m], GL_LINEAR, GL_REPEAT, GL_MODULATE);
+            ntris = 0;
+            float w1 = persp ? 3.0f : 1.0f;
+            /* (s, t) given as (s q, t q) with the q below: the texture lands on s, t. */
+            static const float q[4] = {1.0f, 2.5f, 0.6f, 1.7f};
+            tvert a = tv(3.2f, 2.1f, 1.0f, 0.0f * q[0], 0.0f * q[0], white);
+            tvert b = tv(124.7f, 9.3f, w1, 3.0f * q[1], 0.0f * q[1], white);
+            tvert c = tv(117.1f, 125.8f, w1, 3.0f * q[2], 2.0f * q[2], white);
+            tvert d = tv(6.6f, 118.4f, 1.0f, 0.0f * q[3], 2.0f * q[3], white);
+            a.q = q[0];
+            b.q = q[1];
+            c.q = q[2];
+            d.q = q[3];
+            quad(&a, &b, &c, &d);
+            snprintf(name, sizeof name, "projective %s%s", filter_name(min_filters[m]),
+                     persp ? " with w" : "");
+            run(name);
+        }
+}
+
 static void one_d_cases(void)
 {
     char name[96];
@@ -564,6 +595,7 @@ int main(int argc, char **argv)
         exact_scale_cases();
         minified_cases();
         receding_cases();
+        projective_cases();
         one_d_cases();
         env_cases();
     }
