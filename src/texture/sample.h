@@ -12,8 +12,9 @@
  * what llvmpipe does. The facts were read in gallivm's lp_bld_sample.c,
  * lp_bld_sample_aos.c and lp_bld_sample_soa.c and measured against Mesa 22.3 by
  * conformance/unit/texture_sample/sample_vs_mesa.c, where each alternative named below
- * (exact log2, c = 0.5, per-pixel lambda, other quad alignments, an unrounded lerp, the
- * 8-bit path under GL_CLAMP) makes cases fail or lose exactness:
+ * (exact log2, rho_approx's largest absolute derivative, c = 0.5, per-pixel lambda,
+ * other quad alignments, an unrounded lerp, the 8-bit path under GL_CLAMP) makes cases
+ * fail or lose exactness:
  *
  * - Level of detail. lambda = log2(rho) with rho^2 = max(ux^2 + vx^2, uy^2 + vy^2)
  *   (u = s * width, v = t * height of level 0; x and y derivatives), which is the
