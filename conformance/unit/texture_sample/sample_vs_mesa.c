@@ -13,7 +13,8 @@
  * Cases: magnified NEAREST and LINEAR (GL_REPEAT, GL_CLAMP with a border colour),
  * minified at several scales with each minification filter, receding perspective planes
  * through many visibly different mipmap levels (level l is tinted by l) with each
- * minification filter and both magnification filters, 1D textures, and every
+ * minification filter and both magnification filters, projective texture coordinates
+ * (q differing per vertex), 1D textures, and every
  * environment mode with every base format. A case passes when at least 99% of its
  * pixels are within 2 of Mesa's in every channel (the brief PGL is held to: float
  * evaluation orders differ, so a coordinate within an ulp of a texel edge may pick the
@@ -34,11 +35,16 @@
 #include "texture/sample.h"
 #include "texture/shade.h"
 
+/* The framebuffer is drawn at two heights, even and odd: llvmpipe's 2x2 quads are
+ * aligned in its y-down rows, so the pairs of window rows forming a quad change with the
+ * height's parity, and so does every per-quad level of detail. */
 #define W 128
-#define H 128
+#define H_MAX 128
+#define H fb_height
 #define TEX_MAX 64
 
-static unsigned char mesa_buf[W * H * 4], pgl_buf[W * H * 4];
+static int fb_height = H_MAX;
+static unsigned char mesa_buf[W * H_MAX * 4], pgl_buf[W * H_MAX * 4];
 static int verbose;
 
 static uint32_t rng = 987654321u;
@@ -179,8 +185,9 @@ static void apply_state_mesa(void)
 
 typedef struct tvert {
     float x, y, w;      /* window position, clip w */
-    float s, t;
+    float s, t;         /* texture coordinates as given (q = 1 unless set) */
     float c[4];
+    float q;
 } tvert;
 
 #define MAXT 64
@@ -197,7 +204,7 @@ static void quad(const tvert *a, const tvert *b, const tvert *c, const tvert *d)
 
 static tvert tv(float x, float y, float w, float s, float t, const float c[4])
 {
-    tvert v = {x, y, w, s, t, {c[0], c[1], c[2], c[3]}};
+    tvert v = {x, y, w, s, t, {c[0], c[1], c[2], c[3]}, 1.0f};
     return v;
 }
 
@@ -211,7 +218,7 @@ static void draw_mesa(void)
         for (int k = 0; k < 3; k++) {
             const tvert *v = &tris[i][k];
             glColor4fv(v->c);
-            glTexCoord2f(v->s, v->t);
+            glTexCoord4f(v->s, v->t, 0.0f, v->q);
             float nx = v->x / (float)W * 2.0f - 1.0f, ny = v->y / (float)H * 2.0f - 1.0f;
             glVertex4f(nx * v->w, ny * v->w, 0.0f, v->w);
         }
@@ -294,7 +301,7 @@ static int draw_pgl(void)
             memcpy(wv[k].c, v[k].c, sizeof wv[k].c);
             s[k] = v[k].s * wv[k].inv_w;
             t[k] = v[k].t * wv[k].inv_w;
-            q[k] = wv[k].inv_w;
+            q[k] = v[k].q * wv[k].inv_w;
         }
         planes.ox = v[0].x;
         planes.oy = v[0].y;
@@ -349,9 +356,9 @@ static void run(const char *name)
     if (!ok)
         failed++;
     if (verbose || !ok)
-        printf("%s %-44s px %5ld exact %5.1f%% within2 %6.2f%% worst %3ld\n", ok ? "ok  " : "FAIL",
-               name, covered, covered ? 100.0 * (double)exact / (double)covered : 0.0,
-               100.0 * frac, worst);
+        printf("%s h%d %-44s px %5ld exact %5.1f%% within2 %6.2f%% worst %3ld\n",
+               ok ? "ok  " : "FAIL", fb_height, name, covered,
+               covered ? 100.0 * (double)exact / (double)covered : 0.0, 100.0 * frac, worst);
 }
 
 static const float white[4] = {1, 1, 1, 1};
@@ -398,11 +405,39 @@ static void magnified_cases(void)
             run(name);
             /* Rotated and skewed: coordinates off the texel grid everywhere. */
             ntris = 0;
-            tvert a = tv(10.3f, 20.7f, 1, -0.3f, 0.1f, white), b = tv(100.1f, 4.2f, 1, 1.4f, -0.2f, white);
-            tvert c = tv(120.6f, 110.9f, 1, 1.2f, 1.3f, white), d = tv(15.2f, 124.4f, 1, -0.1f, 1.1f, white);
+            tvert a = tv(10.3f, 20.7f, 1, -0.3f, 0.1f, white);
+            tvert b = tv(100.1f, 4.2f, 1, 1.4f, -0.2f, white);
+            tvert c = tv(120.6f, 110.9f, 1, 1.2f, 1.3f, white);
+            tvert d = tv(15.2f, 124.4f, 1, -0.1f, 1.1f, white);
             quad(&a, &b, &c, &d);
             snprintf(name, sizeof name, "magnified rotated %s %s", filter_name(filt),
                      w ? "CLAMP" : "REPEAT");
+            run(name);
+        }
+}
+
+/* Texel to pixel just below and above 1:1 (lambda just below and above 0: the switch
+ * between the two filters) and exactly 2:1 and 4:1 (lambda 1 and 2, between two mipmap
+ * levels), the texture a fraction of a texel off the pixel grid so that the filters
+ * differ. Exactly 1:1 is a tie that rounding decides, quad row by quad row, inside
+ * llvmpipe itself (rho^2 comes out 1 plus or minus an ulp), so it is not a case. */
+static void exact_scale_cases(void)
+{
+    char name[96];
+    make_texture(2, 64, 1, 255);
+    upload(GL_RGBA);
+    static const GLenum pairs[4][2] = {{GL_NEAREST, GL_LINEAR}, {GL_LINEAR, GL_NEAREST},
+                                       {GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST},
+                                       {GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR}};
+    static const float scales[4] = {63.0f / 64.0f, 65.0f / 64.0f, 2.0f, 4.0f};
+    for (int k = 0; k < 4; k++)
+        for (int c = 0; c < 4; c++) {
+            set_state(pairs[k][0], pairs[k][1], GL_REPEAT, GL_MODULATE);
+            ntris = 0;
+            float off = 0.3f / 64.0f;
+            rect(0.0f, 0.0f, 64.0f, 64.0f, off, off, off + scales[c], off + scales[c], white);
+            snprintf(name, sizeof name, "scale %g:1 min %s mag %s", (double)scales[c],
+                     filter_name(pairs[k][0]), filter_name(pairs[k][1]));
             run(name);
         }
 }
@@ -442,8 +477,6 @@ static void receding_cases(void)
     for (int m = 0; m < 6; m++)
         for (int mag = 0; mag < 2; mag++)
             for (int w = 0; w < 2; w++) {
-                if (w && mag == 0 && m != 5)
-                    continue;
                 set_state(min_filters[m], mag ? GL_LINEAR : GL_NEAREST, wraps[w], GL_MODULATE);
                 ntris = 0;
                 /* 64 texels over 128 / rep pixels at the bottom (lambda about
@@ -472,6 +505,35 @@ static void receding_cases(void)
     }
 }
 
+/* Projective texture coordinates: q differs per vertex (glTexCoord4), so s / q and
+ * t / q vary projectively across a triangle whose w is 1, and again with w too. */
+static void projective_cases(void)
+{
+    char name[96];
+    make_texture(2, 64, 1, 140);
+    upload(GL_RGBA);
+    for (int m = 0; m < 6; m++)
+        for (int persp = 0; persp < 2; persp++) {
+            set_state(min_filters[m], GL_LINEAR, GL_REPEAT, GL_MODULATE);
+            ntris = 0;
+            float w1 = persp ? 3.0f : 1.0f;
+            /* (s, t) given as (s q, t q) with the q below: the texture lands on s, t. */
+            static const float q[4] = {1.0f, 2.5f, 0.6f, 1.7f};
+            tvert a = tv(3.2f, 2.1f, 1.0f, 0.0f * q[0], 0.0f * q[0], white);
+            tvert b = tv(124.7f, 9.3f, w1, 3.0f * q[1], 0.0f * q[1], white);
+            tvert c = tv(117.1f, 125.8f, w1, 3.0f * q[2], 2.0f * q[2], white);
+            tvert d = tv(6.6f, 118.4f, 1.0f, 0.0f * q[3], 2.0f * q[3], white);
+            a.q = q[0];
+            b.q = q[1];
+            c.q = q[2];
+            d.q = q[3];
+            quad(&a, &b, &c, &d);
+            snprintf(name, sizeof name, "projective %s%s", filter_name(min_filters[m]),
+                     persp ? " with w" : "");
+            run(name);
+        }
+}
+
 static void one_d_cases(void)
 {
     char name[96];
@@ -481,8 +543,10 @@ static void one_d_cases(void)
         set_state(min_filters[m], GL_LINEAR, GL_REPEAT, GL_MODULATE);
         ntris = 0;
         rect(1.2f, 1.3f, 126.4f, 40.6f, -0.2f, 0.0f, 1.3f, 0.0f, white);
-        tvert a = tv(0.4f, 50.6f, 1.0f, 0.0f, 0.0f, white), b = tv(127.7f, 50.6f, 7.0f, 9.0f, 0.0f, white);
-        tvert c = tv(127.7f, 126.3f, 7.0f, 9.0f, 0.0f, white), d = tv(0.4f, 126.3f, 1.0f, 0.0f, 0.0f, white);
+        tvert a = tv(0.4f, 50.6f, 1.0f, 0.0f, 0.0f, white);
+        tvert b = tv(127.7f, 50.6f, 7.0f, 9.0f, 0.0f, white);
+        tvert c = tv(127.7f, 126.3f, 7.0f, 9.0f, 0.0f, white);
+        tvert d = tv(0.4f, 126.3f, 1.0f, 0.0f, 0.0f, white);
         quad(&a, &b, &c, &d);
         snprintf(name, sizeof name, "1D %s", filter_name(min_filters[m]));
         run(name);
@@ -521,16 +585,20 @@ int main(int argc, char **argv)
         if (!strcmp(argv[i], "-v"))
             verbose = 1;
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
-    if (!ctx || !OSMesaMakeCurrent(ctx, mesa_buf, GL_UNSIGNED_BYTE, W, H)) {
-        fprintf(stderr, "sample_vs_mesa: cannot create an OSMesa context\n");
-        return 1;
+    for (fb_height = H_MAX; fb_height >= H_MAX - 1; fb_height--) {
+        if (!ctx || !OSMesaMakeCurrent(ctx, mesa_buf, GL_UNSIGNED_BYTE, W, fb_height)) {
+            fprintf(stderr, "sample_vs_mesa: cannot create an OSMesa context\n");
+            return 1;
+        }
+        glViewport(0, 0, W, fb_height);
+        magnified_cases();
+        exact_scale_cases();
+        minified_cases();
+        receding_cases();
+        projective_cases();
+        one_d_cases();
+        env_cases();
     }
-    glViewport(0, 0, W, H);
-    magnified_cases();
-    minified_cases();
-    receding_cases();
-    one_d_cases();
-    env_cases();
     OSMesaDestroyContext(ctx);
     for (int l = 0; l < PGL_MAX_TEXTURE_LEVELS; l++)
         pgl_tex_texels_release(pgl_texels[l]);
