@@ -29,8 +29,9 @@
  * - Minification vs magnification. llvmpipe minifies when lambda > 0 whatever the
  *   filters: the switch-over c is 0 always. GL 1.1 (3.8.3) asks c = 0.5 when the
  *   magnification filter is LINEAR and the minification filter NEAREST_MIPMAP_NEAREST or
- *   NEAREST_MIPMAP_LINEAR (GL 3.1 and later allow c = 0). PGL follows llvmpipe:
- *   PGL_TEX_SPEC_SWITCHOVER selects the GL 1.1 rule instead.
+ *   NEAREST_MIPMAP_LINEAR (GL 3.1 and later allow c = 0). PGL follows GL 1.1, the
+ *   judge (docs/differences.md); PGL_TEX_SPEC_SWITCHOVER 0 gives llvmpipe's rule, for
+ *   experiments.
  * - Level choice. *_MIPMAP_NEAREST: level d = ceil(lambda + 1/2) - 1 clamped to the
  *   array (3.8.2; llvmpipe rounds to nearest, which differs only on exact ties).
  *   *_MIPMAP_LINEAR: levels floor(lambda) and floor(lambda) + 1, weight frac(lambda),
@@ -57,10 +58,10 @@
 
 #include "texture/texture.h"
 
-/* 0: llvmpipe's switch-over c = 0; 1: GL 1.1's c (0.5 for LINEAR magnification with a
- * NEAREST_MIPMAP_* minification). */
+/* 1: GL 1.1's switch-over c (0.5 for LINEAR magnification with a NEAREST_MIPMAP_*
+ * minification), PGL's; 0: llvmpipe's c = 0. */
 #ifndef PGL_TEX_SPEC_SWITCHOVER
-#define PGL_TEX_SPEC_SWITCHOVER 0
+#define PGL_TEX_SPEC_SWITCHOVER 1
 #endif
 
 /* Whether the texture's levels are complete for its minification filter (3.8.9) and how

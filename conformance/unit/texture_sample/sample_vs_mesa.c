@@ -15,7 +15,8 @@
  * through many visibly different mipmap levels (level l is tinted by l) with each
  * minification filter and both magnification filters, projective texture coordinates
  * (q differing per vertex), 1D textures, and every
- * environment mode with every base format. A case passes when at least 99% of its
+ * environment mode with every base format (cases where GL 1.1's minification
+ * switch-over differs from llvmpipe's are left out, see run). A case passes when at least 99% of its
  * pixels are within 2 of Mesa's in every channel (the brief PGL is held to: float
  * evaluation orders differ, so a coordinate within an ulp of a texel edge may pick the
  * other texel); coverage must agree. Mismatching pixels are counted, so the test
@@ -320,6 +321,14 @@ static int cases, failed;
 
 static void run(const char *name)
 {
+    /* LINEAR magnification with a NEAREST_MIPMAP_* minification: GL 1.1 switches over at
+     * lambda 0.5 where llvmpipe switches at 0 (sample.h, docs/differences.md), so Mesa
+     * is no reference there; test_sample.c holds the rule to the specification. */
+    if (pgl_tex_switchover(st.min, st.mag, 1) != pgl_tex_switchover(st.min, st.mag, 0)) {
+        if (verbose)
+            printf("skip %s: GL 1.1's switch-over, not llvmpipe's\n", name);
+        return;
+    }
     draw_mesa();
     if (!draw_pgl()) {
         printf("FAIL %s: PGL finds the texture incomplete\n", name);
