@@ -1,12 +1,15 @@
 /* The texture stage (see stage.h).
  *
  * Workload: every pixel of every textured primitive, on the rank that rasterized it.
- * A span is worked in pieces of PGL_SPAN_MAX_PIXELS, the size of a pixel span, so the
- * colours of a piece stay in a small array on the stack: no allocation. */
+ * A span is worked in windows of a few pixel spans, whose colours stay in a small array
+ * on the stack: no allocation. */
 #include "texture/stage.h"
 
 #include "fragment/fog.h"
 #include "texture/shade.h"
+
+/* Pixels textured at once: a whole number of pixel spans, on the stack. */
+#define WINDOW (8 * PGL_SPAN_MAX_PIXELS)
 
 void pgl_tex_stage_init(pgl_tex_stage *stage, const pgl_draw_state *state, int32_t fb_height,
                         pgl_span_sink next, void *next_user)
@@ -35,22 +38,27 @@ void pgl_tex_stage_sink(void *user, const pgl_span *span)
     out.z = span->z;
     out.dz = span->dz;
     /* A piece's first pixel lives in 16 bits of its flags; spans are at most a
-     * framebuffer row, far shorter. */
+     * framebuffer row, far shorter. The span is textured a window at a time (the
+     * texture's view and the quads' levels of detail are set up once a window), and
+     * each window goes out as pixel spans. */
     const int32_t n = span->n < 0xFFFF ? span->n : 0xFFFF;
-    for (int32_t first = 0; first < n; first += PGL_SPAN_MAX_PIXELS) {
-        const int32_t k = n - first < PGL_SPAN_MAX_PIXELS ? n - first : PGL_SPAN_MAX_PIXELS;
-        float rgba[PGL_SPAN_MAX_PIXELS][4];
+    for (int32_t first = 0; first < n; first += WINDOW) {
+        const int32_t k = n - first < WINDOW ? n - first : WINDOW;
+        float rgba[WINDOW][4];
         for (int32_t i = 0; i < k; i++)
             pgl_frag_span_color(span, first + i, rgba[i]);
         pgl_tex_shade_span(stage->unit, &stage->planes, span->x + first, span->y, k,
                            stage->fb_height, rgba);
-        for (int32_t i = 0; i < k; i++) {
-            if (fog)
+        if (fog)
+            for (int32_t i = 0; i < k; i++)
                 pgl_frag_fog(&stage->fog, pgl_frag_fog_coord(span, first + i), rgba[i]);
-            for (int ch = 0; ch < 4; ch++)
-                out.px[i][ch] = pgl_frag_ubyte(rgba[i][ch]);
+        for (int32_t piece = 0; piece < k; piece += PGL_SPAN_MAX_PIXELS) {
+            const int32_t m = k - piece < PGL_SPAN_MAX_PIXELS ? k - piece : PGL_SPAN_MAX_PIXELS;
+            for (int32_t i = 0; i < m; i++)
+                for (int ch = 0; ch < 4; ch++)
+                    out.px[i][ch] = pgl_frag_ubyte(rgba[piece + i][ch]);
+            out.flags = PGL_SPAN_PIXELS_FLAGS(first + piece);
+            stage->next(stage->next_user, &out);
         }
-        out.flags = PGL_SPAN_PIXELS_FLAGS(first);
-        stage->next(stage->next_user, &out);
     }
 }
