@@ -439,6 +439,31 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     FAST_FUNCS(apply_fast);
 }
 
+int32_t pgl_frag_depth_pass(const pgl_band *band, const pgl_frag_state *state,
+                            const pgl_span *span, int32_t first, int32_t n, uint8_t *pass)
+{
+    for (int32_t i = 0; i < n; i++)
+        pass[i] = 0;
+    span_cut cut;
+    if (!cut_span(band, span, &cut))
+        return 0;
+    const int test = state->depth_test && cut.depth != NULL;
+    int32_t count = 0;
+    for (int32_t i = 0; i < n; i++) {
+        const int64_t k = (int64_t)first + i;
+        if (k < cut.first || k >= cut.end)
+            continue;
+        if (test) {
+            const uint32_t zf = depth_fixed(span->z + (float)k * span->dz, band->depth_max);
+            if (!depth_passes(state->depth_func, zf, cut.depth[span->x + k]))
+                continue;
+        }
+        pass[i] = 1;
+        count++;
+    }
+    return count;
+}
+
 void pgl_frag_apply_span_general(const pgl_band *band, const pgl_frag_state *state,
                                  const pgl_span *span)
 {

@@ -99,6 +99,13 @@ uint8_t pgl_frag_color_to_ubyte(float c);
 void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, const pgl_span *span,
                          int wide);
 
+/* Early depth: pass[i] = whether pixel first + i of the span, i < n, would pass the
+ * depth test against the band as it is now (1 for all without a test, 0 for pixels
+ * outside the band). Writes nothing. Returns how many pass. The texture stage asks
+ * this on one rank, where a span is applied as soon as it is made (texture/stage.h). */
+int32_t pgl_frag_depth_pass(const pgl_band *band, const pgl_frag_state *state,
+                            const pgl_span *span, int32_t first, int32_t n, uint8_t *pass);
+
 /* The same through the general loop only, never the fast paths (for the test that
  * compares the two). */
 void pgl_frag_apply_span_general(const pgl_band *band, const pgl_frag_state *state,

@@ -176,6 +176,15 @@ static void apply_local(void *user, const pgl_span *span)
     pgl_frag_apply_span(l->band, &l->frag, span, l->wide);
 }
 
+/* Early depth for the texture stage: on one rank a span is applied as soon as it is
+ * made, so the band as it is now decides its depth test. */
+static int32_t visible_local(const void *user, const pgl_span *span, int32_t first, int32_t n,
+                             uint8_t *pass)
+{
+    const local_sink *l = user;
+    return pgl_frag_depth_pass(l->band, &l->frag, span, first, n, pass);
+}
+
 static void replay_local(pgl_context *ctx, int wide, PGLframestats *st)
 {
     const pgl_band *band = &ctx->band;
@@ -188,6 +197,8 @@ static void replay_local(pgl_context *ctx, int wide, PGLframestats *st)
         case PGL_CMD_STATE: {
             state = &((const pgl_cmd_state *)cmd)->state;
             pgl_geometry_setup_init(&setup, state, band->width, band->height);
+            setup.tex_visible = visible_local;
+            setup.tex_visible_user = &sink;
             pgl_coop_state coop;
             pgl_coop_from_state(state, band, &coop);
             sink.frag = coop.frag;

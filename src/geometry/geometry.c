@@ -481,7 +481,8 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
     d.raster.order = order;
     pgl_tex_stage stage;
     if (g->textured) {
-        pgl_tex_stage_init(&stage, g->state, g->fb_height, sink, user);
+        pgl_tex_stage_init(&stage, g->state, g->fb_height, sink, user, g->tex_visible,
+                           g->tex_visible_user);
         d.sink = pgl_tex_stage_sink;
         d.user = &stage;
         d.raster.tex_planes = &stage.planes;

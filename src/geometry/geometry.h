@@ -39,6 +39,11 @@ typedef struct pgl_geometry_setup {
     int texgen_normal;
     int normalize;
     float normal_matrix[9];
+    /* Early depth for textured primitives (texture/stage.h): set by a frame that can
+     * know, NULL otherwise. */
+    int32_t (*tex_visible)(const void *user, const pgl_span *span, int32_t first, int32_t n,
+                           uint8_t *pass);
+    const void *tex_visible_user;
 } pgl_geometry_setup;
 
 /* Derives the setup for drawing with state into a width x height framebuffer. */

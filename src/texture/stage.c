@@ -8,12 +8,17 @@
 #include "fragment/fog.h"
 #include "texture/shade.h"
 
+#include <string.h>
+
 /* Pixels textured at once: a whole number of pixel spans, on the stack. */
 #define WINDOW (8 * PGL_SPAN_MAX_PIXELS)
 
 void pgl_tex_stage_init(pgl_tex_stage *stage, const pgl_draw_state *state, int32_t fb_height,
-                        pgl_span_sink next, void *next_user)
+                        pgl_span_sink next, void *next_user, pgl_tex_visible_fn visible,
+                        const void *visible_user)
 {
+    stage->visible = visible;
+    stage->visible_user = visible_user;
     stage->unit = &state->texture;
     stage->planes = (pgl_tex_planes){0};
     stage->fog = (pgl_frag_state){0};
@@ -44,19 +49,42 @@ void pgl_tex_stage_sink(void *user, const pgl_span *span)
     const int32_t n = span->n < 0xFFFF ? span->n : 0xFFFF;
     for (int32_t first = 0; first < n; first += WINDOW) {
         const int32_t k = n - first < WINDOW ? n - first : WINDOW;
+        /* With early depth: only the pieces holding a visible pixel go out, and only
+         * the pixels from the first visible one to the last are textured. */
+        uint8_t pass[WINDOW];
+        int32_t lo = 0, hi = k;
+        if (stage->visible) {
+            if (stage->visible(stage->visible_user, span, first, k, pass) == 0)
+                continue;
+            while (!pass[lo])
+                lo++;
+            while (!pass[hi - 1])
+                hi--;
+        }
         float rgba[WINDOW][4];
-        for (int32_t i = 0; i < k; i++)
+        for (int32_t i = lo; i < hi; i++)
             pgl_frag_span_color(span, first + i, rgba[i]);
-        pgl_tex_shade_span(stage->unit, &stage->planes, span->x + first, span->y, k,
-                           stage->fb_height, rgba);
+        pgl_tex_shade_span(stage->unit, &stage->planes, span->x + first + lo, span->y, hi - lo,
+                           stage->fb_height, rgba + lo);
         if (fog)
-            for (int32_t i = 0; i < k; i++)
+            for (int32_t i = lo; i < hi; i++)
                 pgl_frag_fog(&stage->fog, pgl_frag_fog_coord(span, first + i), rgba[i]);
-        for (int32_t piece = 0; piece < k; piece += PGL_SPAN_MAX_PIXELS) {
+        for (int32_t piece = lo - lo % PGL_SPAN_MAX_PIXELS; piece < hi;
+             piece += PGL_SPAN_MAX_PIXELS) {
             const int32_t m = k - piece < PGL_SPAN_MAX_PIXELS ? k - piece : PGL_SPAN_MAX_PIXELS;
-            for (int32_t i = 0; i < m; i++)
+            int any = !stage->visible;
+            for (int32_t i = 0; i < m; i++) {
+                const int32_t j = piece + i;
+                if (j < lo || j >= hi || (stage->visible && !pass[j])) {
+                    memset(out.px[i], 0, 4); /* fails the depth test: never written */
+                    continue;
+                }
+                any = 1;
                 for (int ch = 0; ch < 4; ch++)
-                    out.px[i][ch] = pgl_frag_ubyte(rgba[piece + i][ch]);
+                    out.px[i][ch] = pgl_frag_ubyte(rgba[j][ch]);
+            }
+            if (!any)
+                continue;
             out.flags = PGL_SPAN_PIXELS_FLAGS(first + piece);
             stage->next(stage->next_user, &out);
         }

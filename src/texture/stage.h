@@ -13,6 +13,15 @@
 #include "raster/span.h"
 #include "record/stream.h"
 
+/* Which pixels [first, first + n) of a span will pass the depth test when it is
+ * applied (pgl_frag_depth_pass), where the frame can know it before: on one rank,
+ * where each span is applied as soon as it is made and nothing comes between. The stage
+ * then textures only those, as a renderer with early depth tests does; the pixels that
+ * fail would write nothing. Elsewhere NULL: a rank cannot know what other ranks' spans
+ * will have done to a row before its own span reaches it. */
+typedef int32_t (*pgl_tex_visible_fn)(const void *user, const pgl_span *span, int32_t first,
+                                      int32_t n, uint8_t *pass);
+
 typedef struct pgl_tex_stage {
     const pgl_tex_unit *unit;
     pgl_tex_planes planes;      /* the primitive's, written by the rasterizer */
@@ -20,12 +29,15 @@ typedef struct pgl_tex_stage {
     int32_t fb_height;
     pgl_span_sink next;
     void *next_user;
+    pgl_tex_visible_fn visible;         /* NULL: every pixel is textured */
+    const void *visible_user;
 } pgl_tex_stage;
 
 /* Sets up the stage for primitives drawn with state (whose texture is on) into a
  * framebuffer of fb_height rows, handing pixel spans to next. */
 void pgl_tex_stage_init(pgl_tex_stage *stage, const pgl_draw_state *state, int32_t fb_height,
-                        pgl_span_sink next, void *next_user);
+                        pgl_span_sink next, void *next_user, pgl_tex_visible_fn visible,
+                        const void *visible_user);
 
 /* The sink: user is the pgl_tex_stage. */
 void pgl_tex_stage_sink(void *user, const pgl_span *span);
