@@ -442,24 +442,54 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
 int32_t pgl_frag_depth_pass(const pgl_band *band, const pgl_frag_state *state,
                             const pgl_span *span, int32_t first, int32_t n, uint8_t *pass)
 {
-    for (int32_t i = 0; i < n; i++)
-        pass[i] = 0;
+    memset(pass, 0, (size_t)(n > 0 ? n : 0));
     span_cut cut;
     if (!cut_span(band, span, &cut))
         return 0;
+    /* The pixels of [first, first + n) inside the band: [a, b), in the span's numbering. */
+    const int64_t a = cut.first > first ? cut.first : first;
+    const int64_t b = cut.end < (int64_t)first + n ? cut.end : (int64_t)first + n;
+    if (a >= b)
+        return 0;
     const int test = state->depth_test && cut.depth != NULL;
+    if (!test) {
+        memset(pass + (a - first), 1, (size_t)(b - a));
+        return (int32_t)(b - a);
+    }
     int32_t count = 0;
-    for (int32_t i = 0; i < n; i++) {
-        const int64_t k = (int64_t)first + i;
-        if (k < cut.first || k >= cut.end)
-            continue;
-        if (test) {
-            const uint32_t zf = depth_fixed(span->z + (float)k * span->dz, band->depth_max);
-            if (!depth_passes(state->depth_func, zf, cut.depth[span->x + k]))
-                continue;
+    int64_t k = a;
+#if defined(__SSE2__)
+    /* LESS and LEQUAL, four at a time: the depth values fast_group makes. */
+    const int func = state->depth_func;
+    if (func == PGL_DEPTH_LESS || func == PGL_DEPTH_LEQUAL) {
+        const __m128d dmax = _mm_set1_pd((double)band->depth_max);
+        for (; k + 4 <= b; k += 4) {
+            const int32_t k32 = (int32_t)k;
+            const __m128 idx = _mm_cvtepi32_ps(_mm_setr_epi32(k32, k32 + 1, k32 + 2, k32 + 3));
+            const __m128 z = _mm_add_ps(_mm_set1_ps(span->z), _mm_mul_ps(idx, _mm_set1_ps(span->dz)));
+            const __m128i zf = _mm_unpacklo_epi64(depth_pair(z, dmax),
+                                                  depth_pair(_mm_movehl_ps(z, z), dmax));
+            const __m128i old =
+                _mm_loadu_si128((const __m128i *)(const void *)(cut.depth + span->x + k));
+            /* Depths are below 2^31, so the signed compares order them as unsigned ones. */
+            const __m128i ok = func == PGL_DEPTH_LESS
+                                   ? _mm_cmplt_epi32(zf, old)
+                                   : _mm_xor_si128(_mm_cmpgt_epi32(zf, old), _mm_set1_epi32(-1));
+            const int bits = _mm_movemask_ps(_mm_castsi128_ps(ok));
+            for (int j = 0; j < 4; j++) {
+                const int on = (bits >> j) & 1;
+                pass[k - first + j] = (uint8_t)on;
+                count += on;
+            }
         }
-        pass[i] = 1;
-        count++;
+    }
+#endif
+    for (; k < b; k++) {
+        const uint32_t zf = depth_fixed(span->z + (float)k * span->dz, band->depth_max);
+        if (depth_passes(state->depth_func, zf, cut.depth[span->x + k])) {
+            pass[k - first] = 1;
+            count++;
+        }
     }
     return count;
 }

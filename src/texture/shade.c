@@ -101,9 +101,19 @@ void pgl_tex_shade_span(const pgl_tex_unit *unit, const pgl_tex_planes *planes, 
         return;
     pgl_tex_view view;
     pgl_tex_view_init(&view, sampler);
+    pgl_tex_shade_span_view(unit, &view, planes, x, y, n, fb_height, rgba);
+}
+
+void pgl_tex_shade_span_view(const pgl_tex_unit *unit, const pgl_tex_view *view,
+                             const pgl_tex_planes *planes, int32_t x, int32_t y, int32_t n,
+                             int32_t fb_height, float (*rgba)[4])
+{
+    const pgl_tex_sampler *sampler = &unit->sampler;
+    if (sampler->level_count <= 0 || !sampler->levels || n <= 0)
+        return;
     pgl_tex_base base = sampler->levels->level[0].format.base;
-    float width = view.level[0].fwidth;
-    float height = view.dims == 1 ? 0.0f : view.level[0].fheight;
+    float width = view->level[0].fwidth;
+    float height = view->dims == 1 ? 0.0f : view->level[0].fheight;
 
     int32_t top = fb_height - 1 - ((fb_height - 1 - y) & ~1);
     float dx = (float)x + 0.5f - planes->ox, dy = (float)y + 0.5f - planes->oy;
@@ -116,7 +126,7 @@ void pgl_tex_shade_span(const pgl_tex_unit *unit, const pgl_tex_planes *planes, 
     float s[CHUNK], t[CHUNK], tex[CHUNK][4];
     pgl_tex_lod quad_lod[CHUNK / 2 + 1];
     if (affine)
-        pgl_tex_view_lod(&view, quad_lambda(planes, x & ~1, top, width, height), &quad_lod[0]);
+        pgl_tex_view_lod(view, quad_lambda(planes, x & ~1, top, width, height), &quad_lod[0]);
     for (int32_t first = 0; first < n; first += CHUNK) {
         int32_t m = n - first < CHUNK ? n - first : CHUNK;
         int32_t px = x + first, parity = px & 1;
@@ -131,11 +141,11 @@ void pgl_tex_shade_span(const pgl_tex_unit *unit, const pgl_tex_planes *planes, 
                 float lambda[4];
                 quad_lambda4(planes, (px & ~1) + 2 * k, top, width, height, lambda);
                 for (int j = 0; j < 4; j++)
-                    pgl_tex_view_lod(&view, lambda[j], &quad_lod[k + j]);
+                    pgl_tex_view_lod(view, lambda[j], &quad_lod[k + j]);
             }
 #endif
             for (; k < quads; k++)
-                pgl_tex_view_lod(&view, quad_lambda(planes, (px & ~1) + 2 * k, top, width, height),
+                pgl_tex_view_lod(view, quad_lambda(planes, (px & ~1) + 2 * k, top, width, height),
                                  &quad_lod[k]);
         }
         k = 0;
@@ -158,7 +168,7 @@ void pgl_tex_shade_span(const pgl_tex_unit *unit, const pgl_tex_planes *planes, 
             s[k] = (s_start + fi * planes->sx) * r;
             t[k] = (t_start + fi * planes->tx) * r;
         }
-        pgl_tex_view_sample_run(&view, quad_lod, parity, s, t, m, tex);
+        pgl_tex_view_sample_run(view, quad_lod, parity, s, t, m, tex);
         pgl_tex_env_run(unit->env_mode, base, unit->env_color, (const float (*)[4])tex,
                         rgba + first, m);
     }

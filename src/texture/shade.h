@@ -23,6 +23,7 @@
 #include <stdint.h>
 
 #include "raster/span.h"  /* pgl_tex_planes */
+#include "texture/sample.h"
 #include "texture/texture.h"
 
 /* Textures pixels x .. x+n-1 of row y (window y up; fb_height is the framebuffer height,
@@ -31,5 +32,11 @@
  * level_count 0 (incomplete texture) leaves the colours as they are. */
 void pgl_tex_shade_span(const pgl_tex_unit *unit, const pgl_tex_planes *planes, int32_t x,
                         int32_t y, int32_t n, int32_t fb_height, float (*rgba)[4]);
+
+/* The same with the texture's view made once by the caller (pgl_tex_view_init of
+ * unit->sampler): the texture stage makes it once a primitive. */
+void pgl_tex_shade_span_view(const pgl_tex_unit *unit, const pgl_tex_view *view,
+                             const pgl_tex_planes *planes, int32_t x, int32_t y, int32_t n,
+                             int32_t fb_height, float (*rgba)[4]);
 
 #endif

@@ -20,6 +20,7 @@ void pgl_tex_stage_init(pgl_tex_stage *stage, const pgl_draw_state *state, int32
     stage->visible = visible;
     stage->visible_user = visible_user;
     stage->unit = &state->texture;
+    pgl_tex_view_init(&stage->view, &state->texture.sampler);
     stage->planes = (pgl_tex_planes){0};
     stage->fog = (pgl_frag_state){0};
     const pgl_fog_state *f = &state->fog;
@@ -64,8 +65,8 @@ void pgl_tex_stage_sink(void *user, const pgl_span *span)
         float rgba[WINDOW][4];
         for (int32_t i = lo; i < hi; i++)
             pgl_frag_span_color(span, first + i, rgba[i]);
-        pgl_tex_shade_span(stage->unit, &stage->planes, span->x + first + lo, span->y, hi - lo,
-                           stage->fb_height, rgba + lo);
+        pgl_tex_shade_span_view(stage->unit, &stage->view, &stage->planes, span->x + first + lo,
+                                span->y, hi - lo, stage->fb_height, rgba + lo);
         if (fog)
             for (int32_t i = lo; i < hi; i++)
                 pgl_frag_fog(&stage->fog, pgl_frag_fog_coord(span, first + i), rgba[i]);

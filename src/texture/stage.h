@@ -12,6 +12,7 @@
 #include "fragment/fragment.h"
 #include "raster/span.h"
 #include "record/stream.h"
+#include "texture/sample.h"
 
 /* Which pixels [first, first + n) of a span will pass the depth test when it is
  * applied (pgl_frag_depth_pass), where the frame can know it before: on one rank,
@@ -24,6 +25,7 @@ typedef int32_t (*pgl_tex_visible_fn)(const void *user, const pgl_span *span, in
 
 typedef struct pgl_tex_stage {
     const pgl_tex_unit *unit;
+    pgl_tex_view view;          /* the texture, resolved once a primitive */
     pgl_tex_planes planes;      /* the primitive's, written by the rasterizer */
     pgl_frag_state fog;         /* only the fog fields */
     int32_t fb_height;

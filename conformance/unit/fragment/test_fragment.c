@@ -107,6 +107,53 @@ static void random_span(pgl_span *s, int32_t width, int32_t height)
     s->df = range(-0.01f, 0.01f);
 }
 
+/* The depth test as fragment.h defines it, written out again. */
+static int depth_ok(int func, uint32_t in, uint32_t stored)
+{
+    switch (func) {
+    case PGL_DEPTH_NEVER: return 0;
+    case PGL_DEPTH_LESS: return in < stored;
+    case PGL_DEPTH_EQUAL: return in == stored;
+    case PGL_DEPTH_LEQUAL: return in <= stored;
+    case PGL_DEPTH_GREATER: return in > stored;
+    case PGL_DEPTH_NOTEQUAL: return in != stored;
+    case PGL_DEPTH_GEQUAL: return in >= stored;
+    default: return 1;
+    }
+}
+
+/* pgl_frag_depth_pass (the texture stage's early depth) on a window of the span
+ * against the definition: the pixel is in the band and passes the test now. */
+static void check_depth_pass(const pgl_band *band, const pgl_frag_state *st, const pgl_span *s)
+{
+    uint8_t pass[256];
+    int32_t first = (int32_t)(next_u32() % (uint32_t)(s->n + 4)) - 2;
+    int32_t n = 1 + (int32_t)(next_u32() % 200);
+    int32_t count = pgl_frag_depth_pass(band, st, s, first, n, pass);
+    int32_t want_count = 0;
+    int32_t row = pgl_band_row(band, s->y);
+    for (int32_t i = 0; i < n; i++) {
+        int64_t k = (int64_t)first + i, x = (int64_t)s->x + k;
+        int want = row >= 0 && k >= 0 && k < s->n && x >= 0 && x < band->width;
+        if (want && st->depth_test) {
+            uint32_t zf = pgl_frag_depth_to_fixed(s->z + (float)k * s->dz, band->depth_max);
+            want = depth_ok(st->depth_func, zf,
+                            band->depth[(size_t)row * (size_t)band->width + (size_t)x]);
+        }
+        want_count += want;
+        if (pass[i] != want) {
+            fprintf(stderr, "FAIL early depth: span y %d x %d n %d, pixel %lld: %d, want %d\n",
+                    s->y, s->x, s->n, (long long)k, pass[i], want);
+            failures++;
+            return;
+        }
+    }
+    if (count != want_count) {
+        fprintf(stderr, "FAIL early depth: %d pass, want %d\n", count, want_count);
+        failures++;
+    }
+}
+
 int main(void)
 {
     check_conversions();
@@ -144,6 +191,7 @@ int main(void)
         pgl_span s;
         random_state(&st);
         random_span(&s, width, height);
+        check_depth_pass(&a, &st, &s);
         pgl_frag_apply_span(&a, &st, &s, wide_now);
         pgl_frag_apply_span_general(&b, &st, &s);
         spans++;
