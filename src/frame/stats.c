@@ -76,6 +76,9 @@ void pgl_stats_frame_end(pgl_run_stats *run, const pgl_stream_server *stream,
                          (double)s->primitives};
     pgl_comm_max(t, NTIMES);
     pgl_comm_sum(c, NCOUNTS);
+    /* Texel memory: each rank keeps one copy of the textures it uses; the largest. */
+    double textures = (double)s->texture_bytes;
+    pgl_comm_max(&textures, 1);
     for (int i = 0; i < NTIMES; i++)
         run->times[i] += t[i];
     for (int i = 0; i < NCOUNTS; i++)
@@ -91,10 +94,11 @@ void pgl_stats_frame_end(pgl_run_stats *run, const pgl_stream_server *stream,
     fprintf(stderr,
             "pgl frame %lu (ms): record %.2f  render %.2f  exchange wait %.2f  fragment %.2f  "
             "assembly %.2f  total %.2f;  %.0f primitives, %.0f spans sent, %.0f local, "
-            "%.0f messages, %.0f bytes; message length %d spans\n",
+            "%.0f messages, %.0f bytes; message length %d spans; textures %.0f bytes a rank "
+            "(largest)\n",
             s->frame, 1e3 * t[T_RECORD], 1e3 * t[T_RENDER], 1e3 * t[T_WAIT],
             1e3 * t[T_FRAGMENT], 1e3 * t[T_ASSEMBLY], 1e3 * t[T_TOTAL], c[C_PRIMS],
-            c[C_SPANS], c[C_LOCAL], c[C_MESSAGES], c[C_BYTES], s->message_spans);
+            c[C_SPANS], c[C_LOCAL], c[C_MESSAGES], c[C_BYTES], s->message_spans, textures);
     if (streaming)
         fprintf(stderr,
                 "pgl frame %lu stream (ms): stream %.2f  encode %.2f  gather %.2f  send %.2f;  "
