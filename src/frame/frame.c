@@ -230,6 +230,7 @@ typedef struct owner_ctx {
     const pgl_band *band;
     const pgl_segment_table *segments;
     int wide;                   /* the fragment stage's eight-wide loops (fragment.h) */
+    uint32_t applied_segment;   /* the segment whose event the owner applied last */
 } owner_ctx;
 
 static void owner_apply(void *user, const pgl_span *spans, uint32_t n)
@@ -246,12 +247,37 @@ static void owner_apply(void *user, const pgl_span *spans, uint32_t n)
 
 static void owner_event(void *user, uint32_t segment)
 {
-    const owner_ctx *o = user;
+    owner_ctx *o = user;
+    o->applied_segment = segment;
     if (segment >= o->segments->count)
         return;
     const pgl_segment *s = &o->segments->items[segment];
     if (s->kind == PGL_SEGMENT_CLEAR)
         pgl_frag_apply_clear(o->band, &s->clear);
+}
+
+/* Early depth for the texture stage on several ranks, for the rows this rank owns. The
+ * owner applies spans in key order, so its rows hold exactly the spans of some prefix
+ * of the frame's order, all before the span being textured; once the event of that
+ * span's segment is applied, the prefix lies within its segment (same fragment state,
+ * the clear done). Applying the rest of the prefix can only move a stored depth towards
+ * what fails more (LESS, LEQUAL, GREATER, GEQUAL), or leave it (EQUAL writes what it
+ * compared equal, and without depth writes nothing moves), so a pixel that fails now
+ * fails at its turn. NOTEQUAL with writes is not so, nor another segment: there, and on
+ * rows of other ranks, every pixel counts as passing. */
+static int32_t visible_parallel(const void *user, const pgl_span *span, int32_t first,
+                                int32_t n, uint8_t *pass)
+{
+    const owner_ctx *o = user;
+    const pgl_frag_state *f = span->segment < o->segments->count
+                                  ? &o->segments->items[span->segment].coop.frag
+                                  : NULL;
+    const int ordered = f && span->segment == o->applied_segment &&
+                        !(f->depth_test && f->depth_write && f->depth_func == PGL_DEPTH_NOTEQUAL);
+    if (ordered && pgl_band_row(o->band, span->y) >= 0)
+        return pgl_frag_depth_pass(o->band, f, span, first, n, pass);
+    memset(pass, 1, (size_t)(n > 0 ? n : 0));
+    return n;
 }
 
 /* Returns 0; or, when the exchange could not be set up for this frame (on every rank
@@ -285,6 +311,8 @@ static int replay_parallel(pgl_context *ctx, pgl_frame_data *fd, const pgl_confi
         if (cmd->kind == PGL_CMD_STATE) {
             state = &((const pgl_cmd_state *)cmd)->state;
             pgl_geometry_setup_init(&setup, state, band->width, band->height);
+            setup.tex_visible = visible_parallel;
+            setup.tex_visible_user = &owner;
             continue;
         }
         if (cmd->kind != PGL_CMD_PRIMITIVE || !state)
