@@ -30,8 +30,11 @@ if(PGL_REF_OSMESA AND PGL_REF_GLU_STATIC AND PGL_REF_OSMESA_INCLUDE)
   target_link_libraries(test_mesa_ref PRIVATE ${PGL_REF_GLU_STATIC} ${PGL_REF_OSMESA} m)
   add_test(NAME geometry.test_mesa_ref COMMAND test_mesa_ref)
   # Mesa keeps a few allocations until exit; not ours to report under PGL_SANITIZE.
+  # .ci/run's LSAN_OPTIONS ask for slow unwinding on every malloc, which deadlocks in
+  # libgcc's unwinder once Mesa's llvmpipe threads run (reproduced: every run hangs); with
+  # leak reports off here, fast unwinding is all that is needed.
   set_tests_properties(geometry.test_mesa_ref PROPERTIES LABELS unit
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LSAN_OPTIONS=fast_unwind_on_malloc=1")
 else()
   message(STATUS "geometry: OSMesa or static libGLU not found, test_mesa_ref skipped")
 endif()

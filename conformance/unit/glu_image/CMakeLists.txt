@@ -22,8 +22,11 @@ if(PGL_REF_OSMESA AND PGL_REF_GLU_STATIC AND PGL_REF_OSMESA_INCLUDE)
   set_target_properties(test_glu_image_mesa PROPERTIES LINKER_LANGUAGE CXX)
   target_link_libraries(test_glu_image_mesa PRIVATE ${PGL_REF_GLU_STATIC} ${PGL_REF_OSMESA} m)
   add_test(NAME glu_image.test_glu_image_mesa COMMAND test_glu_image_mesa)
+  # .ci/run's LSAN_OPTIONS ask for slow unwinding on every malloc, which deadlocks in
+  # libgcc's unwinder once Mesa's llvmpipe threads run (reproduced: every run hangs); with
+  # leak reports off here, fast unwinding is all that is needed.
   set_tests_properties(glu_image.test_glu_image_mesa PROPERTIES LABELS unit
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LSAN_OPTIONS=fast_unwind_on_malloc=1")
 else()
   message(STATUS "glu_image: OSMesa or static libGLU not found, test_glu_image_mesa skipped")
 endif()

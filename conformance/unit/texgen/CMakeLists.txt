@@ -20,8 +20,11 @@ if(PGL_REF_OSMESA AND PGL_REF_OSMESA_INCLUDE)
     ${PROJECT_SOURCE_DIR}/conformance/unit/geometry)
   target_link_libraries(test_texgen_mesa PRIVATE ${PGL_REF_OSMESA} m)
   add_test(NAME texgen.test_texgen_mesa COMMAND test_texgen_mesa)
+  # .ci/run's LSAN_OPTIONS ask for slow unwinding on every malloc, which deadlocks in
+  # libgcc's unwinder once Mesa's llvmpipe threads run (reproduced: every run hangs); with
+  # leak reports off here, fast unwinding is all that is needed.
   set_tests_properties(texgen.test_texgen_mesa PROPERTIES LABELS unit
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LSAN_OPTIONS=fast_unwind_on_malloc=1")
 else()
   message(STATUS "texgen: OSMesa not found, test_texgen_mesa skipped")
 endif()
