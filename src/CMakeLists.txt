@@ -31,9 +31,14 @@ target_link_libraries(pgl_core PUBLIC MPI::MPI_C PNG::PNG m ${PGL_CODEC_LIBS})
 add_library(pgl SHARED $<TARGET_OBJECTS:pgl_objects>)
 add_library(PGL::pgl ALIAS pgl)
 set_target_properties(pgl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# Installed, the headers live in include/pgl/GL, not include/GL: a prefix shared with
+# other software (/usr/local) must not put PGL's GL/gl.h in front of Mesa's for every
+# program built there. Programs that ask for PGL (pkg-config, find_package) get
+# -I<prefix>/include/pgl.
+set(PGL_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/pgl)
 target_include_directories(pgl INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${PGL_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pgl PRIVATE MPI::MPI_C PNG::PNG m ${PGL_CODEC_LIBS})
 
 # The viewer program and the stream's pure parts it shares with the tests.
@@ -46,7 +51,25 @@ install(TARGETS pgl EXPORT PGLTargets
 install(FILES
   ${PROJECT_SOURCE_DIR}/include/GL/gl.h ${PROJECT_SOURCE_DIR}/include/GL/glu.h
   ${PROJECT_SOURCE_DIR}/include/GL/osmesa.h ${PROJECT_SOURCE_DIR}/include/GL/pgl.h
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/GL)
+  DESTINATION ${PGL_INSTALL_INCLUDEDIR}/GL)
+
+# Binary drop-in: a directory of its own, <libdir>/pgl, holding the names programs built
+# against Mesa are linked with, each a link to libpgl, which exports every GL 1.1, GLU
+# and OSMesa entry point of Mesa's libraries (api/entries.def). Nothing there is on the
+# loader's path unless asked for: pglrun puts it first for one run.
+set(PGL_DROPIN_NAMES libOSMesa.so.8 libGL.so.1 libOpenGL.so.0 libGLU.so.1)
+install(CODE "
+  set(dir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pgl\")
+  file(MAKE_DIRECTORY \"\${dir}\")
+  foreach(name ${PGL_DROPIN_NAMES})
+    file(CREATE_LINK ../libpgl.so.${PROJECT_VERSION_MAJOR} \"\${dir}/\${name}\" SYMBOLIC)
+  endforeach()
+  message(STATUS \"Drop-in names: \${dir}\")
+")
+# pglrun finds that directory relative to itself, so the install stays relocatable.
+file(RELATIVE_PATH PGL_BIN_TO_DROPIN /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR}/pgl)
+configure_file(${PROJECT_SOURCE_DIR}/scripts/pglrun.in ${CMAKE_CURRENT_BINARY_DIR}/pglrun @ONLY)
+install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/pglrun DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 include(CMakePackageConfigHelpers)
 install(EXPORT PGLTargets NAMESPACE PGL:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/PGL)

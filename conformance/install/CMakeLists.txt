@@ -14,3 +14,22 @@ add_test(NAME install.consumers
     "-DEXTRA_FLAGS=${_extra}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(install.consumers PROPERTIES LABELS install TIMEOUT 300)
+
+# install.dropin: the install leaves the system's headers first (PGL's are under
+# include/pgl), and a binary built against Mesa (-lOSMesa -lGLU) runs unchanged on PGL
+# through pglrun at 1, 2 and 4 ranks, byte-identical across them and close to Mesa's
+# picture of the same binary (dropin_test.cmake).
+add_test(NAME install.dropin
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/dropin-work
+    -DC_COMPILER=${CMAKE_C_COMPILER}
+    -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+    -DIMGCMP=$<TARGET_FILE:imgcmp>
+    "-DEXTRA_FLAGS=${_extra}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/dropin_test.cmake)
+# The binary runs on Mesa under the sanitizer too: Mesa's own allocations are not PGL's
+# leaks, and slow unwinding on malloc deadlocks under llvmpipe's threads.
+set_tests_properties(install.dropin PROPERTIES LABELS install TIMEOUT 600
+  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LSAN_OPTIONS=fast_unwind_on_malloc=1")

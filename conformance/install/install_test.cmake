@@ -11,7 +11,7 @@ function(step)
 endfunction()
 
 step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-foreach(f include/GL/gl.h include/GL/glu.h include/GL/osmesa.h include/GL/pgl.h)
+foreach(f include/pgl/GL/gl.h include/pgl/GL/glu.h include/pgl/GL/osmesa.h include/pgl/GL/pgl.h)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")
   endif()
