@@ -18,3 +18,15 @@ endif()
 set_tests_properties(robust.hostile_geometry robust.no_context robust.huge_viewport
                      robust.hostile_arrays robust.null_pointers
                      PROPERTIES LABELS robustness TIMEOUT 300)
+
+# A crash on one rank ends the job (issue 20): a double free inside malloc, a SIGSEGV,
+# abort(), each on rank 1 of a 2-rank job whose rank 0 waits in a frame end.
+add_executable(robust_crash_ends crash_ends.c)
+target_link_libraries(robust_crash_ends PRIVATE pgl)
+foreach(how double segv abort)
+  add_test(NAME robust.crash_ends_${how}
+    COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+            -DPROGRAM=$<TARGET_FILE:robust_crash_ends> -DHOW=${how}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_ends.cmake)
+  set_tests_properties(robust.crash_ends_${how} PROPERTIES LABELS robustness TIMEOUT 120)
+endforeach()

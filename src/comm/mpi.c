@@ -13,6 +13,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "comm/crash.h"
 #include "context/process.h"
 #include "pgl_visibility.h"
 #include <GL/pgl.h>
@@ -78,8 +79,11 @@ int pgl_comm_init(void)
         return -1;
     if (!initialized) {
         int provided;
+        pgl_crash_save();
         if (MPI_Init_thread(NULL, NULL, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
             return -1;
+        /* A crash must end the process, and with it the job (comm/crash.h). */
+        pgl_crash_restore();
         c->initialised_by_pgl = 1;
         atexit(finalize_at_exit);
     }
