@@ -33,3 +33,17 @@ add_test(NAME install.dropin
 # leaks, and slow unwinding on malloc deadlocks under llvmpipe's threads.
 set_tests_properties(install.dropin PROPERTIES LABELS install TIMEOUT 600
   ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LSAN_OPTIONS=fast_unwind_on_malloc=1")
+
+# install.glfw: GLFW's OSMesa context back end on PGL through pglrun, under Xvfb.
+find_program(PGL_XVFB_FOR_GLFW Xvfb)
+find_library(PGL_GLFW_LIBRARY glfw)
+if(PGL_XVFB_FOR_GLFW AND PGL_GLFW_LIBRARY)
+  add_test(NAME install.glfw
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glfw_test.sh ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/glfw-work
+            ${MPIEXEC_EXECUTABLE} ${CMAKE_C_COMPILER} "${_extra}")
+  set_tests_properties(install.glfw PROPERTIES LABELS install TIMEOUT 300 RESOURCE_LOCK xvfb
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LSAN_OPTIONS=fast_unwind_on_malloc=1")
+else()
+  message(STATUS "install: no Xvfb or GLFW, install.glfw is not run")
+endif()
