@@ -39,6 +39,8 @@ if(TARGET spin)
   add_test(NAME stream.hostile COMMAND bash ${e2e} hostile ${PROJECT_BINARY_DIR} ${work}/hostile 2)
   # The window tests and this one start an X server each: one at a time.
   set_tests_properties(stream.hostile PROPERTIES LABELS stream TIMEOUT 300 RESOURCE_LOCK xvfb)
+  add_test(NAME stream.silent COMMAND bash ${e2e} silent ${PROJECT_BINARY_DIR} ${work}/silent 2)
+  set_tests_properties(stream.silent PROPERTIES LABELS stream TIMEOUT 180)
   add_test(NAME stream.slow_viewer COMMAND bash ${e2e} slow ${PROJECT_BINARY_DIR} ${work}/slow 2)
   set_tests_properties(stream.slow_viewer PROPERTIES LABELS stream TIMEOUT 120)
   add_test(NAME stream.listen COMMAND bash ${e2e} listen ${PROJECT_BINARY_DIR} ${work}/listen 2)

@@ -20,6 +20,9 @@
 #     hostile    hostile viewers (garbage_client) are each closed, while the job goes
 #                on and a real viewer still gets frames; hostile jobs (garbage_server)
 #                make pgl-view say so and exit 1, headless and in a window.
+#     silent     four connections that connect and never greet (every viewer slot) do
+#                not keep a real viewer out: it gets its frames and exits 0; with four
+#                real viewers attached a fifth is refused and exits non-zero, saying why.
 #     slow       a viewer that stops reading for 4 s: the job keeps rendering, another
 #                viewer keeps getting frames meanwhile, the missed frames are counted
 #                (PGL_STATS=1's stream lines), and the stalled viewer then gets whole
@@ -221,6 +224,33 @@ window)
   done
   grep -q "connections $((2 + extra_connections))" job.out || fail "the job did not count two viewers"
   echo "screenshots of both viewers equal the rendered frame"
+  ;;
+silent)
+  start_job "--size 120 90 --frames 3000 --sleep-ms 10"
+  # Four silent connections, held open by this shell: every slot the job has.
+  exec 5<> "/dev/tcp/127.0.0.1/$port" 6<> "/dev/tcp/127.0.0.1/$port" \
+       7<> "/dev/tcp/127.0.0.1/$port" 8<> "/dev/tcp/127.0.0.1/$port"
+  sleep 0.5
+  rc=0
+  timeout 30 "$view" --headless --frames 5 --stats "127.0.0.1:$port" > view.out 2> view.err ||
+    rc=$?
+  [ "$rc" = 0 ] || fail "a real viewer behind four silent connections exited with $rc: $(cat view.err)"
+  exec 5>&- 6>&- 7>&- 8>&-
+  # Four real viewers stay attached; a fifth is turned away, non-zero, with the reason.
+  for i in 1 2 3 4; do
+    "$view" --headless --frames 100000 "127.0.0.1:$port" > "stay$i.out" 2> "stay$i.err" &
+    pids+=($!)
+  done
+  wait_for "[ \$(grep -c 'viewer .* attached' job.err) -ge 5 ]" 30 ||
+    fail "the four staying viewers did not attach"
+  sleep 1
+  rc=0
+  timeout 30 "$view" --headless --frames 5 "127.0.0.1:$port" > fifth.out 2> fifth.err || rc=$?
+  [ "$rc" != 0 ] || fail "a fifth viewer was not refused"
+  grep -q "too many viewers" fifth.err || fail "the fifth viewer does not say why: $(cat fifth.err)"
+  grep "silent\|greeting" job.err | head -4
+  kill -9 "$job_pid" 2>/dev/null || true
+  echo "the real viewer: $(cat view.out); the fifth: $(cat fifth.err)"
   ;;
 hostile)
   start_job "--size 120 90 --frames 1500 --sleep-ms 10 --stats"

@@ -40,6 +40,11 @@
 #define READ_PER_FRAME 65536     /* bytes read from one viewer per frame end */
 #define VIEWER_MESSAGE_MAX 1024  /* viewers send only small messages */
 #define STALL_SECONDS 30.0       /* a viewer that takes nothing for this long is closed */
+/* A connection is only a viewer once its HELLO has come: until then its slot is lent.
+ * One that has not greeted within this long is closed, and a new connection that finds
+ * every slot taken takes the oldest slot still waiting for a greeting, so connections
+ * that never greet cannot keep a real viewer out (docs/display.md). */
+#define GREETING_SECONDS 2.0
 
 _Static_assert(PGL_EVENT_KEY == PGL_WIRE_KEY && PGL_EVENT_BUTTON == PGL_WIRE_BUTTON &&
                PGL_EVENT_MOTION == PGL_WIRE_MOTION && PGL_EVENT_SCROLL == PGL_WIRE_SCROLL,
@@ -221,6 +226,16 @@ static void accept_viewers(pgl_stream_server *S, double now)
         pgl_msg_header(hello, PGL_MSG_HELLO, 4);
         pgl_put_u32(hello + PGL_PROTO_HEADER, PGL_ROLE_SERVER);
         if (S->nviewers == PGL_STREAM_MAX_VIEWERS) {
+            /* Not one accepted in this same call: its greeting cannot have been read. */
+            int oldest = -1;
+            for (int i = 0; i < S->nviewers; i++)
+                if (!S->viewers[i].greeted && S->viewers[i].connected_at < now &&
+                    (oldest < 0 || S->viewers[i].connected_at < S->viewers[oldest].connected_at))
+                    oldest = i;
+            if (oldest >= 0)
+                reject_viewer(S, oldest, "no greeting yet, and its slot is wanted");
+        }
+        if (S->nviewers == PGL_STREAM_MAX_VIEWERS) {
             uint8_t bye[PGL_PROTO_HEADER + 16];
             pgl_msg_header(bye, PGL_MSG_BYE, 16);
             memcpy(bye + PGL_PROTO_HEADER, "too many viewers", 16);
@@ -240,11 +255,10 @@ static void accept_viewers(pgl_stream_server *S, double now)
                             1u << PGL_MSG_HELLO | 1u << PGL_MSG_EVENT | 1u << PGL_MSG_BYE);
         v->need_key = 1;
         v->last_progress = now;
+        v->connected_at = now;
         S->stats.connections++;
         if (queue_out(v, hello, sizeof hello) != 0 || flush_viewer(v, now) != 0)
             reject_viewer(S, S->nviewers - 1, "cannot greet it");
-        else
-            fprintf(stderr, "pgl: viewer %s attached\n", v->name);
     }
 }
 
@@ -265,6 +279,7 @@ static int handle_message(pgl_stream_server *S, int i)
             return -1;
         }
         v->greeted = 1;
+        fprintf(stderr, "pgl: viewer %s attached\n", v->name);
         return 0;
     case PGL_MSG_EVENT: {
         pgl_msg_event ev;
@@ -329,17 +344,21 @@ static int read_viewer(pgl_stream_server *S, int i)
 /* Rank 0's socket work for one frame end: bounded, never blocking. */
 static void service(pgl_stream_server *S, double now)
 {
-    if (S->listen_fd >= 0)
-        accept_viewers(S, now);
+    /* Reading comes first, so that a viewer whose greeting has arrived holds its slot
+     * before new connections may take the slots of those that have not greeted. */
     for (int i = S->nviewers - 1; i >= 0; i--) {
         if (read_viewer(S, i) != 0)
             continue;
         pgl_stream_viewer *v = &S->viewers[i];
         if (flush_viewer(v, now) != 0)
             close_viewer(S, i, "gone");
+        else if (!v->greeted && now - v->connected_at > GREETING_SECONDS)
+            reject_viewer(S, i, "sent no greeting in time");
         else if (v->out_sent < v->out_len && now - v->last_progress > STALL_SECONDS)
             reject_viewer(S, i, "takes no data");
     }
+    if (S->listen_fd >= 0)
+        accept_viewers(S, now);
 }
 
 static void close_all(pgl_stream_server *S)

@@ -23,6 +23,7 @@ typedef struct pgl_stream_viewer {
     char name[64];
     pgl_msg_reader reader;
     int greeted;                 /* its HELLO arrived */
+    double connected_at;         /* when it was accepted (the greeting's deadline) */
     int need_key;                /* has not got the frame the ranks' references hold */
     uint8_t *out;                /* what is still to be written to it */
     size_t out_len, out_sent, out_cap;

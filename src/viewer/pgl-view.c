@@ -299,7 +299,8 @@ static int read_stream(int *status)
                 fprintf(stderr, "pgl-view: %s closed the stream: %.*s\n", V.address,
                         (int)(V.reader.length < 200 ? V.reader.length : 200),
                         V.reader.length ? (const char *)V.reader.payload : "");
-                *status = 0;
+                /* Turned away (or the job ended) before a frame was shown: a failure. */
+                *status = V.shown == 0 ? 1 : 0;
                 return -1;
             }
         }
