@@ -74,3 +74,19 @@ pgl_output_test(bad_2 2 "" bad @DIR@)
 pgl_output_test(env_refused 2 "PGL_OUTPUT=@DIR@/f%s.png" env @DIR@ "pgl: ignoring PGL_OUTPUT=")
 pgl_output_test(env_missing_dir 2 "PGL_OUTPUT=@DIR@/missing/f%03d.png" env @DIR@
                 "frame 0 not written to ")
+
+# A disk that fills up (issue 20): frames past the file-size limit are refused, said,
+# and the run goes on (full_disk.c). PGL_OUTPUT writes too, and must report its failure.
+add_executable(output_full_disk full_disk.c)
+target_link_libraries(output_full_disk PRIVATE pgl)
+foreach(np 1 2)
+  set(dir ${PGL_OUTPUT_DIR}/full_disk_${np})
+  file(MAKE_DIRECTORY ${dir})
+  add_test(NAME output.full_disk_${np}
+    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np} $<TARGET_FILE:output_full_disk>
+            ${dir} 100000)
+  set_tests_properties(output.full_disk_${np} PROPERTIES LABELS output TIMEOUT 120
+    ENVIRONMENT "${PGL_OUTPUT_ENV};PGL_OUTPUT=${dir}/auto%03d.png"
+    PASS_REGULAR_EXPRESSION "PGL_OUTPUT: frame [0-9]+ not written.*the refused frame: "
+    FAIL_REGULAR_EXPRESSION "FAIL")
+endforeach()
