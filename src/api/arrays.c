@@ -37,6 +37,7 @@ void pgl_array_state_init(pgl_array_state *s)
         s->arrays[a].type = a == PGL_VATTR_EDGE ? GL_UNSIGNED_BYTE : GL_FLOAT;
         s->arrays[a].stride = pgl_varray_element_bytes(s->arrays[a].type, sizes[a]);
     }
+    s->index_type = GL_FLOAT;
 }
 
 /* Which types each array takes (GL 1.1 section 2.8, table 2.4). */
@@ -405,6 +406,10 @@ PGL_API void glGetPointerv(GLenum pname, GLvoid **params)
     case GL_COLOR_ARRAY_POINTER: attr = PGL_VATTR_COLOR; break;
     case GL_TEXTURE_COORD_ARRAY_POINTER: attr = PGL_VATTR_TEXCOORD; break;
     case GL_EDGE_FLAG_ARRAY_POINTER: attr = PGL_VATTR_EDGE; break;
+    case GL_INDEX_ARRAY_POINTER: /* api/color_index.c */
+        if (params)
+            *params = (GLvoid *)(uintptr_t)ctx->arrays.index_ptr;
+        return;
     default:
         pgl_error_why(ctx, GL_INVALID_ENUM, "pname is not an array pointer (6.1.11)");
         return;

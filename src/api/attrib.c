@@ -55,6 +55,8 @@ static const attrib_group groups[] = {
     GROUP(GL_HINT_BIT, hint),
     GROUP(GL_LIST_BIT, list),
     GROUP(GL_TEXTURE_BIT, texture),
+    /* The read buffer (api/draw_buffer.c); the rest of GL_PIXEL_MODE_BIT is not built. */
+    GROUP(GL_PIXEL_MODE_BIT, read_buffer),
 };
 #undef GROUP
 

@@ -39,6 +39,11 @@ static GLboolean *state_flag(pgl_gl_state *gl, GLenum cap, pgl_enable_bit *bit)
     case GL_FOG: return &gl->fog.enabled;
     case GL_TEXTURE_1D: return &gl->texture.enabled_1d;
     case GL_TEXTURE_2D: return &gl->texture.enabled_2d;
+    /* Colour operations (api/blend.c). GL_LOGIC_OP is GL_INDEX_LOGIC_OP. */
+    case GL_ALPHA_TEST: return &gl->color.ops.alpha_test;
+    case GL_BLEND: return &gl->color.ops.blend;
+    case GL_COLOR_LOGIC_OP: return &gl->color.ops.color_logic_op;
+    case GL_INDEX_LOGIC_OP: return &gl->color.ops.index_logic_op;
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
     case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
         bit->mask = &gl->transform.clip_enabled;

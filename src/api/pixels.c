@@ -177,6 +177,10 @@ PGL_API void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
     default:
         break;
     }
+    /* glReadBuffer(GL_NONE): no colour buffer to read (Mesa's answer). */
+    if (error == GL_NO_ERROR && ctx->gl.read_buffer == GL_NONE && format != GL_DEPTH_COMPONENT &&
+        format != GL_STENCIL_INDEX)
+        error = GL_INVALID_OPERATION, why = "the read buffer is GL_NONE (4.3.2)";
     if (error != GL_NO_ERROR) {
         pgl_error_why(ctx, error, why);
         return;

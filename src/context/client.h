@@ -22,6 +22,10 @@ typedef struct pgl_array_state {
     pgl_varray arrays[PGL_VATTR_COUNT];
     GLsizei user_stride[PGL_VATTR_COUNT];
     int index_enabled;          /* GL_INDEX_ARRAY: kept and answered, read by nothing */
+    /* glIndexPointer (api/color_index.c): kept and answered, read by nothing. */
+    GLenum index_type;
+    GLsizei index_stride;
+    const GLvoid *index_ptr;
 } pgl_array_state;
 
 typedef struct pgl_attrib_level {

@@ -73,6 +73,17 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
         s->hint.polygon_smooth = s->hint.fog = GL_DONT_CARE;
     s->texture.env_mode = GL_MODULATE;
     pgl_texgen_init(&s->texture.gen);
+    /* Colour operations and the buffers (GL 1.1 tables 6.15, 6.19). */
+    s->color.ops.alpha_test = s->color.ops.blend = GL_FALSE;
+    s->color.ops.alpha_func = GL_ALWAYS;
+    s->color.ops.blend_src = GL_ONE;
+    s->color.ops.blend_dst = GL_ZERO;
+    s->color.ops.color_logic_op = s->color.ops.index_logic_op = GL_FALSE;
+    s->color.ops.logic_op = GL_COPY;
+    s->color.ops.draw_buffer = GL_FRONT;
+    s->color.index_mask = 0xffffffffu;
+    s->current.index = 1.0f;
+    s->read_buffer = GL_FRONT;
 }
 
 static void stack_init(pgl_matrix_stack *stack, float (*store)[16], int max_depth)

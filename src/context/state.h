@@ -25,6 +25,8 @@ typedef struct pgl_current_state {
     float normal[3];
     float texcoord[4];
     GLboolean edge_flag;
+    /* Colour index (glIndex): kept and queried in an RGBA context, read by nothing. */
+    float index;
 } pgl_current_state;
 
 /* GL_VIEWPORT_BIT. */
@@ -113,11 +115,32 @@ typedef struct pgl_depth_state {
     double clear;               /* clamped to [0, 1] */
 } pgl_depth_state;
 
+/* The colour operations of GL 1.1 sections 4.1.3, 4.1.6, 4.1.7 and 4.2.1 (alpha test,
+ * blending, logic op, draw buffer): part of GL_COLOR_BUFFER_BIT, and what a draw state
+ * carries to the fragment stage. Six 32-bit fields, then four GLboolean enables: no
+ * padding, so the struct compares as bytes. */
+typedef struct pgl_color_ops_state {
+    GLenum alpha_func;          /* GL_NEVER ... GL_ALWAYS */
+    float alpha_ref;            /* clamped to [0, 1] */
+    GLenum blend_src, blend_dst;
+    GLenum logic_op;            /* GL_CLEAR ... GL_SET */
+    GLenum draw_buffer;         /* GL_FRONT ... GL_NONE, as given */
+    GLboolean alpha_test;       /* GL_ALPHA_TEST */
+    GLboolean blend;            /* GL_BLEND */
+    GLboolean color_logic_op;   /* GL_COLOR_LOGIC_OP */
+    GLboolean index_logic_op;   /* GL_LOGIC_OP = GL_INDEX_LOGIC_OP: kept, no effect in RGBA */
+} pgl_color_ops_state;
+
 /* GL_COLOR_BUFFER_BIT. */
 typedef struct pgl_color_state {
     float clear[4];             /* clamped to [0, 1] */
     GLboolean mask[4];
     GLboolean dither;           /* accepted and queryable; 8-bit output needs no dither */
+    /* Blending, alpha test, logic op, draw buffer (api/blend.c, api/draw_buffer.c) and
+     * the colour-index values an RGBA context keeps (api/color_index.c). */
+    pgl_color_ops_state ops;
+    GLuint index_mask;          /* glIndexMask */
+    float index_clear;          /* glClearIndex, stored as Mesa does: an integer */
 } pgl_color_state;
 
 /* GL_HINT_BIT. */
@@ -161,6 +184,8 @@ typedef struct pgl_gl_state {
     pgl_hint_state hint;
     pgl_list_state list;
     pgl_texture_state texture;
+    /* GL_PIXEL_MODE_BIT's read buffer (api/draw_buffer.c). */
+    GLenum read_buffer;
 } pgl_gl_state;
 
 void pgl_state_init(pgl_gl_state *state, int width, int height);

@@ -10,6 +10,7 @@
  * checks this on random spans, at both widths). */
 #include "fragment/fragment.h"
 
+#include "fragment/color_ops.h"
 #include "fragment/fog.h"
 
 #include <string.h>
@@ -102,9 +103,21 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
     const int any_color = state->color_write[0] | state->color_write[1] |
                           state->color_write[2] | state->color_write[3];
     const int fog = state->fog != PGL_FOG_OFF && (span->flags & PGL_SPAN_FOG);
+    /* The alpha test needs the colour before the depth test (section 4.1.3 precedes
+     * 4.1.5); the other colour operations read the destination. */
+    const int alpha_test = state->alpha_test;
+    const int color_ops = pgl_frag_color_ops_on(state);
 
     for (int64_t i = cut->first; i < cut->end; i++) {
         int32_t x = span->x + (int32_t)i;
+        float rgba[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        if (alpha_test) {
+            span_color(span, (int32_t)i, rgba);
+            if (fog)
+                pgl_frag_fog(state, pgl_frag_fog_coord(span, (int32_t)i), rgba);
+            if (!pgl_frag_alpha_passes(state, rgba[3]))
+                continue;
+        }
         if (test) {
             float z = span->z + (float)i * span->dz;
             uint32_t zf = depth_fixed(z, band->depth_max);
@@ -114,17 +127,24 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
                 depth[x] = zf;
         }
         if (any_color) {
-            float rgba[4];
-            span_color(span, (int32_t)i, rgba);
-            if (fog)
-                pgl_frag_fog(state, pgl_frag_fog_coord(span, (int32_t)i), rgba);
-            write_color(color + (size_t)x * 4, rgba, state->color_write);
+            if (!alpha_test) {
+                span_color(span, (int32_t)i, rgba);
+                if (fog)
+                    pgl_frag_fog(state, pgl_frag_fog_coord(span, (int32_t)i), rgba);
+            }
+            if (color_ops) {
+                const uint8_t src[4] = {color_ubyte(rgba[0]), color_ubyte(rgba[1]),
+                                        color_ubyte(rgba[2]), color_ubyte(rgba[3])};
+                pgl_frag_combine(state, band, src, color + (size_t)x * 4);
+            } else {
+                write_color(color + (size_t)x * 4, rgba, state->color_write);
+            }
         }
     }
 }
 
 /* A pixel span (raster/span.h): colours made where the primitive was rasterized, so
- * only the depth test and the colour mask are left. Its pixels are [first, first + 12)
+ * only the alpha test, the depth test, the colour operations and the mask are left. Its pixels are [first, first + 12)
  * of the span, cut to the span and the band: the span may come from another rank. */
 static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
                          const pgl_span *span, const span_cut *cut)
@@ -137,8 +157,12 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
     const int64_t begin = cut->first > first ? cut->first : first;
     const int64_t end = cut->end < first + PGL_SPAN_MAX_PIXELS ? cut->end
                                                                 : first + PGL_SPAN_MAX_PIXELS;
+    const int alpha_test = state->alpha_test;
+    const int color_ops = pgl_frag_color_ops_on(state);
     for (int64_t i = begin; i < end; i++) {
         int32_t x = span->x + (int32_t)i;
+        if (alpha_test && !pgl_frag_alpha_passes(state, (float)span->px[i - first][3] / 255.0f))
+            continue;
         if (test) {
             float z = span->z + (float)i * span->dz;
             uint32_t zf = depth_fixed(z, band->depth_max);
@@ -148,6 +172,10 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
                 depth[x] = zf;
         }
         uint8_t *dst = color + (size_t)x * 4;
+        if (color_ops) {
+            pgl_frag_combine(state, band, span->px[i - first], dst);
+            continue;
+        }
         for (int ch = 0; ch < 4; ch++)
             if (state->color_write[ch])
                 dst[ch] = span->px[i - first][ch];
@@ -421,7 +449,9 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     const int all_color = state->color_write[0] && state->color_write[1] &&
                           state->color_write[2] && state->color_write[3];
     const int fog = state->fog != PGL_FOG_OFF && (span->flags & PGL_SPAN_FOG);
-    if (!all_color || fog) {
+    /* The alpha test, blending and the logic op are not the common shape. */
+    const int color_ops = state->alpha_test || pgl_frag_color_ops_on(state);
+    if (!all_color || fog || color_ops) {
         apply_general(band, state, span, &cut);
         return;
     }

@@ -5,7 +5,8 @@
  * (pixel ownership and scissor are settled by the rasterizer and the band) depth test,
  * depth write, fog (section 3.9, applied to the fragment's colour as it enters the
  * per-fragment operations, fragment/fog.h), colour conversion to 8 bits, colour mask,
- * write.
+ * write. The alpha test comes before the depth test, blending or the logic op after it,
+ * before the mask (fragment/color_ops.h).
  *
  * Rows: the band stores rows y0, y0 + ystep, y0 + 2 * ystep, ... of a width x height
  * framebuffer. One rank: y0 = 0, ystep = 1. Interleaved rows on p ranks: y0 = rank,
@@ -23,6 +24,9 @@ typedef struct pgl_band {
     uint8_t *color;             /* rows * width RGBA8 pixels, local row 0 first */
     uint32_t *depth;            /* rows * width, or NULL when there is no depth buffer */
     uint32_t depth_max;         /* largest depth value: 2^depth_bits - 1 */
+    /* The framebuffer has no alpha (OSMESA_RGB, OSMESA_BGR): blending reads destination
+     * alpha as 1 (fragment/color_ops.h). */
+    uint8_t no_alpha;
 } pgl_band;
 
 /* Depth functions in the order of their GL tokens (GL_NEVER + i). */
@@ -37,6 +41,13 @@ typedef struct pgl_frag_state {
     uint8_t fog;                /* PGL_FOG_* (fragment/fog.h), PGL_FOG_OFF without GL_FOG */
     float fog_param[2];         /* see fragment/fog.h */
     float fog_color[3];
+    /* Alpha test, blending, logic op (fragment/color_ops.h); all zero is all off.
+     * alpha_func is PGL_DEPTH_*; blend is set only when the logic op is off; blend_src,
+     * blend_dst are PGL_BLEND_*; logic_op is 0 when off, else 1 + (op - GL_CLEAR). */
+    uint8_t alpha_test, alpha_func;
+    uint8_t blend, blend_src, blend_dst;
+    uint8_t logic_op;
+    float alpha_ref;
 } pgl_frag_state;
 
 typedef struct pgl_frag_clear {

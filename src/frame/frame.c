@@ -24,6 +24,7 @@
  *     only on the data and the batch size. */
 #include "frame/frame.h"
 
+#include <GL/osmesa.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -106,6 +107,7 @@ int pgl_frame_bind(pgl_context *ctx, int width, int height)
     int32_t y0, ystep, rows;
     if (setup_rows(ctx, fd, pgl_config_of(ctx->process), height, &y0, &ystep, &rows) != 0)
         return -1;
+    b->no_alpha = ctx->format == OSMESA_RGB || ctx->format == OSMESA_BGR;
     if (b->color && b->width == width && b->height == height && b->y0 == y0 &&
         b->ystep == ystep && b->rows == rows)
         return 0;

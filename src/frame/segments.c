@@ -4,6 +4,7 @@
  * compared as bytes. */
 #include "frame/segments.h"
 
+#include "fragment/color_ops.h"
 #include "fragment/fog.h"
 
 #include <stdio.h>
@@ -29,6 +30,23 @@ void pgl_coop_from_state(const pgl_draw_state *s, const pgl_band *band, pgl_coop
     c->viewport[3] = s->viewport.height;
     c->depth_range[0] = (float)s->viewport.near_val;
     c->depth_range[1] = (float)s->viewport.far_val;
+    /* Alpha test, blending, logic op, draw buffer (fragment/color_ops.h). GL_NONE writes
+     * no colour (4.2.1); an OSMesa context has one colour buffer, which every other
+     * accepted draw buffer names. */
+    const pgl_color_ops_state *ops = &s->color_ops;
+    c->frag.alpha_test = ops->alpha_test;
+    c->frag.alpha_func = (uint8_t)(ops->alpha_func - GL_NEVER);
+    c->frag.alpha_ref = ops->alpha_ref;
+    if (ops->color_logic_op) {
+        c->frag.logic_op = (uint8_t)(1 + (ops->logic_op - GL_CLEAR));
+    } else if (ops->blend) {
+        c->frag.blend = 1;
+        c->frag.blend_src = pgl_frag_blend_factor(ops->blend_src);
+        c->frag.blend_dst = pgl_frag_blend_factor(ops->blend_dst);
+    }
+    if (ops->draw_buffer == GL_NONE)
+        for (int i = 0; i < 4; i++)
+            c->frag.color_write[i] = 0;
 }
 
 static int32_t clamp_to(int64_t v, int32_t hi)
@@ -57,6 +75,9 @@ void pgl_clear_from_command(const pgl_cmd_clear *cmd, const pgl_draw_state *s,
         c->color_write[i] = s->color_mask[i];
     }
     c->depth = pgl_frag_depth_to_fixed(cmd->depth, band->depth_max);
+    /* glDrawBuffer(GL_NONE): the colour buffer is not cleared (4.2.3). */
+    if (s->color_ops.draw_buffer == GL_NONE)
+        c->clear_color = 0;
 }
 
 uint32_t pgl_segment_cursor_step(pgl_segment_cursor *cur, const pgl_cmd *cmd,

@@ -33,6 +33,7 @@ static void capture(const pgl_context *ctx, pgl_draw_state *d)
     d->texture.sampler.levels = NULL;
     d->texgen = gl->texture.gen;
     memcpy(d->texture_matrix, ctx->texture.m[ctx->texture.depth - 1], sizeof d->texture_matrix);
+    d->color_ops = gl->color.ops;
 }
 
 static void release_levels(void *levels)
@@ -108,7 +109,9 @@ static int same_cooperative(const pgl_gl_state *gl, const pgl_draw_state *d)
            memcmp(gl->color.mask, d->color_mask, sizeof d->color_mask) == 0 &&
            f->enabled == g->enabled && f->mode == g->mode && f->density == g->density &&
            f->start == g->start && f->end == g->end &&
-           memcmp(f->color, g->color, sizeof f->color) == 0;
+           memcmp(f->color, g->color, sizeof f->color) == 0 &&
+           /* alpha test, blending, logic op, draw buffer: a struct without padding */
+           memcmp(&gl->color.ops, &d->color_ops, sizeof d->color_ops) == 0;
 }
 
 void pgl_record_cooperative(pgl_context *ctx)

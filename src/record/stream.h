@@ -54,6 +54,8 @@ typedef struct pgl_draw_state {
     pgl_tex_unit texture;
     pgl_texgen texgen;
     float texture_matrix[16];
+    /* Alpha test, blending, logic op, draw buffer (cooperative, frame/segments.c). */
+    pgl_color_ops_state color_ops;
 } pgl_draw_state;
 
 typedef enum pgl_cmd_kind {
