@@ -103,3 +103,13 @@ foreach(v state material attrib)
   pgl_add_scene(lists_lighting_${v} SOURCE lists_lighting.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
 endforeach()
 include(${CMAKE_CURRENT_LIST_DIR}/textures.cmake)
+# The colour operations of chapter 4 (issue 15): blending, the alpha test, the logic op,
+# glDrawBuffer(GL_NONE). Flat colours, exact 8-bit arithmetic: strict. The translucent
+# scene has smooth colours and textures (SMOOTH_COLOURS, as shading_smooth), and runs over
+# the exchange's settings and both transports: order-dependent, yet byte for byte the
+# same at 1 to 4 ranks.
+foreach(v blend alpha_test logic_op draw_none)
+  pgl_add_scene(color_ops_${v} SOURCE color_ops.c ARGS ${v})
+endforeach()
+pgl_add_scene(color_ops_translucent SOURCE color_ops.c ARGS translucent COMPARE ${SMOOTH_COLOURS}
+              VARIANTS ${PGL_EXCHANGE_VARIANTS})

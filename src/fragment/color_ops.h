@@ -3,8 +3,9 @@
  * (fragment.c) call them per pixel.
  *
  * Conventions, measured against Mesa 22's llvmpipe on an RGBA8 buffer:
- *   - the alpha test compares the fragment's alpha, as a float in [0, 1], with the
- *     clamped reference (a pixel span's alpha is its 8-bit value / 255);
+ *   - the alpha test compares in 8 bits: the fragment's alpha rounded as it would be
+ *     written with the reference rounded the same way (measured: alpha 0.501 passes
+ *     GL_EQUAL against 0.5, both 128; 0.499, 127, passes GL_LESS);
  *   - blending is unorm8 arithmetic on the fragment's colour already rounded to 8 bits:
  *     each product a * b of two 8-bit values is t = a b, (t + (t >> 8) + 0x80) >> 8 (one
  *     below a b / 255 rounded in a few cases, as llvmpipe's), and the two products add
@@ -45,13 +46,13 @@ static inline uint8_t pgl_frag_blend_factor(GLenum factor)
                              : (uint8_t)(PGL_BLEND_SRC_COLOR + (factor - GL_SRC_COLOR));
 }
 
-/* Whether a fragment of alpha a passes the alpha test (func in the order of the depth
- * functions, PGL_DEPTH_*); 1 when the test is off. */
-static inline int pgl_frag_alpha_passes(const pgl_frag_state *st, float a)
+/* Whether a fragment of 8-bit alpha a passes the alpha test (func in the order of the
+ * depth functions, PGL_DEPTH_*); 1 when the test is off. */
+static inline int pgl_frag_alpha_passes(const pgl_frag_state *st, uint8_t a)
 {
     if (!st->alpha_test)
         return 1;
-    const float ref = st->alpha_ref;
+    const uint8_t ref = st->alpha_ref;
     switch (st->alpha_func) {
     case PGL_DEPTH_NEVER: return 0;
     case PGL_DEPTH_LESS: return a < ref;

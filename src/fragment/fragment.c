@@ -115,7 +115,7 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
             span_color(span, (int32_t)i, rgba);
             if (fog)
                 pgl_frag_fog(state, pgl_frag_fog_coord(span, (int32_t)i), rgba);
-            if (!pgl_frag_alpha_passes(state, rgba[3]))
+            if (!pgl_frag_alpha_passes(state, color_ubyte(rgba[3])))
                 continue;
         }
         if (test) {
@@ -161,7 +161,7 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
     const int color_ops = pgl_frag_color_ops_on(state);
     for (int64_t i = begin; i < end; i++) {
         int32_t x = span->x + (int32_t)i;
-        if (alpha_test && !pgl_frag_alpha_passes(state, (float)span->px[i - first][3] / 255.0f))
+        if (alpha_test && !pgl_frag_alpha_passes(state, span->px[i - first][3]))
             continue;
         if (test) {
             float z = span->z + (float)i * span->dz;

@@ -47,7 +47,7 @@ typedef struct pgl_frag_state {
     uint8_t alpha_test, alpha_func;
     uint8_t blend, blend_src, blend_dst;
     uint8_t logic_op;
-    float alpha_ref;
+    uint8_t alpha_ref;          /* the reference in 8 bits, rounded as colours are */
 } pgl_frag_state;
 
 typedef struct pgl_frag_clear {

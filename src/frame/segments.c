@@ -36,7 +36,7 @@ void pgl_coop_from_state(const pgl_draw_state *s, const pgl_band *band, pgl_coop
     const pgl_color_ops_state *ops = &s->color_ops;
     c->frag.alpha_test = ops->alpha_test;
     c->frag.alpha_func = (uint8_t)(ops->alpha_func - GL_NEVER);
-    c->frag.alpha_ref = ops->alpha_ref;
+    c->frag.alpha_ref = pgl_frag_color_to_ubyte(ops->alpha_ref);
     if (ops->color_logic_op) {
         c->frag.logic_op = (uint8_t)(1 + (ops->logic_op - GL_CLEAR));
     } else if (ops->blend) {
