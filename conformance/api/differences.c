@@ -170,6 +170,54 @@ static void textures(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* The colour operations (issue 15) where PGL keeps GL 1.1 and Mesa 22 does not: blend
+ * factors outside tables 4.1 and 4.2, glIndexPointer with a negative stride, glClearIndex
+ * compiled into a list. */
+static void color_ops(void)
+{
+    static unsigned char buffer[4 * 4 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4), "a 4 x 4 context");
+    if (!ctx)
+        return;
+    static const GLenum pairs[][2] = {
+        {GL_SRC_COLOR, GL_ONE}, {GL_ONE_MINUS_SRC_COLOR, GL_ONE}, {GL_ONE, GL_DST_COLOR},
+        {GL_ONE, GL_ONE_MINUS_DST_COLOR}, {GL_ONE, GL_SRC_ALPHA_SATURATE},
+        {0x8001 /* GL_CONSTANT_COLOR */, GL_ONE}, {GL_ONE, 0x8003 /* GL_CONSTANT_ALPHA */},
+    };
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    for (size_t i = 0; i < sizeof pairs / sizeof pairs[0]; i++) {
+        glBlendFunc(pairs[i][0], pairs[i][1]);
+        check(glGetError() == GL_INVALID_ENUM, "glBlendFunc with a factor outside GL 1.1's tables");
+    }
+    GLint src = 0, dst = 0;
+    glGetIntegerv(GL_BLEND_SRC, &src);
+    glGetIntegerv(GL_BLEND_DST, &dst);
+    check(src == GL_SRC_ALPHA && dst == GL_ONE_MINUS_SRC_ALPHA, "the refused factors changed nothing");
+
+    glIndexPointer(GL_SHORT, 6, (const GLvoid *)(size_t)64);
+    glIndexPointer(GL_INT, -1, NULL);
+    check(glGetError() == GL_INVALID_VALUE, "glIndexPointer with a negative stride");
+    GLint type = 0, stride = 0;
+    GLvoid *pointer = NULL;
+    glGetIntegerv(GL_INDEX_ARRAY_TYPE, &type);
+    glGetIntegerv(GL_INDEX_ARRAY_STRIDE, &stride);
+    glGetPointerv(GL_INDEX_ARRAY_POINTER, &pointer);
+    check(type == GL_SHORT && stride == 6 && pointer == (GLvoid *)(size_t)64,
+          "the refused glIndexPointer changed nothing");
+
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glClearIndex(3.0f);
+    glEndList();
+    glCallList(list);
+    GLfloat clear = 0.0f;
+    glGetFloatv(GL_INDEX_CLEAR_VALUE, &clear);
+    check(clear == 3.0f, "glClearIndex(3.0) from a list reads back 3");
+    glDeleteLists(list, 1);
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -223,6 +271,7 @@ int main(void)
     OSMesaDestroyContext(ctx);
     lists_in_begin_end();
     textures();
+    color_ops();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

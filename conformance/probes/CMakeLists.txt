@@ -53,4 +53,6 @@ pgl_add_probe(osmesa_attribs)
 pgl_add_probe(arrays_errors)
 pgl_add_probe(legacy_enables)
 pgl_add_probe(osmesa_sizes)
+# The colour operations, the draw and read buffers and the colour-index calls (issue 15).
+pgl_add_probe(color_ops_errors RANKS 3)
 include(${CMAKE_CURRENT_LIST_DIR}/textures.cmake)

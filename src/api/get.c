@@ -180,7 +180,7 @@ static const get_entry get_table[] = {
     { GL_LOGIC_OP_MODE, ONE(ST_ENUM, gl.color.ops.logic_op) },
     { GL_DRAW_BUFFER, ONE(ST_ENUM, gl.color.ops.draw_buffer) },
     { GL_READ_BUFFER, ONE(ST_ENUM, gl.read_buffer) },
-    { GL_INDEX_WRITEMASK, ONE(ST_ENUM, gl.color.index_mask) },
+    { GL_INDEX_WRITEMASK, ONE(ST_INT, gl.color.index_mask) }, /* as a GLint: all ones is -1 */
     { GL_INDEX_CLEAR_VALUE, ONE(ST_FLOAT, gl.color.index_clear) },
     { GL_CURRENT_INDEX, ONE(ST_FLOAT, gl.current.index) },
     { GL_INDEX_ARRAY_TYPE, ONE(ST_ENUM, arrays.index_type) },
