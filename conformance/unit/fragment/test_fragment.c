@@ -9,7 +9,8 @@
  * are applied to two copies of the same random band, one each way; the bytes of colour
  * and depth must be equal after every span. The fast loops run twice: eight pixels at a
  * time with AVX2 (where this processor has it) and four at a time with SSE2. A few fixed
- * conversions pin the rounding. */
+ * conversions pin the rounding. The random states include the alpha test, blending and
+ * the logic op, which must leave the fast loops (test_color_ops holds their values). */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -80,6 +81,21 @@ static void random_state(pgl_frag_state *st)
         st->fog_color[0] = 0.2f;
         st->fog_color[1] = 0.4f;
         st->fog_color[2] = 0.6f;
+    }
+    /* The colour operations (fragment/color_ops.h), each now and then: none of them is
+     * the common shape, so a fast loop taken under one would show here. */
+    if (next_u32() % 5 == 0) {
+        st->alpha_test = 1;
+        st->alpha_func = (uint8_t)(next_u32() % 8);
+        st->alpha_ref = (uint8_t)next_u32();
+    }
+    const uint32_t op = next_u32() % 8;
+    if (op == 0) {
+        st->logic_op = (uint8_t)(1 + next_u32() % 16);
+    } else if (op <= 2) {
+        st->blend = 1;
+        st->blend_src = (uint8_t)(next_u32() % 11);
+        st->blend_dst = (uint8_t)(next_u32() % 11);
     }
 }
 
@@ -199,10 +215,11 @@ int main(void)
             memcmp(a.depth, b.depth, pixels * sizeof *a.depth) != 0) {
             fprintf(stderr,
                     "FAIL span %ld (y %d x %d n %d flags %u; depth test %d func %d write %d, "
-                    "mask %d%d%d%d, fog %d): fast and general loops differ\n",
+                    "mask %d%d%d%d, fog %d, alpha test %d, blend %d, logic op %d): fast and "
+                    "general loops differ\n",
                     spans, s.y, s.x, s.n, s.flags, st.depth_test, st.depth_func,
                     st.depth_write, st.color_write[0], st.color_write[1], st.color_write[2],
-                    st.color_write[3], st.fog);
+                    st.color_write[3], st.fog, st.alpha_test, st.blend, st.logic_op);
             failures++;
             memcpy(b.color, a.color, pixels * 4);
             memcpy(b.depth, a.depth, pixels * sizeof *a.depth);
