@@ -19,11 +19,14 @@
  * for samples/bench. --texture textures every triangle from one 256x256 RGBA texture
  * (GL_LINEAR_MIPMAP_LINEAR, GL_MODULATE, levels made here by averaging 2x2 texels), with
  * texture coordinates (0, 0), (1, 0), (0, 1) at its corners: the textured variant of
- * issue 14's benchmark.
+ * issue 14's benchmark. --translucent gives every vertex alpha 128 (0.5 as an unsigned
+ * byte) and blends with GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, depth test on and depth
+ * writes off: issue 15's translucent benchmark, where the order fragments reach a pixel
+ * matters.
  *
  *   triangles [--size N | --width W --height H] [--count T] [--frames F]
  *             [--seed S] [--leg L] [--mode immediate|arrays|list] [--nocopy]
- *             [--split] [--report] [--texture] [--out file.png]
+ *             [--split] [--report] [--texture] [--translucent] [--out file.png]
  *   defaults: 1024x1024, 100000 triangles, 5 frames, seed 1, legs 1/50 of the cube's
  *   edge, immediate, no picture
  * --leg L sets the legs to L times the edge: a few hundred triangles with L = 0.5 make
@@ -138,12 +141,20 @@ enum mode { IMMEDIATE, ARRAYS, LIST };
 /* Texture coordinates of a triangle's corners under --texture. */
 static const float corner_st[3][2] = {{0.0f, 0.0f}, {1.0f, 0.0f}, {0.0f, 1.0f}};
 
+/* --translucent: every vertex's alpha. */
+enum { TRANSLUCENT_ALPHA = 128 };
+static int translucent;
+
 static void draw_immediate(const triangle *tris, long count, int textured)
 {
     glBegin(GL_TRIANGLES);
     for (long i = 0; i < count; i++)
         for (int j = 0; j < 3; j++) {
-            glColor3ubv(tris[i].rgb[j]);
+            if (translucent)
+                glColor4ub(tris[i].rgb[j][0], tris[i].rgb[j][1], tris[i].rgb[j][2],
+                           TRANSLUCENT_ALPHA);
+            else
+                glColor3ubv(tris[i].rgb[j]);
             if (textured)
                 glTexCoord2fv(corner_st[j]);
             glVertex3fv(tris[i].pos[j]);
@@ -194,7 +205,12 @@ static int load_texture(void)
 static void draw_frame(const triangle *tris, long count, enum mode mode, GLuint list,
                        int textured)
 {
+    /* The depth mask governs depth clears (4.2.3): on for the clear only. */
+    if (translucent)
+        glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (translucent)
+        glDepthMask(GL_FALSE);
     if (mode == IMMEDIATE)
         draw_immediate(tris, count, textured);
     else if (mode == ARRAYS)
@@ -204,13 +220,14 @@ static void draw_frame(const triangle *tris, long count, enum mode mode, GLuint 
     glFinish();
 }
 
-/* The vertex arrays of the arrays mode: positions, colours and texture coordinates,
- * one per vertex. */
+/* The vertex arrays of the arrays mode: positions, colours (RGB, or RGBA under
+ * --translucent) and texture coordinates, one per vertex. */
 static int make_arrays(const triangle *tris, long count, float **pos, GLubyte **rgb,
                        float **st)
 {
+    const int channels = translucent ? 4 : 3;
     *pos = malloc((size_t)(count ? count : 1) * 9 * sizeof **pos);
-    *rgb = malloc((size_t)(count ? count : 1) * 9);
+    *rgb = malloc((size_t)(count ? count : 1) * 3 * (size_t)channels);
     *st = malloc((size_t)(count ? count : 1) * 6 * sizeof **st);
     if (!*pos || !*rgb || !*st)
         return -1;
@@ -218,8 +235,10 @@ static int make_arrays(const triangle *tris, long count, float **pos, GLubyte **
         for (int j = 0; j < 3; j++) {
             for (int k = 0; k < 3; k++) {
                 (*pos)[(i * 3 + j) * 3 + k] = tris[i].pos[j][k];
-                (*rgb)[(i * 3 + j) * 3 + k] = tris[i].rgb[j][k];
+                (*rgb)[(i * 3 + j) * channels + k] = tris[i].rgb[j][k];
             }
+            if (translucent)
+                (*rgb)[(i * 3 + j) * 4 + 3] = TRANSLUCENT_ALPHA;
             (*st)[(i * 3 + j) * 2] = corner_st[j][0];
             (*st)[(i * 3 + j) * 2 + 1] = corner_st[j][1];
         }
@@ -242,7 +261,7 @@ static int usage(const char *prog)
     fprintf(stderr,
             "usage: %s [--size N | --width W --height H] [--count T] [--frames F]\n"
             "          [--seed S] [--leg L] [--mode immediate|arrays|list] [--nocopy]\n"
-            "          [--split] [--report] [--texture] [--out file.png]\n",
+            "          [--split] [--report] [--texture] [--translucent] [--out file.png]\n",
             prog);
     return 2;
 }
@@ -271,6 +290,10 @@ int main(int argc, char **argv)
         }
         if (!strcmp(opt, "--texture")) {
             textured = 1;
+            continue;
+        }
+        if (!strcmp(opt, "--translucent")) {
+            translucent = 1;
             continue;
         }
         if (!val)
@@ -333,6 +356,10 @@ int main(int argc, char **argv)
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glShadeModel(GL_SMOOTH);
+    if (translucent) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    }
     /* Looking at a corner region from above and to the side: three faces show, and the
      * silhouette (a hexagon) spans most of the window. */
     glMatrixMode(GL_PROJECTION);
@@ -368,7 +395,7 @@ int main(int argc, char **argv)
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_COLOR_ARRAY);
         glVertexPointer(3, GL_FLOAT, 0, pos);
-        glColorPointer(3, GL_UNSIGNED_BYTE, 0, rgb);
+        glColorPointer(translucent ? 4 : 3, GL_UNSIGNED_BYTE, 0, rgb);
         if (textured) {
             glEnableClientState(GL_TEXTURE_COORD_ARRAY);
             glTexCoordPointer(2, GL_FLOAT, 0, st);
@@ -411,9 +438,9 @@ int main(int argc, char **argv)
         getrusage(RUSAGE_SELF, &ru);
         static const char *const names[] = {"immediate", "arrays", "list"};
         printf("renderer=%s size=%ldx%ld triangles=%ld leg=%g frames=%ld mode=%s nocopy=%d "
-               "split=%d texture=%d median_ms=%.3f min_ms=%.3f max_ms=%.3f maxrss_kb=%ld\n",
+               "split=%d texture=%d translucent=%d median_ms=%.3f min_ms=%.3f max_ms=%.3f maxrss_kb=%ld\n",
                (const char *)glGetString(GL_RENDERER), width, height, count, leg_fraction, frames,
-               names[mode], nocopy, split, textured, median, times[0], times[frames - 1], ru.ru_maxrss);
+               names[mode], nocopy, split, textured, translucent, median, times[0], times[frames - 1], ru.ru_maxrss);
         if (out && sample_write_png(out, pixels, (int)width, (int)height) != 0)
             status = 1;
     }
