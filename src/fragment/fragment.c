@@ -297,6 +297,167 @@ static inline void apply_fast(const pgl_band *band, const pgl_span *span, const 
         fast_pixel(span, cut->color, cut->depth, band->depth_max, i, func, write_depth, shade);
 }
 
+/* Blending, the common translucent shape: the fast loops' shape (all channels written,
+ * no fog, no alpha test, no logic op, depth test off or LESS/LEQUAL/ALWAYS) with
+ * blending on, as transparency draws it (depth writes usually off). The same colours
+ * and depths as the general loop, then fragment/color_ops.h's products, four pixels at
+ * a time with SSE2 (each product's operands are below 256, so one 16-bit multiply in the
+ * low half of each 32-bit lane is exact); the tail and non-SSE2 builds go through
+ * pgl_frag_combine. test_fragment holds it to the general loop. */
+static inline void blend_pixel(const pgl_band *band, const pgl_frag_state *state,
+                               const pgl_span *span, const span_cut *cut, int64_t i, int func,
+                               int write_depth, enum shade shade)
+{
+    const size_t x = (size_t)(span->x + i);
+    if (func != PGL_DEPTH_ALWAYS || write_depth) {
+        uint32_t zf = depth_fixed(span->z + (float)i * span->dz, band->depth_max);
+        if (func == PGL_DEPTH_LESS && !(zf < cut->depth[x]))
+            return;
+        if (func == PGL_DEPTH_LEQUAL && !(zf <= cut->depth[x]))
+            return;
+        if (write_depth)
+            cut->depth[x] = zf;
+    }
+    float w = shade == SHADE_PERSPECTIVE ? 1.0f / (span->q + (float)i * span->dq) : 1.0f;
+    uint8_t src[4];
+    for (int ch = 0; ch < 4; ch++) {
+        float v = shade == SHADE_FLAT ? span->c[ch]
+                : shade == SHADE_LINEAR ? span->c[ch] + (float)i * span->dc[ch]
+                                        : (span->c[ch] + (float)i * span->dc[ch]) * w;
+        src[ch] = color_ubyte(v);
+    }
+    pgl_frag_combine(state, band, src, cut->color + x * 4);
+}
+
+#if defined(__SSE2__)
+/* The factor of a blend code for channel ch of four pixels (32-bit lanes of 0..255). */
+static inline __m128i blend_factor4(uint8_t code, int ch, const __m128i s[4], const __m128i d[4],
+                                    __m128i da)
+{
+    const __m128i one = _mm_set1_epi32(255);
+    switch (code) {
+    case PGL_BLEND_ZERO: return _mm_setzero_si128();
+    case PGL_BLEND_ONE: return one;
+    case PGL_BLEND_SRC_COLOR: return s[ch];
+    case PGL_BLEND_ONE_MINUS_SRC_COLOR: return _mm_sub_epi32(one, s[ch]);
+    case PGL_BLEND_SRC_ALPHA: return s[3];
+    case PGL_BLEND_ONE_MINUS_SRC_ALPHA: return _mm_sub_epi32(one, s[3]);
+    case PGL_BLEND_DST_ALPHA: return da;
+    case PGL_BLEND_ONE_MINUS_DST_ALPHA: return _mm_sub_epi32(one, da);
+    case PGL_BLEND_DST_COLOR: return d[ch];
+    case PGL_BLEND_ONE_MINUS_DST_COLOR: return _mm_sub_epi32(one, d[ch]);
+    default: /* SATURATE */
+        return ch == 3 ? one : _mm_min_epi16(s[3], _mm_sub_epi32(one, da));
+    }
+}
+
+/* pgl_frag_mul8 lane by lane. */
+static inline __m128i mul8_4(__m128i a, __m128i b)
+{
+    const __m128i t = _mm_mullo_epi16(a, b);
+    return _mm_srli_epi32(_mm_add_epi32(_mm_add_epi32(t, _mm_srli_epi32(t, 8)),
+                                        _mm_set1_epi32(0x80)), 8);
+}
+
+static inline void blend_group(const pgl_band *band, const pgl_frag_state *state,
+                               const pgl_span *span, const span_cut *cut, int64_t i, int func,
+                               int write_depth, enum shade shade)
+{
+    const size_t x = (size_t)(span->x + i);
+    const int32_t i32 = (int32_t)i;
+    const __m128 idx = _mm_cvtepi32_ps(_mm_setr_epi32(i32, i32 + 1, i32 + 2, i32 + 3));
+    __m128i pass = _mm_set1_epi32(-1);
+    if (func != PGL_DEPTH_ALWAYS || write_depth) {
+        const __m128 z = _mm_add_ps(_mm_set1_ps(span->z), _mm_mul_ps(idx, _mm_set1_ps(span->dz)));
+        const __m128d dmax = _mm_set1_pd((double)band->depth_max);
+        const __m128i zf = _mm_unpacklo_epi64(depth_pair(z, dmax),
+                                              depth_pair(_mm_movehl_ps(z, z), dmax));
+        __m128i *dst = (__m128i *)(void *)(cut->depth + x);
+        const __m128i old = _mm_loadu_si128(dst);
+        /* Depths are below 2^31, so the signed compares order them as unsigned ones. */
+        if (func == PGL_DEPTH_LESS)
+            pass = _mm_cmplt_epi32(zf, old);
+        else if (func == PGL_DEPTH_LEQUAL)
+            pass = _mm_xor_si128(_mm_cmpgt_epi32(zf, old), _mm_set1_epi32(-1));
+        if (!_mm_movemask_epi8(pass))
+            return;
+        if (write_depth)
+            _mm_storeu_si128(dst, _mm_or_si128(_mm_and_si128(pass, zf),
+                                               _mm_andnot_si128(pass, old)));
+    }
+    __m128 w = _mm_set1_ps(1.0f);
+    if (shade == SHADE_PERSPECTIVE)
+        w = _mm_div_ps(w, _mm_add_ps(_mm_set1_ps(span->q), _mm_mul_ps(idx, _mm_set1_ps(span->dq))));
+    __m128i *dst = (__m128i *)(void *)(cut->color + x * 4);
+    const __m128i old = _mm_loadu_si128(dst);
+    const __m128i low = _mm_set1_epi32(0xff);
+    __m128i src[4], d[4];
+    for (int ch = 0; ch < 4; ch++) {
+        __m128 v = _mm_set1_ps(span->c[ch]);
+        if (shade != SHADE_FLAT)
+            v = _mm_add_ps(v, _mm_mul_ps(idx, _mm_set1_ps(span->dc[ch])));
+        if (shade == SHADE_PERSPECTIVE)
+            v = _mm_mul_ps(v, w);
+        src[ch] = channel_bytes(v);
+        d[ch] = _mm_and_si128(_mm_srl_epi32(old, _mm_cvtsi32_si128(8 * ch)), low);
+    }
+    const __m128i da = band->no_alpha ? low : d[3];
+    __m128i rgba = _mm_setzero_si128();
+    for (int ch = 0; ch < 4; ch++) {
+        __m128i v = _mm_add_epi32(
+            mul8_4(src[ch], blend_factor4(state->blend_src, ch, src, d, da)),
+            mul8_4(d[ch], blend_factor4(state->blend_dst, ch, src, d, da)));
+        v = _mm_min_epi16(v, low);
+        rgba = _mm_or_si128(rgba, _mm_sll_epi32(v, _mm_cvtsi32_si128(8 * ch)));
+    }
+    _mm_storeu_si128(dst, _mm_or_si128(_mm_and_si128(pass, rgba), _mm_andnot_si128(pass, old)));
+}
+#define BLEND_GROUP 4
+#else
+#define BLEND_GROUP 1
+#define blend_group blend_pixel
+#endif
+
+static inline void apply_blend(const pgl_band *band, const pgl_frag_state *state,
+                               const pgl_span *span, const span_cut *cut, int func,
+                               int write_depth, enum shade shade)
+{
+    int64_t i = cut->first;
+    for (; i + BLEND_GROUP <= cut->end; i += BLEND_GROUP)
+        blend_group(band, state, span, cut, i, func, write_depth, shade);
+    for (; i < cut->end; i++)
+        blend_pixel(band, state, span, cut, i, func, write_depth, shade);
+}
+
+/* apply_blend for each shading and depth function of the shape; another goes to the
+ * general loop. */
+static void apply_blend_span(const pgl_band *band, const pgl_frag_state *state,
+                             const pgl_span *span, const span_cut *cut, int test)
+{
+    const int func = !test ? PGL_DEPTH_ALWAYS : state->depth_func;
+    const int write_depth = test && state->depth_write;
+    if (func != PGL_DEPTH_LESS && func != PGL_DEPTH_LEQUAL && func != PGL_DEPTH_ALWAYS) {
+        apply_general(band, state, span, cut);
+        return;
+    }
+#define BLEND_SHADES(f)                                                                 \
+    do {                                                                                \
+        if (span->flags & PGL_SPAN_FLAT)                                                \
+            apply_blend(band, state, span, cut, f, write_depth, SHADE_FLAT);            \
+        else if (span->flags & PGL_SPAN_PERSPECTIVE)                                    \
+            apply_blend(band, state, span, cut, f, write_depth, SHADE_PERSPECTIVE);     \
+        else                                                                            \
+            apply_blend(band, state, span, cut, f, write_depth, SHADE_LINEAR);          \
+    } while (0)
+    if (func == PGL_DEPTH_LESS)
+        BLEND_SHADES(PGL_DEPTH_LESS);
+    else if (func == PGL_DEPTH_LEQUAL)
+        BLEND_SHADES(PGL_DEPTH_LEQUAL);
+    else
+        BLEND_SHADES(PGL_DEPTH_ALWAYS);
+#undef BLEND_SHADES
+}
+
 #if defined(__SSE2__) && defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 /* Eight pixels at a time with AVX2, where the processor has it (decided once, at run
  * time: the library is built for baseline x86-64). Lane by lane the same operations as
@@ -451,6 +612,11 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     const int fog = state->fog != PGL_FOG_OFF && (span->flags & PGL_SPAN_FOG);
     /* The alpha test, blending and the logic op are not the common shape. */
     const int color_ops = state->alpha_test || pgl_frag_color_ops_on(state);
+    if (all_color && !fog && !state->alpha_test && state->blend &&
+        state->logic_op == PGL_LOGIC_OFF) {
+        apply_blend_span(band, state, span, &cut, test);
+        return;
+    }
     if (!all_color || fog || color_ops) {
         apply_general(band, state, span, &cut);
         return;
