@@ -302,8 +302,10 @@ static inline void apply_fast(const pgl_band *band, const pgl_span *span, const 
  * blending on, as transparency draws it (depth writes usually off). The same colours
  * and depths as the general loop, then fragment/color_ops.h's products, four pixels at
  * a time with SSE2 (each product's operands are below 256, so one 16-bit multiply in the
- * low half of each 32-bit lane is exact); the tail and non-SSE2 builds go through
- * pgl_frag_combine. test_fragment holds it to the general loop. */
+ * low half of each 32-bit lane is exact), a span's last pixels through copies; builds
+ * without SSE2 go through pgl_frag_combine. test_fragment holds it to the general loop.
+ * Measured on issue 15's translucent figure 7 (every fragment blends): the loop took 38%
+ * of a one-rank frame before its factors became constants and its tails groups. */
 static inline void blend_pixel(const pgl_band *band, const pgl_frag_state *state,
                                const pgl_span *span, const span_cut *cut, int64_t i, int func,
                                int write_depth, enum shade shade)
@@ -359,11 +361,13 @@ static inline __m128i mul8_4(__m128i a, __m128i b)
                                         _mm_set1_epi32(0x80)), 8);
 }
 
-static inline void blend_group(const pgl_band *band, const pgl_frag_state *state,
-                               const pgl_span *span, const span_cut *cut, int64_t i, int func,
-                               int write_depth, enum shade shade)
+/* Pixels i ... i + 3 of the span, whose colour and depth values are at color and depth
+ * (the band's, or a copy of a span's last pixels); sf, df: the blend codes, constants
+ * where the caller can make them so. */
+static inline void blend_group(const pgl_band *band, const pgl_span *span, uint8_t *color,
+                               uint32_t *depth, int64_t i, int func, int write_depth,
+                               enum shade shade, uint8_t sf, uint8_t df)
 {
-    const size_t x = (size_t)(span->x + i);
     const int32_t i32 = (int32_t)i;
     const __m128 idx = _mm_cvtepi32_ps(_mm_setr_epi32(i32, i32 + 1, i32 + 2, i32 + 3));
     __m128i pass = _mm_set1_epi32(-1);
@@ -372,7 +376,7 @@ static inline void blend_group(const pgl_band *band, const pgl_frag_state *state
         const __m128d dmax = _mm_set1_pd((double)band->depth_max);
         const __m128i zf = _mm_unpacklo_epi64(depth_pair(z, dmax),
                                               depth_pair(_mm_movehl_ps(z, z), dmax));
-        __m128i *dst = (__m128i *)(void *)(cut->depth + x);
+        __m128i *dst = (__m128i *)(void *)depth;
         const __m128i old = _mm_loadu_si128(dst);
         /* Depths are below 2^31, so the signed compares order them as unsigned ones. */
         if (func == PGL_DEPTH_LESS)
@@ -388,7 +392,7 @@ static inline void blend_group(const pgl_band *band, const pgl_frag_state *state
     __m128 w = _mm_set1_ps(1.0f);
     if (shade == SHADE_PERSPECTIVE)
         w = _mm_div_ps(w, _mm_add_ps(_mm_set1_ps(span->q), _mm_mul_ps(idx, _mm_set1_ps(span->dq))));
-    __m128i *dst = (__m128i *)(void *)(cut->color + x * 4);
+    __m128i *dst = (__m128i *)(void *)color;
     const __m128i old = _mm_loadu_si128(dst);
     const __m128i low = _mm_set1_epi32(0xff);
     __m128i src[4], d[4];
@@ -405,29 +409,62 @@ static inline void blend_group(const pgl_band *band, const pgl_frag_state *state
     __m128i rgba = _mm_setzero_si128();
     for (int ch = 0; ch < 4; ch++) {
         __m128i v = _mm_add_epi32(
-            mul8_4(src[ch], blend_factor4(state->blend_src, ch, src, d, da)),
-            mul8_4(d[ch], blend_factor4(state->blend_dst, ch, src, d, da)));
+            mul8_4(src[ch], blend_factor4(sf, ch, src, d, da)),
+            mul8_4(d[ch], blend_factor4(df, ch, src, d, da)));
         v = _mm_min_epi16(v, low);
         rgba = _mm_or_si128(rgba, _mm_sll_epi32(v, _mm_cvtsi32_si128(8 * ch)));
     }
     _mm_storeu_si128(dst, _mm_or_si128(_mm_and_si128(pass, rgba), _mm_andnot_si128(pass, old)));
 }
-#define BLEND_GROUP 4
-#else
-#define BLEND_GROUP 1
-#define blend_group blend_pixel
-#endif
+/* Copies n < 4 four-byte values with constant-size moves: a loop would become a call
+ * to memcpy, which costs more than the group (measured: 12% of the frame). */
+static inline void copy_lanes(void *dst, const void *src, size_t n)
+{
+    unsigned char *d = dst;
+    const unsigned char *s = src;
+    switch (n) {
+    case 3: memcpy(d + 8, s + 8, 4); /* fall through */
+    case 2: memcpy(d + 4, s + 4, 4); /* fall through */
+    case 1: memcpy(d, s, 4); break;
+    default: break;
+    }
+}
 
+/* The span's pixels four at a time; its last one to three through copies of their
+ * colour and depth values, so that no group reads or writes past the span (whose end
+ * may be the band's). */
+static inline void apply_blend(const pgl_band *band, const pgl_span *span, const span_cut *cut,
+                               int func, int write_depth, enum shade shade, uint8_t sf,
+                               uint8_t df)
+{
+    int64_t i = cut->first;
+    for (; i + 4 <= cut->end; i += 4) {
+        const size_t x = (size_t)(span->x + i);
+        blend_group(band, span, cut->color + x * 4, cut->depth ? cut->depth + x : NULL, i,
+                    func, write_depth, shade, sf, df);
+    }
+    if (i < cut->end) {
+        const size_t x = (size_t)(span->x + i), n = (size_t)(cut->end - i);
+        uint8_t color[16] = {0};
+        uint32_t depth[4] = {0, 0, 0, 0};
+        copy_lanes(color, cut->color + x * 4, n);
+        if (cut->depth)
+            copy_lanes(depth, cut->depth + x, n);
+        blend_group(band, span, color, depth, i, func, write_depth, shade, sf, df);
+        copy_lanes(cut->color + x * 4, color, n);
+        if (cut->depth && write_depth)
+            copy_lanes(cut->depth + x, depth, n);
+    }
+}
+#else
 static inline void apply_blend(const pgl_band *band, const pgl_frag_state *state,
                                const pgl_span *span, const span_cut *cut, int func,
                                int write_depth, enum shade shade)
 {
-    int64_t i = cut->first;
-    for (; i + BLEND_GROUP <= cut->end; i += BLEND_GROUP)
-        blend_group(band, state, span, cut, i, func, write_depth, shade);
-    for (; i < cut->end; i++)
+    for (int64_t i = cut->first; i < cut->end; i++)
         blend_pixel(band, state, span, cut, i, func, write_depth, shade);
 }
+#endif
 
 /* apply_blend for each shading and depth function of the shape; another goes to the
  * general loop. */
@@ -440,14 +477,29 @@ static void apply_blend_span(const pgl_band *band, const pgl_frag_state *state,
         apply_general(band, state, span, cut);
         return;
     }
+#if defined(__SSE2__)
+/* The usual transparency pair as constants: its factors cost nothing per group. */
+#define BLEND_APPLY(f, shade)                                                           \
+    do {                                                                                \
+        if (state->blend_src == PGL_BLEND_SRC_ALPHA &&                                  \
+            state->blend_dst == PGL_BLEND_ONE_MINUS_SRC_ALPHA)                          \
+            apply_blend(band, span, cut, f, write_depth, shade, PGL_BLEND_SRC_ALPHA,    \
+                        PGL_BLEND_ONE_MINUS_SRC_ALPHA);                                 \
+        else                                                                            \
+            apply_blend(band, span, cut, f, write_depth, shade, state->blend_src,       \
+                        state->blend_dst);                                              \
+    } while (0)
+#else
+#define BLEND_APPLY(f, shade) apply_blend(band, state, span, cut, f, write_depth, shade)
+#endif
 #define BLEND_SHADES(f)                                                                 \
     do {                                                                                \
         if (span->flags & PGL_SPAN_FLAT)                                                \
-            apply_blend(band, state, span, cut, f, write_depth, SHADE_FLAT);            \
+            BLEND_APPLY(f, SHADE_FLAT);                                                 \
         else if (span->flags & PGL_SPAN_PERSPECTIVE)                                    \
-            apply_blend(band, state, span, cut, f, write_depth, SHADE_PERSPECTIVE);     \
+            BLEND_APPLY(f, SHADE_PERSPECTIVE);                                          \
         else                                                                            \
-            apply_blend(band, state, span, cut, f, write_depth, SHADE_LINEAR);          \
+            BLEND_APPLY(f, SHADE_LINEAR);                                               \
     } while (0)
     if (func == PGL_DEPTH_LESS)
         BLEND_SHADES(PGL_DEPTH_LESS);
@@ -456,6 +508,7 @@ static void apply_blend_span(const pgl_band *band, const pgl_frag_state *state,
     else
         BLEND_SHADES(PGL_DEPTH_ALWAYS);
 #undef BLEND_SHADES
+#undef BLEND_APPLY
 }
 
 #if defined(__SSE2__) && defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
