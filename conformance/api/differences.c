@@ -172,7 +172,7 @@ static void textures(void)
 
 /* The colour operations (issue 15) where PGL keeps GL 1.1 and Mesa 22 does not: blend
  * factors outside tables 4.1 and 4.2, glIndexPointer with a negative stride, glClearIndex
- * compiled into a list. */
+ * compiled into a list, glCopyTexImage from the read buffer GL_NONE. */
 static void color_ops(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -215,6 +215,19 @@ static void color_ops(void)
     glGetFloatv(GL_INDEX_CLEAR_VALUE, &clear);
     check(clear == 3.0f, "glClearIndex(3.0) from a list reads back 3");
     glDeleteLists(list, 1);
+
+    glReadBuffer(GL_NONE);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 0);
+    check(glGetError() == GL_INVALID_OPERATION, "glCopyTexImage2D with the read buffer GL_NONE");
+    GLint width = -1;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &width);
+    check(width == 0, "and no image made");
+    glReadBuffer(GL_FRONT);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 0);
+    glReadBuffer(GL_NONE);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 2, 2);
+    check(glGetError() == GL_INVALID_OPERATION, "glCopyTexSubImage2D with the read buffer GL_NONE");
+    glReadBuffer(GL_FRONT);
     OSMesaDestroyContext(ctx);
 }
 

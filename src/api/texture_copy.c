@@ -107,8 +107,20 @@ static uint8_t *read_region(pgl_context *ctx, GLint x, GLint y, GLint w, GLint h
     return r.pixels;
 }
 
+/* glReadBuffer(GL_NONE) leaves nothing to copy: GL_INVALID_OPERATION, as glReadPixels
+ * (Mesa 22 crashes; docs/differences.md). Before anything ends the frame. */
+static int no_read_buffer(pgl_context *ctx)
+{
+    if (ctx->gl.read_buffer != GL_NONE)
+        return 0;
+    pgl_error_why(ctx, GL_INVALID_OPERATION, "the read buffer is GL_NONE (4.3.2)");
+    return 1;
+}
+
 void pgl_apply_copy_tex_image(pgl_context *ctx, const pgl_list_arg *a)
 {
+    if (no_read_buffer(ctx))
+        return;
     const GLint h = a[C_DIMS].i == 2 ? a[C_HEIGHT].i : 1;
     uint8_t *pixels = read_region(ctx, a[C_X].i, a[C_Y].i, a[C_WIDTH].i, h);
     if (!pixels)
@@ -142,6 +154,8 @@ void pgl_apply_copy_tex_sub_image(pgl_context *ctx, const pgl_list_arg *a)
     const GLint w = a[CS_WIDTH].i, h = dims == 2 ? a[CS_HEIGHT].i : 1;
     const GLint xoff = a[CS_XOFF].i, yoff = dims == 2 ? a[CS_YOFF].i : 0;
     /* The state's errors first: a call that fails must not end the frame. */
+    if (no_read_buffer(ctx))
+        return;
     if (!img || img->format.internal == 0) {
         pgl_error_why(ctx, GL_INVALID_OPERATION, "the level has no image to change (3.8.2)");
         return;
