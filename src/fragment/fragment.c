@@ -301,8 +301,8 @@ static inline void apply_fast(const pgl_band *band, const pgl_span *span, const 
  * no fog, no alpha test, no logic op, depth test off or LESS/LEQUAL/ALWAYS) with
  * blending on, as transparency draws it (depth writes usually off). The same colours
  * and depths as the general loop, then fragment/color_ops.h's products, four pixels at
- * a time with SSE2 (each product's operands are below 256, so one 16-bit multiply in the
- * low half of each 32-bit lane is exact), a span's last pixels through copies; builds
+ * a time with SSE2 (two pixels' channels to a register of 16-bit lanes, in which every
+ * product is exact), a span's last pixels through copies; builds
  * without SSE2 go through pgl_frag_combine. test_fragment holds it to the general loop.
  * Measured on issue 15's translucent figure 7 (every fragment blends): the loop took 38%
  * of a one-rank frame before its factors became constants and its tails groups. */
@@ -332,38 +332,58 @@ static inline void blend_pixel(const pgl_band *band, const pgl_frag_state *state
 }
 
 #if defined(__SSE2__)
-/* The factor of a blend code for channel ch of four pixels (32-bit lanes of 0..255). */
-static inline __m128i blend_factor4(uint8_t code, int ch, const __m128i s[4], const __m128i d[4],
-                                    __m128i da)
+/* Two pixels' channels as 16-bit lanes R0 G0 B0 A0 R1 G1 B1 A1: each pixel's alpha in
+ * all four of its lanes. */
+static inline __m128i alpha16(__m128i v)
 {
-    const __m128i one = _mm_set1_epi32(255);
+    return _mm_shufflehi_epi16(_mm_shufflelo_epi16(v, 0xff), 0xff);
+}
+
+/* The factor of a blend code for two pixels in 16-bit lanes (values 0 ... 255); s, d the
+ * source and destination channels, da the destination alpha in every lane. */
+static inline __m128i blend_factor16(uint8_t code, __m128i s, __m128i d, __m128i da)
+{
+    const __m128i one = _mm_set1_epi16(255);
     switch (code) {
     case PGL_BLEND_ZERO: return _mm_setzero_si128();
     case PGL_BLEND_ONE: return one;
-    case PGL_BLEND_SRC_COLOR: return s[ch];
-    case PGL_BLEND_ONE_MINUS_SRC_COLOR: return _mm_sub_epi32(one, s[ch]);
-    case PGL_BLEND_SRC_ALPHA: return s[3];
-    case PGL_BLEND_ONE_MINUS_SRC_ALPHA: return _mm_sub_epi32(one, s[3]);
+    case PGL_BLEND_SRC_COLOR: return s;
+    case PGL_BLEND_ONE_MINUS_SRC_COLOR: return _mm_sub_epi16(one, s);
+    case PGL_BLEND_SRC_ALPHA: return alpha16(s);
+    case PGL_BLEND_ONE_MINUS_SRC_ALPHA: return _mm_sub_epi16(one, alpha16(s));
     case PGL_BLEND_DST_ALPHA: return da;
-    case PGL_BLEND_ONE_MINUS_DST_ALPHA: return _mm_sub_epi32(one, da);
-    case PGL_BLEND_DST_COLOR: return d[ch];
-    case PGL_BLEND_ONE_MINUS_DST_COLOR: return _mm_sub_epi32(one, d[ch]);
-    default: /* SATURATE */
-        return ch == 3 ? one : _mm_min_epi16(s[3], _mm_sub_epi32(one, da));
+    case PGL_BLEND_ONE_MINUS_DST_ALPHA: return _mm_sub_epi16(one, da);
+    case PGL_BLEND_DST_COLOR: return d;
+    case PGL_BLEND_ONE_MINUS_DST_COLOR: return _mm_sub_epi16(one, d);
+    default: { /* SATURATE: min(As, 1 - Ad) for red, green, blue; 1 for alpha */
+        const __m128i f = _mm_min_epi16(alpha16(s), _mm_sub_epi16(one, da));
+        const __m128i alpha_lanes = _mm_setr_epi16(0, 0, 0, -1, 0, 0, 0, -1);
+        return _mm_or_si128(_mm_andnot_si128(alpha_lanes, f), _mm_and_si128(alpha_lanes, one));
+    }
     }
 }
 
-/* pgl_frag_mul8 lane by lane. */
-static inline __m128i mul8_4(__m128i a, __m128i b)
+/* pgl_frag_mul8 lane by lane: a b <= 65025 and t + (t >> 8) + 0x80 < 2^16, so 16 bits
+ * hold every step. */
+static inline __m128i mul8_16(__m128i a, __m128i b)
 {
     const __m128i t = _mm_mullo_epi16(a, b);
-    return _mm_srli_epi32(_mm_add_epi32(_mm_add_epi32(t, _mm_srli_epi32(t, 8)),
-                                        _mm_set1_epi32(0x80)), 8);
+    return _mm_srli_epi16(_mm_add_epi16(_mm_add_epi16(t, _mm_srli_epi16(t, 8)),
+                                        _mm_set1_epi16(0x80)), 8);
+}
+
+/* Two pixels blended, 16-bit lanes; the sum saturates when packed to bytes. */
+static inline __m128i blend16(__m128i s, __m128i d, int no_alpha, uint8_t sf, uint8_t df)
+{
+    const __m128i da = no_alpha ? _mm_set1_epi16(255) : alpha16(d);
+    return _mm_add_epi16(mul8_16(s, blend_factor16(sf, s, d, da)),
+                         mul8_16(d, blend_factor16(df, s, d, da)));
 }
 
 /* Pixels i ... i + 3 of the span, whose colour and depth values are at color and depth
  * (the band's, or a copy of a span's last pixels); sf, df: the blend codes, constants
- * where the caller can make them so. */
+ * where the caller can make them so. The source colour is made as fast_group makes it,
+ * then blended two pixels to a register. */
 static inline void blend_group(const pgl_band *band, const pgl_span *span, uint8_t *color,
                                uint32_t *depth, int64_t i, int func, int write_depth,
                                enum shade shade, uint8_t sf, uint8_t df)
@@ -392,30 +412,26 @@ static inline void blend_group(const pgl_band *band, const pgl_span *span, uint8
     __m128 w = _mm_set1_ps(1.0f);
     if (shade == SHADE_PERSPECTIVE)
         w = _mm_div_ps(w, _mm_add_ps(_mm_set1_ps(span->q), _mm_mul_ps(idx, _mm_set1_ps(span->dq))));
-    __m128i *dst = (__m128i *)(void *)color;
-    const __m128i old = _mm_loadu_si128(dst);
-    const __m128i low = _mm_set1_epi32(0xff);
-    __m128i src[4], d[4];
+    __m128i rgba = _mm_setzero_si128();
     for (int ch = 0; ch < 4; ch++) {
         __m128 v = _mm_set1_ps(span->c[ch]);
         if (shade != SHADE_FLAT)
             v = _mm_add_ps(v, _mm_mul_ps(idx, _mm_set1_ps(span->dc[ch])));
         if (shade == SHADE_PERSPECTIVE)
             v = _mm_mul_ps(v, w);
-        src[ch] = channel_bytes(v);
-        d[ch] = _mm_and_si128(_mm_srl_epi32(old, _mm_cvtsi32_si128(8 * ch)), low);
+        rgba = _mm_or_si128(rgba, _mm_sll_epi32(channel_bytes(v), _mm_cvtsi32_si128(8 * ch)));
     }
-    const __m128i da = band->no_alpha ? low : d[3];
-    __m128i rgba = _mm_setzero_si128();
-    for (int ch = 0; ch < 4; ch++) {
-        __m128i v = _mm_add_epi32(
-            mul8_4(src[ch], blend_factor4(sf, ch, src, d, da)),
-            mul8_4(d[ch], blend_factor4(df, ch, src, d, da)));
-        v = _mm_min_epi16(v, low);
-        rgba = _mm_or_si128(rgba, _mm_sll_epi32(v, _mm_cvtsi32_si128(8 * ch)));
-    }
-    _mm_storeu_si128(dst, _mm_or_si128(_mm_and_si128(pass, rgba), _mm_andnot_si128(pass, old)));
+    __m128i *dst = (__m128i *)(void *)color;
+    const __m128i old = _mm_loadu_si128(dst);
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i lo = blend16(_mm_unpacklo_epi8(rgba, zero), _mm_unpacklo_epi8(old, zero),
+                               band->no_alpha, sf, df);
+    const __m128i hi = blend16(_mm_unpackhi_epi8(rgba, zero), _mm_unpackhi_epi8(old, zero),
+                               band->no_alpha, sf, df);
+    const __m128i out = _mm_packus_epi16(lo, hi);
+    _mm_storeu_si128(dst, _mm_or_si128(_mm_and_si128(pass, out), _mm_andnot_si128(pass, old)));
 }
+
 /* Copies n < 4 four-byte values with constant-size moves: a loop would become a call
  * to memcpy, which costs more than the group (measured: 12% of the frame). */
 static inline void copy_lanes(void *dst, const void *src, size_t n)
