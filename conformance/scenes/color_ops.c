@@ -12,7 +12,12 @@
  *                GL_INDEX_LOGIC_OP: no effect in RGBA) on one more cell;
  *   draw_none    glDrawBuffer(GL_NONE): no colour written or cleared, depth still
  *                written; then GL_BACK, which an OSMesa context draws into its one
- *                buffer as Mesa does. */
+ *                buffer as Mesa does;
+ *   rgb_dst_alpha  factors reading destination alpha in an OSMESA_RGB context, where it
+ *                is 1 (section 4.1.6). Mesa 22 cannot be the reference there (its RGB
+ *                buffers come out sheared, see scenes.cmake), so its picture is made by
+ *                rgba_dst_alpha_ref: an RGBA context whose alpha is cleared to 1 and
+ *                kept there by the colour mask, which GL says must look the same. */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <stdio.h>
@@ -178,6 +183,23 @@ static void logic_op_scene(void)
     glDisable(GL_COLOR_LOGIC_OP);
 }
 
+/* Destination alpha factors over a background whose alpha would be 0.3 if it were kept. */
+static void dst_alpha_scene(void)
+{
+    static const GLenum src[] = {GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_SRC_ALPHA_SATURATE,
+                                 GL_SRC_ALPHA};
+    static const GLenum dst[] = {GL_ONE_MINUS_DST_ALPHA, GL_DST_ALPHA, GL_ONE, GL_DST_ALPHA};
+    glEnable(GL_BLEND);
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 2; j++) {
+            glBlendFunc(src[i], dst[i]);
+            glColor4ub((GLubyte)(200 - 40 * i), (GLubyte)(90 + 50 * j), 160, (GLubyte)(70 + 60 * j));
+            cell_rect(i, j, 4, 2, 0.1f);
+            glColor4ub(40, 220, (GLubyte)(30 + 50 * i), 200);
+            cell_rect(i, j, 4, 2, 0.3f);
+        }
+}
+
 static void draw_none_scene(void)
 {
     glEnable(GL_DEPTH_TEST);
@@ -207,19 +229,22 @@ static void draw_none_scene(void)
 int main(int argc, char **argv)
 {
     if (argc < 3) {
-        fprintf(stderr, "usage: %s out.png blend|translucent|alpha_test|logic_op|draw_none\n",
+        fprintf(stderr, "usage: %s out.png blend|translucent|alpha_test|logic_op|draw_none|rgb_dst_alpha\n",
                 argv[0]);
         return 2;
     }
     const char *v = argv[2];
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    const int rgb = !strcmp(v, "rgb_dst_alpha"), rgba_ref = !strcmp(v, "rgba_dst_alpha_ref");
+    OSMesaContext ctx = OSMesaCreateContextExt(rgb ? OSMESA_RGB : OSMESA_RGBA, 24, 0, 0, NULL);
     unsigned char *buffer = malloc((size_t)W * H * 4);
     if (!ctx || !buffer || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H)) {
         fprintf(stderr, "could not set up an OSMesa context\n");
         return 1;
     }
-    glClearColor(0.1f, 0.15f, 0.2f, 0.4f);
+    glClearColor(0.1f, 0.15f, 0.2f, rgba_ref ? 1.0f : 0.4f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (rgba_ref)
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
     if (!strcmp(v, "blend"))
         blend_scene();
     else if (!strcmp(v, "translucent"))
@@ -230,11 +255,19 @@ int main(int argc, char **argv)
         logic_op_scene();
     else if (!strcmp(v, "draw_none"))
         draw_none_scene();
+    else if (rgb || rgba_ref)
+        dst_alpha_scene();
     else {
         fprintf(stderr, "unknown variant %s\n", v);
         return 2;
     }
     glFinish();
+    if (rgb) /* 3 bytes a pixel, to RGBA with alpha 255 in place (from the last pixel) */
+        for (int p = W * H - 1; p >= 0; p--) {
+            unsigned char px[3] = {buffer[3 * p], buffer[3 * p + 1], buffer[3 * p + 2]};
+            memcpy(buffer + 4 * p, px, 3);
+            buffer[4 * p + 3] = 255;
+        }
     int status = scene_png_write_rgba(argv[1], W, H, buffer, (size_t)W * 4, 1);
     OSMesaDestroyContext(ctx);
     free(buffer);

@@ -113,3 +113,7 @@ foreach(v blend alpha_test logic_op draw_none)
 endforeach()
 pgl_add_scene(color_ops_translucent SOURCE color_ops.c ARGS translucent COMPARE ${SMOOTH_COLOURS}
               VARIANTS ${PGL_EXCHANGE_VARIANTS})
+# Destination alpha is 1 without alpha bits: PGL's OSMESA_RGB picture against Mesa's RGBA
+# one with alpha held at 1 (Mesa's own RGB buffers are unusable, as above).
+pgl_add_scene(color_ops_rgb_dst_alpha SOURCE color_ops.c ARGS rgb_dst_alpha
+              REF_ARGS rgba_dst_alpha_ref)
