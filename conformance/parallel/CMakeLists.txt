@@ -61,6 +61,15 @@ pgl_parallel_compare(partitioned_split partitioned split
 pgl_parallel_compare(partitioned_ties partitioned ties
   3 3,PGL_MESSAGE_SPANS=1 3,PGL_ROWS=strips,PGL_MESSAGE_SPANS=2 3,PGL_TRANSPORT=messages)
 
+# Blending with partitioned streams: the picture the documented interleaving gives,
+# whatever the message timing, routing or transport, run after run (issue 15).
+pgl_parallel_program(partitioned_blend)
+pgl_parallel_compare(partitioned_blend_3 partitioned_blend blend
+  3 3,PGL_MESSAGE_SPANS=1 3,PGL_ROWS=strips,PGL_MESSAGE_SPANS=2 3,PGL_TRANSPORT=messages
+  3,PGL_EXCHANGE_BYTES=4096,PGL_TRANSPORT=messages,PGL_MESSAGE_SPANS=1)
+pgl_parallel_compare(partitioned_blend_2 partitioned_blend blend
+  2 2,PGL_ROWS=strips 2,PGL_TRANSPORT=messages)
+
 pgl_parallel_program(disagree)
 pgl_parallel_test(disagree_2 2 disagree TIMEOUT 30)
 pgl_parallel_test(disagree_3 3 disagree TIMEOUT 30)
