@@ -681,6 +681,8 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     const int fog = state->fog != PGL_FOG_OFF && (span->flags & PGL_SPAN_FOG);
     /* The alpha test, blending and the logic op are not the common shape. */
     const int color_ops = state->alpha_test || pgl_frag_color_ops_on(state);
+    /* The blend loop knows blending and the depth test only: every other per-fragment
+     * operation (and any added later, stencil included) must keep spans out of it. */
     if (all_color && !fog && !state->alpha_test && state->blend &&
         state->logic_op == PGL_LOGIC_OFF) {
         apply_blend_span(band, state, span, &cut, test);
