@@ -168,6 +168,23 @@ static const get_entry get_table[] = {
     { GL_COLOR_CLEAR_VALUE, ARRAY4(ST_FLOAT, 1, gl.color.clear) },
     { GL_COLOR_WRITEMASK, ARRAY4(ST_BOOL, 0, gl.color.mask) },
     { GL_DITHER, ENABLE },
+    /* GL_COLOR_BUFFER_BIT: alpha test, blending, logic op, draw buffer, colour index */
+    { GL_ALPHA_TEST, ENABLE },
+    { GL_ALPHA_TEST_FUNC, ONE(ST_ENUM, gl.color.ops.alpha_func) },
+    { GL_ALPHA_TEST_REF, ST_FLOAT, 1, 1, { OFF(gl.color.ops.alpha_ref) }, { 0, 0 }, NULL },
+    { GL_BLEND, ENABLE },
+    { GL_BLEND_SRC, ONE(ST_ENUM, gl.color.ops.blend_src) },
+    { GL_BLEND_DST, ONE(ST_ENUM, gl.color.ops.blend_dst) },
+    { GL_COLOR_LOGIC_OP, ENABLE },
+    { GL_INDEX_LOGIC_OP, ENABLE },
+    { GL_LOGIC_OP_MODE, ONE(ST_ENUM, gl.color.ops.logic_op) },
+    { GL_DRAW_BUFFER, ONE(ST_ENUM, gl.color.ops.draw_buffer) },
+    { GL_READ_BUFFER, ONE(ST_ENUM, gl.read_buffer) },
+    { GL_INDEX_WRITEMASK, ONE(ST_INT, gl.color.index_mask) }, /* as a GLint: all ones is -1 */
+    { GL_INDEX_CLEAR_VALUE, ONE(ST_FLOAT, gl.color.index_clear) },
+    { GL_CURRENT_INDEX, ONE(ST_FLOAT, gl.current.index) },
+    { GL_INDEX_ARRAY_TYPE, ONE(ST_ENUM, arrays.index_type) },
+    { GL_INDEX_ARRAY_STRIDE, ONE(ST_INT, arrays.index_stride) },
     /* GL_HINT_BIT */
     { GL_PERSPECTIVE_CORRECTION_HINT, ONE(ST_ENUM, gl.hint.perspective_correction) },
     { GL_POINT_SMOOTH_HINT, ONE(ST_ENUM, gl.hint.point_smooth) },

@@ -10,6 +10,7 @@
  * checks this on random spans, at both widths). */
 #include "fragment/fragment.h"
 
+#include "fragment/color_ops.h"
 #include "fragment/fog.h"
 
 #include <string.h>
@@ -102,9 +103,21 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
     const int any_color = state->color_write[0] | state->color_write[1] |
                           state->color_write[2] | state->color_write[3];
     const int fog = state->fog != PGL_FOG_OFF && (span->flags & PGL_SPAN_FOG);
+    /* The alpha test needs the colour before the depth test (section 4.1.3 precedes
+     * 4.1.5); the other colour operations read the destination. */
+    const int alpha_test = state->alpha_test;
+    const int color_ops = pgl_frag_color_ops_on(state);
 
     for (int64_t i = cut->first; i < cut->end; i++) {
         int32_t x = span->x + (int32_t)i;
+        float rgba[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        if (alpha_test) {
+            span_color(span, (int32_t)i, rgba);
+            if (fog)
+                pgl_frag_fog(state, pgl_frag_fog_coord(span, (int32_t)i), rgba);
+            if (!pgl_frag_alpha_passes(state, color_ubyte(rgba[3])))
+                continue;
+        }
         if (test) {
             float z = span->z + (float)i * span->dz;
             uint32_t zf = depth_fixed(z, band->depth_max);
@@ -114,17 +127,24 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
                 depth[x] = zf;
         }
         if (any_color) {
-            float rgba[4];
-            span_color(span, (int32_t)i, rgba);
-            if (fog)
-                pgl_frag_fog(state, pgl_frag_fog_coord(span, (int32_t)i), rgba);
-            write_color(color + (size_t)x * 4, rgba, state->color_write);
+            if (!alpha_test) {
+                span_color(span, (int32_t)i, rgba);
+                if (fog)
+                    pgl_frag_fog(state, pgl_frag_fog_coord(span, (int32_t)i), rgba);
+            }
+            if (color_ops) {
+                const uint8_t src[4] = {color_ubyte(rgba[0]), color_ubyte(rgba[1]),
+                                        color_ubyte(rgba[2]), color_ubyte(rgba[3])};
+                pgl_frag_combine(state, band, src, color + (size_t)x * 4);
+            } else {
+                write_color(color + (size_t)x * 4, rgba, state->color_write);
+            }
         }
     }
 }
 
 /* A pixel span (raster/span.h): colours made where the primitive was rasterized, so
- * only the depth test and the colour mask are left. Its pixels are [first, first + 12)
+ * only the alpha test, the depth test, the colour operations and the mask are left. Its pixels are [first, first + 12)
  * of the span, cut to the span and the band: the span may come from another rank. */
 static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
                          const pgl_span *span, const span_cut *cut)
@@ -137,8 +157,12 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
     const int64_t begin = cut->first > first ? cut->first : first;
     const int64_t end = cut->end < first + PGL_SPAN_MAX_PIXELS ? cut->end
                                                                 : first + PGL_SPAN_MAX_PIXELS;
+    const int alpha_test = state->alpha_test;
+    const int color_ops = pgl_frag_color_ops_on(state);
     for (int64_t i = begin; i < end; i++) {
         int32_t x = span->x + (int32_t)i;
+        if (alpha_test && !pgl_frag_alpha_passes(state, span->px[i - first][3]))
+            continue;
         if (test) {
             float z = span->z + (float)i * span->dz;
             uint32_t zf = depth_fixed(z, band->depth_max);
@@ -148,6 +172,10 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
                 depth[x] = zf;
         }
         uint8_t *dst = color + (size_t)x * 4;
+        if (color_ops) {
+            pgl_frag_combine(state, band, span->px[i - first], dst);
+            continue;
+        }
         for (int ch = 0; ch < 4; ch++)
             if (state->color_write[ch])
                 dst[ch] = span->px[i - first][ch];
@@ -267,6 +295,236 @@ static inline void apply_fast(const pgl_band *band, const pgl_span *span, const 
         fast_group(span, cut->color, cut->depth, band->depth_max, i, func, write_depth, shade);
     for (; i < cut->end; i++)
         fast_pixel(span, cut->color, cut->depth, band->depth_max, i, func, write_depth, shade);
+}
+
+/* Blending, the common translucent shape: the fast loops' shape (all channels written,
+ * no fog, no alpha test, no logic op, depth test off or LESS/LEQUAL/ALWAYS) with
+ * blending on, as transparency draws it (depth writes usually off). The same colours
+ * and depths as the general loop, then fragment/color_ops.h's products, four pixels at
+ * a time with SSE2 (two pixels' channels to a register of 16-bit lanes, in which every
+ * product is exact), a span's last pixels through copies; builds
+ * without SSE2 go through pgl_frag_combine. test_fragment holds it to the general loop.
+ * Measured on issue 15's translucent figure 7 (every fragment blends): the loop took 38%
+ * of a one-rank frame before its factors became constants and its tails groups. */
+static inline void blend_pixel(const pgl_band *band, const pgl_frag_state *state,
+                               const pgl_span *span, const span_cut *cut, int64_t i, int func,
+                               int write_depth, enum shade shade)
+{
+    const size_t x = (size_t)(span->x + i);
+    if (func != PGL_DEPTH_ALWAYS || write_depth) {
+        uint32_t zf = depth_fixed(span->z + (float)i * span->dz, band->depth_max);
+        if (func == PGL_DEPTH_LESS && !(zf < cut->depth[x]))
+            return;
+        if (func == PGL_DEPTH_LEQUAL && !(zf <= cut->depth[x]))
+            return;
+        if (write_depth)
+            cut->depth[x] = zf;
+    }
+    float w = shade == SHADE_PERSPECTIVE ? 1.0f / (span->q + (float)i * span->dq) : 1.0f;
+    uint8_t src[4];
+    for (int ch = 0; ch < 4; ch++) {
+        float v = shade == SHADE_FLAT ? span->c[ch]
+                : shade == SHADE_LINEAR ? span->c[ch] + (float)i * span->dc[ch]
+                                        : (span->c[ch] + (float)i * span->dc[ch]) * w;
+        src[ch] = color_ubyte(v);
+    }
+    pgl_frag_combine(state, band, src, cut->color + x * 4);
+}
+
+#if defined(__SSE2__)
+/* Two pixels' channels as 16-bit lanes R0 G0 B0 A0 R1 G1 B1 A1: each pixel's alpha in
+ * all four of its lanes. */
+static inline __m128i alpha16(__m128i v)
+{
+    return _mm_shufflehi_epi16(_mm_shufflelo_epi16(v, 0xff), 0xff);
+}
+
+/* The factor of a blend code for two pixels in 16-bit lanes (values 0 ... 255); s, d the
+ * source and destination channels, da the destination alpha in every lane. */
+static inline __m128i blend_factor16(uint8_t code, __m128i s, __m128i d, __m128i da)
+{
+    const __m128i one = _mm_set1_epi16(255);
+    switch (code) {
+    case PGL_BLEND_ZERO: return _mm_setzero_si128();
+    case PGL_BLEND_ONE: return one;
+    case PGL_BLEND_SRC_COLOR: return s;
+    case PGL_BLEND_ONE_MINUS_SRC_COLOR: return _mm_sub_epi16(one, s);
+    case PGL_BLEND_SRC_ALPHA: return alpha16(s);
+    case PGL_BLEND_ONE_MINUS_SRC_ALPHA: return _mm_sub_epi16(one, alpha16(s));
+    case PGL_BLEND_DST_ALPHA: return da;
+    case PGL_BLEND_ONE_MINUS_DST_ALPHA: return _mm_sub_epi16(one, da);
+    case PGL_BLEND_DST_COLOR: return d;
+    case PGL_BLEND_ONE_MINUS_DST_COLOR: return _mm_sub_epi16(one, d);
+    default: { /* SATURATE: min(As, 1 - Ad) for red, green, blue; 1 for alpha */
+        const __m128i f = _mm_min_epi16(alpha16(s), _mm_sub_epi16(one, da));
+        const __m128i alpha_lanes = _mm_setr_epi16(0, 0, 0, -1, 0, 0, 0, -1);
+        return _mm_or_si128(_mm_andnot_si128(alpha_lanes, f), _mm_and_si128(alpha_lanes, one));
+    }
+    }
+}
+
+/* pgl_frag_mul8 lane by lane: a b <= 65025 and t + (t >> 8) + 0x80 < 2^16, so 16 bits
+ * hold every step. */
+static inline __m128i mul8_16(__m128i a, __m128i b)
+{
+    const __m128i t = _mm_mullo_epi16(a, b);
+    return _mm_srli_epi16(_mm_add_epi16(_mm_add_epi16(t, _mm_srli_epi16(t, 8)),
+                                        _mm_set1_epi16(0x80)), 8);
+}
+
+/* Two pixels blended, 16-bit lanes; the sum saturates when packed to bytes. */
+static inline __m128i blend16(__m128i s, __m128i d, int no_alpha, uint8_t sf, uint8_t df)
+{
+    const __m128i da = no_alpha ? _mm_set1_epi16(255) : alpha16(d);
+    return _mm_add_epi16(mul8_16(s, blend_factor16(sf, s, d, da)),
+                         mul8_16(d, blend_factor16(df, s, d, da)));
+}
+
+/* Pixels i ... i + 3 of the span, whose colour and depth values are at color and depth
+ * (the band's, or a copy of a span's last pixels); sf, df: the blend codes, constants
+ * where the caller can make them so. The source colour is made as fast_group makes it,
+ * then blended two pixels to a register. */
+static inline void blend_group(const pgl_band *band, const pgl_span *span, uint8_t *color,
+                               uint32_t *depth, int64_t i, int func, int write_depth,
+                               enum shade shade, uint8_t sf, uint8_t df)
+{
+    const int32_t i32 = (int32_t)i;
+    const __m128 idx = _mm_cvtepi32_ps(_mm_setr_epi32(i32, i32 + 1, i32 + 2, i32 + 3));
+    __m128i pass = _mm_set1_epi32(-1);
+    if (func != PGL_DEPTH_ALWAYS || write_depth) {
+        const __m128 z = _mm_add_ps(_mm_set1_ps(span->z), _mm_mul_ps(idx, _mm_set1_ps(span->dz)));
+        const __m128d dmax = _mm_set1_pd((double)band->depth_max);
+        const __m128i zf = _mm_unpacklo_epi64(depth_pair(z, dmax),
+                                              depth_pair(_mm_movehl_ps(z, z), dmax));
+        __m128i *dst = (__m128i *)(void *)depth;
+        const __m128i old = _mm_loadu_si128(dst);
+        /* Depths are below 2^31, so the signed compares order them as unsigned ones. */
+        if (func == PGL_DEPTH_LESS)
+            pass = _mm_cmplt_epi32(zf, old);
+        else if (func == PGL_DEPTH_LEQUAL)
+            pass = _mm_xor_si128(_mm_cmpgt_epi32(zf, old), _mm_set1_epi32(-1));
+        if (!_mm_movemask_epi8(pass))
+            return;
+        if (write_depth)
+            _mm_storeu_si128(dst, _mm_or_si128(_mm_and_si128(pass, zf),
+                                               _mm_andnot_si128(pass, old)));
+    }
+    __m128 w = _mm_set1_ps(1.0f);
+    if (shade == SHADE_PERSPECTIVE)
+        w = _mm_div_ps(w, _mm_add_ps(_mm_set1_ps(span->q), _mm_mul_ps(idx, _mm_set1_ps(span->dq))));
+    __m128i rgba = _mm_setzero_si128();
+    for (int ch = 0; ch < 4; ch++) {
+        __m128 v = _mm_set1_ps(span->c[ch]);
+        if (shade != SHADE_FLAT)
+            v = _mm_add_ps(v, _mm_mul_ps(idx, _mm_set1_ps(span->dc[ch])));
+        if (shade == SHADE_PERSPECTIVE)
+            v = _mm_mul_ps(v, w);
+        rgba = _mm_or_si128(rgba, _mm_sll_epi32(channel_bytes(v), _mm_cvtsi32_si128(8 * ch)));
+    }
+    __m128i *dst = (__m128i *)(void *)color;
+    const __m128i old = _mm_loadu_si128(dst);
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i lo = blend16(_mm_unpacklo_epi8(rgba, zero), _mm_unpacklo_epi8(old, zero),
+                               band->no_alpha, sf, df);
+    const __m128i hi = blend16(_mm_unpackhi_epi8(rgba, zero), _mm_unpackhi_epi8(old, zero),
+                               band->no_alpha, sf, df);
+    const __m128i out = _mm_packus_epi16(lo, hi);
+    _mm_storeu_si128(dst, _mm_or_si128(_mm_and_si128(pass, out), _mm_andnot_si128(pass, old)));
+}
+
+/* Copies n < 4 four-byte values with constant-size moves: a loop would become a call
+ * to memcpy, which costs more than the group (measured: 12% of the frame). */
+static inline void copy_lanes(void *dst, const void *src, size_t n)
+{
+    unsigned char *d = dst;
+    const unsigned char *s = src;
+    switch (n) {
+    case 3: memcpy(d + 8, s + 8, 4); /* fall through */
+    case 2: memcpy(d + 4, s + 4, 4); /* fall through */
+    case 1: memcpy(d, s, 4); break;
+    default: break;
+    }
+}
+
+/* The span's pixels four at a time; its last one to three through copies of their
+ * colour and depth values, so that no group reads or writes past the span (whose end
+ * may be the band's). */
+static inline void apply_blend(const pgl_band *band, const pgl_span *span, const span_cut *cut,
+                               int func, int write_depth, enum shade shade, uint8_t sf,
+                               uint8_t df)
+{
+    int64_t i = cut->first;
+    for (; i + 4 <= cut->end; i += 4) {
+        const size_t x = (size_t)(span->x + i);
+        blend_group(band, span, cut->color + x * 4, cut->depth ? cut->depth + x : NULL, i,
+                    func, write_depth, shade, sf, df);
+    }
+    if (i < cut->end) {
+        const size_t x = (size_t)(span->x + i), n = (size_t)(cut->end - i);
+        uint8_t color[16] = {0};
+        uint32_t depth[4] = {0, 0, 0, 0};
+        copy_lanes(color, cut->color + x * 4, n);
+        if (cut->depth)
+            copy_lanes(depth, cut->depth + x, n);
+        blend_group(band, span, color, depth, i, func, write_depth, shade, sf, df);
+        copy_lanes(cut->color + x * 4, color, n);
+        if (cut->depth && write_depth)
+            copy_lanes(cut->depth + x, depth, n);
+    }
+}
+#else
+static inline void apply_blend(const pgl_band *band, const pgl_frag_state *state,
+                               const pgl_span *span, const span_cut *cut, int func,
+                               int write_depth, enum shade shade)
+{
+    for (int64_t i = cut->first; i < cut->end; i++)
+        blend_pixel(band, state, span, cut, i, func, write_depth, shade);
+}
+#endif
+
+/* apply_blend for each shading and depth function of the shape; another goes to the
+ * general loop. */
+static void apply_blend_span(const pgl_band *band, const pgl_frag_state *state,
+                             const pgl_span *span, const span_cut *cut, int test)
+{
+    const int func = !test ? PGL_DEPTH_ALWAYS : state->depth_func;
+    const int write_depth = test && state->depth_write;
+    if (func != PGL_DEPTH_LESS && func != PGL_DEPTH_LEQUAL && func != PGL_DEPTH_ALWAYS) {
+        apply_general(band, state, span, cut);
+        return;
+    }
+#if defined(__SSE2__)
+/* The usual transparency pair as constants: its factors cost nothing per group. */
+#define BLEND_APPLY(f, shade)                                                           \
+    do {                                                                                \
+        if (state->blend_src == PGL_BLEND_SRC_ALPHA &&                                  \
+            state->blend_dst == PGL_BLEND_ONE_MINUS_SRC_ALPHA)                          \
+            apply_blend(band, span, cut, f, write_depth, shade, PGL_BLEND_SRC_ALPHA,    \
+                        PGL_BLEND_ONE_MINUS_SRC_ALPHA);                                 \
+        else                                                                            \
+            apply_blend(band, span, cut, f, write_depth, shade, state->blend_src,       \
+                        state->blend_dst);                                              \
+    } while (0)
+#else
+#define BLEND_APPLY(f, shade) apply_blend(band, state, span, cut, f, write_depth, shade)
+#endif
+#define BLEND_SHADES(f)                                                                 \
+    do {                                                                                \
+        if (span->flags & PGL_SPAN_FLAT)                                                \
+            BLEND_APPLY(f, SHADE_FLAT);                                                 \
+        else if (span->flags & PGL_SPAN_PERSPECTIVE)                                    \
+            BLEND_APPLY(f, SHADE_PERSPECTIVE);                                          \
+        else                                                                            \
+            BLEND_APPLY(f, SHADE_LINEAR);                                               \
+    } while (0)
+    if (func == PGL_DEPTH_LESS)
+        BLEND_SHADES(PGL_DEPTH_LESS);
+    else if (func == PGL_DEPTH_LEQUAL)
+        BLEND_SHADES(PGL_DEPTH_LEQUAL);
+    else
+        BLEND_SHADES(PGL_DEPTH_ALWAYS);
+#undef BLEND_SHADES
+#undef BLEND_APPLY
 }
 
 #if defined(__SSE2__) && defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
@@ -421,7 +679,16 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     const int all_color = state->color_write[0] && state->color_write[1] &&
                           state->color_write[2] && state->color_write[3];
     const int fog = state->fog != PGL_FOG_OFF && (span->flags & PGL_SPAN_FOG);
-    if (!all_color || fog) {
+    /* The alpha test, blending and the logic op are not the common shape. */
+    const int color_ops = state->alpha_test || pgl_frag_color_ops_on(state);
+    /* The blend loop knows blending and the depth test only: every other per-fragment
+     * operation (and any added later, stencil included) must keep spans out of it. */
+    if (all_color && !fog && !state->alpha_test && state->blend &&
+        state->logic_op == PGL_LOGIC_OFF) {
+        apply_blend_span(band, state, span, &cut, test);
+        return;
+    }
+    if (!all_color || fog || color_ops) {
         apply_general(band, state, span, &cut);
         return;
     }
