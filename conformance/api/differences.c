@@ -173,22 +173,19 @@ static void textures(void)
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
-    OSMesaContext ctx = OSMesaCreateContext(OSMESA_RGBA, NULL); /* Mesa: 8 stencil bits */
+    OSMesaContext ctx = OSMesaCreateContext(OSMESA_RGBA, NULL); /* 8 stencil bits, as Mesa */
     check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4), "a context");
     if (!ctx)
         return 1;
     GLint stencil = -1;
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
-    check(stencil == 0, "GL_STENCIL_BITS is 0: there is no stencil buffer yet");
-    GLubyte s = 0;
-    glReadPixels(0, 0, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &s);
-    check(glGetError() == GL_INVALID_OPERATION, "GL_STENCIL_INDEX without stencil bits");
+    check(stencil == 8, "GL_STENCIL_BITS is 8, as Mesa's (probe.osmesa_sizes compares)");
     OSMesaDestroyContext(ctx);
 
-    /* A request PGL cannot satisfy (stencil, accumulation, more depth than 24 bits) is
-     * met as Mesa meets one it cannot: a context with the nearest buffers there are,
-     * here none for stencil and accumulation, and Mesa's depth bits for the request
-     * (probe.osmesa_sizes holds those against Mesa). */
+    /* A request PGL cannot satisfy (accumulation, more depth than 24 bits, more than 8
+     * stencil bits) is met as Mesa meets one it cannot: a context with the nearest
+     * buffers there are, here none for accumulation, 8 stencil bits and Mesa's depth
+     * bits for the request (probe.osmesa_sizes holds those against Mesa). */
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 64, 16, 64, NULL);
     check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4),
           "a context for depth 64, stencil 16, accumulation 64");
@@ -198,7 +195,7 @@ int main(void)
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
     glGetIntegerv(GL_ACCUM_RED_BITS, &accum);
     glGetIntegerv(GL_DEPTH_BITS, &depth);
-    check(stencil == 0 && accum == 0, "asking for stencil and accumulation bits gives 0");
+    check(stencil == 8 && accum == 0, "asking for stencil and accumulation bits gives 8 and 0");
     check(depth == 24, "and the 24 depth bits Mesa gives");
     OSMesaDestroyContext(ctx);
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
@@ -206,7 +203,7 @@ int main(void)
     if (!ctx)
         return 1;
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
-    check(stencil == 0, "asking for stencil bits still gives 0");
+    check(stencil == 8, "asking for stencil bits gives 8");
     /* Capabilities whose features other issues bring: refused until then (Mesa takes
      * them), so that a program learns they do nothing. */
     static const GLenum later[] = {GL_LINE_SMOOTH, GL_POINT_SMOOTH, GL_POLYGON_SMOOTH,

@@ -3,9 +3,10 @@
  * met with the nearest buffer it has; a depth request is rounded down to 16 or 24 bits
  * (below 16: no depth buffer), and asking for stencil bits gives Mesa its packed
  * 24-bit depth and 8-bit stencil buffer, so 24 depth bits for any depth request then.
- * The depth bits are printed; the stencil and accumulation bits PGL gives (0, having
- * neither buffer) are in docs/differences.md and api.differences. OSMesaCreateContext
- * is (24, 8, 0) and OSMesaCreateContextAttribs goes through the same rule. */
+ * The depth and stencil bits are printed; the accumulation bits PGL gives (0, having no
+ * accumulation buffer yet) are in docs/differences.md and api.differences.
+ * OSMesaCreateContext is (24, 8, 0) and OSMesaCreateContextAttribs goes through the
+ * same rule. */
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -24,9 +25,11 @@ static void report(const char *what, OSMesaContext c)
         OSMesaDestroyContext(c);
         return;
     }
-    GLint depth = -1;
+    GLint depth = -1, stencil = -1;
     glGetIntegerv(GL_DEPTH_BITS, &depth);
-    printf("%s: a context, GL_DEPTH_BITS = %d", what, (int)depth);
+    glGetIntegerv(GL_STENCIL_BITS, &stencil);
+    printf("%s: a context, GL_DEPTH_BITS = %d, GL_STENCIL_BITS = %d", what, (int)depth,
+           (int)stencil);
     probe_error("");
     OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(c);

@@ -808,6 +808,11 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
                                    GLenum format, GLenum type, GLvoid *pixels);
 GLAPI void GLAPIENTRY glPixelStorei(GLenum pname, GLint param);
 GLAPI void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param);
+/* The stencil buffer (section 4.1.4, 4.2). */
+GLAPI void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask);
+GLAPI void GLAPIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+GLAPI void GLAPIENTRY glStencilMask(GLuint mask);
+GLAPI void GLAPIENTRY glClearStencil(GLint s);
 
 /* Chapter 5: flush and finish, hints. */
 GLAPI void GLAPIENTRY glFlush(void);

@@ -5,8 +5,9 @@
  * mask names, from the table below (state.h keeps each group in a struct of its own).
  * GL_ENABLE_BIT restores every capability glEnable knows (api/enable.h), wherever its
  * flag lives in pgl_gl_state, so a capability added there is covered without an edit
- * here. A group whose feature PGL lacks (accumulation, stencil, pixel modes,
- * evaluators) is accepted and has nothing to restore.
+ * here. A group whose feature PGL lacks (accumulation, pixel modes, evaluators) is
+ * accepted and has nothing to restore. GL_STENCIL_BUFFER_BIT is the stencil struct,
+ * GL_STENCIL_TEST included.
  *
  * GL_TEXTURE_BIT is the texture struct (enables, bindings, environment, coordinate
  * generation) and the parameters of the two bound objects, which go back to the objects
@@ -55,6 +56,8 @@ static const attrib_group groups[] = {
     GROUP(GL_HINT_BIT, hint),
     GROUP(GL_LIST_BIT, list),
     GROUP(GL_TEXTURE_BIT, texture),
+    /* The stencil buffer */
+    GROUP(GL_STENCIL_BUFFER_BIT, stencil),
 };
 #undef GROUP
 

@@ -39,6 +39,8 @@ static GLboolean *state_flag(pgl_gl_state *gl, GLenum cap, pgl_enable_bit *bit)
     case GL_FOG: return &gl->fog.enabled;
     case GL_TEXTURE_1D: return &gl->texture.enabled_1d;
     case GL_TEXTURE_2D: return &gl->texture.enabled_2d;
+    /* The stencil buffer */
+    case GL_STENCIL_TEST: return &gl->stencil.test;
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
     case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
         bit->mask = &gl->transform.clip_enabled;

@@ -112,9 +112,10 @@ GLenum pgl_check_clear(const pgl_list_arg *a, const char **why)
 
 void pgl_apply_clear(pgl_context *ctx, const pgl_list_arg *a)
 {
-    /* Stencil and accumulation buffers do not exist in PGL yet; clearing them is a
-     * no-op as GL specifies for absent buffers. */
-    GLbitfield mask = a[0].u & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    /* The accumulation buffer does not exist in PGL yet; clearing it is a no-op as GL
+     * specifies for absent buffers (so is a stencil clear without a stencil buffer,
+     * frame/segments.c). */
+    GLbitfield mask = a[0].u & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     if (mask)
         pgl_record_clear(ctx, mask);
 }

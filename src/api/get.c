@@ -96,6 +96,16 @@ static void get_buffer_bits(pgl_context *ctx, GLenum pname, get_values *out)
     }
 }
 
+/* GL_STENCIL_REF: clamped to [0, 2^s - 1] (GL 1.1 section 4.1.4), s the stencil bits. */
+static void get_stencil_ref(pgl_context *ctx, GLenum pname, get_values *out)
+{
+    (void)pname;
+    const GLint max = ctx->stencil_bits > 0 ? (1 << ctx->stencil_bits) - 1 : 0;
+    const GLint ref = ctx->gl.stencil.ref;
+    out->kind = KIND_INT;
+    out->v[0] = ref < 0 ? 0 : (ref > max ? max : ref);
+}
+
 /* GL_LIST_INDEX, GL_LIST_MODE: the list being compiled, 0 when none. */
 static void get_list(pgl_context *ctx, GLenum pname, get_values *out)
 {
@@ -168,6 +178,17 @@ static const get_entry get_table[] = {
     { GL_COLOR_CLEAR_VALUE, ARRAY4(ST_FLOAT, 1, gl.color.clear) },
     { GL_COLOR_WRITEMASK, ARRAY4(ST_BOOL, 0, gl.color.mask) },
     { GL_DITHER, ENABLE },
+    /* GL_STENCIL_BUFFER_BIT; the masks are GLuint, answered as the GLint of their bits
+     * as Mesa answers them (~0 is -1) */
+    { GL_STENCIL_TEST, ENABLE },
+    { GL_STENCIL_FUNC, ONE(ST_ENUM, gl.stencil.func) },
+    { GL_STENCIL_REF, FUNC(1, get_stencil_ref) },
+    { GL_STENCIL_VALUE_MASK, ONE(ST_INT, gl.stencil.value_mask) },
+    { GL_STENCIL_WRITEMASK, ONE(ST_INT, gl.stencil.write_mask) },
+    { GL_STENCIL_FAIL, ONE(ST_ENUM, gl.stencil.fail) },
+    { GL_STENCIL_PASS_DEPTH_FAIL, ONE(ST_ENUM, gl.stencil.zfail) },
+    { GL_STENCIL_PASS_DEPTH_PASS, ONE(ST_ENUM, gl.stencil.zpass) },
+    { GL_STENCIL_CLEAR_VALUE, ONE(ST_INT, gl.stencil.clear) },
     /* GL_HINT_BIT */
     { GL_PERSPECTIVE_CORRECTION_HINT, ONE(ST_ENUM, gl.hint.perspective_correction) },
     { GL_POINT_SMOOTH_HINT, ONE(ST_ENUM, gl.hint.point_smooth) },

@@ -57,10 +57,11 @@ PGL_API OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLi
     ctx->process = pgl_process_get(); /* the frame layer hands its parts down from here */
     ctx->format = format;
     ctx->depth_bits = pgl_osmesa_depth_bits(depthBits, stencilBits);
-    /* The same rule for what PGL lacks: there is no stencil or accumulation buffer
-     * yet, so a request for one gets 0 bits, which GL_STENCIL_BITS and
-     * GL_ACCUM_*_BITS report (Mesa's would be 8 and 16: docs/differences.md). */
-    ctx->stencil_bits = 0;
+    /* Stencil: Mesa's one depth-stencil buffer has 8 stencil bits, whatever was asked
+     * (the probe.osmesa_sizes test holds it). There is no accumulation buffer yet, so a
+     * request for one gets 0 bits, which GL_ACCUM_*_BITS report (Mesa's would be 16:
+     * docs/differences.md). */
+    ctx->stencil_bits = stencilBits > 0 ? 8 : 0;
     ctx->accum_bits = 0;
     return ctx;
 }
@@ -103,8 +104,7 @@ PGL_API OSMesaContext OSMesaCreateContextAttribs(const int *attribList, OSMesaCo
 
 PGL_API OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext sharelist)
 {
-    /* Mesa's request for the short form, 24 depth bits and 8 stencil bits: a context
-     * with 24 depth bits and no stencil, as its queries report. */
+    /* Mesa's request for the short form, 24 depth bits and 8 stencil bits. */
     return OSMesaCreateContextExt(format, 24, 8, 0, sharelist);
 }
 

@@ -171,6 +171,10 @@ void pgl_pack_pixels(const pgl_pack_source *src, GLint x, GLint y, GLsizei width
                      GLsizei height, GLenum format, GLenum type,
                      const pgl_pixel_store *pack, void *dst)
 {
+    if (format == GL_STENCIL_INDEX) {
+        pgl_pack_stencil(src, x, y, width, height, type, pack, dst);
+        return;
+    }
     int n = pgl_pack_format_components(format), size = pgl_pack_type_size(type);
     int depth = format == GL_DEPTH_COMPONENT;
     if (!dst || n == 0 || size == 0 || width <= 0 || height <= 0)

@@ -34,6 +34,7 @@ typedef struct pgl_pack_source {
     uint8_t color_offset[4];
     size_t color_row_bytes;
     int color_top_first;
+    const uint8_t *stencil;     /* width * height stencil values, or NULL */
 } pgl_pack_source;
 
 /* Components per pixel of a colour or depth format (GL_RED ... GL_LUMINANCE_ALPHA,
@@ -56,5 +57,10 @@ size_t pgl_pack_row_stride(const pgl_pixel_store *pack, GLsizei width, int compo
 void pgl_pack_pixels(const pgl_pack_source *src, GLint x, GLint y, GLsizei width,
                      GLsizei height, GLenum format, GLenum type,
                      const pgl_pixel_store *pack, void *dst);
+
+/* The same for GL_STENCIL_INDEX (pixel_pack_stencil.c), for every type glReadPixels
+ * takes with it, GL_BITMAP included; pgl_pack_pixels hands that format here. */
+void pgl_pack_stencil(const pgl_pack_source *src, GLint x, GLint y, GLsizei width,
+                      GLsizei height, GLenum type, const pgl_pixel_store *pack, void *dst);
 
 #endif

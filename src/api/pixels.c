@@ -9,9 +9,8 @@
  * A call that raises an error has no effect, so it does not end the frame.
  *
  * Formats PGL cannot read answer as Mesa does where the reason is the same (no index
- * mode, no depth buffer, no stencil buffer: GL_INVALID_OPERATION). Stencil storage does
- * not exist yet, so with stencil bits GL_STENCIL_INDEX is an unsupported token
- * (GL_INVALID_ENUM, gl.h's rule) rather than made-up values. */
+ * mode, no depth buffer, no stencil buffer: GL_INVALID_OPERATION). Stencil values are
+ * gathered as depth is, a bounded chunk of rows at a time. */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <stdint.h>
@@ -117,6 +116,21 @@ static void pack_depth_row(void *user, int32_t wy, const uint32_t *values)
                     GL_DEPTH_COMPONENT, r->type, &r->ctx->pack, r->pixels);
 }
 
+/* A glReadPixels of stencil indices in progress, row by row as depth_read. */
+static void pack_stencil_row(void *user, int32_t wy, const uint8_t *values)
+{
+    const depth_read *r = user;
+    if (!r->pixels || r->width == 0)
+        return;
+    pgl_pack_source src = {
+        .width = r->ctx->band.width,
+        .height = 1,
+        .stencil = values,
+    };
+    pgl_pack_stencil(&src, r->x, (GLint)((int64_t)r->y - wy), r->width, r->height, r->type,
+                     &r->ctx->pack, r->pixels);
+}
+
 /* GL_INVALID_ENUM for a token glReadPixels does not take, else GL_NO_ERROR. */
 static GLenum check_format_type(GLenum format, GLenum type)
 {
@@ -166,9 +180,8 @@ PGL_API void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
         why = "GL_COLOR_INDEX from an RGBA framebuffer (4.3.2)";
         break;
     case GL_STENCIL_INDEX:
-        error = ctx->stencil_bits == 0 ? GL_INVALID_OPERATION : GL_INVALID_ENUM;
-        why = ctx->stencil_bits == 0 ? "GL_STENCIL_INDEX without a stencil buffer (4.3.2)"
-                                     : "reading the stencil buffer is not implemented yet";
+        if (ctx->stencil_bits == 0)
+            error = GL_INVALID_OPERATION, why = "GL_STENCIL_INDEX without a stencil buffer (4.3.2)";
         break;
     case GL_DEPTH_COMPONENT:
         if (ctx->depth_bits == 0)
@@ -190,6 +203,13 @@ PGL_API void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
         int64_t yb = (int64_t)y + height;
         pgl_frame_read_depth(ctx, y, yb > INT32_MAX ? INT32_MAX : (int32_t)yb, pack_depth_row,
                              &r);
+        return;
+    }
+    if (format == GL_STENCIL_INDEX) {
+        depth_read r = {ctx, x, y, width, height, type, pixels};
+        int64_t yb = (int64_t)y + height;
+        pgl_frame_read_stencil(ctx, y, yb > INT32_MAX ? INT32_MAX : (int32_t)yb,
+                               pack_stencil_row, &r);
         return;
     }
     /* Ranks that do not receive the image have nothing to read. */

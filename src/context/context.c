@@ -73,6 +73,10 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
         s->hint.polygon_smooth = s->hint.fog = GL_DONT_CARE;
     s->texture.env_mode = GL_MODULATE;
     pgl_texgen_init(&s->texture.gen);
+    /* Stencil: every bit of both masks set, the test passing, every outcome GL_KEEP. */
+    s->stencil.func = GL_ALWAYS;
+    s->stencil.value_mask = s->stencil.write_mask = ~0u;
+    s->stencil.fail = s->stencil.zfail = s->stencil.zpass = GL_KEEP;
 }
 
 static void stack_init(pgl_matrix_stack *stack, float (*store)[16], int max_depth)

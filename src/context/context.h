@@ -218,6 +218,12 @@ int pgl_frame_read_depth(pgl_context *ctx, int32_t ya, int32_t yb, pgl_depth_row
  * takes the whole framebuffer's pixels), gathered in the same bounded chunks.
  * Collective; every rank passes the same rows. Returns 0, or -1 without memory. */
 typedef void (*pgl_color_row_fn)(void *user, int32_t y, const uint8_t *rgba);
+/* The stencil values of window rows [ya, yb) (width bytes a row), as
+ * pgl_frame_read_depth delivers depth: on the ranks that receive the image, in bounded
+ * chunks, collectively. Returns 0, or -1 without a stencil buffer or memory. */
+typedef void (*pgl_stencil_row_fn)(void *user, int32_t y, const uint8_t *values);
+int pgl_frame_read_stencil(pgl_context *ctx, int32_t ya, int32_t yb, pgl_stencil_row_fn row,
+                           void *user);
 int pgl_frame_read_color(pgl_context *ctx, int32_t ya, int32_t yb, pgl_color_row_fn row,
                          void *user);
 #endif

@@ -144,6 +144,18 @@ typedef struct pgl_pixel_store {
     GLint row_length, skip_rows, skip_pixels, alignment;
 } pgl_pixel_store;
 
+/* GL_STENCIL_BUFFER_BIT (GL 1.1 table 6.15). func_ref is clamped to [0, 255] when given
+ * (section 4.1.4, an 8-bit buffer); the masks keep all 32 bits the application gave, as
+ * glGet answers them. */
+typedef struct pgl_stencil_state {
+    GLboolean test;             /* GL_STENCIL_TEST */
+    GLenum func;                /* GL_NEVER ... GL_ALWAYS */
+    GLint ref;
+    GLuint value_mask, write_mask;
+    GLenum fail, zfail, zpass;  /* GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR, GL_INVERT */
+    GLint clear;                /* glClearStencil, as given (masked when used) */
+} pgl_stencil_state;
+
 /* All user-visible server state that a snapshot captures. */
 typedef struct pgl_gl_state {
     pgl_current_state current;
@@ -161,6 +173,7 @@ typedef struct pgl_gl_state {
     pgl_hint_state hint;
     pgl_list_state list;
     pgl_texture_state texture;
+    pgl_stencil_state stencil;
 } pgl_gl_state;
 
 void pgl_state_init(pgl_gl_state *state, int width, int height);

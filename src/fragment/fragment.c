@@ -11,6 +11,7 @@
 #include "fragment/fragment.h"
 
 #include "fragment/fog.h"
+#include "fragment/stencil.h"
 
 #include <string.h>
 
@@ -74,6 +75,7 @@ typedef struct span_cut {
     int64_t first, end;
     uint8_t *color;     /* the row's first pixel */
     uint32_t *depth;    /* the row's first depth value, NULL without a depth buffer */
+    uint8_t *stencil;   /* the row's first stencil value, NULL without a stencil buffer */
 } span_cut;
 
 static int cut_span(const pgl_band *band, const pgl_span *span, span_cut *cut)
@@ -89,6 +91,7 @@ static int cut_span(const pgl_band *band, const pgl_span *span, span_cut *cut)
         return 0;
     cut->color = band->color + ((size_t)row * (size_t)band->width) * 4;
     cut->depth = band->depth ? band->depth + (size_t)row * (size_t)band->width : NULL;
+    cut->stencil = band->stencil ? band->stencil + (size_t)row * (size_t)band->width : NULL;
     return 1;
 }
 
@@ -102,17 +105,29 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
     const int any_color = state->color_write[0] | state->color_write[1] |
                           state->color_write[2] | state->color_write[3];
     const int fog = state->fog != PGL_FOG_OFF && (span->flags & PGL_SPAN_FOG);
+    uint8_t *stencil = state->stencil_test ? cut->stencil : NULL;
 
     for (int64_t i = cut->first; i < cut->end; i++) {
         int32_t x = span->x + (int32_t)i;
+        /* Alpha test (GL 1.1 section 4.1.3) goes here, before the stencil test. */
+        /* Stencil test (section 4.1.4): a failing fragment takes the fail operation. */
+        if (stencil && !pgl_stencil_passes(state, stencil[x])) {
+            stencil[x] = pgl_stencil_update(state, PGL_STENCIL_FAIL, stencil[x]);
+            continue;
+        }
         if (test) {
             float z = span->z + (float)i * span->dz;
             uint32_t zf = depth_fixed(z, band->depth_max);
-            if (!depth_passes(state->depth_func, zf, depth[x]))
+            if (!depth_passes(state->depth_func, zf, depth[x])) {
+                if (stencil)
+                    stencil[x] = pgl_stencil_update(state, PGL_STENCIL_ZFAIL, stencil[x]);
                 continue;
+            }
             if (write_depth)
                 depth[x] = zf;
         }
+        if (stencil) /* passed the depth test, or there is none (section 4.1.4) */
+            stencil[x] = pgl_stencil_update(state, PGL_STENCIL_ZPASS, stencil[x]);
         if (any_color) {
             float rgba[4];
             span_color(span, (int32_t)i, rgba);
@@ -125,7 +140,8 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
 
 /* A pixel span (raster/span.h): colours made where the primitive was rasterized, so
  * only the depth test and the colour mask are left. Its pixels are [first, first + 12)
- * of the span, cut to the span and the band: the span may come from another rank. */
+ * of the span, cut to the span and the band: the span may come from another rank. The
+ * stencil test applies to them as to any fragment. */
 static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
                          const pgl_span *span, const span_cut *cut)
 {
@@ -137,16 +153,28 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
     const int64_t begin = cut->first > first ? cut->first : first;
     const int64_t end = cut->end < first + PGL_SPAN_MAX_PIXELS ? cut->end
                                                                 : first + PGL_SPAN_MAX_PIXELS;
+    uint8_t *stencil = state->stencil_test ? cut->stencil : NULL;
     for (int64_t i = begin; i < end; i++) {
         int32_t x = span->x + (int32_t)i;
+        /* Alpha test (GL 1.1 section 4.1.3) goes here, before the stencil test. */
+        /* Stencil test and operations (section 4.1.4), as in apply_general. */
+        if (stencil && !pgl_stencil_passes(state, stencil[x])) {
+            stencil[x] = pgl_stencil_update(state, PGL_STENCIL_FAIL, stencil[x]);
+            continue;
+        }
         if (test) {
             float z = span->z + (float)i * span->dz;
             uint32_t zf = depth_fixed(z, band->depth_max);
-            if (!depth_passes(state->depth_func, zf, depth[x]))
+            if (!depth_passes(state->depth_func, zf, depth[x])) {
+                if (stencil)
+                    stencil[x] = pgl_stencil_update(state, PGL_STENCIL_ZFAIL, stencil[x]);
                 continue;
+            }
             if (write_depth)
                 depth[x] = zf;
         }
+        if (stencil)
+            stencil[x] = pgl_stencil_update(state, PGL_STENCIL_ZPASS, stencil[x]);
         uint8_t *dst = color + (size_t)x * 4;
         for (int ch = 0; ch < 4; ch++)
             if (state->color_write[ch])
@@ -421,7 +449,9 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     const int all_color = state->color_write[0] && state->color_write[1] &&
                           state->color_write[2] && state->color_write[3];
     const int fog = state->fog != PGL_FOG_OFF && (span->flags & PGL_SPAN_FOG);
-    if (!all_color || fog) {
+    /* The fast loops know no stencil test. */
+    const int stencil = state->stencil_test && cut.stencil != NULL;
+    if (!all_color || fog || stencil) {
         apply_general(band, state, span, &cut);
         return;
     }
@@ -452,7 +482,10 @@ int32_t pgl_frag_depth_pass(const pgl_band *band, const pgl_frag_state *state,
     if (a >= b)
         return 0;
     const int test = state->depth_test && cut.depth != NULL;
-    if (!test) {
+    /* With the stencil test on, a fragment that fails either test still changes the
+     * stencil buffer (its fail or zfail operation), so none may be left out. */
+    const int stencil = state->stencil_test && cut.stencil != NULL;
+    if (!test || stencil) {
         memset(pass + (a - first), 1, (size_t)(b - a));
         return (int32_t)(b - a);
     }
@@ -534,6 +567,14 @@ void pgl_frag_apply_clear(const pgl_band *band, const pgl_frag_clear *clear)
             uint32_t *d = band->depth + (size_t)row * (size_t)band->width;
             for (int32_t x = x0; x < x1; x++)
                 d[x] = clear->depth;
+        }
+        /* The stencil write mask governs stencil clears (GL 1.1 section 4.2.3). */
+        if (clear->clear_stencil && band->stencil) {
+            uint8_t *s = band->stencil + (size_t)row * (size_t)band->width;
+            const uint8_t keep = (uint8_t)~clear->stencil_write_mask;
+            const uint8_t put = clear->stencil & clear->stencil_write_mask;
+            for (int32_t x = x0; x < x1; x++)
+                s[x] = (uint8_t)((s[x] & keep) | put);
         }
     }
 }

@@ -5,7 +5,8 @@
  * (pixel ownership and scissor are settled by the rasterizer and the band) depth test,
  * depth write, fog (section 3.9, applied to the fragment's colour as it enters the
  * per-fragment operations, fragment/fog.h), colour conversion to 8 bits, colour mask,
- * write.
+ * write. The stencil test (fragment/stencil.h) comes before the depth test, and its
+ * operations after it, as GL 1.1 sections 4.1.4 and 4.1.5 order them.
  *
  * Rows: the band stores rows y0, y0 + ystep, y0 + 2 * ystep, ... of a width x height
  * framebuffer. One rank: y0 = 0, ystep = 1. Interleaved rows on p ranks: y0 = rank,
@@ -23,6 +24,7 @@ typedef struct pgl_band {
     uint8_t *color;             /* rows * width RGBA8 pixels, local row 0 first */
     uint32_t *depth;            /* rows * width, or NULL when there is no depth buffer */
     uint32_t depth_max;         /* largest depth value: 2^depth_bits - 1 */
+    uint8_t *stencil;           /* rows * width 8-bit values, or NULL without a stencil buffer */
 } pgl_band;
 
 /* Depth functions in the order of their GL tokens (GL_NEVER + i). */
@@ -37,6 +39,12 @@ typedef struct pgl_frag_state {
     uint8_t fog;                /* PGL_FOG_* (fragment/fog.h), PGL_FOG_OFF without GL_FOG */
     float fog_param[2];         /* see fragment/fog.h */
     float fog_color[3];
+    /* The stencil test (fragment/stencil.h); all 0 when it is off. */
+    uint8_t stencil_test;       /* GL_STENCIL_TEST enabled and a stencil buffer exists */
+    uint8_t stencil_func;       /* PGL_DEPTH_* numbering */
+    uint8_t stencil_ref;        /* clamped to [0, 255] */
+    uint8_t stencil_value_mask, stencil_write_mask; /* their low 8 bits */
+    uint8_t stencil_op[3];      /* PGL_STENCIL_* for fail, zfail, zpass */
 } pgl_frag_state;
 
 typedef struct pgl_frag_clear {
@@ -45,6 +53,9 @@ typedef struct pgl_frag_clear {
     uint8_t color[4];           /* clear colour already in 8 bits */
     uint8_t color_write[4];     /* glColorMask */
     uint32_t depth;             /* clear depth in buffer units */
+    uint8_t clear_stencil;      /* GL_STENCIL_BUFFER_BIT, with a stencil buffer */
+    uint8_t stencil;            /* glClearStencil's low 8 bits */
+    uint8_t stencil_write_mask; /* glStencilMask's low 8 bits */
 } pgl_frag_clear;
 
 /* Local row index of window row y, or -1 when this band does not own it. */
@@ -101,7 +112,8 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
 
 /* Early depth: pass[i] = whether pixel first + i of the span, i < n, would pass the
  * depth test against the band as it is now (1 for all without a test, 0 for pixels
- * outside the band). Writes nothing. Returns how many pass. The texture stage asks
+ * outside the band). With the stencil test on every pixel of the band passes: a
+ * fragment that fails the depth test still writes the stencil buffer (zfail). Writes nothing. Returns how many pass. The texture stage asks
  * this on one rank, where a span is applied as soon as it is made (texture/stage.h). */
 int32_t pgl_frag_depth_pass(const pgl_band *band, const pgl_frag_state *state,
                             const pgl_span *span, int32_t first, int32_t n, uint8_t *pass);

@@ -49,14 +49,16 @@ static void local_range(int32_t y0, int32_t ystep, int32_t rows, int32_t ya, int
         *hi = *lo;
 }
 
-/* How a plane is converted and delivered. convert: one band row (width pixels of 4
- * bytes) into out_bpp-byte pixels; place: one converted window row on a receiving rank. */
+/* How a plane is converted and delivered. convert: one band row (width pixels of
+ * in_bpp bytes: 4, or 1 for stencil; 0 means 4) into out_bpp-byte pixels; place: one
+ * converted window row on a receiving rank. */
 typedef struct gather_job {
-    const uint8_t *plane;       /* the band's plane, 4 bytes a pixel */
+    const uint8_t *plane;       /* the band's plane */
     size_t out_bpp;
     void (*convert)(const pgl_context *ctx, const uint8_t *src, uint8_t *dst, int32_t width);
     void (*place)(void *user, int32_t y, const uint8_t *row);
     void *user;
+    size_t in_bpp;
 } gather_job;
 
 /* Gathers window rows [ya, yb) of a plane. Collective; every rank passes the same range.
@@ -68,6 +70,7 @@ static int gather_rows(pgl_context *ctx, pgl_frame_data *fd, int to_all, int32_t
     const int p = pgl_comm_size(), rank = pgl_comm_rank();
     const int32_t width = ctx->band.width, height = ctx->band.height;
     const size_t row_bytes = (size_t)width * job->out_bpp;
+    const size_t in_row_bytes = (size_t)width * (job->in_bpp ? job->in_bpp : 4);
     const int receiver = to_all || rank == 0;
     if (ya < 0)
         ya = 0;
@@ -135,8 +138,7 @@ static int gather_rows(pgl_context *ctx, pgl_frame_data *fd, int to_all, int32_t
         size_t mine = (size_t)counts[rank] / row_bytes;
         for (size_t i = 0; i < mine; i++) {
             size_t band_row = (size_t)my_lo + first + i;
-            job->convert(ctx, job->plane + band_row * (size_t)width * 4, send + i * row_bytes,
-                         width);
+            job->convert(ctx, job->plane + band_row * in_row_bytes, send + i * row_bytes, width);
         }
         if (shared) {
             atomic_thread_fence(memory_order_seq_cst);
@@ -254,6 +256,40 @@ int pgl_assemble_depth(pgl_context *ctx, pgl_frame_data *fd, int to_all, int32_t
         .convert = copy_plane_row,
         .place = place_depth,
         .user = &d,
+    };
+    return gather_rows(ctx, fd, to_all, ya, yb, &job);
+}
+
+/* Stencil rows travel as they are, a byte a value. */
+static void copy_stencil_row(const pgl_context *ctx, const uint8_t *src, uint8_t *dst,
+                             int32_t width)
+{
+    (void)ctx;
+    memcpy(dst, src, (size_t)width);
+}
+
+typedef struct stencil_user {
+    pgl_stencil_row_fn row;
+    void *user;
+} stencil_user;
+
+static void place_stencil(void *user, int32_t y, const uint8_t *row)
+{
+    const stencil_user *s = user;
+    s->row(s->user, y, row);
+}
+
+int pgl_assemble_stencil(pgl_context *ctx, pgl_frame_data *fd, int to_all, int32_t ya,
+                         int32_t yb, pgl_stencil_row_fn row, void *user)
+{
+    stencil_user s = {row, user};
+    gather_job job = {
+        .plane = ctx->band.stencil,
+        .out_bpp = 1,
+        .convert = copy_stencil_row,
+        .place = place_stencil,
+        .user = &s,
+        .in_bpp = 1,
     };
     return gather_rows(ctx, fd, to_all, ya, yb, &job);
 }

@@ -112,13 +112,17 @@ int pgl_frame_bind(pgl_context *ctx, int width, int height)
     size_t pixels = (size_t)width * (size_t)(rows > 0 ? rows : 0);
     uint8_t *color = calloc(pixels ? pixels : 1, 4);
     uint32_t *depth = ctx->depth_bits ? calloc(pixels ? pixels : 1, sizeof *depth) : NULL;
-    if (!color || (ctx->depth_bits && !depth)) {
+    /* The stencil plane: one byte a pixel of this rank's rows, like depth. */
+    uint8_t *stencil = ctx->stencil_bits ? calloc(pixels ? pixels : 1, 1) : NULL;
+    if (!color || (ctx->depth_bits && !depth) || (ctx->stencil_bits && !stencil)) {
         free(color);
         free(depth);
+        free(stencil);
         return -1;
     }
     free(b->color);
     free(b->depth);
+    free(b->stencil);
     b->width = width;
     b->height = height;
     b->y0 = y0;
@@ -126,6 +130,7 @@ int pgl_frame_bind(pgl_context *ctx, int width, int height)
     b->rows = rows;
     b->color = color;
     b->depth = depth;
+    b->stencil = stencil;
     b->depth_max = depth_max_for_bits(ctx->depth_bits);
     fd->image_valid = 0;
     return 0;
@@ -135,6 +140,7 @@ void pgl_frame_release(pgl_context *ctx)
 {
     free(ctx->band.color);
     free(ctx->band.depth);
+    free(ctx->band.stencil);
     memset(&ctx->band, 0, sizeof ctx->band);
     free(ctx->depth_export);
     ctx->depth_export = NULL;
@@ -496,7 +502,7 @@ void pgl_frame_finish(pgl_context *ctx)
         st.total = pgl_comm_time() - t0;
         st.exchange_bytes = fd->exchange ? pgl_config_of(process)->exchange_bytes : 0;
         st.framebuffer_bytes = (size_t)ctx->band.width * (size_t)ctx->band.rows *
-                               (4 + (ctx->band.depth ? 4 : 0));
+                               (4 + (ctx->band.depth ? 4 : 0) + (ctx->band.stencil ? 1 : 0));
         fd->stats = st;
         fd->last_frame_end = pgl_comm_time();
         if (ready && cfg->stats)
@@ -525,6 +531,23 @@ int pgl_frame_read_depth(pgl_context *ctx, int32_t ya, int32_t yb, pgl_depth_row
     }
     const pgl_config *cfg = pgl_config_of(ctx->process);
     return pgl_assemble_depth(ctx, fd, cfg->streams == PGL_REPLICATED, ya, yb, row, user);
+}
+
+int pgl_frame_read_stencil(pgl_context *ctx, int32_t ya, int32_t yb, pgl_stencil_row_fn row,
+                           void *user)
+{
+    pgl_frame_data *fd = ctx->frame;
+    if (!fd || !ctx->band.stencil)
+        return -1;
+    if (pgl_comm_size() == 1) {
+        if (ya < 0)
+            ya = 0;
+        for (int32_t y = ya; y < yb && y < ctx->band.height; y++)
+            row(user, y, ctx->band.stencil + (size_t)y * (size_t)ctx->band.width);
+        return 0;
+    }
+    const pgl_config *cfg = pgl_config_of(ctx->process);
+    return pgl_assemble_stencil(ctx, fd, cfg->streams == PGL_REPLICATED, ya, yb, row, user);
 }
 
 int pgl_frame_read_color(pgl_context *ctx, int32_t ya, int32_t yb, pgl_color_row_fn row,

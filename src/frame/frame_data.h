@@ -60,6 +60,10 @@ int pgl_assemble_depth(pgl_context *ctx, pgl_frame_data *fd, int to_all, int32_t
  * row(user, y, rgba) once per row. Collective. Returns 0 or -1 as above. */
 int pgl_assemble_color_rows(pgl_context *ctx, pgl_frame_data *fd, int32_t ya, int32_t yb,
                             pgl_color_row_fn row, void *user);
+/* The stencil values of window rows [ya, yb), one byte each, as pgl_assemble_depth
+ * delivers depth. */
+int pgl_assemble_stencil(pgl_context *ctx, pgl_frame_data *fd, int to_all, int32_t ya,
+                         int32_t yb, pgl_stencil_row_fn row, void *user);
 /* One rank: writes its band, the whole RGBA8 image (row 0 at the bottom), into the
  * application's buffer in its format and layout. */
 void pgl_write_app_buffer(pgl_context *ctx, const uint8_t *image);

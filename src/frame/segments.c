@@ -5,6 +5,7 @@
 #include "frame/segments.h"
 
 #include "fragment/fog.h"
+#include "fragment/stencil.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,6 +24,9 @@ void pgl_coop_from_state(const pgl_draw_state *s, const pgl_band *band, pgl_coop
         c->frag.color_write[i] = s->color_mask[i];
     pgl_frag_fog_setup(&c->frag, s->fog.enabled, s->fog.mode, s->fog.density, s->fog.start,
                        s->fog.end, s->fog.color);
+    pgl_frag_stencil_setup(&c->frag, s->stencil.test, band->stencil != NULL, s->stencil.func,
+                           s->stencil.ref, s->stencil.value_mask, s->stencil.write_mask,
+                           s->stencil.fail, s->stencil.zfail, s->stencil.zpass);
     c->viewport[0] = s->viewport.x;
     c->viewport[1] = s->viewport.y;
     c->viewport[2] = s->viewport.width;
@@ -57,6 +61,10 @@ void pgl_clear_from_command(const pgl_cmd_clear *cmd, const pgl_draw_state *s,
         c->color_write[i] = s->color_mask[i];
     }
     c->depth = pgl_frag_depth_to_fixed(cmd->depth, band->depth_max);
+    /* Stencil clears go through the stencil write mask (section 4.2.3), in 8 bits. */
+    c->clear_stencil = (cmd->mask & GL_STENCIL_BUFFER_BIT) && band->stencil != NULL;
+    c->stencil = (uint8_t)(cmd->stencil & 0xFF);
+    c->stencil_write_mask = (uint8_t)(s->stencil.write_mask & 0xFFu);
 }
 
 uint32_t pgl_segment_cursor_step(pgl_segment_cursor *cur, const pgl_cmd *cmd,
@@ -181,6 +189,52 @@ static const char *kind_name(pgl_segment_kind k)
     return k == PGL_SEGMENT_CLEAR ? "glClear" : k == PGL_SEGMENT_STATE ? "state change" : "start";
 }
 
+/* The stencil part of first_field. */
+static int stencil_field(const pgl_segment *a, const pgl_segment *b, difference *d)
+{
+    const pgl_frag_state *x = &a->coop.frag, *y = &b->coop.frag;
+    if (x->stencil_test != y->stencil_test) {
+        snprintf(d->field, sizeof d->field, "GL_STENCIL_TEST");
+        snprintf(d->mine, sizeof d->mine, "%s", x->stencil_test ? "enabled" : "disabled");
+        snprintf(d->root, sizeof d->root, "%s", y->stencil_test ? "enabled" : "disabled");
+        return 1;
+    }
+    if (x->stencil_func != y->stencil_func || x->stencil_ref != y->stencil_ref ||
+        x->stencil_value_mask != y->stencil_value_mask) {
+        snprintf(d->field, sizeof d->field, "glStencilFunc");
+        snprintf(d->mine, sizeof d->mine, "%s %d 0x%02x", depth_func_name(x->stencil_func),
+                 x->stencil_ref, x->stencil_value_mask);
+        snprintf(d->root, sizeof d->root, "%s %d 0x%02x", depth_func_name(y->stencil_func),
+                 y->stencil_ref, y->stencil_value_mask);
+        return 1;
+    }
+    if (memcmp(x->stencil_op, y->stencil_op, sizeof x->stencil_op) != 0) {
+        snprintf(d->field, sizeof d->field, "glStencilOp");
+        snprintf(d->mine, sizeof d->mine, "%d %d %d", x->stencil_op[0], x->stencil_op[1],
+                 x->stencil_op[2]);
+        snprintf(d->root, sizeof d->root, "%d %d %d", y->stencil_op[0], y->stencil_op[1],
+                 y->stencil_op[2]);
+        return 1;
+    }
+    const pgl_frag_clear *c = &a->clear, *e = &b->clear;
+    if (x->stencil_write_mask != y->stencil_write_mask ||
+        c->stencil_write_mask != e->stencil_write_mask) {
+        snprintf(d->field, sizeof d->field, "glStencilMask");
+        snprintf(d->mine, sizeof d->mine, "0x%02x", x->stencil_test ? x->stencil_write_mask
+                                                                    : c->stencil_write_mask);
+        snprintf(d->root, sizeof d->root, "0x%02x", y->stencil_test ? y->stencil_write_mask
+                                                                    : e->stencil_write_mask);
+        return 1;
+    }
+    if (c->clear_stencil != e->clear_stencil || c->stencil != e->stencil) {
+        snprintf(d->field, sizeof d->field, "glClearStencil (or the glClear mask)");
+        snprintf(d->mine, sizeof d->mine, "%d %d", c->clear_stencil, c->stencil);
+        snprintf(d->root, sizeof d->root, "%d %d", e->clear_stencil, e->stencil);
+        return 1;
+    }
+    return 0;
+}
+
 /* Fills d->field and d->mine/d->root for the first field where a and b differ. */
 static int first_field(const pgl_segment *a, const pgl_segment *b, difference *d)
 {
@@ -260,7 +314,7 @@ static int first_field(const pgl_segment *a, const pgl_segment *b, difference *d
         snprintf(d->root, sizeof d->root, "%u", e->depth);
         return 1;
     }
-    return 0;
+    return stencil_field(a, b, d);
 }
 
 /* Summaries first, then differences: both have 8-byte alignment and sizes. */

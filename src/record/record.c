@@ -33,6 +33,7 @@ static void capture(const pgl_context *ctx, pgl_draw_state *d)
     d->texture.sampler.levels = NULL;
     d->texgen = gl->texture.gen;
     memcpy(d->texture_matrix, ctx->texture.m[ctx->texture.depth - 1], sizeof d->texture_matrix);
+    d->stencil = gl->stencil;
 }
 
 static void release_levels(void *levels)
@@ -95,6 +96,15 @@ int pgl_record_draw_state(pgl_context *ctx)
     return 0;
 }
 
+/* The stencil state is cooperative as a whole but for the clear value, which travels
+ * with each glClear. */
+static int same_stencil(const pgl_stencil_state *a, const pgl_stencil_state *b)
+{
+    return a->test == b->test && a->func == b->func && a->ref == b->ref &&
+           a->value_mask == b->value_mask && a->write_mask == b->write_mask &&
+           a->fail == b->fail && a->zfail == b->zfail && a->zpass == b->zpass;
+}
+
 /* Whether d holds the cooperative part of gl: what frame/segments.c derives a segment's
  * fragment state and viewport from (the clear values travel with each glClear). */
 static int same_cooperative(const pgl_gl_state *gl, const pgl_draw_state *d)
@@ -108,7 +118,8 @@ static int same_cooperative(const pgl_gl_state *gl, const pgl_draw_state *d)
            memcmp(gl->color.mask, d->color_mask, sizeof d->color_mask) == 0 &&
            f->enabled == g->enabled && f->mode == g->mode && f->density == g->density &&
            f->start == g->start && f->end == g->end &&
-           memcmp(f->color, g->color, sizeof f->color) == 0;
+           memcmp(f->color, g->color, sizeof f->color) == 0 &&
+           same_stencil(&gl->stencil, &d->stencil);
 }
 
 void pgl_record_cooperative(pgl_context *ctx)
@@ -203,5 +214,6 @@ void pgl_record_clear(pgl_context *ctx, GLbitfield mask)
     cmd->mask = mask;
     memcpy(cmd->color, ctx->gl.color.clear, sizeof cmd->color);
     cmd->depth = ctx->gl.depth.clear;
+    cmd->stencil = ctx->gl.stencil.clear;
     pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_CLEAR);
 }

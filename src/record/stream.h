@@ -54,6 +54,7 @@ typedef struct pgl_draw_state {
     pgl_tex_unit texture;
     pgl_texgen texgen;
     float texture_matrix[16];
+    pgl_stencil_state stencil;  /* glStencilFunc, glStencilOp, glStencilMask, the test */
 } pgl_draw_state;
 
 typedef enum pgl_cmd_kind {
@@ -99,6 +100,7 @@ typedef struct pgl_cmd_clear {
     GLbitfield mask;
     float color[4];
     double depth;
+    GLint stencil;              /* glClearStencil as given */
 } pgl_cmd_clear;
 
 typedef struct pgl_stream_chunk pgl_stream_chunk;

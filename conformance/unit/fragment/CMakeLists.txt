@@ -3,7 +3,7 @@
 set(PGL_SRC ${PROJECT_SOURCE_DIR}/src)
 
 add_executable(test_fragment test_fragment.c ${PGL_SRC}/fragment/fragment.c
-               ${PGL_SRC}/fragment/fog.c)
+               ${PGL_SRC}/fragment/fog.c ${PGL_SRC}/fragment/stencil.c)
 target_include_directories(test_fragment PRIVATE ${PROJECT_SOURCE_DIR}/include ${PGL_SRC})
 target_link_libraries(test_fragment PRIVATE m)
 add_test(NAME fragment.test_fragment COMMAND test_fragment)
