@@ -54,3 +54,6 @@ pgl_add_probe(arrays_errors)
 pgl_add_probe(legacy_enables)
 pgl_add_probe(osmesa_sizes)
 include(${CMAKE_CURRENT_LIST_DIR}/textures.cmake)
+# The stencil buffer (issue 15): its state, errors, lists, attributes and values read
+# back, also at 3 ranks (the values are gathered from every rank's rows).
+pgl_add_probe(stencil RANKS 3)

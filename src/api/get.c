@@ -106,6 +106,15 @@ static void get_stencil_ref(pgl_context *ctx, GLenum pname, get_values *out)
     out->v[0] = ref < 0 ? 0 : (ref > max ? max : ref);
 }
 
+/* The stencil masks are GLuint: glGetIntegerv saturates one above 2^31 - 1 to it, the
+ * floating-point queries give its value (Mesa 22 answers so; probe.stencil). */
+static void get_stencil_mask(pgl_context *ctx, GLenum pname, get_values *out)
+{
+    out->kind = KIND_FLOAT;
+    out->v[0] = pname == GL_STENCIL_VALUE_MASK ? ctx->gl.stencil.value_mask
+                                                : ctx->gl.stencil.write_mask;
+}
+
 /* GL_LIST_INDEX, GL_LIST_MODE: the list being compiled, 0 when none. */
 static void get_list(pgl_context *ctx, GLenum pname, get_values *out)
 {
@@ -178,13 +187,12 @@ static const get_entry get_table[] = {
     { GL_COLOR_CLEAR_VALUE, ARRAY4(ST_FLOAT, 1, gl.color.clear) },
     { GL_COLOR_WRITEMASK, ARRAY4(ST_BOOL, 0, gl.color.mask) },
     { GL_DITHER, ENABLE },
-    /* GL_STENCIL_BUFFER_BIT; the masks are GLuint, answered as the GLint of their bits
-     * as Mesa answers them (~0 is -1) */
+    /* GL_STENCIL_BUFFER_BIT */
     { GL_STENCIL_TEST, ENABLE },
     { GL_STENCIL_FUNC, ONE(ST_ENUM, gl.stencil.func) },
     { GL_STENCIL_REF, FUNC(1, get_stencil_ref) },
-    { GL_STENCIL_VALUE_MASK, ONE(ST_INT, gl.stencil.value_mask) },
-    { GL_STENCIL_WRITEMASK, ONE(ST_INT, gl.stencil.write_mask) },
+    { GL_STENCIL_VALUE_MASK, FUNC(1, get_stencil_mask) },
+    { GL_STENCIL_WRITEMASK, FUNC(1, get_stencil_mask) },
     { GL_STENCIL_FAIL, ONE(ST_ENUM, gl.stencil.fail) },
     { GL_STENCIL_PASS_DEPTH_FAIL, ONE(ST_ENUM, gl.stencil.zfail) },
     { GL_STENCIL_PASS_DEPTH_PASS, ONE(ST_ENUM, gl.stencil.zpass) },

@@ -6,7 +6,8 @@
  * The reference value is kept as given and clamped to [0, 2^s - 1] where it is used and
  * where glGet answers it (s: the context's stencil bits, 0 without a stencil buffer), as
  * section 4.1.4 clamps it; the masks and the clear value keep all their bits (glGet
- * answers them so) and the buffer's 8 bits take the low ones. All four are compiled into
+ * answers them so, a mask above 2^31 - 1 saturated by glGetIntegerv as Mesa does) and
+ * the buffer's 8 bits take the low ones. All four are compiled into
  * display lists; all but glClearStencil are fragment state, and changing them opens a
  * segment (frame/segments.c), while the clear value travels with each glClear. */
 #include <GL/gl.h>

@@ -73,9 +73,10 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
         s->hint.polygon_smooth = s->hint.fog = GL_DONT_CARE;
     s->texture.env_mode = GL_MODULATE;
     pgl_texgen_init(&s->texture.gen);
-    /* Stencil: every bit of both masks set, the test passing, every outcome GL_KEEP. */
+    /* Stencil: the test passing, every outcome GL_KEEP, and both masks "all 1s" (table
+     * 6.15) for the 8 bits a stencil buffer has, 0xff as Mesa 22 answers them. */
     s->stencil.func = GL_ALWAYS;
-    s->stencil.value_mask = s->stencil.write_mask = ~0u;
+    s->stencil.value_mask = s->stencil.write_mask = 0xFFu;
     s->stencil.fail = s->stencil.zfail = s->stencil.zpass = GL_KEEP;
 }
 

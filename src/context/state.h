@@ -145,7 +145,7 @@ typedef struct pgl_pixel_store {
 } pgl_pixel_store;
 
 /* GL_STENCIL_BUFFER_BIT (GL 1.1 table 6.15). func_ref is clamped to [0, 255] when given
- * (section 4.1.4, an 8-bit buffer); the masks keep all 32 bits the application gave, as
+ * where it is used (section 4.1.4); the masks keep all 32 bits the application gave, as
  * glGet answers them. */
 typedef struct pgl_stencil_state {
     GLboolean test;             /* GL_STENCIL_TEST */
