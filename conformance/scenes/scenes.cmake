@@ -103,3 +103,13 @@ foreach(v state material attrib)
   pgl_add_scene(lists_lighting_${v} SOURCE lists_lighting.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
 endforeach()
 include(${CMAKE_CURRENT_LIST_DIR}/textures.cmake)
+# The stencil buffer (issue 15): its idioms, stencil-order dependent and so byte-identical
+# at every rank count; the count scene over every exchange setting and transport.
+pgl_add_scene(stencil_mask SOURCE stencil.c ARGS mask)
+pgl_add_scene(stencil_mask_textured SOURCE stencil.c ARGS mask textured)
+pgl_add_scene(stencil_count SOURCE stencil.c ARGS count)
+pgl_add_scene(stencil_cap SOURCE stencil.c ARGS cap)
+pgl_add_scene(stencil_ops SOURCE stencil.c ARGS ops)
+pgl_add_scene(stencil_clear SOURCE stencil.c ARGS clear)
+pgl_add_scene(exchange_settings_stencil SOURCE stencil.c ARGS count
+              VARIANTS ${PGL_EXCHANGE_VARIANTS})
