@@ -9,7 +9,12 @@
  * are applied to two copies of the same random band, one each way; the bytes of colour
  * and depth must be equal after every span. The fast loops run twice: eight pixels at a
  * time with AVX2 (where this processor has it) and four at a time with SSE2. A few fixed
- * conversions pin the rounding. */
+ * conversions pin the rounding.
+ *
+ * The stencil test (fragment/stencil.h) is part of the random state; a span under it
+ * always takes the general loop, so besides the two copies a third band, holding depth
+ * and stencil only, is updated by the stencil and depth rules written out again here
+ * (GL 1.1 sections 4.1.4 and 4.1.5), and must hold what the fragment stage wrote. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -18,6 +23,7 @@
 
 #include "fragment/fog.h"
 #include "fragment/fragment.h"
+#include "fragment/stencil.h"
 
 static uint64_t rng = 0x2545F4914F6CDD1Dull;
 
@@ -73,6 +79,15 @@ static void random_state(pgl_frag_state *st)
     int all = next_u32() % 4 != 0;
     for (int ch = 0; ch < 4; ch++)
         st->color_write[ch] = all ? 1 : (uint8_t)(next_u32() % 2);
+    if (next_u32() % 4 == 0) {
+        st->stencil_test = 1;
+        st->stencil_func = (uint8_t)(next_u32() % 8);
+        st->stencil_ref = (uint8_t)next_u32();
+        st->stencil_value_mask = next_u32() % 2 ? 0xFF : (uint8_t)next_u32();
+        st->stencil_write_mask = next_u32() % 2 ? 0xFF : (uint8_t)next_u32();
+        for (int k = 0; k < 3; k++)
+            st->stencil_op[k] = (uint8_t)(next_u32() % 6);
+    }
     if (next_u32() % 6 == 0) {
         st->fog = PGL_FOG_LINEAR;
         st->fog_param[0] = 0.5f;
@@ -122,6 +137,56 @@ static int depth_ok(int func, uint32_t in, uint32_t stored)
     }
 }
 
+/* A stencil operation as section 4.1.4 defines it, through the write mask. */
+static uint8_t stencil_op_ref(int op, uint8_t v, uint8_t ref, uint8_t mask)
+{
+    int r;
+    switch (op) {
+    case PGL_STENCIL_KEEP: r = v; break;
+    case PGL_STENCIL_ZERO: r = 0; break;
+    case PGL_STENCIL_REPLACE: r = ref; break;
+    case PGL_STENCIL_INCR: r = v == 255 ? 255 : v + 1; break;
+    case PGL_STENCIL_DECR: r = v == 0 ? 0 : v - 1; break;
+    default: r = 255 - v; break;
+    }
+    return (uint8_t)((v & ~mask) | (r & mask));
+}
+
+/* The stencil and depth tests and writes of a span, pixel by pixel, on band c's depth and
+ * stencil (the span's colour is not modelled). */
+static void reference_span(const pgl_band *c, const pgl_frag_state *st, const pgl_span *s)
+{
+    int32_t row = pgl_band_row(c, s->y);
+    if (row < 0)
+        return;
+    for (int64_t k = 0; k < s->n; k++) {
+        int64_t x = (int64_t)s->x + k;
+        if (x < 0 || x >= c->width)
+            continue;
+        size_t at = (size_t)row * (size_t)c->width + (size_t)x;
+        uint8_t *sv = &c->stencil[at];
+        if (st->stencil_test) {
+            unsigned m = st->stencil_value_mask;
+            if (!depth_ok(st->stencil_func, st->stencil_ref & m, *sv & m)) {
+                *sv = stencil_op_ref(st->stencil_op[0], *sv, st->stencil_ref,
+                                     st->stencil_write_mask);
+                continue;
+            }
+        }
+        int outcome = 2;
+        if (st->depth_test) {
+            uint32_t zf = pgl_frag_depth_to_fixed(s->z + (float)k * s->dz, c->depth_max);
+            if (!depth_ok(st->depth_func, zf, c->depth[at]))
+                outcome = 1;
+            else if (st->depth_write)
+                c->depth[at] = zf;
+        }
+        if (st->stencil_test)
+            *sv = stencil_op_ref(st->stencil_op[outcome], *sv, st->stencil_ref,
+                                 st->stencil_write_mask);
+    }
+}
+
 /* pgl_frag_depth_pass (the texture stage's early depth) on a window of the span
  * against the definition: the pixel is in the band and passes the test now. */
 static void check_depth_pass(const pgl_band *band, const pgl_frag_state *st, const pgl_span *s)
@@ -135,7 +200,8 @@ static void check_depth_pass(const pgl_band *band, const pgl_frag_state *st, con
     for (int32_t i = 0; i < n; i++) {
         int64_t k = (int64_t)first + i, x = (int64_t)s->x + k;
         int want = row >= 0 && k >= 0 && k < s->n && x >= 0 && x < band->width;
-        if (want && st->depth_test) {
+        /* With the stencil test on, every pixel goes on: a depth failure writes too. */
+        if (want && st->depth_test && !st->stencil_test) {
             uint32_t zf = pgl_frag_depth_to_fixed(s->z + (float)k * s->dz, band->depth_max);
             want = depth_ok(st->depth_func, zf,
                             band->depth[(size_t)row * (size_t)band->width + (size_t)x]);
@@ -165,23 +231,39 @@ int main(void)
     size_t pixels = (size_t)width * (size_t)a.rows;
     a.color = malloc(pixels * 4);
     a.depth = malloc(pixels * sizeof *a.depth);
+    a.stencil = malloc(pixels);
     pgl_band b = a;
     b.color = malloc(pixels * 4);
     b.depth = malloc(pixels * sizeof *b.depth);
-    if (!a.color || !a.depth || !b.color || !b.depth)
+    b.stencil = malloc(pixels);
+    pgl_band c = a;
+    c.color = NULL;
+    c.depth = malloc(pixels * sizeof *c.depth);
+    c.stencil = malloc(pixels);
+    if (!a.color || !a.depth || !b.color || !b.depth || !a.stencil || !b.stencil ||
+        !c.depth || !c.stencil)
         return 2;
+    for (size_t i = 0; i < pixels; i++)
+        a.stencil[i] = (uint8_t)next_u32();
+    memcpy(b.stencil, a.stencil, pixels);
+    memcpy(c.stencil, a.stencil, pixels);
+    uint8_t *initial_stencil = malloc(pixels);
+    if (!initial_stencil)
+        return 2;
+    memcpy(initial_stencil, a.stencil, pixels);
     for (size_t i = 0; i < pixels * 4; i++)
         a.color[i] = (uint8_t)next_u32();
     for (size_t i = 0; i < pixels; i++)
         a.depth[i] = next_u32() & a.depth_max;
     memcpy(b.color, a.color, pixels * 4);
     memcpy(b.depth, a.depth, pixels * sizeof *a.depth);
+    memcpy(c.depth, a.depth, pixels * sizeof *a.depth);
     uint8_t *initial = malloc(pixels * 4);
     if (!initial)
         return 2;
     memcpy(initial, a.color, pixels * 4);
 
-    long spans = 0;
+    long spans = 0, stencil_spans = 0;
     const int wide = pgl_frag_wide_supported();
     printf("eight-wide loops: %s\n", wide ? "yes" : "not on this processor");
     for (int round = 0; round < 40000 && failures < 10; round++) {
@@ -194,7 +276,27 @@ int main(void)
         check_depth_pass(&a, &st, &s);
         pgl_frag_apply_span(&a, &st, &s, wide_now);
         pgl_frag_apply_span_general(&b, &st, &s);
+        reference_span(&c, &st, &s);
         spans++;
+        stencil_spans += st.stencil_test;
+        if (memcmp(a.stencil, c.stencil, pixels) != 0 ||
+            memcmp(a.depth, c.depth, pixels * sizeof *a.depth) != 0) {
+            fprintf(stderr,
+                    "FAIL span %ld (y %d x %d n %d; stencil test %d func %d ref %d masks %02x "
+                    "%02x ops %d %d %d; depth test %d func %d): stencil or depth differ from "
+                    "the rules\n",
+                    spans, s.y, s.x, s.n, st.stencil_test, st.stencil_func, st.stencil_ref,
+                    st.stencil_value_mask, st.stencil_write_mask, st.stencil_op[0],
+                    st.stencil_op[1], st.stencil_op[2], st.depth_test, st.depth_func);
+            failures++;
+            memcpy(c.stencil, a.stencil, pixels);
+            memcpy(c.depth, a.depth, pixels * sizeof *a.depth);
+        }
+        if (memcmp(a.stencil, b.stencil, pixels) != 0) {
+            fprintf(stderr, "FAIL span %ld: the stencil planes of the two loops differ\n", spans);
+            failures++;
+            memcpy(b.stencil, a.stencil, pixels);
+        }
         if (memcmp(a.color, b.color, pixels * 4) != 0 ||
             memcmp(a.depth, b.depth, pixels * sizeof *a.depth) != 0) {
             fprintf(stderr,
@@ -216,7 +318,21 @@ int main(void)
         fprintf(stderr, "FAIL: no span reached the band\n");
         failures++;
     }
+    /* ... and the stencil test really ran and changed the buffer. */
+    size_t stencil_changed = 0;
+    for (size_t i = 0; i < pixels; i++)
+        stencil_changed += a.stencil[i] != initial_stencil[i];
+    if (stencil_spans < 1000 || stencil_changed < pixels / 4) {
+        fprintf(stderr, "FAIL: %ld spans under the stencil test changed %zu values\n",
+                stencil_spans, stencil_changed);
+        failures++;
+    }
+    free(initial_stencil);
     free(initial);
+    free(a.stencil);
+    free(b.stencil);
+    free(c.stencil);
+    free(c.depth);
     free(a.color);
     free(a.depth);
     free(b.color);
