@@ -170,6 +170,47 @@ static void textures(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* glReadPixels(GL_STENCIL_INDEX, GL_BITMAP): GL 1.1 section 4.3.2 takes it (each index's
+ * low bit, eight to a byte, most significant first unless GL_PACK_LSB_FIRST); Mesa 22
+ * reports an unsupported format and type and never returns the values. */
+static void stencil_bitmap(void)
+{
+    static unsigned char buffer[16 * 2 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 16, 2), "a stencil context");
+    if (!ctx)
+        return;
+    /* Column x holds x * 3 on row 0 and 0 on row 1: low bits 0 1 0 1 ... on row 0. */
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    for (int x = 0; x < 16; x++) {
+        glScissor(x, 0, 1, 1);
+        glClearStencil(x * 3);
+        glClear(GL_STENCIL_BUFFER_BIT);
+    }
+    glDisable(GL_SCISSOR_TEST);
+    GLubyte bytes[16] = {0}, bits[8];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, 16, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, bytes);
+    int ramp = 1;
+    for (int x = 0; x < 16; x++)
+        ramp &= bytes[x] == x * 3;
+    check(glGetError() == GL_NO_ERROR && ramp, "the stencil ramp reads back as bytes");
+    memset(bits, 0xFF, sizeof bits);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, 16, 2, GL_STENCIL_INDEX, GL_BITMAP, bits);
+    /* Rows of 2 bytes padded to 4: row 0 is 0101... (0x55 0x55), row 1 all 0. */
+    check(glGetError() == GL_NO_ERROR && bits[0] == 0x55 && bits[1] == 0x55 &&
+              bits[4] == 0 && bits[5] == 0 && bits[2] == 0xFF && bits[6] == 0xFF,
+          "GL_BITMAP packs the low bits, most significant first, rows aligned to 4");
+    glPixelStorei(GL_PACK_LSB_FIRST, GL_TRUE);
+    glReadPixels(0, 0, 16, 1, GL_STENCIL_INDEX, GL_BITMAP, bits);
+    check(glGetError() == GL_NO_ERROR && bits[0] == 0xAA && bits[1] == 0xAA,
+          "GL_PACK_LSB_FIRST packs them least significant first");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -220,6 +261,7 @@ int main(void)
     OSMesaDestroyContext(ctx);
     lists_in_begin_end();
     textures();
+    stencil_bitmap();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");
