@@ -63,17 +63,17 @@ void pgl_pack_stencil(const pgl_pack_source *src, GLint x, GLint y, GLsizei widt
                                  : pgl_pack_row_stride(pack, width, 1, size);
     unsigned char *base = (unsigned char *)dst + (size_t)pack->skip_rows * stride;
     for (int64_t j = j0; j < j1; j++) {
-        const uint8_t *row = src->stencil + (size_t)(y + j) * (size_t)src->width + x;
+        const uint8_t *row = src->stencil + (size_t)(y + j) * (size_t)src->width;
         unsigned char *out = base + (size_t)j * stride;
         for (int64_t i = i0; i < i1; i++) {
             if (bitmap) {
                 const size_t bit = (size_t)pack->skip_pixels + (size_t)i;
                 const unsigned shift = pack->lsb_first ? (unsigned)(bit % 8) : 7u - (unsigned)(bit % 8);
                 unsigned char *b = out + bit / 8;
-                *b = (unsigned char)((*b & ~(1u << shift)) | ((row[i] & 1u) << shift));
+                *b = (unsigned char)((*b & ~(1u << shift)) | ((row[x + i] & 1u) << shift));
             } else {
                 store_index(out + ((size_t)pack->skip_pixels + (size_t)i) * (size_t)size, type,
-                            row[i], swap);
+                            row[x + i], swap);
             }
         }
     }

@@ -7,7 +7,8 @@
  * on long spans where the processor has AVX2, eight; a fill-bound frame spends nearly
  * all its time there. Every other span takes the general loop. All of them evaluate the
  * same expressions in the same order, so they write the same bytes (test_fragment
- * checks this on random spans, at both widths). */
+ * checks this on random spans, at both widths). A span under the stencil test always
+ * takes the general loop. */
 #include "fragment/fragment.h"
 
 #include "fragment/fog.h"
