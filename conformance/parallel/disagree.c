@@ -3,7 +3,8 @@
  *
  * Each case makes one frame in which some ranks set a piece of cooperative state (the
  * depth function, the clear colour, the viewport, the number of clears, the
- * framebuffer's size, the depth mask) differently from rank 0. Every rank must then get
+ * framebuffer's size, the depth mask, the stencil function, operation, write mask and
+ * clear value) differently from rank 0. Every rank must then get
  * GL_INVALID_OPERATION from glGetError after glFinish (once: the next glGetError is
  * GL_NO_ERROR), pglLastMessage must name the state and the disagreeing ranks, no rank may
  * hang (the test has a timeout), and the next frame, in which the ranks agree, must
@@ -35,6 +36,9 @@ static const scase cases[] = {
     {"streams", "stream mode"},     {"rows", "row ownership"},
     {"spans", "message length"},    {"memory", "exchange memory"},
     {"transport", "transport"},     {"batch", "batch size"},
+    /* The stencil buffer */
+    {"stencilfunc", "glStencilFunc"}, {"stencilop", "glStencilOp"},
+    {"stencilmask", "glStencilMask"}, {"clearstencil", "glClearStencil"},
 };
 
 /* The settings every rank starts from and returns to; the environment's are not used. */
@@ -101,9 +105,16 @@ static void bad_frame(const scase *c, par_ctx *ctx, uint8_t *other)
     glClearColor(0.5f, 0.25f, 0.75f, 1.0f);
     if (strcmp(c->name, "clearcolor") == 0 && bad)
         glClearColor(0.5f, 0.25f, 0.7f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    /* The stencil cases: the stencil buffer cleared with the others, then the test on
+     * for the rectangles. */
+    glStencilMask(strcmp(c->name, "stencilmask") == 0 && bad ? 0x0F : 0xFF);
+    glClearStencil(strcmp(c->name, "clearstencil") == 0 && bad ? 2 : 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     if (strcmp(c->name, "clears") == 0 && bad)
         glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_LEQUAL, strcmp(c->name, "stencilfunc") == 0 && bad ? 2 : 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, strcmp(c->name, "stencilop") == 0 && bad ? GL_INCR : GL_KEEP);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc((strcmp(c->name, "depthfunc") == 0 || strcmp(c->name, "two_ranks") == 0) &&
                         bad
@@ -145,6 +156,11 @@ static void good_frame(const scase *c, par_ctx *ctx)
     glDisable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
+    glDisable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glStencilMask(0xFF);
+    glClearStencil(0);
     glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);

@@ -47,7 +47,8 @@ void par_ctx_open(par_ctx *c, int w, int h)
 {
     c->w = w;
     c->h = h;
-    c->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    /* A stencil buffer too, so that disagreeing stencil state can be shown. */
+    c->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
     c->buf = calloc((size_t)w * (size_t)h, 4);
     if (!c->ctx || !c->buf || !OSMesaMakeCurrent(c->ctx, c->buf, GL_UNSIGNED_BYTE, w, h)) {
         fprintf(stderr, "[rank %d] cannot make a %dx%d context\n", par_rank, w, h);
