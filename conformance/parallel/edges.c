@@ -206,6 +206,17 @@ static void frames(void)
         CHECK(last.exchange_bytes == at10.exchange_bytes &&
                   last.framebuffer_bytes == at10.framebuffer_bytes,
               "exchange or framebuffer memory changed over the frames");
+        /* 9 bytes a pixel of this rank's rows: colour, 24-bit depth, 8-bit stencil (the
+         * rows interleaved, or in strips where the environment asks for them). */
+        const size_t inter = (size_t)((15 - par_rank + par_size - 1) / par_size);
+        const size_t per = (size_t)((15 + par_size - 1) / par_size);
+        const size_t strip = 15 > par_rank * (int)per
+                                 ? (15 - par_rank * per < per ? 15 - par_rank * per : per)
+                                 : 0;
+        CHECK(last.framebuffer_bytes == 20 * 9 * inter ||
+                  last.framebuffer_bytes == 20 * 9 * strip,
+              "framebuffer memory %zu is not 9 bytes a pixel of this rank's rows",
+              last.framebuffer_bytes);
         size_t rss = par_rss_bytes();
         CHECK(rss <= rss10 + (2u << 20), "resident memory grew from %zu to %zu bytes", rss10,
               rss);
