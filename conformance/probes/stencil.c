@@ -301,7 +301,8 @@ static void read_types(void)
     glPixelStorei(GL_PACK_ROW_LENGTH, 0);
     glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
     glPixelStorei(GL_PACK_SKIP_ROWS, 0);
-    read_bytes("(-2, -1) 4x3, partly outside, GL_UNSIGNED_BYTE", -2, -1, 4, 3, GL_UNSIGNED_BYTE, 16);
+    read_bytes("(-2, -1) 4x3, partly outside, GL_UNSIGNED_BYTE", -2, -1, 4, 3, GL_UNSIGNED_BYTE,
+               16);
     /* GL_BITMAP is GL 1.1's too, but Mesa 22 cannot read stencil as it (it reports an
      * unsupported format and goes on writing): api.differences holds PGL's. */
 }

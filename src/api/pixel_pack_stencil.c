@@ -68,7 +68,8 @@ void pgl_pack_stencil(const pgl_pack_source *src, GLint x, GLint y, GLsizei widt
         for (int64_t i = i0; i < i1; i++) {
             if (bitmap) {
                 const size_t bit = (size_t)pack->skip_pixels + (size_t)i;
-                const unsigned shift = pack->lsb_first ? (unsigned)(bit % 8) : 7u - (unsigned)(bit % 8);
+                const unsigned in_byte = (unsigned)(bit % 8);
+                const unsigned shift = pack->lsb_first ? in_byte : 7u - in_byte;
                 unsigned char *b = out + bit / 8;
                 *b = (unsigned char)((*b & ~(1u << shift)) | ((row[x + i] & 1u) << shift));
             } else {
