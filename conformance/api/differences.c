@@ -231,25 +231,63 @@ static void color_ops(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* glReadPixels(GL_STENCIL_INDEX, GL_BITMAP): GL 1.1 section 4.3.2 takes it (each index's
+ * low bit, eight to a byte, most significant first unless GL_PACK_LSB_FIRST); Mesa 22
+ * reports an unsupported format and type and never returns the values. */
+static void stencil_bitmap(void)
+{
+    static unsigned char buffer[16 * 2 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 16, 2), "a stencil context");
+    if (!ctx)
+        return;
+    /* Column x holds x * 3 on row 0 and 0 on row 1: low bits 0 1 0 1 ... on row 0. */
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    for (int x = 0; x < 16; x++) {
+        glScissor(x, 0, 1, 1);
+        glClearStencil(x * 3);
+        glClear(GL_STENCIL_BUFFER_BIT);
+    }
+    glDisable(GL_SCISSOR_TEST);
+    GLubyte bytes[16] = {0}, bits[8];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, 16, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, bytes);
+    int ramp = 1;
+    for (int x = 0; x < 16; x++)
+        ramp &= bytes[x] == x * 3;
+    check(glGetError() == GL_NO_ERROR && ramp, "the stencil ramp reads back as bytes");
+    memset(bits, 0xFF, sizeof bits);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, 16, 2, GL_STENCIL_INDEX, GL_BITMAP, bits);
+    /* Rows of 2 bytes padded to 4: row 0 is 0101... (0x55 0x55), row 1 all 0. */
+    check(glGetError() == GL_NO_ERROR && bits[0] == 0x55 && bits[1] == 0x55 &&
+              bits[4] == 0 && bits[5] == 0 && bits[2] == 0xFF && bits[6] == 0xFF,
+          "GL_BITMAP packs the low bits, most significant first, rows aligned to 4");
+    glPixelStorei(GL_PACK_LSB_FIRST, GL_TRUE);
+    glReadPixels(0, 0, 16, 1, GL_STENCIL_INDEX, GL_BITMAP, bits);
+    check(glGetError() == GL_NO_ERROR && bits[0] == 0xAA && bits[1] == 0xAA,
+          "GL_PACK_LSB_FIRST packs them least significant first");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
-    OSMesaContext ctx = OSMesaCreateContext(OSMESA_RGBA, NULL); /* Mesa: 8 stencil bits */
+    OSMesaContext ctx = OSMesaCreateContext(OSMESA_RGBA, NULL); /* 8 stencil bits, as Mesa */
     check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4), "a context");
     if (!ctx)
         return 1;
     GLint stencil = -1;
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
-    check(stencil == 0, "GL_STENCIL_BITS is 0: there is no stencil buffer yet");
-    GLubyte s = 0;
-    glReadPixels(0, 0, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &s);
-    check(glGetError() == GL_INVALID_OPERATION, "GL_STENCIL_INDEX without stencil bits");
+    check(stencil == 8, "GL_STENCIL_BITS is 8, as Mesa's (probe.osmesa_sizes compares)");
     OSMesaDestroyContext(ctx);
 
-    /* A request PGL cannot satisfy (stencil, accumulation, more depth than 24 bits) is
-     * met as Mesa meets one it cannot: a context with the nearest buffers there are,
-     * here none for stencil and accumulation, and Mesa's depth bits for the request
-     * (probe.osmesa_sizes holds those against Mesa). */
+    /* A request PGL cannot satisfy (accumulation, more depth than 24 bits, more than 8
+     * stencil bits) is met as Mesa meets one it cannot: a context with the nearest
+     * buffers there are, here none for accumulation, 8 stencil bits and Mesa's depth
+     * bits for the request (probe.osmesa_sizes holds those against Mesa). */
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 64, 16, 64, NULL);
     check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4),
           "a context for depth 64, stencil 16, accumulation 64");
@@ -259,7 +297,7 @@ int main(void)
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
     glGetIntegerv(GL_ACCUM_RED_BITS, &accum);
     glGetIntegerv(GL_DEPTH_BITS, &depth);
-    check(stencil == 0 && accum == 0, "asking for stencil and accumulation bits gives 0");
+    check(stencil == 8 && accum == 0, "asking for stencil and accumulation bits gives 8 and 0");
     check(depth == 24, "and the 24 depth bits Mesa gives");
     OSMesaDestroyContext(ctx);
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
@@ -267,7 +305,7 @@ int main(void)
     if (!ctx)
         return 1;
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
-    check(stencil == 0, "asking for stencil bits still gives 0");
+    check(stencil == 8, "asking for stencil bits gives 8");
     /* Capabilities whose features other issues bring: refused until then (Mesa takes
      * them), so that a program learns they do nothing. */
     static const GLenum later[] = {GL_LINE_SMOOTH, GL_POINT_SMOOTH, GL_POLYGON_SMOOTH,
@@ -285,6 +323,7 @@ int main(void)
     lists_in_begin_end();
     textures();
     color_ops();
+    stencil_bitmap();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

@@ -56,3 +56,6 @@ pgl_add_probe(osmesa_sizes)
 # The colour operations, the draw and read buffers and the colour-index calls (issue 15).
 pgl_add_probe(color_ops_errors RANKS 3)
 include(${CMAKE_CURRENT_LIST_DIR}/textures.cmake)
+# The stencil buffer (issue 15): its state, errors, lists, attributes and values read
+# back, also at 3 ranks (the values are gathered from every rank's rows).
+pgl_add_probe(stencil RANKS 3)

@@ -117,3 +117,13 @@ pgl_add_scene(color_ops_translucent SOURCE color_ops.c ARGS translucent COMPARE 
 # one with alpha held at 1 (Mesa's own RGB buffers are unusable, as above).
 pgl_add_scene(color_ops_rgb_dst_alpha SOURCE color_ops.c ARGS rgb_dst_alpha
               REF_ARGS rgba_dst_alpha_ref)
+# The stencil buffer (issue 15): its idioms, stencil-order dependent and so byte-identical
+# at every rank count; the count scene over every exchange setting and transport.
+pgl_add_scene(stencil_mask SOURCE stencil.c ARGS mask)
+pgl_add_scene(stencil_mask_textured SOURCE stencil.c ARGS mask textured)
+pgl_add_scene(stencil_count SOURCE stencil.c ARGS count)
+pgl_add_scene(stencil_cap SOURCE stencil.c ARGS cap)
+pgl_add_scene(stencil_ops SOURCE stencil.c ARGS ops)
+pgl_add_scene(stencil_clear SOURCE stencil.c ARGS clear)
+pgl_add_scene(exchange_settings_stencil SOURCE stencil.c ARGS count
+              VARIANTS ${PGL_EXCHANGE_VARIANTS})

@@ -44,6 +44,8 @@ static GLboolean *state_flag(pgl_gl_state *gl, GLenum cap, pgl_enable_bit *bit)
     case GL_BLEND: return &gl->color.ops.blend;
     case GL_COLOR_LOGIC_OP: return &gl->color.ops.color_logic_op;
     case GL_INDEX_LOGIC_OP: return &gl->color.ops.index_logic_op;
+    /* The stencil buffer */
+    case GL_STENCIL_TEST: return &gl->stencil.test;
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
     case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
         bit->mask = &gl->transform.clip_enabled;

@@ -96,6 +96,25 @@ static void get_buffer_bits(pgl_context *ctx, GLenum pname, get_values *out)
     }
 }
 
+/* GL_STENCIL_REF: clamped to [0, 2^s - 1] (GL 1.1 section 4.1.4), s the stencil bits. */
+static void get_stencil_ref(pgl_context *ctx, GLenum pname, get_values *out)
+{
+    (void)pname;
+    const GLint max = ctx->stencil_bits > 0 ? (1 << ctx->stencil_bits) - 1 : 0;
+    const GLint ref = ctx->gl.stencil.ref;
+    out->kind = KIND_INT;
+    out->v[0] = ref < 0 ? 0 : (ref > max ? max : ref);
+}
+
+/* The stencil masks are GLuint: glGetIntegerv saturates one above 2^31 - 1 to it, the
+ * floating-point queries give its value (Mesa 22 answers so; probe.stencil). */
+static void get_stencil_mask(pgl_context *ctx, GLenum pname, get_values *out)
+{
+    out->kind = KIND_FLOAT;
+    out->v[0] = pname == GL_STENCIL_VALUE_MASK ? ctx->gl.stencil.value_mask
+                                                : ctx->gl.stencil.write_mask;
+}
+
 /* GL_LIST_INDEX, GL_LIST_MODE: the list being compiled, 0 when none. */
 static void get_list(pgl_context *ctx, GLenum pname, get_values *out)
 {
@@ -185,6 +204,16 @@ static const get_entry get_table[] = {
     { GL_CURRENT_INDEX, ONE(ST_FLOAT, gl.current.index) },
     { GL_INDEX_ARRAY_TYPE, ONE(ST_ENUM, arrays.index_type) },
     { GL_INDEX_ARRAY_STRIDE, ONE(ST_INT, arrays.index_stride) },
+    /* GL_STENCIL_BUFFER_BIT */
+    { GL_STENCIL_TEST, ENABLE },
+    { GL_STENCIL_FUNC, ONE(ST_ENUM, gl.stencil.func) },
+    { GL_STENCIL_REF, FUNC(1, get_stencil_ref) },
+    { GL_STENCIL_VALUE_MASK, FUNC(1, get_stencil_mask) },
+    { GL_STENCIL_WRITEMASK, FUNC(1, get_stencil_mask) },
+    { GL_STENCIL_FAIL, ONE(ST_ENUM, gl.stencil.fail) },
+    { GL_STENCIL_PASS_DEPTH_FAIL, ONE(ST_ENUM, gl.stencil.zfail) },
+    { GL_STENCIL_PASS_DEPTH_PASS, ONE(ST_ENUM, gl.stencil.zpass) },
+    { GL_STENCIL_CLEAR_VALUE, ONE(ST_INT, gl.stencil.clear) },
     /* GL_HINT_BIT */
     { GL_PERSPECTIVE_CORRECTION_HINT, ONE(ST_ENUM, gl.hint.perspective_correction) },
     { GL_POINT_SMOOTH_HINT, ONE(ST_ENUM, gl.hint.point_smooth) },

@@ -84,6 +84,11 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
     s->color.index_mask = 0xffffffffu;
     s->current.index = 1.0f;
     s->read_buffer = GL_FRONT;
+    /* Stencil: the test passing, every outcome GL_KEEP, and both masks "all 1s" (table
+     * 6.15) for the 8 bits a stencil buffer has, 0xff as Mesa 22 answers them. */
+    s->stencil.func = GL_ALWAYS;
+    s->stencil.value_mask = s->stencil.write_mask = 0xFFu;
+    s->stencil.fail = s->stencil.zfail = s->stencil.zpass = GL_KEEP;
 }
 
 static void stack_init(pgl_matrix_stack *stack, float (*store)[16], int max_depth)

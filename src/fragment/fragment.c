@@ -7,11 +7,13 @@
  * on long spans where the processor has AVX2, eight; a fill-bound frame spends nearly
  * all its time there. Every other span takes the general loop. All of them evaluate the
  * same expressions in the same order, so they write the same bytes (test_fragment
- * checks this on random spans, at both widths). */
+ * checks this on random spans, at both widths). A span under the stencil test always
+ * takes the general loop. */
 #include "fragment/fragment.h"
 
 #include "fragment/color_ops.h"
 #include "fragment/fog.h"
+#include "fragment/stencil.h"
 
 #include <string.h>
 
@@ -75,6 +77,7 @@ typedef struct span_cut {
     int64_t first, end;
     uint8_t *color;     /* the row's first pixel */
     uint32_t *depth;    /* the row's first depth value, NULL without a depth buffer */
+    uint8_t *stencil;   /* the row's first stencil value, NULL without a stencil buffer */
 } span_cut;
 
 static int cut_span(const pgl_band *band, const pgl_span *span, span_cut *cut)
@@ -90,6 +93,7 @@ static int cut_span(const pgl_band *band, const pgl_span *span, span_cut *cut)
         return 0;
     cut->color = band->color + ((size_t)row * (size_t)band->width) * 4;
     cut->depth = band->depth ? band->depth + (size_t)row * (size_t)band->width : NULL;
+    cut->stencil = band->stencil ? band->stencil + (size_t)row * (size_t)band->width : NULL;
     return 1;
 }
 
@@ -103,10 +107,11 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
     const int any_color = state->color_write[0] | state->color_write[1] |
                           state->color_write[2] | state->color_write[3];
     const int fog = state->fog != PGL_FOG_OFF && (span->flags & PGL_SPAN_FOG);
-    /* The alpha test needs the colour before the depth test (section 4.1.3 precedes
-     * 4.1.5); the other colour operations read the destination. */
+    /* The alpha test needs the colour before the stencil and depth tests (section 4.1.3
+     * precedes 4.1.4 and 4.1.5); the other colour operations read the destination. */
     const int alpha_test = state->alpha_test;
     const int color_ops = pgl_frag_color_ops_on(state);
+    uint8_t *stencil = state->stencil_test ? cut->stencil : NULL;
 
     for (int64_t i = cut->first; i < cut->end; i++) {
         int32_t x = span->x + (int32_t)i;
@@ -118,14 +123,24 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
             if (!pgl_frag_alpha_passes(state, color_ubyte(rgba[3])))
                 continue;
         }
+        /* Stencil test (section 4.1.4): a failing fragment takes the fail operation. */
+        if (stencil && !pgl_stencil_passes(state, stencil[x])) {
+            stencil[x] = pgl_stencil_update(state, PGL_STENCIL_FAIL, stencil[x]);
+            continue;
+        }
         if (test) {
             float z = span->z + (float)i * span->dz;
             uint32_t zf = depth_fixed(z, band->depth_max);
-            if (!depth_passes(state->depth_func, zf, depth[x]))
+            if (!depth_passes(state->depth_func, zf, depth[x])) {
+                if (stencil)
+                    stencil[x] = pgl_stencil_update(state, PGL_STENCIL_ZFAIL, stencil[x]);
                 continue;
+            }
             if (write_depth)
                 depth[x] = zf;
         }
+        if (stencil) /* passed the depth test, or there is none (section 4.1.4) */
+            stencil[x] = pgl_stencil_update(state, PGL_STENCIL_ZPASS, stencil[x]);
         if (any_color) {
             if (!alpha_test) {
                 span_color(span, (int32_t)i, rgba);
@@ -144,8 +159,9 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
 }
 
 /* A pixel span (raster/span.h): colours made where the primitive was rasterized, so
- * only the alpha test, the depth test, the colour operations and the mask are left. Its pixels are [first, first + 12)
- * of the span, cut to the span and the band: the span may come from another rank. */
+ * only the alpha test, the stencil test, the depth test, the colour operations and the
+ * mask are left. Its pixels are [first, first + 12) of the span, cut to the span and the
+ * band: the span may come from another rank. */
 static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
                          const pgl_span *span, const span_cut *cut)
 {
@@ -159,18 +175,29 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
                                                                 : first + PGL_SPAN_MAX_PIXELS;
     const int alpha_test = state->alpha_test;
     const int color_ops = pgl_frag_color_ops_on(state);
+    uint8_t *stencil = state->stencil_test ? cut->stencil : NULL;
     for (int64_t i = begin; i < end; i++) {
         int32_t x = span->x + (int32_t)i;
         if (alpha_test && !pgl_frag_alpha_passes(state, span->px[i - first][3]))
             continue;
+        /* Stencil test and operations (section 4.1.4), as in apply_general. */
+        if (stencil && !pgl_stencil_passes(state, stencil[x])) {
+            stencil[x] = pgl_stencil_update(state, PGL_STENCIL_FAIL, stencil[x]);
+            continue;
+        }
         if (test) {
             float z = span->z + (float)i * span->dz;
             uint32_t zf = depth_fixed(z, band->depth_max);
-            if (!depth_passes(state->depth_func, zf, depth[x]))
+            if (!depth_passes(state->depth_func, zf, depth[x])) {
+                if (stencil)
+                    stencil[x] = pgl_stencil_update(state, PGL_STENCIL_ZFAIL, stencil[x]);
                 continue;
+            }
             if (write_depth)
                 depth[x] = zf;
         }
+        if (stencil)
+            stencil[x] = pgl_stencil_update(state, PGL_STENCIL_ZPASS, stencil[x]);
         uint8_t *dst = color + (size_t)x * 4;
         if (color_ops) {
             pgl_frag_combine(state, band, span->px[i - first], dst);
@@ -679,16 +706,18 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     const int all_color = state->color_write[0] && state->color_write[1] &&
                           state->color_write[2] && state->color_write[3];
     const int fog = state->fog != PGL_FOG_OFF && (span->flags & PGL_SPAN_FOG);
-    /* The alpha test, blending and the logic op are not the common shape. */
+    /* The alpha test, blending, the logic op and the stencil test are not the common
+     * shape. */
+    const int stencil = state->stencil_test && cut.stencil != NULL;
     const int color_ops = state->alpha_test || pgl_frag_color_ops_on(state);
     /* The blend loop knows blending and the depth test only: every other per-fragment
-     * operation (and any added later, stencil included) must keep spans out of it. */
-    if (all_color && !fog && !state->alpha_test && state->blend &&
+     * operation (and any added later) must keep spans out of it. */
+    if (all_color && !fog && !state->alpha_test && !stencil && state->blend &&
         state->logic_op == PGL_LOGIC_OFF) {
         apply_blend_span(band, state, span, &cut, test);
         return;
     }
-    if (!all_color || fog || color_ops) {
+    if (!all_color || fog || color_ops || stencil) {
         apply_general(band, state, span, &cut);
         return;
     }
@@ -719,7 +748,10 @@ int32_t pgl_frag_depth_pass(const pgl_band *band, const pgl_frag_state *state,
     if (a >= b)
         return 0;
     const int test = state->depth_test && cut.depth != NULL;
-    if (!test) {
+    /* With the stencil test on, a fragment that fails either test still changes the
+     * stencil buffer (its fail or zfail operation), so none may be left out. */
+    const int stencil = state->stencil_test && cut.stencil != NULL;
+    if (!test || stencil) {
         memset(pass + (a - first), 1, (size_t)(b - a));
         return (int32_t)(b - a);
     }
@@ -801,6 +833,14 @@ void pgl_frag_apply_clear(const pgl_band *band, const pgl_frag_clear *clear)
             uint32_t *d = band->depth + (size_t)row * (size_t)band->width;
             for (int32_t x = x0; x < x1; x++)
                 d[x] = clear->depth;
+        }
+        /* The stencil write mask governs stencil clears (GL 1.1 section 4.2.3). */
+        if (clear->clear_stencil && band->stencil) {
+            uint8_t *s = band->stencil + (size_t)row * (size_t)band->width;
+            const uint8_t keep = (uint8_t)~clear->stencil_write_mask;
+            const uint8_t put = clear->stencil & clear->stencil_write_mask;
+            for (int32_t x = x0; x < x1; x++)
+                s[x] = (uint8_t)((s[x] & keep) | put);
         }
     }
 }

@@ -56,6 +56,7 @@ typedef struct pgl_draw_state {
     float texture_matrix[16];
     /* Alpha test, blending, logic op, draw buffer (cooperative, frame/segments.c). */
     pgl_color_ops_state color_ops;
+    pgl_stencil_state stencil;  /* glStencilFunc, glStencilOp, glStencilMask, the test */
 } pgl_draw_state;
 
 typedef enum pgl_cmd_kind {
@@ -101,6 +102,7 @@ typedef struct pgl_cmd_clear {
     GLbitfield mask;
     float color[4];
     double depth;
+    GLint stencil;              /* glClearStencil as given */
 } pgl_cmd_clear;
 
 typedef struct pgl_stream_chunk pgl_stream_chunk;
