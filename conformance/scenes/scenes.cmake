@@ -103,3 +103,13 @@ foreach(v state material attrib)
   pgl_add_scene(lists_lighting_${v} SOURCE lists_lighting.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
 endforeach()
 include(${CMAKE_CURRENT_LIST_DIR}/textures.cmake)
+# Polygon offset and the stipples (issue 15): the hidden-line idiom in each offset mode
+# (lit surface: SMOOTH_COLOURS; the wireframe's pixels must all be there), dashed lines,
+# strips and loops, wide and outlined (smooth colours along the lines: SMOOTH_COLOURS),
+# the polygon stipple (strict coverage). Batches of 1 and 2 units cut the strips between
+# ranks: the pattern must carry on as on one rank.
+foreach(variant offset_fill offset_line offset_point lines polygon)
+  pgl_add_scene(rastops_${variant} SOURCE rastops.c ARGS ${variant} COMPARE ${SMOOTH_COLOURS})
+endforeach()
+pgl_add_scene(batches_rastops_lines SOURCE rastops.c ARGS lines COMPARE ${SMOOTH_COLOURS}
+              VARIANTS ${PGL_BATCH_VARIANTS})

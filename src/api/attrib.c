@@ -55,6 +55,8 @@ static const attrib_group groups[] = {
     GROUP(GL_HINT_BIT, hint),
     GROUP(GL_LIST_BIT, list),
     GROUP(GL_TEXTURE_BIT, texture),
+    /* The polygon stipple (api/rastops.c). */
+    GROUP(GL_POLYGON_STIPPLE_BIT, polygon_stipple),
 };
 #undef GROUP
 

@@ -39,6 +39,12 @@ static GLboolean *state_flag(pgl_gl_state *gl, GLenum cap, pgl_enable_bit *bit)
     case GL_FOG: return &gl->fog.enabled;
     case GL_TEXTURE_1D: return &gl->texture.enabled_1d;
     case GL_TEXTURE_2D: return &gl->texture.enabled_2d;
+    /* Polygon offset and the stipples (api/rastops.c). */
+    case GL_POLYGON_OFFSET_FILL: return &gl->polygon.offset_fill;
+    case GL_POLYGON_OFFSET_LINE: return &gl->polygon.offset_line;
+    case GL_POLYGON_OFFSET_POINT: return &gl->polygon.offset_point;
+    case GL_POLYGON_STIPPLE: return &gl->polygon.stipple_enabled;
+    case GL_LINE_STIPPLE: return &gl->line.stipple_enabled;
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
     case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
         bit->mask = &gl->transform.clip_enabled;

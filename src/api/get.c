@@ -252,6 +252,14 @@ static const get_entry get_table[] = {
     { GL_EDGE_FLAG_ARRAY, ONE(ST_INT, arrays.arrays[PGL_VATTR_EDGE].enabled) },
     { GL_EDGE_FLAG_ARRAY_STRIDE, ONE(ST_INT, arrays.user_stride[PGL_VATTR_EDGE]) },
     { GL_INDEX_ARRAY, ONE(ST_INT, arrays.index_enabled) },
+    /* Polygon offset and the stipples (api/rastops.c) */
+    { GL_POLYGON_OFFSET_FACTOR, ONE(ST_FLOAT, gl.polygon.offset_factor) },
+    { GL_POLYGON_OFFSET_UNITS, ONE(ST_FLOAT, gl.polygon.offset_units) },
+    { GL_POLYGON_OFFSET_FILL, ENABLE }, { GL_POLYGON_OFFSET_LINE, ENABLE },
+    { GL_POLYGON_OFFSET_POINT, ENABLE }, { GL_POLYGON_STIPPLE, ENABLE },
+    { GL_LINE_STIPPLE, ENABLE },
+    { GL_LINE_STIPPLE_PATTERN, ONE(ST_INT, gl.line.stipple_pattern) },
+    { GL_LINE_STIPPLE_REPEAT, ONE(ST_INT, gl.line.stipple_factor) },
 };
 
 /* Reads pname's values into out. Returns 0 for a pname PGL does not know. */

@@ -56,6 +56,8 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
     s->transform.matrix_mode = GL_MODELVIEW;
     s->point.size = 1.0f;
     s->line.width = 1.0f;
+    s->line.stipple_pattern = 0xFFFF;
+    s->line.stipple_factor = 1;
     s->polygon.cull_face = GL_BACK;
     s->polygon.front_face = GL_CCW;
     s->polygon.mode_front = s->polygon.mode_back = GL_FILL;
@@ -73,6 +75,8 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
         s->hint.polygon_smooth = s->hint.fog = GL_DONT_CARE;
     s->texture.env_mode = GL_MODULATE;
     pgl_texgen_init(&s->texture.gen);
+    for (int r = 0; r < 32; r++)
+        s->polygon_stipple.rows[r] = 0xFFFFFFFFu;
 }
 
 static void stack_init(pgl_matrix_stack *stack, float (*store)[16], int max_depth)

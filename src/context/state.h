@@ -46,7 +46,14 @@ typedef struct pgl_transform_state {
 
 /* GL_POINT_BIT, GL_LINE_BIT. */
 typedef struct pgl_point_state { float size; } pgl_point_state;
-typedef struct pgl_line_state { float width; } pgl_line_state;
+typedef struct pgl_line_state {
+    float width;
+    /* Line stipple (GL 1.1 section 3.4.2): GL_LINE_STIPPLE, the pattern and the repeat
+     * factor, clamped to [1, 256] when given. */
+    GLboolean stipple_enabled;
+    GLint stipple_pattern;     /* 16 bits, kept as a GLint for glGet */
+    GLint stipple_factor;
+} pgl_line_state;
 
 /* GL_POLYGON_BIT. */
 typedef struct pgl_polygon_state {
@@ -54,7 +61,15 @@ typedef struct pgl_polygon_state {
     GLenum cull_face;           /* GL_FRONT, GL_BACK, GL_FRONT_AND_BACK */
     GLenum front_face;          /* GL_CCW, GL_CW */
     GLenum mode_front, mode_back; /* GL_POINT, GL_LINE, GL_FILL */
+    /* Polygon offset (3.5.5) and the polygon stipple's enable (3.5.2). */
+    float offset_factor, offset_units;
+    GLboolean offset_fill, offset_line, offset_point;
+    GLboolean stipple_enabled;
 } pgl_polygon_state;
+
+/* GL_POLYGON_STIPPLE_BIT: the 32 x 32 pattern, row r (window y mod 32) in rows[r], bit
+ * b of it for window x mod 32 = b (bit 0 the leftmost pixel). */
+typedef struct pgl_polygon_stipple_state { uint32_t rows[32]; } pgl_polygon_stipple_state;
 
 /* GL_LIGHTING_BIT: the shade model, kept apart because unlit primitives need it too. */
 typedef struct pgl_shading_state { GLenum shade_model; } pgl_shading_state;
@@ -161,6 +176,7 @@ typedef struct pgl_gl_state {
     pgl_hint_state hint;
     pgl_list_state list;
     pgl_texture_state texture;
+    pgl_polygon_stipple_state polygon_stipple;
 } pgl_gl_state;
 
 void pgl_state_init(pgl_gl_state *state, int width, int height);

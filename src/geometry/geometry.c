@@ -28,6 +28,7 @@
 #include <string.h>
 
 #include "math/convert.h"
+#include "geometry/rastops.h"
 #include "math/matrix.h"
 #include "texture/stage.h"
 
@@ -258,6 +259,10 @@ typedef struct draw {
     void *user;
     pgl_cvertex *provoking;            /* two-sided flat: its colour waits for the facing */
     int outline_in_order;              /* GL_LINE outlines from edge 0 on (polygons) */
+    /* Line stipple (geometry/rastops.h): the counter, and whether each triangle's
+     * outline starts it again (not the second triangle of a quad, nor a polygon's). */
+    uint32_t stipple_counter;
+    int stipple_reset_per_triangle;
 } draw;
 
 static void begin_primitive(draw *d, pgl_cvertex *provoking)
@@ -295,10 +300,50 @@ static void draw_point(draw *d, pgl_cvertex *v)
     pgl_raster_point(&d->raster, &w.w, d->sink, d->user);
 }
 
-static void raster_line(draw *d, const wvert *a, const wvert *b, int32_t height)
+static void raster_whole_line(draw *d, const wvert *a, const wvert *b, int32_t height)
 {
     pgl_raster_line_ydown(&d->raster, &a->w, &b->w, height, a->y_down, b->y_down, d->sink,
                           d->user);
+}
+
+/* The point at t along a - b, every coordinate and attribute a + t (b - a), as Mesa's
+ * draw module interpolates the pieces of a stippled line. */
+static void lerp_wvert(const wvert *a, const wvert *b, float t, int32_t height, wvert *out)
+{
+    const float *pa = &a->w.x, *pb = &b->w.x;
+    float *po = &out->w.x;
+    for (size_t i = 0; i < sizeof(pgl_wvertex) / sizeof(float); i++)
+        po[i] = pa[i] + t * (pb[i] - pa[i]);
+    out->y_down = a->y_down + t * (b->y_down - a->y_down);
+    out->w.y = (float)height - out->y_down;
+}
+
+typedef struct stipple_piece {
+    draw *d;
+    const wvert *a, *b;
+    int32_t height;
+} stipple_piece;
+
+static void draw_stipple_piece(void *user, float t0, float t1)
+{
+    const stipple_piece *p = user;
+    wvert s, e;
+    lerp_wvert(p->a, p->b, t0, p->height, &s);
+    lerp_wvert(p->a, p->b, t1, p->height, &e);
+    raster_whole_line(p->d, &s, &e, p->height);
+}
+
+/* A segment, stippled when GL_LINE_STIPPLE is on (the counter carries on in d). */
+static void raster_line(draw *d, const wvert *a, const wvert *b, int32_t height)
+{
+    const pgl_line_state *line = &d->g->state->line;
+    if (!line->stipple_enabled) {
+        raster_whole_line(d, a, b, height);
+        return;
+    }
+    stipple_piece piece = {.d = d, .a = a, .b = b, .height = height};
+    d->stipple_counter = pgl_stipple_runs(line, d->stipple_counter, a->w.x, a->y_down, b->w.x,
+                                          b->y_down, draw_stipple_piece, &piece);
 }
 
 static void draw_segment(draw *d, const pgl_cvertex *v0, pgl_cvertex *v1)
@@ -314,6 +359,33 @@ static void draw_segment(draw *d, const pgl_cvertex *v0, pgl_cvertex *v1)
     raster_line(d, &wa, &wb, height);
 }
 
+/* The stipple counter at segment first of a line strip or loop, as one rank drawing the
+ * strip from its start would have it: the steps of every earlier segment, clipped as it
+ * is drawn (a segment wholly clipped away takes none). */
+static uint32_t strip_stipple_counter(const draw *d, const pgl_rvertex *rv, uint32_t first)
+{
+    const pgl_geometry_setup *g = d->g;
+    const int32_t height = fb_height(g);
+    uint32_t counter = 0;
+    pgl_cvertex v0, v1;
+    if (first > 0)
+        transform(g, 0, &rv[0], &v0);
+    for (uint32_t i = 0; i < first; i++) {
+        transform(g, 0, &rv[i + 1], &v1);
+        pgl_cvertex a = v0, b = v1;
+        if (pgl_clip_line(&g->clip, &a, &b)) {
+            wvert wa, wb;
+            to_window(g, &a, same_clip(&a, &v0), height, &wa);
+            to_window(g, &b, same_clip(&b, &v1), height, &wb);
+            counter = pgl_stipple_advance(&g->state->line, counter,
+                                          pgl_stipple_steps(wa.w.x, wa.y_down, wb.w.x,
+                                                            wb.y_down));
+        }
+        v0 = v1;
+    }
+    return counter;
+}
+
 /* Signed doubled area in window space: positive for counter-clockwise. */
 static float window_area(const pgl_wvertex *a, const pgl_wvertex *b, const pgl_wvertex *c)
 {
@@ -322,13 +394,48 @@ static float window_area(const pgl_wvertex *a, const pgl_wvertex *b, const pgl_w
 
 /* A window-space polygon (one clipped triangle) in its polygon mode. edge[i] says
  * whether the edge from vertex i to i + 1 is a boundary edge. */
+/* The polygon offset of window triangle a, b, c (y as llvmpipe has it, y-down). */
+static float window_offset(const draw *d, const wvert *a, const wvert *b, const wvert *c)
+{
+    const float x[3] = {a->w.x, b->w.x, c->w.x};
+    const float y[3] = {a->y_down, b->y_down, c->y_down};
+    const float z[3] = {a->w.z, b->w.z, c->w.z};
+    return pgl_polygon_offset(&d->g->state->polygon, d->g->state->offset_r, x, y, z);
+}
+
+/* Copies of the polygon's n vertices with the offset added to their depth, clamped to
+ * [0, 1] (outlines and vertices in GL_LINE, GL_POINT mode). */
+static void offset_vertices(const draw *d, const wvert *w, int n, wvert *out)
+{
+    const float offset = window_offset(d, &w[0], &w[1], &w[2]);
+    for (int i = 0; i < n; i++) {
+        out[i] = w[i];
+        const float z = w[i].w.z + offset;
+        out[i].w.z = z < 0.0f ? 0.0f : z > 1.0f ? 1.0f : z;
+    }
+}
+
 static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, int n,
                                 GLenum mode, int32_t height)
 {
+    const pgl_polygon_state *polygon = &d->g->state->polygon;
+    wvert offset_w[PGL_CLIP_MAX_VERTS];
+    if ((mode == GL_LINE && polygon->offset_line) || (mode == GL_POINT && polygon->offset_point)) {
+        offset_vertices(d, w, n, offset_w);
+        w = offset_w;
+    }
     if (mode == GL_FILL) {
-        for (int i = 1; i + 1 < n; i++)
-            pgl_raster_triangle(&d->raster, &w[0].w, &w[i].w, &w[i + 1].w, d->sink, d->user);
+        pgl_raster_params params = d->raster;
+        if (polygon->stipple_enabled)
+            params.stipple_rows = d->g->state->polygon_stipple.rows;
+        for (int i = 1; i + 1 < n; i++) {
+            if (polygon->offset_fill)
+                params.depth_offset = window_offset(d, &w[0], &w[i], &w[i + 1]);
+            pgl_raster_triangle(&params, &w[0].w, &w[i].w, &w[i + 1].w, d->sink, d->user);
+        }
     } else if (mode == GL_LINE) {
+        if (d->stipple_reset_per_triangle)
+            d->stipple_counter = 0;
         /* Mesa's unfilled stage outlines each triangle it gets as v2 -> v0, v0 -> v1,
          * v1 -> v2, and where two edges cover the same pixel the later one's colour stays
          * (measured, smooth-shaded outlines of random triangles, strips and fans: 0 of
@@ -501,6 +608,10 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
     /* Points and lines show the front colour; polygons light the face they show. */
     const int defer = g->two_side && mode != GL_POINTS && mode != GL_LINES &&
                       mode != GL_LINE_STRIP && mode != GL_LINE_LOOP;
+    /* Outlines: separate triangles, strips and fans start the stipple at each triangle;
+     * a quad at each quad; a polygon once. */
+    d.stipple_reset_per_triangle = mode == GL_TRIANGLES || mode == GL_TRIANGLE_STRIP ||
+                                   mode == GL_TRIANGLE_FAN;
 
     switch (mode) {
     case GL_POINTS:
@@ -513,12 +624,15 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         for (uint32_t i = u0; i < u1; i++) {
             transform(g, defer, &rv[2 * i], &v[0]);
             transform(g, defer, &rv[2 * i + 1], &v[1]);
+            d.stipple_counter = 0; /* each segment of GL_LINES starts the pattern (3.4.2) */
             draw_segment(&d, &v[0], &v[1]);
         }
         break;
     case GL_LINE_STRIP:
     case GL_LINE_LOOP:
         /* Segment i joins vertices i and i + 1; a loop's last one closes on vertex 0. */
+        if (g->state->line.stipple_enabled && u0 > 0)
+            d.stipple_counter = strip_stipple_counter(&d, rv, u0);
         transform(g, defer, &rv[u0], &v[0]);
         for (uint32_t i = u0; i < u1; i++) {
             if (i + 1 < count) {
@@ -573,6 +687,7 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
             if (c[0] & c[1] & c[2] & c[3])
                 continue; /* wholly outside one plane: neither triangle shows */
             begin_primitive(&d, &v[3]);
+            d.stipple_counter = 0;
             /* Mesa 22 (llvmpipe) cuts a quad (a, b, c), (a, c, d) when it draws it as
              * it comes, and (a, b, d), (b, c, d) when its draw module's pipeline
              * decomposes it: for polygon modes other than GL_FILL, and whenever a vertex
@@ -611,6 +726,7 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
             /* Quad (2i, 2i+1, 2i+3, 2i+2) in boundary order, split like a separate quad:
              * (2i, 2i+1, 2i+3) and (2i, 2i+3, 2i+2); the diagonal is inner. */
             begin_primitive(&d, &v[3]);
+            d.stipple_counter = 0;
             if (g->state->polygon.mode_front != GL_FILL ||
                 g->state->polygon.mode_back != GL_FILL) {
                 /* Outlined, Mesa's draw module splits the quad (2i+2, 2i, 2i+3) and

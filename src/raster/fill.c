@@ -13,6 +13,8 @@
  * so setup (a handful of 64-bit divisions) dominates and is kept small. */
 #include "raster/fill.h"
 
+#include <stddef.h>
+
 /* Floor division for d > 0. */
 static inline int64_t floor_div(int64_t n, int64_t d)
 {
@@ -107,8 +109,51 @@ static inline int64_t ceil_px(int64_t v)
     return floor_div(v + PGL_FIX_ONE - 1, PGL_FIX_ONE);
 }
 
+/* The runs of pixels [lo, hi) of row py that the stipple draws, each a span. */
+static void emit_stippled(const pgl_raster_params *params, const pgl_raster_planes *planes,
+                          const uint32_t *rows, int64_t py, int64_t lo, int64_t hi,
+                          pgl_span_sink sink, void *user)
+{
+    const uint32_t row = rows[py & 31];
+    int64_t x = lo;
+    while (x < hi) {
+        while (x < hi && !((row >> (x & 31)) & 1u))
+            x++;
+        int64_t end = x;
+        while (end < hi && ((row >> (end & 31)) & 1u))
+            end++;
+        if (end > x) {
+            pgl_span s;
+            s.y = (int32_t)py;
+            s.x = (int32_t)x;
+            s.n = (int32_t)(end - x);
+            pgl_raster_eval(params, planes, s.x, s.y, &s);
+            sink(user, &s);
+        }
+        x = end;
+    }
+}
+
+static void fill(const pgl_raster_params *params, const int64_t *x, const int64_t *y, int n,
+                 const pgl_raster_planes *planes, const uint32_t *rows, pgl_span_sink sink,
+                 void *user);
+
 void pgl_raster_fill(const pgl_raster_params *params, const int64_t *x, const int64_t *y,
                      int n, const pgl_raster_planes *planes, pgl_span_sink sink, void *user)
+{
+    fill(params, x, y, n, planes, NULL, sink, user);
+}
+
+void pgl_raster_fill_stippled(const pgl_raster_params *params, const int64_t *x,
+                              const int64_t *y, int n, const pgl_raster_planes *planes,
+                              const uint32_t *rows, pgl_span_sink sink, void *user)
+{
+    fill(params, x, y, n, planes, rows, sink, user);
+}
+
+static void fill(const pgl_raster_params *params, const int64_t *x, const int64_t *y, int n,
+                 const pgl_raster_planes *planes, const uint32_t *rows, pgl_span_sink sink,
+                 void *user)
 {
     /* Twice the signed area decides the winding; edges are then taken counter-clockwise
      * so that the interior is on the left of each, where E > 0. */
@@ -186,7 +231,9 @@ void pgl_raster_fill(const pgl_raster_params *params, const int64_t *x, const in
             }
             bound_step(&bd[e]);
         }
-        if (lo < hi) {
+        if (lo < hi && rows) {
+            emit_stippled(params, planes, rows, py, lo, hi, sink, user);
+        } else if (lo < hi) {
             pgl_span s;
             s.y = (int32_t)py;
             s.x = (int32_t)lo;

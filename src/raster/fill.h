@@ -48,6 +48,13 @@ typedef struct pgl_raster_planes {
 void pgl_raster_fill(const pgl_raster_params *params, const int64_t *x, const int64_t *y,
                      int n, const pgl_raster_planes *planes, pgl_span_sink sink, void *user);
 
+/* The same, keeping only the pixels the polygon stipple rows (span.h) draw: each span
+ * is cut into the runs of its row's pattern, each run evaluated at its own first pixel
+ * as any span is. */
+void pgl_raster_fill_stippled(const pgl_raster_params *params, const int64_t *x,
+                              const int64_t *y, int n, const pgl_raster_planes *planes,
+                              const uint32_t *rows, pgl_span_sink sink, void *user);
+
 /* Evaluate the planes at pixel (px, py) into a span's start values and steps. */
 void pgl_raster_eval(const pgl_raster_params *params, const pgl_raster_planes *planes,
                      int32_t px, int32_t py, pgl_span *span);

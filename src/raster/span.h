@@ -98,6 +98,11 @@ typedef struct pgl_raster_params {
     /* A textured primitive: where the rasterizer leaves its texture planes before the
      * first span goes to the sink, which reads them (texture/stage.c); NULL otherwise. */
     pgl_tex_planes *tex_planes;
+    /* Filled triangles only (lines and points ignore both): the polygon stipple, 32 rows
+     * of 32 bits (bit x mod 32 of row y mod 32 set: pixel (x, y) is drawn), NULL when
+     * off; and the polygon offset added to every pixel's depth. */
+    const uint32_t *stipple_rows;
+    float depth_offset;
 } pgl_raster_params;
 
 /* Where spans go. The one-rank frame applies them to the framebuffer at once; the

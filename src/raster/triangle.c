@@ -72,6 +72,7 @@ void pgl_raster_triangle(const pgl_raster_params *params, const pgl_wvertex *v0,
     pl.ox = v0->x;
     pl.oy = v0->y;
     fit_plane(&w, v0->z, v1->z, v2->z, &pl.z0, &pl.zx, &pl.zy);
+    pl.z0 += params->depth_offset; /* polygon offset: the plane moves, its slopes stay */
     /* The q plane (1 / w) is what the fragment stage divides smooth colour and fog by
      * under perspective; flat colour is not divided, so without fog q stays 1. */
     if (params->flags & PGL_SPAN_FLAT) {
@@ -116,5 +117,8 @@ void pgl_raster_triangle(const pgl_raster_params *params, const pgl_wvertex *v0,
                   &tp->q0, &tp->qx, &tp->qy);
     }
 
-    pgl_raster_fill(params, x, y, 3, &pl, sink, user);
+    if (params->stipple_rows)
+        pgl_raster_fill_stippled(params, x, y, 3, &pl, params->stipple_rows, sink, user);
+    else
+        pgl_raster_fill(params, x, y, 3, &pl, sink, user);
 }

@@ -33,6 +33,9 @@ static void capture(const pgl_context *ctx, pgl_draw_state *d)
     d->texture.sampler.levels = NULL;
     d->texgen = gl->texture.gen;
     memcpy(d->texture_matrix, ctx->texture.m[ctx->texture.depth - 1], sizeof d->texture_matrix);
+    const int depth_bits = ctx->depth_bits ? ctx->depth_bits : 24;
+    d->offset_r = (float)(1.0 / (double)((1ull << depth_bits) - 1));
+    d->polygon_stipple = gl->polygon_stipple;
 }
 
 static void release_levels(void *levels)
