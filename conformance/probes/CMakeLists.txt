@@ -54,3 +54,5 @@ pgl_add_probe(arrays_errors)
 pgl_add_probe(legacy_enables)
 pgl_add_probe(osmesa_sizes)
 include(${CMAKE_CURRENT_LIST_DIR}/textures.cmake)
+# Polygon offset and the stipples (issue 15), also at 3 ranks.
+pgl_add_probe(rastops_errors RANKS 3)
