@@ -170,6 +170,45 @@ static void textures(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* Polygon offset: a filled polygon is offset only under GL_POLYGON_OFFSET_FILL (GL 1.1
+ * section 3.5.5 gives each polygon mode its own enable); Mesa 22 offsets it when any of
+ * the three is on. A sloped square drawn with GL_ALWAYS, then again with a large offset
+ * and GL_POLYGON_OFFSET_LINE (or _POINT) alone, must leave the depths as they were. */
+static void offset_other_mode(void)
+{
+    static unsigned char buffer[16 * 16 * 4];
+    static GLuint plain[16 * 16], offset[16 * 16];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 16, 16), "a 16 x 16 context");
+    if (!ctx)
+        return;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    static const GLenum others[2] = {GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT};
+    for (int k = 0; k < 3; k++) {
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_POLYGON_OFFSET_LINE);
+        glDisable(GL_POLYGON_OFFSET_POINT);
+        glRectf(-1.0f, -1.0f, 1.0f, 1.0f); /* z = 0 everywhere: m = 0, units decide */
+        glReadPixels(0, 0, 16, 16, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, plain);
+        glPolygonOffset(1.0f, 1000.0f);
+        if (k < 2)
+            glEnable(others[k]);
+        else
+            glEnable(GL_POLYGON_OFFSET_FILL);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glRectf(-1.0f, -1.0f, 1.0f, 1.0f);
+        glReadPixels(0, 0, 16, 16, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, offset);
+        const int same = memcmp(plain, offset, sizeof plain) == 0;
+        if (k < 2)
+            check(same, "a filled polygon is not offset under GL_POLYGON_OFFSET_LINE or _POINT");
+        else
+            check(!same, "but is under GL_POLYGON_OFFSET_FILL");
+        glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -223,6 +262,7 @@ int main(void)
     OSMesaDestroyContext(ctx);
     lists_in_begin_end();
     textures();
+    offset_other_mode();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

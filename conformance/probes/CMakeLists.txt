@@ -56,3 +56,4 @@ pgl_add_probe(osmesa_sizes)
 include(${CMAKE_CURRENT_LIST_DIR}/textures.cmake)
 # Polygon offset and the stipples (issue 15), also at 3 ranks.
 pgl_add_probe(rastops_errors RANKS 3)
+pgl_add_probe(rastops_depth)

@@ -34,7 +34,7 @@ static void capture(const pgl_context *ctx, pgl_draw_state *d)
     d->texgen = gl->texture.gen;
     memcpy(d->texture_matrix, ctx->texture.m[ctx->texture.depth - 1], sizeof d->texture_matrix);
     const int depth_bits = ctx->depth_bits ? ctx->depth_bits : 24;
-    d->offset_r = (float)(1.0 / (double)((1ull << depth_bits) - 1));
+    d->offset_r = (float)(2.0 / (double)((1ull << depth_bits) - 1));
     d->polygon_stipple = gl->polygon_stipple;
 }
 

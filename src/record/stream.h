@@ -54,9 +54,10 @@ typedef struct pgl_draw_state {
     pgl_tex_unit texture;
     pgl_texgen texgen;
     float texture_matrix[16];
-    /* Polygon offset's r (3.5.5): the smallest difference the depth buffer resolves, as
-     * Mesa takes it, 1 / (2^bits - 1), 24 bits when there is no depth buffer. The
-     * polygon stipple pattern (state.h). */
+    /* Polygon offset's r (3.5.5), the implementation's constant: as Mesa 22 takes it,
+     * two steps of the depth buffer, 2 / (2^bits - 1), 24 bits when there is none
+     * (measured: probe.rastops_depth, units 10 move depths by 20 at 16 and 24 bits).
+     * The polygon stipple pattern (state.h). */
     float offset_r;
     pgl_polygon_stipple_state polygon_stipple;
 } pgl_draw_state;
