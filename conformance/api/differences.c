@@ -209,6 +209,62 @@ static void offset_other_mode(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* The line stipple of a GL_POLYGON outline in GL_LINE mode starts at the polygon's
+ * first edge only (GL 1.1 section 3.5.4), also when clipping cuts the polygon; Mesa
+ * starts it again at each of its triangles that is clipped. The pentagon's last
+ * triangle (0, 3, 4) loses vertex 4 to a clip plane: the pixels along edge 3 -> 4 near
+ * vertex 3, far from the cut, must be those of the unclipped outline (92 steps of the
+ * counter come before vertex 3; started again there the 0x0F0F dashes would shift by
+ * half a period). */
+static void stipple_clipped_polygon(void)
+{
+    enum { S = 64 };
+    static unsigned char buffer[S * S * 4];
+    static GLubyte whole[S * S * 4], clipped[S * S * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, S, S), "a 64 x 64 context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0.0, S, 0.0, S, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(1, 0x0F0F);
+    const GLdouble keep_right[4] = {1.0, 0.0, 0.0, -10.0}; /* x >= 10 */
+    glClipPlane(GL_CLIP_PLANE0, keep_right);
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass)
+            glEnable(GL_CLIP_PLANE0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBegin(GL_POLYGON);
+        glVertex2f(10.5f, 10.5f);
+        glVertex2f(50.5f, 12.5f);
+        glVertex2f(54.5f, 40.5f);
+        glVertex2f(30.5f, 56.5f);
+        glVertex2f(6.5f, 40.5f);
+        glEnd();
+        glReadPixels(0, 0, S, S, GL_RGBA, GL_UNSIGNED_BYTE, pass ? clipped : whole);
+    }
+    int same = 1, on = 0, off = 0;
+    for (int y = 48; y <= 58; y++)
+        for (int x = 20; x <= 31; x++) {
+            const GLubyte *a = &whole[(y * S + x) * 4], *b = &clipped[(y * S + x) * 4];
+            same &= memcmp(a, b, 4) == 0;
+            on += a[0] != 0;
+        }
+    for (int x = 20; x <= 31; x++) {
+        /* The edge's own pixels: some drawn, some dropped by the pattern. */
+        int column = 0;
+        for (int y = 48; y <= 58; y++)
+            column |= whole[(y * S + x) * 4] != 0;
+        off += !column;
+    }
+    check(on > 0 && off > 0, "the outline near vertex 3 is dashed");
+    check(same, "a clipped polygon's outline keeps its stipple counter");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -263,6 +319,7 @@ int main(void)
     lists_in_begin_end();
     textures();
     offset_other_mode();
+    stipple_clipped_polygon();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

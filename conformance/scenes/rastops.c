@@ -11,6 +11,8 @@
  *     factors outside [1, 256] (clamped), wide stippled lines, a glBegin starting the
  *     pattern again; and outlines of triangles, a quad, a polygon, a triangle strip in
  *     GL_LINE mode, stippled.
+ *   lines_clipped: stippled strips, loops, lines and outlines (triangles, a fan) that
+ *     clipping cuts.
  *   polygon: a 32 x 32 polygon stipple on overlapping polygons (flat and smooth, a
  *     strip, a quad crossing the window's edge), the pattern set twice: once with the
  *     default unpack settings, once with GL_UNPACK_LSB_FIRST, skip pixels and rows and a
@@ -206,6 +208,74 @@ static void lines(void)
     glEnd();
 }
 
+/* Stippled lines that clipping cuts: the counter carries on past the part of a strip
+ * outside the window (which takes no steps, being clipped away before stippling), and
+ * outlines of triangles and a fan that cross the window's edge; then a strip in
+ * perspective through the near plane. */
+static void lines_clipped(void)
+{
+    ortho();
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(2, 0x0F3F);
+    glColor3f(1.0f, 0.8f, 0.3f);
+    glBegin(GL_LINE_STRIP);
+    for (int k = 0; k < 9; k++)
+        glVertex2f(-20.5f + 24.0f * (float)k, k % 2 ? 30.5f : -12.5f);
+    glEnd();
+    glLineStipple(1, 0x00FF);
+    glColor3f(0.3f, 0.8f, 1.0f);
+    glBegin(GL_LINE_LOOP);
+    glVertex2f(-30.5f, 40.5f);
+    glVertex2f(60.5f, 36.5f);
+    glVertex2f(70.5f, 70.5f);
+    glVertex2f(-10.5f, 60.5f);
+    glEnd();
+    glBegin(GL_LINES);
+    glVertex2f(150.5f, 40.5f);
+    glVertex2f(175.5f, 60.5f);
+    glVertex2f(140.5f, 70.5f);
+    glVertex2f(100.5f, 40.5f);
+    glEnd();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glLineStipple(1, 0x0F0F);
+    glColor3f(0.9f, 0.9f, 0.9f);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(120.5f, 80.5f);
+    glVertex2f(180.5f, 90.5f);
+    glVertex2f(130.5f, 130.5f);
+    glEnd();
+    /* A fan across the top edge: each triangle is a polygon of its own, so the counter
+     * starts again at each (a clipped GL_POLYGON's later triangles are where Mesa and
+     * GL 1.1 part: docs/differences.md, api.differences). */
+    glLineStipple(3, 0x5F5F);
+    glBegin(GL_TRIANGLE_FAN);
+    glVertex2f(80.5f, 76.5f);
+    glVertex2f(110.5f, 84.5f);
+    glVertex2f(104.5f, 125.5f);
+    glVertex2f(84.5f, 130.5f);
+    glVertex2f(74.5f, 100.5f);
+    glEnd();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+
+    glViewport(0, 70, 70, 50);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1.0, 1.0, -0.7, 0.7, 1.0, 20.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glLineStipple(1, 0x33FF);
+    glBegin(GL_LINE_STRIP);
+    glColor3f(1.0f, 0.4f, 0.4f);
+    glVertex3f(-0.8f, -0.5f, 0.5f); /* behind the near plane */
+    glColor3f(0.4f, 1.0f, 0.4f);
+    glVertex3f(-0.5f, -0.4f, -6.0f);
+    glVertex3f(2.0f, 1.5f, -8.0f);
+    glColor3f(0.4f, 0.4f, 1.0f);
+    glVertex3f(0.6f, -1.0f, -3.0f);
+    glVertex3f(-1.5f, 0.5f, -4.0f);
+    glEnd();
+}
+
 /* A 32 x 32 pattern, row r bit c (c = 0 the leftmost), as bytes MSB first. */
 static void make_pattern(GLubyte bytes[128])
 {
@@ -305,6 +375,8 @@ int main(int argc, char **argv)
         hidden_line(what);
     else if (!strcmp(what, "lines"))
         lines();
+    else if (!strcmp(what, "lines_clipped"))
+        lines_clipped();
     else if (!strcmp(what, "polygon"))
         polygons();
     else {

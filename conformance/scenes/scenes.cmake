@@ -108,8 +108,10 @@ include(${CMAKE_CURRENT_LIST_DIR}/textures.cmake)
 # strips and loops, wide and outlined (smooth colours along the lines: SMOOTH_COLOURS),
 # the polygon stipple (strict coverage). Batches of 1 and 2 units cut the strips between
 # ranks: the pattern must carry on as on one rank.
-foreach(variant offset_fill offset_line offset_point lines polygon)
+foreach(variant offset_fill offset_line offset_point lines lines_clipped polygon)
   pgl_add_scene(rastops_${variant} SOURCE rastops.c ARGS ${variant} COMPARE ${SMOOTH_COLOURS})
 endforeach()
 pgl_add_scene(batches_rastops_lines SOURCE rastops.c ARGS lines COMPARE ${SMOOTH_COLOURS}
               VARIANTS ${PGL_BATCH_VARIANTS})
+pgl_add_scene(batches_rastops_lines_clipped SOURCE rastops.c ARGS lines_clipped
+              COMPARE ${SMOOTH_COLOURS} VARIANTS ${PGL_BATCH_VARIANTS})

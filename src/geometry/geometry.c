@@ -416,7 +416,7 @@ static void offset_vertices(const draw *d, const wvert *w, int n, wvert *out)
 }
 
 static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, int n,
-                                GLenum mode, int32_t height)
+                                GLenum mode, int32_t height, int poly_unclipped)
 {
     const pgl_polygon_state *polygon = &d->g->state->polygon;
     wvert offset_w[PGL_CLIP_MAX_VERTS];
@@ -441,8 +441,9 @@ static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, in
          * (measured, smooth-shaded outlines of random triangles, strips and fans: 0 of
          * 100 differ by more than a unit with this order, about 30 with v0 -> v1 first).
          * A polygon reaches it as triangles (i+1, i+2, 0), which is the boundary in
-         * order, as is a clipped triangle, which the clipper emits the same way. */
-        const int first = n == 3 && !d->outline_in_order ? 2 : 0;
+         * order, as is a clipped triangle (also one clipped to three vertices), which
+         * the clipper emits as triangles (out[i-1], out[i], out[0]). */
+        const int first = poly_unclipped && !d->outline_in_order ? 2 : 0;
         for (int k = 0; k < n; k++) {
             const int i = (first + k) % n;
             if (edge[i])
@@ -547,7 +548,7 @@ static void draw_triangle_coded(draw *d, pgl_cvertex *v0, pgl_cvertex *v1, pgl_c
         }
     }
     GLenum mode = front ? g->state->polygon.mode_front : g->state->polygon.mode_back;
-    draw_window_polygon(d, w, edge, n, mode, height);
+    draw_window_polygon(d, w, edge, n, mode, height, poly == in);
 }
 
 uint32_t pgl_geometry_units(GLenum mode, uint32_t count)
@@ -608,6 +609,8 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
     /* Points and lines show the front colour; polygons light the face they show. */
     const int defer = g->two_side && mode != GL_POINTS && mode != GL_LINES &&
                       mode != GL_LINE_STRIP && mode != GL_LINE_LOOP;
+    const int outlined = g->state->polygon.mode_front != GL_FILL ||
+                         g->state->polygon.mode_back != GL_FILL;
     /* Outlines: separate triangles, strips and fans start the stipple at each triangle;
      * a quad at each quad; a polygon once. */
     d.stipple_reset_per_triangle = mode == GL_TRIANGLES || mode == GL_TRIANGLE_STRIP ||
@@ -743,8 +746,8 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
             v[1] = v[3];
         }
         break;
-    case GL_POLYGON:
-        d.outline_in_order = 1;
+    case GL_POLYGON: {
+        d.outline_in_order = !outlined;
         transform(g, defer, &rv[0], &first);
         transform(g, defer, &rv[1], &v[1]);
         begin_primitive(&d, &first);
@@ -758,10 +761,21 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
                 edges |= EDGE0;
             if (i + 3 == count)
                 edges |= EDGE2;
-            draw_triangle(&d, &first, &v[1], &v[2], edges, 1);
+            if (outlined) {
+                /* Mesa's draw module has the triangle as (i+1, i+2, 0), and its clipper
+                 * keeps that order: a clipped triangle's outline starts at i+1, which
+                 * the stipple counter shows. The same edges, rotated. (Mesa also starts
+                 * the counter again at each clipped triangle; GL 1.1 section 3.5.4 only
+                 * at a polygon's first edge, which PGL keeps: docs/differences.md.) */
+                const unsigned rotated = ((edges >> 1) | (edges << 2)) & (EDGE0 | EDGE1 | EDGE2);
+                draw_triangle(&d, &v[1], &v[2], &first, rotated, 1);
+            } else {
+                draw_triangle(&d, &first, &v[1], &v[2], edges, 1);
+            }
             v[1] = v[2];
         }
         break;
+    }
     default:
         break;
     }
