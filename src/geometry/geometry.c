@@ -362,6 +362,23 @@ static void draw_segment(draw *d, const pgl_cvertex *v0, pgl_cvertex *v1)
 /* The stipple counter at segment first of a line strip or loop, as one rank drawing the
  * strip from its start would have it: the steps of every earlier segment, clipped as it
  * is drawn (a segment wholly clipped away takes none). */
+static void transform_position(const pgl_geometry_setup *g, const pgl_rvertex *in,
+                               pgl_cvertex *out)
+{
+    /* Only what clipping and the window position need: the segment's length is all
+     * the counter takes from it. Same arithmetic as transform(). */
+    memset(out, 0, sizeof *out);
+    const float *m = g->mvp;
+    const float x = in->obj[0], y = in->obj[1], z = in->obj[2], w = in->obj[3];
+    for (int r = 0; r < 4; r++)
+        out->clip[r] = m[r] * x + m[4 + r] * y + m[8 + r] * z + m[12 + r] * w;
+    if (g->clip.user_enabled) {
+        const float *mv = g->state->modelview;
+        for (int r = 0; r < 4; r++)
+            out->eye[r] = mv[r] * x + mv[4 + r] * y + mv[8 + r] * z + mv[12 + r] * w;
+    }
+}
+
 static uint32_t strip_stipple_counter(const draw *d, const pgl_rvertex *rv, uint32_t first)
 {
     const pgl_geometry_setup *g = d->g;
@@ -369,9 +386,9 @@ static uint32_t strip_stipple_counter(const draw *d, const pgl_rvertex *rv, uint
     uint32_t counter = 0;
     pgl_cvertex v0, v1;
     if (first > 0)
-        transform(g, 0, &rv[0], &v0);
+        transform_position(g, &rv[0], &v0);
     for (uint32_t i = 0; i < first; i++) {
-        transform(g, 0, &rv[i + 1], &v1);
+        transform_position(g, &rv[i + 1], &v1);
         pgl_cvertex a = v0, b = v1;
         if (pgl_clip_line(&g->clip, &a, &b)) {
             wvert wa, wb;
