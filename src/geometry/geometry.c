@@ -258,7 +258,6 @@ typedef struct draw {
     pgl_span_sink sink;
     void *user;
     pgl_cvertex *provoking;            /* two-sided flat: its colour waits for the facing */
-    int outline_in_order;              /* GL_LINE outlines from edge 0 on (polygons) */
     /* Line stipple (geometry/rastops.h): the counter, and whether each triangle's
      * outline starts it again (not the second triangle of a quad, nor a polygon's). */
     uint32_t stipple_counter;
@@ -359,9 +358,6 @@ static void draw_segment(draw *d, const pgl_cvertex *v0, pgl_cvertex *v1)
     raster_line(d, &wa, &wb, height);
 }
 
-/* The stipple counter at segment first of a line strip or loop, as one rank drawing the
- * strip from its start would have it: the steps of every earlier segment, clipped as it
- * is drawn (a segment wholly clipped away takes none). */
 static void transform_position(const pgl_geometry_setup *g, const pgl_rvertex *in,
                                pgl_cvertex *out)
 {
@@ -379,6 +375,9 @@ static void transform_position(const pgl_geometry_setup *g, const pgl_rvertex *i
     }
 }
 
+/* The stipple counter at segment first of a line strip or loop, as one rank drawing the
+ * strip from its start would have it: the steps of every earlier segment, clipped as it
+ * is drawn (a segment wholly clipped away takes none). */
 static uint32_t strip_stipple_counter(const draw *d, const pgl_rvertex *rv, uint32_t first)
 {
     const pgl_geometry_setup *g = d->g;
@@ -409,8 +408,6 @@ static float window_area(const pgl_wvertex *a, const pgl_wvertex *b, const pgl_w
     return (a->x - c->x) * (b->y - c->y) - (b->x - c->x) * (a->y - c->y);
 }
 
-/* A window-space polygon (one clipped triangle) in its polygon mode. edge[i] says
- * whether the edge from vertex i to i + 1 is a boundary edge. */
 /* The polygon offset of window triangle a, b, c (y as llvmpipe has it, y-down). */
 static float window_offset(const draw *d, const wvert *a, const wvert *b, const wvert *c)
 {
@@ -432,6 +429,9 @@ static void offset_vertices(const draw *d, const wvert *w, int n, wvert *out)
     }
 }
 
+/* A window-space polygon (one clipped triangle) in its polygon mode. edge[i] says
+ * whether the edge from vertex i to i + 1 is a boundary edge; poly_unclipped, whether it
+ * is the triangle as it came (the clipper's polygons are outlined from vertex 0). */
 static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, int n,
                                 GLenum mode, int32_t height, int poly_unclipped)
 {
@@ -457,10 +457,10 @@ static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, in
          * v1 -> v2, and where two edges cover the same pixel the later one's colour stays
          * (measured, smooth-shaded outlines of random triangles, strips and fans: 0 of
          * 100 differ by more than a unit with this order, about 30 with v0 -> v1 first).
-         * A polygon reaches it as triangles (i+1, i+2, 0), which is the boundary in
-         * order, as is a clipped triangle (also one clipped to three vertices), which
-         * the clipper emits as triangles (out[i-1], out[i], out[0]). */
-        const int first = poly_unclipped && !d->outline_in_order ? 2 : 0;
+         * A GL_POLYGON comes as triangles (i+1, i+2, 0) (see GL_POLYGON below); a
+         * clipped triangle (also one clipped to three vertices) in boundary order from
+         * out[0], as the clipper emits it as triangles (out[i-1], out[i], out[0]). */
+        const int first = poly_unclipped ? 2 : 0;
         for (int k = 0; k < n; k++) {
             const int i = (first + k) % n;
             if (edge[i])
@@ -764,7 +764,6 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         }
         break;
     case GL_POLYGON: {
-        d.outline_in_order = !outlined;
         transform(g, defer, &rv[0], &first);
         transform(g, defer, &rv[1], &v[1]);
         begin_primitive(&d, &first);
