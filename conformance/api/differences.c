@@ -265,6 +265,68 @@ static void stipple_clipped_polygon(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* The polygon stipple only discards fragments (GL 1.1 section 3.5.2): a textured
+ * polygon's kept pixels are the pixels it has unstippled. Mesa 22 samples a stippled
+ * textured polygon at other texels (a neighbouring texel at 276 of the 1150 kept pixels of this
+ * GL_NEAREST 8 x 8 texture over a 50-pixel quad, measured). */
+static void stipple_textured(void)
+{
+    enum { S = 64 };
+    static unsigned char buffer[S * S * 4];
+    static GLubyte plain[S * S * 4], stippled[S * S * 4], texels[8 * 8 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, S, S), "a 64 x 64 context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0.0, S, 0.0, S, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    for (int t = 0; t < 8; t++)
+        for (int u = 0; u < 8; u++) {
+            GLubyte *px = &texels[(t * 8 + u) * 4];
+            px[0] = (GLubyte)(u * 32 + 1);
+            px[1] = (GLubyte)(t * 32 + 1);
+            px[2] = (GLubyte)((u + t) % 2 ? 255 : 40);
+            px[3] = 255;
+        }
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glEnable(GL_TEXTURE_2D);
+    GLubyte pattern[128];
+    for (int k = 0; k < 128; k++)
+        pattern[k] = (GLubyte)(k % 8 < 4 ? 0xCC : 0x33);
+    glPolygonStipple(pattern);
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass)
+            glEnable(GL_POLYGON_STIPPLE);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBegin(GL_QUADS);
+        glTexCoord2f(0.0f, 0.0f);
+        glVertex2f(4.0f, 4.0f);
+        glTexCoord2f(1.0f, 0.0f);
+        glVertex2f(54.0f, 8.0f);
+        glTexCoord2f(1.0f, 1.0f);
+        glVertex2f(50.0f, 58.0f);
+        glTexCoord2f(0.0f, 1.0f);
+        glVertex2f(8.0f, 54.0f);
+        glEnd();
+        glReadPixels(0, 0, S, S, GL_RGBA, GL_UNSIGNED_BYTE, pass ? stippled : plain);
+    }
+    int kept = 0, dropped = 0, same = 1;
+    for (int i = 0; i < S * S; i++) {
+        if (!stippled[i * 4] && !stippled[i * 4 + 1]) {
+            dropped += plain[i * 4] != 0;
+            continue;
+        }
+        kept++;
+        same &= memcmp(&stippled[i * 4], &plain[i * 4], 4) == 0;
+    }
+    check(kept > 500 && dropped > 500, "the stipple keeps some of the quad and drops some");
+    check(same, "a stippled textured polygon's pixels are its unstippled ones");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -320,6 +382,7 @@ int main(void)
     textures();
     offset_other_mode();
     stipple_clipped_polygon();
+    stipple_textured();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

@@ -17,7 +17,9 @@
  *     strip, a quad crossing the window's edge), the pattern set twice: once with the
  *     default unpack settings, once with GL_UNPACK_LSB_FIRST, skip pixels and rows and a
  *     row length, in a display list compiled before the settings change back.
- * Depth is 24 bits, as an OSMesa context with a 24-bit request has it. */
+ * Depth is 24 bits, as an OSMesa context with a 24-bit request has it. (Textured
+ * stippled polygons are not here: Mesa 22 samples them otherwise than the same polygons
+ * unstippled, docs/differences.md; api.differences holds PGL's.) */
 #include <GL/gl.h>
 #include <GL/glu.h>
 #include <GL/osmesa.h>
