@@ -267,8 +267,8 @@ static void stipple_clipped_polygon(void)
 
 /* The polygon stipple only discards fragments (GL 1.1 section 3.5.2): a textured
  * polygon's kept pixels are the pixels it has unstippled. Mesa 22 samples a stippled
- * textured polygon at other texels (a neighbouring texel at 276 of the 1150 kept pixels of this
- * GL_NEAREST 8 x 8 texture over a 50-pixel quad, measured). */
+ * textured polygon at other texels: a neighbouring one at 276 of the 1150 kept pixels
+ * of this quad (GL_NEAREST, 8 x 8 texels over some 50 pixels; measured). */
 static void stipple_textured(void)
 {
     enum { S = 64 };
