@@ -272,6 +272,163 @@ static void stencil_bitmap(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* Polygon offset: a filled polygon is offset only under GL_POLYGON_OFFSET_FILL (GL 1.1
+ * section 3.5.5 gives each polygon mode its own enable); Mesa 22 offsets it when any of
+ * the three is on. A sloped square drawn with GL_ALWAYS, then again with a large offset
+ * and GL_POLYGON_OFFSET_LINE (or _POINT) alone, must leave the depths as they were. */
+static void offset_other_mode(void)
+{
+    static unsigned char buffer[16 * 16 * 4];
+    static GLuint plain[16 * 16], offset[16 * 16];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 16, 16), "a 16 x 16 context");
+    if (!ctx)
+        return;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    static const GLenum others[2] = {GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT};
+    for (int k = 0; k < 3; k++) {
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_POLYGON_OFFSET_LINE);
+        glDisable(GL_POLYGON_OFFSET_POINT);
+        glRectf(-1.0f, -1.0f, 1.0f, 1.0f); /* z = 0 everywhere: m = 0, units decide */
+        glReadPixels(0, 0, 16, 16, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, plain);
+        glPolygonOffset(1.0f, 1000.0f);
+        if (k < 2)
+            glEnable(others[k]);
+        else
+            glEnable(GL_POLYGON_OFFSET_FILL);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glRectf(-1.0f, -1.0f, 1.0f, 1.0f);
+        glReadPixels(0, 0, 16, 16, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, offset);
+        const int same = memcmp(plain, offset, sizeof plain) == 0;
+        if (k < 2)
+            check(same, "a filled polygon is not offset under GL_POLYGON_OFFSET_LINE or _POINT");
+        else
+            check(!same, "but is under GL_POLYGON_OFFSET_FILL");
+        glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    OSMesaDestroyContext(ctx);
+}
+
+/* The line stipple of a GL_POLYGON outline in GL_LINE mode starts at the polygon's
+ * first edge only (GL 1.1 section 3.5.4), also when clipping cuts the polygon; Mesa
+ * starts it again at each of its triangles that is clipped. The pentagon's last
+ * triangle (0, 3, 4) loses vertex 4 to a clip plane: the pixels along edge 3 -> 4 near
+ * vertex 3, far from the cut, must be those of the unclipped outline (92 steps of the
+ * counter come before vertex 3; started again there the 0x0F0F dashes would shift by
+ * half a period). */
+static void stipple_clipped_polygon(void)
+{
+    enum { S = 64 };
+    static unsigned char buffer[S * S * 4];
+    static GLubyte whole[S * S * 4], clipped[S * S * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, S, S), "a 64 x 64 context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0.0, S, 0.0, S, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(1, 0x0F0F);
+    const GLdouble keep_right[4] = {1.0, 0.0, 0.0, -10.0}; /* x >= 10 */
+    glClipPlane(GL_CLIP_PLANE0, keep_right);
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass)
+            glEnable(GL_CLIP_PLANE0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBegin(GL_POLYGON);
+        glVertex2f(10.5f, 10.5f);
+        glVertex2f(50.5f, 12.5f);
+        glVertex2f(54.5f, 40.5f);
+        glVertex2f(30.5f, 56.5f);
+        glVertex2f(6.5f, 40.5f);
+        glEnd();
+        glReadPixels(0, 0, S, S, GL_RGBA, GL_UNSIGNED_BYTE, pass ? clipped : whole);
+    }
+    int same = 1, on = 0, off = 0;
+    for (int y = 48; y <= 58; y++)
+        for (int x = 20; x <= 31; x++) {
+            const GLubyte *a = &whole[(y * S + x) * 4], *b = &clipped[(y * S + x) * 4];
+            same &= memcmp(a, b, 4) == 0;
+            on += a[0] != 0;
+        }
+    for (int x = 20; x <= 31; x++) {
+        /* The edge's own pixels: some drawn, some dropped by the pattern. */
+        int column = 0;
+        for (int y = 48; y <= 58; y++)
+            column |= whole[(y * S + x) * 4] != 0;
+        off += !column;
+    }
+    check(on > 0 && off > 0, "the outline near vertex 3 is dashed");
+    check(same, "a clipped polygon's outline keeps its stipple counter");
+    OSMesaDestroyContext(ctx);
+}
+
+/* The polygon stipple only discards fragments (GL 1.1 section 3.5.2): a textured
+ * polygon's kept pixels are the pixels it has unstippled. Mesa 22 samples a stippled
+ * textured polygon at other texels: a neighbouring one at 276 of the 1150 kept pixels
+ * of this quad (GL_NEAREST, 8 x 8 texels over some 50 pixels; measured). */
+static void stipple_textured(void)
+{
+    enum { S = 64 };
+    static unsigned char buffer[S * S * 4];
+    static GLubyte plain[S * S * 4], stippled[S * S * 4], texels[8 * 8 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, S, S), "a 64 x 64 context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0.0, S, 0.0, S, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    for (int t = 0; t < 8; t++)
+        for (int u = 0; u < 8; u++) {
+            GLubyte *px = &texels[(t * 8 + u) * 4];
+            px[0] = (GLubyte)(u * 32 + 1);
+            px[1] = (GLubyte)(t * 32 + 1);
+            px[2] = (GLubyte)((u + t) % 2 ? 255 : 40);
+            px[3] = 255;
+        }
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glEnable(GL_TEXTURE_2D);
+    GLubyte pattern[128];
+    for (int k = 0; k < 128; k++)
+        pattern[k] = (GLubyte)(k % 8 < 4 ? 0xCC : 0x33);
+    glPolygonStipple(pattern);
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass)
+            glEnable(GL_POLYGON_STIPPLE);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBegin(GL_QUADS);
+        glTexCoord2f(0.0f, 0.0f);
+        glVertex2f(4.0f, 4.0f);
+        glTexCoord2f(1.0f, 0.0f);
+        glVertex2f(54.0f, 8.0f);
+        glTexCoord2f(1.0f, 1.0f);
+        glVertex2f(50.0f, 58.0f);
+        glTexCoord2f(0.0f, 1.0f);
+        glVertex2f(8.0f, 54.0f);
+        glEnd();
+        glReadPixels(0, 0, S, S, GL_RGBA, GL_UNSIGNED_BYTE, pass ? stippled : plain);
+    }
+    int kept = 0, dropped = 0, same = 1;
+    for (int i = 0; i < S * S; i++) {
+        if (!stippled[i * 4] && !stippled[i * 4 + 1]) {
+            dropped += plain[i * 4] != 0;
+            continue;
+        }
+        kept++;
+        same &= memcmp(&stippled[i * 4], &plain[i * 4], 4) == 0;
+    }
+    check(kept > 500 && dropped > 500, "the stipple keeps some of the quad and drops some");
+    check(same, "a stippled textured polygon's pixels are its unstippled ones");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -324,6 +481,9 @@ int main(void)
     textures();
     color_ops();
     stencil_bitmap();
+    offset_other_mode();
+    stipple_clipped_polygon();
+    stipple_textured();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

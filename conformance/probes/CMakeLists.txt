@@ -59,3 +59,6 @@ include(${CMAKE_CURRENT_LIST_DIR}/textures.cmake)
 # The stencil buffer (issue 15): its state, errors, lists, attributes and values read
 # back, also at 3 ranks (the values are gathered from every rank's rows).
 pgl_add_probe(stencil RANKS 3)
+# Polygon offset and the stipples (issue 15), also at 3 ranks.
+pgl_add_probe(rastops_errors RANKS 3)
+pgl_add_probe(rastops_depth)

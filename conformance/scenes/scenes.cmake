@@ -127,3 +127,15 @@ pgl_add_scene(stencil_ops SOURCE stencil.c ARGS ops)
 pgl_add_scene(stencil_clear SOURCE stencil.c ARGS clear)
 pgl_add_scene(exchange_settings_stencil SOURCE stencil.c ARGS count
               VARIANTS ${PGL_EXCHANGE_VARIANTS})
+# Polygon offset and the stipples (issue 15): the hidden-line idiom in each offset mode
+# (lit surface: SMOOTH_COLOURS; the wireframe's pixels must all be there), dashed lines,
+# strips and loops, wide and outlined (smooth colours along the lines: SMOOTH_COLOURS),
+# the polygon stipple (strict coverage). Batches of 1 and 2 units cut the strips between
+# ranks: the pattern must carry on as on one rank.
+foreach(variant offset_fill offset_line offset_point lines lines_clipped polygon)
+  pgl_add_scene(rastops_${variant} SOURCE rastops.c ARGS ${variant} COMPARE ${SMOOTH_COLOURS})
+endforeach()
+pgl_add_scene(batches_rastops_lines SOURCE rastops.c ARGS lines COMPARE ${SMOOTH_COLOURS}
+              VARIANTS ${PGL_BATCH_VARIANTS})
+pgl_add_scene(batches_rastops_lines_clipped SOURCE rastops.c ARGS lines_clipped
+              COMPARE ${SMOOTH_COLOURS} VARIANTS ${PGL_BATCH_VARIANTS})

@@ -60,6 +60,8 @@ static const attrib_group groups[] = {
     GROUP(GL_PIXEL_MODE_BIT, read_buffer),
     /* The stencil buffer */
     GROUP(GL_STENCIL_BUFFER_BIT, stencil),
+    /* The polygon stipple (api/rastops.c). */
+    GROUP(GL_POLYGON_STIPPLE_BIT, polygon_stipple),
 };
 #undef GROUP
 

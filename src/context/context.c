@@ -56,6 +56,8 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
     s->transform.matrix_mode = GL_MODELVIEW;
     s->point.size = 1.0f;
     s->line.width = 1.0f;
+    s->line.stipple_pattern = 0xFFFF;
+    s->line.stipple_factor = 1;
     s->polygon.cull_face = GL_BACK;
     s->polygon.front_face = GL_CCW;
     s->polygon.mode_front = s->polygon.mode_back = GL_FILL;
@@ -89,6 +91,8 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
     s->stencil.func = GL_ALWAYS;
     s->stencil.value_mask = s->stencil.write_mask = 0xFFu;
     s->stencil.fail = s->stencil.zfail = s->stencil.zpass = GL_KEEP;
+    for (int r = 0; r < 32; r++)
+        s->polygon_stipple.rows[r] = 0xFFFFFFFFu;
 }
 
 static void stack_init(pgl_matrix_stack *stack, float (*store)[16], int max_depth)

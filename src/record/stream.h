@@ -57,6 +57,12 @@ typedef struct pgl_draw_state {
     /* Alpha test, blending, logic op, draw buffer (cooperative, frame/segments.c). */
     pgl_color_ops_state color_ops;
     pgl_stencil_state stencil;  /* glStencilFunc, glStencilOp, glStencilMask, the test */
+    /* Polygon offset's r (3.5.5), the implementation's constant: as Mesa 22 takes it,
+     * two steps of the depth buffer, 2 / (2^bits - 1), 24 bits when there is none
+     * (measured: probe.rastops_depth, units 10 move depths by 20 at 16 and 24 bits).
+     * The polygon stipple pattern (state.h). */
+    float offset_r;
+    pgl_polygon_stipple_state polygon_stipple;
 } pgl_draw_state;
 
 typedef enum pgl_cmd_kind {
