@@ -184,3 +184,9 @@ foreach(np 2 3)
     ENV PGL_TEST_FAIL_ALLOC=shm_release:2:0)
 endforeach()
 include(${CMAKE_CURRENT_LIST_DIR}/textures.cmake)
+# The stencil buffer under partitioned streams: order-dependent stencil counts follow the
+# documented interleaving (checked in the program), the same bytes every run.
+pgl_parallel_program(stencil_order)
+pgl_parallel_compare(stencil_order stencil_order order
+  3 3,PGL_MESSAGE_SPANS=1 3,PGL_ROWS=strips,PGL_MESSAGE_SPANS=2 3,PGL_TRANSPORT=messages)
+pgl_parallel_compare(stencil_order_2 stencil_order order 2 2,PGL_TRANSPORT=messages)

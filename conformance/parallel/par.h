@@ -29,7 +29,8 @@ int par_check(int ok, const char *file, int line, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 #define CHECK(ok, ...) par_check((ok) != 0, __FILE__, __LINE__, __VA_ARGS__)
 
-/* An RGBA context with a 24-bit depth buffer, current on a w x h buffer (y up). */
+/* An RGBA context with a 24-bit depth buffer and an 8-bit stencil buffer, current on a
+ * w x h buffer (y up). */
 typedef struct par_ctx {
     OSMesaContext ctx;
     uint8_t *buf;
