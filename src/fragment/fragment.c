@@ -140,9 +140,9 @@ static void apply_general(const pgl_band *band, const pgl_frag_state *state,
 }
 
 /* A pixel span (raster/span.h): colours made where the primitive was rasterized, so
- * only the depth test and the colour mask are left. Its pixels are [first, first + 12)
- * of the span, cut to the span and the band: the span may come from another rank. The
- * stencil test applies to them as to any fragment. */
+ * only the stencil and depth tests and the colour mask are left. Its pixels are
+ * [first, first + 12) of the span, cut to the span and the band: the span may come from
+ * another rank. */
 static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
                          const pgl_span *span, const span_cut *cut)
 {
