@@ -312,6 +312,10 @@ slow)
   dropped=$(grep -o 'dropped [0-9]*' job.err | tail -1 | cut -d' ' -f2)
   [ "${dropped:-0}" -gt 0 ] || fail "no dropped frames counted while a viewer stalled"
   echo "frames dropped for the stalled viewer: $dropped"
+  # Each viewer's own count, said when it goes: the stalled one missed frames.
+  wait_for "grep -q 'took [0-9]* frames and missed [1-9]' job.err" 20 ||
+    fail "no viewer's own count of missed frames"
+  grep 'took [0-9]* frames and missed' job.err
   kill -9 "$job_pid" 2>/dev/null || true
   ;;
 listen)

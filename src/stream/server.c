@@ -45,6 +45,11 @@
  * every slot taken takes the oldest slot still waiting for a greeting, so connections
  * that never greet cannot keep a real viewer out (docs/display.md). */
 #define GREETING_SECONDS 2.0
+/* The kernel's send buffer of a viewer's socket. Left to itself it grows to a few MiB on
+ * a fast link, seconds of frames for a viewer that reads slowly, all of them shown late;
+ * capped, the frames that viewer cannot take are dropped instead (counted), and what it
+ * shows stays recent. 1 MiB holds two frames of 1280 x 1024 in RLE of most scenes. */
+#define SEND_BUFFER_BYTES (1 << 20)
 
 _Static_assert(PGL_EVENT_KEY == PGL_WIRE_KEY && PGL_EVENT_BUTTON == PGL_WIRE_BUTTON &&
                PGL_EVENT_MOTION == PGL_WIRE_MOTION && PGL_EVENT_SCROLL == PGL_WIRE_SCROLL,
@@ -157,6 +162,9 @@ static void close_viewer(pgl_stream_server *S, int i, const char *why)
     pgl_stream_viewer *v = &S->viewers[i];
     if (why)
         fprintf(stderr, "pgl: viewer %s: %s; connection closed\n", v->name, why);
+    if (v->greeted)
+        fprintf(stderr, "pgl: viewer %s took %llu frames and missed %llu\n", v->name,
+                (unsigned long long)v->frames_sent, (unsigned long long)v->frames_missed);
     close(v->fd);
     pgl_msg_reader_free(&v->reader);
     free(v->out);
@@ -217,8 +225,9 @@ static void accept_viewers(pgl_stream_server *S, double now)
         if (fd < 0)
             return;
         set_nonblocking(fd);
-        int one = 1;
+        int one = 1, sndbuf = SEND_BUFFER_BYTES;
         setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+        setsockopt(fd, SOL_SOCKET, SO_SNDBUF, &sndbuf, sizeof sndbuf);
         char host[48] = "?", serv[8] = "?";
         getnameinfo((struct sockaddr *)&ss, len, host, sizeof host, serv, sizeof serv,
                     NI_NUMERICHOST | NI_NUMERICSERV);
@@ -561,6 +570,7 @@ static void deliver(pgl_stream_server *S, size_t len, int key, double now)
         if (v->out_sent < v->out_len || (v->need_key && !key)) {
             v->need_key = 1;
             missed = 1;
+            v->frames_missed++;
             continue;
         }
         /* Straight from the frame message: only what the socket does not take now is
@@ -578,6 +588,7 @@ static void deliver(pgl_stream_server *S, size_t len, int key, double now)
             continue;
         }
         v->need_key = 0;
+        v->frames_sent++;
         S->stats.bytes_sent += len;
     }
     S->stats.frames_sent++;
@@ -619,8 +630,11 @@ void pgl_stream_frame_end(pgl_stream_server *S, const pgl_band *band, unsigned l
             }
         }
         c.action = !ready ? ACTION_NONE : want_key ? ACTION_KEY : ACTION_DELTA;
-        if (connected && !ready)
+        if (connected && !ready) {
             S->stats.frames_dropped++;
+            for (int i = 0; i < S->nviewers; i++)
+                S->viewers[i].frames_missed++;
+        }
         c.codec = S->codec;
         c.port = S->port;
         /* The counts as of this frame end's decision; the other ranks show them. */

@@ -28,6 +28,7 @@ typedef struct pgl_stream_viewer {
     uint8_t *out;                /* what is still to be written to it */
     size_t out_len, out_sent, out_cap;
     double last_progress;
+    uint64_t frames_sent, frames_missed; /* this viewer's, said when it goes */
 } pgl_stream_viewer;
 
 struct pgl_stream_server {
