@@ -30,3 +30,30 @@ foreach(how double segv abort)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_ends.cmake)
   set_tests_properties(robust.crash_ends_${how} PROPERTIES LABELS robustness TIMEOUT 120)
 endforeach()
+# exit() on one rank of a program that leaves MPI to PGL: the job ends after the exiting
+# rank's bounded wait (comm/exit.c), with a message naming the rank, over both transports.
+foreach(transport shared messages)
+  add_test(NAME robust.exit_ends_${transport}
+    COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+            -DPROGRAM=$<TARGET_FILE:robust_crash_ends> -DHOW=exit -DTRANSPORT=${transport}
+            "-DEXPECT=rank 1 of 2 exited, but the other ranks did not reach their exit within 3 s"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_ends.cmake)
+  set_tests_properties(robust.exit_ends_${transport} PROPERTIES LABELS robustness TIMEOUT 120)
+endforeach()
+# Frame ends out of step between ranks: the job ends with a message saying which rank is
+# in which call (comm/step.c), or, for a rank left waiting by one that exited, after the
+# exiting rank's wait (comm/exit.c).
+add_executable(robust_out_of_step out_of_step.c)
+target_link_libraries(robust_out_of_step PRIVATE pgl)
+add_test(NAME robust.out_of_step_read
+  COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+          -DPROGRAM=$<TARGET_FILE:robust_out_of_step> -DHOW=read
+          "-DEXPECT=rank 0 is in glReadPixels \\(its frame end 2\\), rank 1 in glFinish \\(its frame end 2\\)"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_ends.cmake)
+add_test(NAME robust.out_of_step_extra
+  COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+          -DPROGRAM=$<TARGET_FILE:robust_out_of_step> -DHOW=extra
+          "-DEXPECT=rank 1 of 2 exited, but the other ranks did not reach their exit"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_ends.cmake)
+set_tests_properties(robust.out_of_step_read robust.out_of_step_extra
+                     PROPERTIES LABELS robustness TIMEOUT 120)

@@ -3,9 +3,11 @@
  *   double   OSMesaDestroyContext twice: glibc's abort on a double free, inside malloc
  *   segv     a write through a NULL pointer
  *   abort    abort()
+ *   exit     exit(0) in the middle of the frame loop: a normal end of one rank only
  * Rank 0 then waits in the next frame end for ever. The job must end, with a failing
  * status, within the driver's limit (crash_ends.cmake): Open MPI's own signal handlers,
- * which PGL's MPI_Init would otherwise leave installed, deadlock on the double free. */
+ * which PGL's MPI_Init would otherwise leave installed, deadlock on the double free;
+ * after exit(), MPI_Finalize on rank 1 waits for rank 0, which waits for rank 1. */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <GL/pgl.h>
@@ -28,6 +30,8 @@ int main(int argc, char **argv)
             *nowhere = 1;
         } else if (!strcmp(how, "abort")) {
             abort();
+        } else if (!strcmp(how, "exit")) {
+            exit(0);
         } else {
             OSMesaDestroyContext(ctx);
             OSMesaDestroyContext(ctx);

@@ -25,6 +25,9 @@ typedef struct pgl_comm_state {
     int rank, size;             /* 0 and 1 until ready */
     uint64_t handle[2];         /* the MPI_Comm, opaque outside src/comm/ */
     unsigned shared_made;       /* shared-memory segment sets made: their names' counter */
+    uint64_t steps;             /* frame ends made, the ranks' check that they are in step */
+    double exit_wait;           /* seconds an exiting rank waits for the others (comm/exit.c) */
+    uint64_t exit_handle[2];    /* the MPI_Comm of that wait, apart from every other */
 } pgl_comm_state;
 
 /* Before pgl_comm_init: one rank, no communicator. */
@@ -76,6 +79,14 @@ void pgl_comm_allgather(const void *send, size_t bytes, void *recv);
  * them concatenated in rank order at recv + displ[r]. */
 void pgl_comm_gatherv(const void *send, size_t bytes, void *recv, const int *counts,
                       const int *displs, int root);
+/* The first collective step of a frame end (comm/step.c): call names the entry point
+ * ending the frame. Returns the maximum of value over all ranks. When some rank is in
+ * another call, or has made another number of frame ends, every rank ends the job with
+ * a message saying which rank is where (they could only hang or go wrong from here). */
+double pgl_comm_step(const char *call, double value);
+/* How long a rank that exits waits for the others before it ends the job (comm/exit.c);
+ * seconds, <= 0 for the default. */
+void pgl_comm_set_exit_wait(double seconds);
 /* Logical OR of flag over all ranks. */
 int pgl_comm_any(int flag);
 /* Root's bytes to every rank. */

@@ -58,6 +58,7 @@ static void finalize_at_exit(void)
     int finalized = 0;
     MPI_Finalized(&finalized);
     if (!finalized) {
+        pgl_comm_exit_wait(c);
         MPI_Comm comm = handle_of(c);
         if (comm != MPI_COMM_NULL) {
             MPI_Comm_free(&comm);
@@ -85,6 +86,8 @@ int pgl_comm_init(void)
         /* A crash must end the process, and with it the job (comm/crash.h). */
         pgl_crash_restore();
         c->initialised_by_pgl = 1;
+        if (pgl_comm_exit_prepare(c) != 0)
+            return -1;
         atexit(finalize_at_exit);
     }
     return select_comm(c, MPI_COMM_WORLD);

@@ -2,8 +2,8 @@
  *
  * Environment: PGL_STREAMS=replicated|partitioned, PGL_ROWS=interleaved|strips,
  * PGL_MESSAGE_SPANS=n, PGL_EXCHANGE_BYTES=n, PGL_ROUTING=direct|two-step,
- * PGL_TRANSPORT=shared|messages, PGL_BATCH=n, PGL_STATS=1. A malformed value
- * is reported on stderr and ignored. */
+ * PGL_TRANSPORT=shared|messages, PGL_BATCH=n, PGL_STATS=1, PGL_TIMEOUT=seconds. A
+ * malformed value is reported on stderr and ignored. */
 #include "frame/config.h"
 
 #include <stdio.h>
@@ -64,6 +64,8 @@ pgl_config *pgl_config_of(pgl_process *process)
                                    PGL_SHARED_MEMORY, "messages", PGL_MESSAGES);
     config->batch_units = (int)env_long("PGL_BATCH", 256, 1, 1 << 24);
     config->stats = (int)env_long("PGL_STATS", 0, 0, 1);
+    config->timeout = (int)env_long("PGL_TIMEOUT", 0, 0, 1 << 20);
+    pgl_comm_set_exit_wait(config->timeout);
     return config;
 }
 

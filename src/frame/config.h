@@ -18,6 +18,7 @@ typedef struct pgl_config {
     GLenum transport;           /* PGL_SHARED_MEMORY or PGL_MESSAGES */
     int batch_units;            /* primitives per batch (record/share.h, frame/frame.c) */
     int stats;                  /* PGL_STATS: print per frame and at exit */
+    int timeout;                /* PGL_TIMEOUT: seconds a rank waits for the others (0: default) */
 } pgl_config;
 
 /* The settings in force in the process (context/process.h): the environment is read

@@ -375,8 +375,8 @@ void pgl_frame_finish_before_rebind(pgl_context *ctx)
     /* Else a rank that drew nothing would go on to its next frame while the ranks that
      * drew wait in this one. The framebuffer is cooperative, so every rank rebinds at
      * the same point of its program anyway. */
-    if (pgl_comm_size() > 1)
-        pending = pgl_comm_any(pending);
+    if (pgl_comm_size() > 1) /* the first step of a frame end, so the ranks check they are in step */
+        pending = pgl_comm_step("OSMesaMakeCurrent", pending) > 0.0;
     if (pending)
         pgl_frame_finish(ctx);
 }
@@ -389,13 +389,14 @@ static const char *const short_of[SHORT_KINDS] = {
 };
 
 /* Collective: the lowest rank whose what is not SHORT_NONE, and in *what its kind, the
- * same on every rank; -1 when no rank is short. One allreduce of one double, which holds
- * (p - rank) * SHORT_KINDS + kind exactly. */
-static int lowest_short(int *what)
+ * same on every rank; -1 when no rank is short. It rides on the frame end's step (one
+ * allreduce, in which the ranks also check that they are in the same call, comm/step.c):
+ * one double holds (p - rank) * SHORT_KINDS + kind exactly. */
+static int lowest_short(const char *call, int *what)
 {
     const int p = pgl_comm_size();
     double v = *what ? (double)(p - pgl_comm_rank()) * SHORT_KINDS + *what : 0.0;
-    pgl_comm_max(&v, 1);
+    v = pgl_comm_step(call, v);
     if (v <= 0.0)
         return -1;
     const long k = (long)v;
@@ -475,7 +476,7 @@ void pgl_frame_finish(pgl_context *ctx)
             what = SHORT_SEGMENTS;
         else if (pgl_segments_build(&fd->segments, &ctx->stream, &ctx->band) != 0)
             what = SHORT_SEGMENT_LIST;
-        const int short_rank = lowest_short(&what);
+        const int short_rank = lowest_short(ctx->entry, &what);
         int exchange_short = 0;
         if (short_rank >= 0) {
             disagreed = 1;

@@ -416,8 +416,8 @@ int pgl_segments_agree(const pgl_segment_table *t, int width, int height, void *
     free(root);
     pgl_comm_allgather(&d, sizeof d, diffs);
     int len = snprintf(msg, msg_size,
-                       "pgl: partitioned streams need the same framebuffer and fragment state "
-                       "on every rank, but");
+                       "pgl: every rank needs the same framebuffer and fragment state and "
+                       "the same glClear calls in a frame (docs/parallel.md), but");
     for (int r = 0; r < p && len >= 0 && (size_t)len < msg_size; r++) {
         if (diffs[r].segment < 0)
             continue;
