@@ -104,10 +104,13 @@ static int call_lists_type(GLenum type)
 PGL_API void glCallLists(GLsizei n, GLenum type, const GLvoid *lists)
 {
     PGL_GET_CONTEXT(ctx);
-    GLenum error = n < 0 ? GL_INVALID_VALUE : !call_lists_type(type) ? GL_INVALID_ENUM
-                                                                      : GL_NO_ERROR;
-    const char *why = n < 0 ? "n is negative (5.4)"
-                            : "type is not one of the name types of glCallLists (5.4)";
+    /* The type first, then n: GL 1.1 fixes no order between two errors; this is
+     * Mesa's (probe.api_fuzz). */
+    GLenum error = !call_lists_type(type) ? GL_INVALID_ENUM : n < 0 ? GL_INVALID_VALUE
+                                                                    : GL_NO_ERROR;
+    const char *why = error == GL_INVALID_ENUM
+                          ? "type is not one of the name types of glCallLists (5.4)"
+                          : "n is negative (5.4)";
     if (ctx->lists.building) {
         int go_on;
         if (error != GL_NO_ERROR || !lists || n == 0) {

@@ -90,15 +90,10 @@ GLenum pgl_check_tex_image(const pgl_list_arg *a, const char **why)
         return pgl_reject(why, GL_INVALID_ENUM,
                           dims == 1 ? "target is not GL_TEXTURE_1D or GL_PROXY_TEXTURE_1D (3.8.1)"
                                     : "target is not GL_TEXTURE_2D or GL_PROXY_TEXTURE_2D (3.8.1)");
-    GLenum err = pgl_tex_check_format_type(a[A_FORMAT].u, a[A_TYPE].u, why);
-    if (err != GL_NO_ERROR)
-        return err;
+    /* The level, border and sizes before the format and type: GL 1.1 fixes no order
+     * between two errors; this is Mesa's (probe.api_fuzz). */
     if (a[A_LEVEL].i < 0 || a[A_LEVEL].i >= PGL_MAX_TEXTURE_LEVELS)
         return pgl_reject(why, GL_INVALID_VALUE, WHY_LEVEL);
-    pgl_tex_format fmt;
-    if (!pgl_tex_format_lookup(a[A_INTERNAL].i, &fmt))
-        return pgl_reject(why, GL_INVALID_VALUE,
-                          "internalformat is not 1, 2, 3, 4 or an internal format (3.8.1)");
     const GLint border = a[A_BORDER].i;
     if (border != 0 && border != 1)
         return pgl_reject(why, GL_INVALID_VALUE, "border is not 0 or 1 (3.8.1)");
@@ -109,6 +104,13 @@ GLenum pgl_check_tex_image(const pgl_list_arg *a, const char **why)
     const GLint max = PGL_MAX_TEXTURE_SIZE + 2 * border;
     if (!is_proxy(a[A_TARGET].u) && (a[A_WIDTH].i > max || (dims == 2 && a[A_HEIGHT].i > max)))
         return pgl_reject(why, GL_INVALID_VALUE, "a size is above GL_MAX_TEXTURE_SIZE (3.8.1)");
+    GLenum err = pgl_tex_check_format_type(a[A_FORMAT].u, a[A_TYPE].u, why);
+    if (err != GL_NO_ERROR)
+        return err;
+    pgl_tex_format fmt;
+    if (!pgl_tex_format_lookup(a[A_INTERNAL].i, &fmt))
+        return pgl_reject(why, GL_INVALID_VALUE,
+                          "internalformat is not 1, 2, 3, 4 or an internal format (3.8.1)");
     return GL_NO_ERROR;
 }
 

@@ -168,7 +168,12 @@ static void gather_arrays(const pgl_vsource *src, uint32_t start, uint32_t n, pg
         pgl_rvertex *o = out + done;
         elements(src, start + done, m, e);
         const pgl_varray *a = src->arrays;
-        convert(&a[PGL_VATTR_VERTEX], e, m, o->obj, 4, obj_default, 0);
+        /* glArrayElement sends the other attributes also when the vertex array is
+         * disabled (GL 1.1 section 2.8); its pointer may then be anything, NULL too. */
+        if (a[PGL_VATTR_VERTEX].enabled)
+            convert(&a[PGL_VATTR_VERTEX], e, m, o->obj, 4, obj_default, 0);
+        else
+            fill(o->obj, m, 4, obj_default);
         if (a[PGL_VATTR_COLOR].enabled)
             convert(&a[PGL_VATTR_COLOR], e, m, o->color, 4, obj_default, 1);
         else
