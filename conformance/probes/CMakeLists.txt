@@ -62,3 +62,22 @@ pgl_add_probe(stencil RANKS 3)
 # Polygon offset and the stipples (issue 15), also at 3 ranks.
 pgl_add_probe(rastops_errors RANKS 3)
 pgl_add_probe(rastops_depth)
+# The seeded API fuzzer (issue 20): each seed's random calls and their errors, PGL's
+# against Mesa's (run_fuzz.cmake). Sanitized, fewer seeds: the same calls take longer.
+add_executable(probe_api_fuzz_mesa api_fuzz.c probe.c)
+pgl_scene_link(probe_api_fuzz_mesa mesa)
+if(PGL_SCENE_CANDIDATE)
+  add_executable(probe_api_fuzz_cand api_fuzz.c probe.c)
+  pgl_scene_link(probe_api_fuzz_cand ${PGL_SCENE_CANDIDATE})
+  set(seeds 1-24)
+  if(PGL_SANITIZE)
+    set(seeds 1-8)
+  endif()
+  add_test(NAME probe.api_fuzz
+    COMMAND ${CMAKE_COMMAND} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/api_fuzz
+            -DREF_EXE=$<TARGET_FILE:probe_api_fuzz_mesa>
+            -DCAND_EXE=$<TARGET_FILE:probe_api_fuzz_cand> -DSEEDS=${seeds} -DCALLS=4000
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
+  set_tests_properties(probe.api_fuzz PROPERTIES LABELS probe TIMEOUT 900
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()

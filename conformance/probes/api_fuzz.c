@@ -89,6 +89,15 @@ static const GLint any_int[] = {-1, 0, 1, 2, 3, 4, 5, 8, 16, 64, 255, 256, 1000,
                                 INT_MAX, INT_MIN};
 static const GLint small_int[] = {-1, 0, 1, 2, 3, 4, 8, 16};
 static const GLsizei size_2n[] = {-1, 0, 1, 2, 3, 4, 8};
+/* Texture image sizes: 2^n + 2 border or hostile, since Mesa 22 takes any size where
+ * GL 1.1 wants 2^n + 2 border, and so differs from PGL in which error comes first when
+ * there are two (docs/differences.md). */
+static GLsizei tex_size(GLint border)
+{
+    static const GLsizei s[] = {-1, 0, 1, 2, 4, 8};
+    const GLsizei n = s[next_u64() % 6];
+    return n > 0 ? n + 2 * border : n;
+}
 static const GLfloat any_float[] = {0.0f, 1.0f, -1.0f, 0.5f, 2.0f, 45.0f, 90.0f, 128.0f,
                                     129.0f, 180.0f, -100.0f, 1e30f, -1e30f, 1e-30f};
 static const GLbitfield any_mask[] = {
@@ -157,9 +166,14 @@ typedef struct call {
     unsigned weight;
 } call;
 
+/* The commands GL 1.1 allows between glBegin and glEnd (section 2.6.3). */
+static int allowed_inside(void (*run)(void));
+
 static int in_list_begin; /* compiling, between the list's own glBegin and glEnd */
 static int compiling;     /* the name of the list being compiled, or 0 */
 static int calls_compiled; /* glCallList calls compiled into it */
+static GLenum list_mode;   /* its mode */
+
 
 #define RUN(fn) static void run_##fn(void)
 RUN(enable) { glEnable(e()); }
@@ -199,8 +213,14 @@ RUN(begin)
                                    GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON,
                                    BAD_ENUM};
     GLenum mode = pick(4) ? PICK(modes) : e();
+    /* No glBegin in a list compiled with GL_COMPILE_AND_EXECUTE: between it and glEnd
+     * Mesa 22 answers glGetError at once and keeps its own idea of what is inside,
+     * where GL 1.1 (section 2.6.3), Mesa's own immediate mode and PGL answer 0 and
+     * keep the error for after glEnd (docs/differences.md). */
+    if (compiling && list_mode == GL_COMPILE_AND_EXECUTE)
+        return;
     glBegin(mode);
-    if (compiling)
+    if (compiling && list_mode == GL_COMPILE)
         in_list_begin = 1;
 }
 RUN(end)
@@ -276,18 +296,26 @@ RUN(gen_lists) { (void)glGenLists(si()); }
 /* Which list is being compiled is learnt from the calls' errors (run_seed): a glGet
  * would itself be an error between glBegin and glEnd. */
 static GLuint list_named;
+static GLenum list_mode_named;
 RUN(new_list)
 {
     list_named = (GLuint)pick(5);
-    glNewList(list_named, pick(5) ? (pick(2) ? GL_COMPILE : GL_COMPILE_AND_EXECUTE) : e());
+    /* GL_COMPILE_AND_EXECUTE is drawn, but stands for GL_COMPILE: Mesa 22's
+     * compile-and-execute keeps its own idea of what is between glBegin and glEnd and
+     * when glGetError answers (docs/differences.md; probe.lists_* hold PGL's answers
+     * there against Mesa's for the sequences that do not meet it). */
+    list_mode_named = pick(5) ? (pick(2) ? GL_COMPILE : GL_COMPILE) : e();
+    glNewList(list_named, list_mode_named);
 }
 RUN(end_list) { glEndList(); }
 /* A list compiled to call only lists of higher names, twice at most: a list that calls
  * itself, or two lists that call each other, twice each, nests 64 deep both ways and
  * makes 2^64 calls, which hangs Mesa and PGL alike. */
+/* Never list 0: GL 1.1 says calling a list that is not defined has no effect, as PGL
+ * does, where Mesa 22 gives GL_INVALID_VALUE for 0 (docs/differences.md). */
 RUN(call_list)
 {
-    GLuint n = (GLuint)pick(5);
+    GLuint n = 1 + (GLuint)pick(4);
     if (!compiling)
         glCallList(n);
     else if (n > (GLuint)compiling && calls_compiled++ < 2)
@@ -303,7 +331,7 @@ RUN(call_lists)
 }
 RUN(delete_lists) { glDeleteLists((GLuint)pick(5), si()); }
 RUN(is_list) { (void)glIsList((GLuint)pick(5)); }
-RUN(list_base) { glListBase((GLuint)pick(3)); }
+RUN(list_base) { glListBase((GLuint)pick(2)); }
 RUN(tex_parameter) { glTexParameteri(e(), e(), (GLint)e()); }
 RUN(tex_parameterf) { glTexParameterf(e(), e(), f()); }
 RUN(tex_parameterv) { glTexParameterfv(e(), e(), (const GLfloat *)client); }
@@ -314,13 +342,16 @@ RUN(tex_genv) { glTexGendv(e(), e(), client); }
 RUN(tex_image2d)
 {
     GLenum target = pick(4) ? GL_TEXTURE_2D : e();
-    glTexImage2D(target, si(), pick(3) ? (GLint)pick(5) : (GLint)e(), PICK(size_2n),
-                 PICK(size_2n), (GLint)pick(3), e(), e(), client);
+    GLint level = si(), internal = pick(3) ? (GLint)pick(5) : (GLint)e();
+    GLint border = (GLint)pick(2);
+    GLsizei w = tex_size(border), h = tex_size(border);
+    glTexImage2D(target, level, internal, w, h, border, e(), e(), client);
 }
 RUN(tex_image1d)
 {
-    glTexImage1D(pick(4) ? GL_TEXTURE_1D : e(), si(), (GLint)e(), PICK(size_2n),
-                 (GLint)pick(3), e(), e(), client);
+    GLenum target = pick(4) ? GL_TEXTURE_1D : e();
+    GLint level = si(), internal = (GLint)e(), border = (GLint)pick(2);
+    glTexImage1D(target, level, internal, tex_size(border), border, e(), e(), client);
 }
 RUN(tex_sub_image2d)
 {
@@ -421,15 +452,38 @@ static const call calls[] = {
 };
 enum { NCALLS = sizeof calls / sizeof calls[0] };
 
+static int allowed_inside(void (*run)(void))
+{
+    static void (*const inside[])(void) = {
+        run_color, run_color_ub, run_normal, run_tex_coord, run_edge_flag, run_vertex,
+        run_vertex2, run_end, run_material, run_materialv, run_indexf, run_array_element,
+        run_call_list, run_call_lists,
+    };
+    for (size_t k = 0; k < sizeof inside / sizeof inside[0]; k++)
+        if (inside[k] == run)
+            return 1;
+    return 0;
+}
+
+/* Between the glBegin and glEnd of a list being compiled with GL_COMPILE, only what GL
+ * allows there: Mesa 22 refuses the other commands at once with GL_INVALID_OPERATION,
+ * where GL 1.1 compiles them and the error comes when the list runs, as PGL does
+ * (docs/differences.md). */
 static const call *draw_call(unsigned total)
 {
-    unsigned w = pick(total);
-    for (unsigned k = 0; k < NCALLS; k++) {
-        if (w < calls[k].weight)
-            return &calls[k];
-        w -= calls[k].weight;
+    for (;;) {
+        unsigned w = pick(total);
+        const call *c = &calls[0];
+        for (unsigned k = 0; k < NCALLS; k++) {
+            if (w < calls[k].weight) {
+                c = &calls[k];
+                break;
+            }
+            w -= calls[k].weight;
+        }
+        if (!in_list_begin || allowed_inside(c->run))
+            return c;
     }
-    return &calls[0];
 }
 
 static void run_seed(uint64_t seed, long n, int announce)
@@ -442,7 +496,7 @@ static void run_seed(uint64_t seed, long n, int announce)
     for (size_t k = 0; k < sizeof client / sizeof client[0]; k++)
         client[k] = (double)(k % 7) * 0.25;
     for (size_t k = 0; k < sizeof indices / sizeof indices[0]; k++)
-        indices[k] = (GLuint)(k % 3);
+        indices[k] = (GLuint)(1 + k % 3);
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
     static GLubyte buffer[SIDE * SIDE * 4];
     if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, SIDE, SIDE)) {
@@ -465,6 +519,7 @@ static void run_seed(uint64_t seed, long n, int announce)
         const GLenum error = glGetError();
         if (c->run == run_new_list && error == GL_NO_ERROR) {
             compiling = (int)list_named;
+            list_mode = list_mode_named;
             in_list_begin = 0;
             calls_compiled = 0;
         } else if (c->run == run_end_list && error == GL_NO_ERROR) {
@@ -483,6 +538,9 @@ static void run_seed(uint64_t seed, long n, int announce)
 
 int main(int argc, char **argv)
 {
+    /* Line by line: when Mesa crashes (it does, on calls GL lets a program make), the
+     * lines before the crash are compared (run_fuzz.cmake). */
+    setvbuf(stdout, NULL, _IOLBF, 0);
     if (argc > 2) {
         run_seed(strtoull(argv[1], NULL, 10), strtol(argv[2], NULL, 10), 1);
         return 0;

@@ -286,8 +286,13 @@ static void draw_call(int elements, GLenum mode, GLint first, GLsizei count, GLe
      * glBegin has been executed too, so the call also errs now). */
     const int inside = ctx->lists.building ? ctx->lists.compile.open == 1
                                            : ctx->begin_mode != PGL_NO_PRIMITIVE;
+    /* GL 1.1 fixes no order between two errors. Mesa's: the count before the mode,
+     * except for a glDrawArrays compiled into a list (probe.api_fuzz). */
+    const int mode_first = ctx->lists.building && !elements;
     if (inside)
         error = GL_INVALID_OPERATION, why = PGL_WHY_INSIDE_BEGIN_END;
+    else if (mode_first && mode > GL_POLYGON)
+        error = GL_INVALID_ENUM, why = "mode is not one of the ten primitive types (2.8)";
     else if (count < 0)
         error = GL_INVALID_VALUE, why = "count is negative (2.8)";
     else if (mode > GL_POLYGON)

@@ -18,7 +18,13 @@ PGL_API void glNewList(GLuint list, GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
     PGL_OUTSIDE_BEGIN_END(ctx);
-    /* Mesa's order of checks. */
+    /* Mesa's order of checks: a list being defined already first (probe.api_fuzz), then
+     * the name, then the mode. */
+    if (ctx->lists.compile.list) {
+        pgl_error_why(ctx, GL_INVALID_OPERATION,
+                      "a list is being defined already: glNewList without glEndList (5.4)");
+        return;
+    }
     if (list == 0) {
         pgl_error_why(ctx, GL_INVALID_VALUE, "list is 0 (5.4)");
         return;
@@ -26,11 +32,6 @@ PGL_API void glNewList(GLuint list, GLenum mode)
     if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) {
         pgl_error_why(ctx, GL_INVALID_ENUM,
                       "mode is not GL_COMPILE or GL_COMPILE_AND_EXECUTE (5.4)");
-        return;
-    }
-    if (ctx->lists.compile.list) {
-        pgl_error_why(ctx, GL_INVALID_OPERATION,
-                      "a list is being defined already: glNewList without glEndList (5.4)");
         return;
     }
     pgl_list *l = pgl_list_new(list);

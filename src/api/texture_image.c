@@ -164,13 +164,13 @@ GLenum pgl_check_tex_sub_image(const pgl_list_arg *a, const char **why)
         return pgl_reject(why, GL_INVALID_ENUM,
                           dims == 1 ? "target is not GL_TEXTURE_1D (3.8.2)"
                                     : "target is not GL_TEXTURE_2D (3.8.2)");
-    GLenum err = pgl_tex_check_format_type(a[S_FORMAT].u, a[S_TYPE].u, why);
-    if (err != GL_NO_ERROR)
-        return err;
     if (a[A_LEVEL].i < 0 || a[A_LEVEL].i >= PGL_MAX_TEXTURE_LEVELS)
         return pgl_reject(why, GL_INVALID_VALUE, WHY_LEVEL);
     if (a[S_WIDTH].i < 0 || (dims == 2 && a[S_HEIGHT].i < 0))
         return pgl_reject(why, GL_INVALID_VALUE, "width or height is negative (3.8.2)");
+    /* The format and type are checked when the command runs, after the level's image
+     * and the region (pgl_apply_tex_sub_image): GL 1.1 fixes no order between two
+     * errors; this is Mesa's (probe.api_fuzz). */
     return GL_NO_ERROR;
 }
 
@@ -191,6 +191,12 @@ void pgl_apply_tex_sub_image(pgl_context *ctx, const pgl_list_arg *a)
     if (x < -b || (int64_t)x + w > (int64_t)img->width - b ||
         (dims == 2 && (y < -b || (int64_t)y + h > (int64_t)img->height - b))) {
         pgl_error_why(ctx, GL_INVALID_VALUE, "the region is not inside the level (3.8.2)");
+        return;
+    }
+    const char *why;
+    const GLenum err = pgl_tex_check_format_type(a[S_FORMAT].u, a[S_TYPE].u, &why);
+    if (err != GL_NO_ERROR) {
+        pgl_error_why(ctx, err, why);
         return;
     }
     if (w == 0 || h == 0 || !a[S_PIXELS].p)
@@ -222,17 +228,25 @@ static void image_call(pgl_context *ctx, pgl_list_opcode code, pgl_list_arg *a, 
 {
     const char *why;
     GLenum error = pgl_state_check(ctx, code, a, &why);
-    if (ctx->lists.building) {
+    /* A proxy's glTexImage is executed at once, never compiled (GL 1.1 section 5.4). */
+    const int proxy = code == PGL_LOP_TEX_IMAGE && is_proxy(a[A_TARGET].u);
+    if (ctx->lists.building && !proxy) {
         int go_on;
         if (error == GL_NO_ERROR) {
             pgl_list_arg saved[SUB_ARGS > IMAGE_ARGS ? SUB_ARGS : IMAGE_ARGS];
             memcpy(saved, a, n * sizeof *a);
-            if (a[pixels_at].p) {
+            const char *format_why;
+            /* Pixels of a format or type that is an error are not kept: the error
+             * comes when the list runs (pgl_apply_tex_sub_image). */
+            if (a[pixels_at].p &&
+                pgl_tex_check_format_type(format, type, &format_why) == GL_NO_ERROR) {
                 const pgl_pixel_store unpack = get_unpack(&a[pixels_at + 1]);
                 size_t bytes = pgl_tex_unpack_bytes(&unpack, w, h, format, type);
                 saved[pixels_at].p = pgl_list_keep_data(ctx, a[pixels_at].p, bytes);
                 if (!saved[pixels_at].p)
                     return;
+            } else {
+                saved[pixels_at].p = NULL;
             }
             go_on = pgl_list_save(ctx, code, saved, n);
         } else {
