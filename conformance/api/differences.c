@@ -429,6 +429,42 @@ static void stipple_textured(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* Found by probe.api_fuzz, where the specification speaks and Mesa 22 answers otherwise:
+ * the fuzzer's calls avoid these cases, and this holds PGL's answers. */
+static void fuzz_found(void)
+{
+    static unsigned char buffer[4 * 4 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4), "a fuzz context");
+    if (!ctx)
+        return;
+    glCallList(0);
+    check(glGetError() == GL_NO_ERROR, "glCallList(0) calls no list and is no error (5.4)");
+    static const GLuint names[1] = {1};
+    static const GLclampf priorities[1] = {0.5f};
+    glPrioritizeTextures(-1, names, priorities);
+    check(glGetError() == GL_INVALID_VALUE, "glPrioritizeTextures(-1) is GL_INVALID_VALUE");
+    /* Compiled between the list's own glBegin and glEnd, a command forbidden there is
+     * kept, and errs when the list runs. */
+    glNewList(1, GL_COMPILE);
+    glBegin(GL_POINTS);
+    glShadeModel(GL_FLAT);
+    check(glGetError() == GL_NO_ERROR, "glShadeModel compiled inside the list's glBegin");
+    glEnd();
+    glEndList();
+    glCallList(1);
+    check(glGetError() == GL_INVALID_OPERATION, "and errs when the list runs");
+    /* Executed too: glGetError there answers 0, its own error kept for after glEnd. */
+    glNewList(2, GL_COMPILE_AND_EXECUTE);
+    glBegin(GL_POINTS);
+    glShadeModel(GL_FLAT);
+    check(glGetError() == GL_NO_ERROR, "glGetError between glBegin and glEnd answers 0");
+    glEnd();
+    check(glGetError() == GL_INVALID_OPERATION, "the error is read after glEnd");
+    glEndList();
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -484,6 +520,7 @@ int main(void)
     offset_other_mode();
     stipple_clipped_polygon();
     stipple_textured();
+    fuzz_found();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");
