@@ -18,7 +18,13 @@ PGL_API void glNewList(GLuint list, GLenum mode)
 {
     PGL_GET_CONTEXT(ctx);
     PGL_OUTSIDE_BEGIN_END(ctx);
-    /* Mesa's order of checks. */
+    /* Mesa's order of checks: a list being defined already first (probe.api_fuzz), then
+     * the name, then the mode. */
+    if (ctx->lists.compile.list) {
+        pgl_error_why(ctx, GL_INVALID_OPERATION,
+                      "a list is being defined already: glNewList without glEndList (5.4)");
+        return;
+    }
     if (list == 0) {
         pgl_error_why(ctx, GL_INVALID_VALUE, "list is 0 (5.4)");
         return;
@@ -26,11 +32,6 @@ PGL_API void glNewList(GLuint list, GLenum mode)
     if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) {
         pgl_error_why(ctx, GL_INVALID_ENUM,
                       "mode is not GL_COMPILE or GL_COMPILE_AND_EXECUTE (5.4)");
-        return;
-    }
-    if (ctx->lists.compile.list) {
-        pgl_error_why(ctx, GL_INVALID_OPERATION,
-                      "a list is being defined already: glNewList without glEndList (5.4)");
         return;
     }
     pgl_list *l = pgl_list_new(list);
@@ -104,10 +105,13 @@ static int call_lists_type(GLenum type)
 PGL_API void glCallLists(GLsizei n, GLenum type, const GLvoid *lists)
 {
     PGL_GET_CONTEXT(ctx);
-    GLenum error = n < 0 ? GL_INVALID_VALUE : !call_lists_type(type) ? GL_INVALID_ENUM
-                                                                      : GL_NO_ERROR;
-    const char *why = n < 0 ? "n is negative (5.4)"
-                            : "type is not one of the name types of glCallLists (5.4)";
+    /* The type first, then n: GL 1.1 fixes no order between two errors; this is
+     * Mesa's (probe.api_fuzz). */
+    GLenum error = !call_lists_type(type) ? GL_INVALID_ENUM : n < 0 ? GL_INVALID_VALUE
+                                                                    : GL_NO_ERROR;
+    const char *why = error == GL_INVALID_ENUM
+                          ? "type is not one of the name types of glCallLists (5.4)"
+                          : "n is negative (5.4)";
     if (ctx->lists.building) {
         int go_on;
         if (error != GL_NO_ERROR || !lists || n == 0) {
