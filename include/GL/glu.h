@@ -65,6 +65,29 @@ GLAPI GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GL
 
 GLAPI const GLubyte *GLAPIENTRY gluErrorString(GLenum error);
 
+/* Quadrics (GLU 1.3 chapter 6). */
+#define GLU_ERROR                        100103
+#define GLU_SMOOTH                       100000
+#define GLU_FLAT                         100001
+#define GLU_NONE                         100002
+#define GLU_POINT                        100010
+#define GLU_LINE                         100011
+#define GLU_FILL                         100012
+#define GLU_SILHOUETTE                   100013
+#define GLU_OUTSIDE                      100020
+#define GLU_INSIDE                       100021
+GLAPI GLUquadric *GLAPIENTRY gluNewQuadric(void);
+GLAPI void GLAPIENTRY gluDeleteQuadric(GLUquadric *quad);
+GLAPI void GLAPIENTRY gluQuadricCallback(GLUquadric *quad, GLenum which, _GLUfuncptr CallBackFunc);
+GLAPI void GLAPIENTRY gluQuadricDrawStyle(GLUquadric *quad, GLenum draw);
+GLAPI void GLAPIENTRY gluQuadricNormals(GLUquadric *quad, GLenum normal);
+GLAPI void GLAPIENTRY gluQuadricOrientation(GLUquadric *quad, GLenum orientation);
+GLAPI void GLAPIENTRY gluQuadricTexture(GLUquadric *quad, GLboolean texture);
+GLAPI void GLAPIENTRY gluSphere(GLUquadric *quad, GLdouble radius, GLint slices, GLint stacks);
+GLAPI void GLAPIENTRY gluCylinder(GLUquadric *quad, GLdouble base, GLdouble top, GLdouble height, GLint slices, GLint stacks);
+GLAPI void GLAPIENTRY gluDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices, GLint loops);
+GLAPI void GLAPIENTRY gluPartialDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices, GLint loops, GLdouble start, GLdouble sweep);
+
 #ifdef __cplusplus
 }
 #endif
