@@ -139,3 +139,12 @@ pgl_add_scene(batches_rastops_lines SOURCE rastops.c ARGS lines COMPARE ${SMOOTH
               VARIANTS ${PGL_BATCH_VARIANTS})
 pgl_add_scene(batches_rastops_lines_clipped SOURCE rastops.c ARGS lines_clipped
               COMPARE ${SMOOTH_COLOURS} VARIANTS ${PGL_BATCH_VARIANTS})
+# GLU quadrics (issue 16): Mesa's libGLU on Mesa against PGL's GLU on PGL, every draw
+# style, normal mode and orientation, textured and not. Lit surfaces and lines carry
+# interpolated colours (SMOOTH_COLOURS, as the lighting scenes); textured ones the
+# nearest texel's edge too (TEXTURE_COLOURS, textures.cmake). The vertices themselves are
+# held call for call against Mesa's GLU by glu_quadric.test_glu_quadric_mesa.
+foreach(v lit flat inside line silhouette point unlit)
+  pgl_add_scene(quadrics_${v} SOURCE quadrics.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
+endforeach()
+pgl_add_scene(quadrics_textured SOURCE quadrics.c ARGS textured COMPARE ${TEXTURE_COLOURS})
