@@ -65,6 +65,15 @@ GLAPI GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GL
 
 GLAPI const GLubyte *GLAPIENTRY gluErrorString(GLenum error);
 
+/* Queries, picking and gluUnProject4 (GLU 1.3 sections 2 and 4). */
+#define GLU_VERSION_1_1                  1
+#define GLU_VERSION_1_2                  1
+#define GLU_VERSION_1_3                  1
+GLAPI const GLubyte *GLAPIENTRY gluGetString(GLenum name);
+GLAPI GLboolean GLAPIENTRY gluCheckExtension(const GLubyte *extName, const GLubyte *extString);
+GLAPI void GLAPIENTRY gluPickMatrix(GLdouble x, GLdouble y, GLdouble delX, GLdouble delY, GLint *viewport);
+GLAPI GLint GLAPIENTRY gluUnProject4(GLdouble winX, GLdouble winY, GLdouble winZ, GLdouble clipW, const GLdouble *model, const GLdouble *proj, const GLint *view, GLdouble nearVal, GLdouble farVal, GLdouble *objX, GLdouble *objY, GLdouble *objZ, GLdouble *objW);
+
 /* Quadrics (GLU 1.3 chapter 6). */
 #define GLU_ERROR                        100103
 #define GLU_SMOOTH                       100000

@@ -7,8 +7,8 @@
  * glTranslated; gluProject/gluUnProject compute in double throughout. Matrices are
  * column-major, element (row r, column c) at [c * 4 + r].
  *
- * gluProject and gluUnProject are pure: they take the matrices as arguments and need no
- * context. */
+ * gluProject, gluUnProject and gluUnProject4 are pure: they take the matrices as
+ * arguments and need no context. */
 #include <GL/glu.h>
 
 #include <math.h>
@@ -153,6 +153,18 @@ static int invert4d(double out[16], const double m[16])
     return 1;
 }
 
+/* inv = (proj * model)^-1. Returns 0 when the product is singular. */
+static int invert_product(double inv[16], const double model[16], const double proj[16])
+{
+    double pm[16];
+
+    for (int c = 0; c < 4; c++)
+        for (int r = 0; r < 4; r++)
+            pm[c * 4 + r] = model[c * 4 + 0] * proj[0 * 4 + r] + model[c * 4 + 1] * proj[1 * 4 + r] +
+                            model[c * 4 + 2] * proj[2 * 4 + r] + model[c * 4 + 3] * proj[3 * 4 + r];
+    return invert4d(inv, pm);
+}
+
 PGL_API GLint GLAPIENTRY gluUnProject(GLdouble winX, GLdouble winY, GLdouble winZ,
                                       const GLdouble *model, const GLdouble *proj,
                                       const GLint *view, GLdouble *objX, GLdouble *objY,
@@ -160,14 +172,9 @@ PGL_API GLint GLAPIENTRY gluUnProject(GLdouble winX, GLdouble winY, GLdouble win
 {
     if (!model || !proj || !view || !objX || !objY || !objZ) /* as in gluProject */
         return GL_FALSE;
-    double pm[16], inv[16];
+    double inv[16];
 
-    /* pm = proj * model */
-    for (int c = 0; c < 4; c++)
-        for (int r = 0; r < 4; r++)
-            pm[c * 4 + r] = model[c * 4 + 0] * proj[0 * 4 + r] + model[c * 4 + 1] * proj[1 * 4 + r] +
-                            model[c * 4 + 2] * proj[2 * 4 + r] + model[c * 4 + 3] * proj[3 * 4 + r];
-    if (!invert4d(inv, pm))
+    if (!invert_product(inv, model, proj))
         return GL_FALSE;
 
     const double ndc[4] = {
@@ -184,6 +191,53 @@ PGL_API GLint GLAPIENTRY gluUnProject(GLdouble winX, GLdouble winY, GLdouble win
     *objY = obj[1] / obj[3];
     *objZ = obj[2] / obj[3];
     return GL_TRUE;
+}
+
+/* GLU 1.3's gluUnProject4: window coordinates and a clip w back to object coordinates,
+ * the depth range given instead of assumed [0, 1]. The homogeneous result is returned
+ * as it is, not divided by its w; a w of 0 fails and leaves the outputs alone. A depth
+ * range of no width gives NaN, as in Mesa's GLU. */
+PGL_API GLint GLAPIENTRY gluUnProject4(GLdouble winX, GLdouble winY, GLdouble winZ,
+                                       GLdouble clipW, const GLdouble *model,
+                                       const GLdouble *proj, const GLint *view,
+                                       GLdouble nearVal, GLdouble farVal, GLdouble *objX,
+                                       GLdouble *objY, GLdouble *objZ, GLdouble *objW)
+{
+    if (!model || !proj || !view || !objX || !objY || !objZ || !objW) /* as gluProject */
+        return GL_FALSE;
+    double inv[16];
+
+    if (!invert_product(inv, model, proj))
+        return GL_FALSE;
+    const double ndc[4] = {
+        (winX - view[0]) / view[2] * 2 - 1,
+        (winY - view[1]) / view[3] * 2 - 1,
+        (winZ - nearVal) / (farVal - nearVal) * 2 - 1,
+        clipW,
+    };
+    double obj[4];
+    mul_vec4d(obj, inv, ndc);
+    if (obj[3] == 0.0)
+        return GL_FALSE;
+    *objX = obj[0];
+    *objY = obj[1];
+    *objZ = obj[2];
+    *objW = obj[3];
+    return GL_TRUE;
+}
+
+/* gluPickMatrix: the projection that maps a delX x delY window region centred on (x, y)
+ * onto the whole viewport, multiplied onto the current matrix as a translation and a
+ * scale in float, as Mesa's GLU does. A region of no size (or a negative one) leaves the
+ * matrix alone; so does a NULL viewport, which crashes Mesa's GLU. */
+PGL_API void GLAPIENTRY gluPickMatrix(GLdouble x, GLdouble y, GLdouble delX, GLdouble delY,
+                                      GLint *viewport)
+{
+    if (!viewport || delX <= 0 || delY <= 0)
+        return;
+    glTranslatef((float)((viewport[2] - 2 * (x - viewport[0])) / delX),
+                 (float)((viewport[3] - 2 * (y - viewport[1])) / delY), 0.0f);
+    glScalef((float)(viewport[2] / delX), (float)(viewport[3] / delY), 1.0f);
 }
 
 PGL_API const GLubyte *GLAPIENTRY gluErrorString(GLenum error)

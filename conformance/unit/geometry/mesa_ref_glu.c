@@ -6,4 +6,10 @@
 #define gluProject pgltest_gluProject
 #define gluUnProject pgltest_gluUnProject
 #define gluErrorString pgltest_gluErrorString
+/* GLU's queries, picking and gluUnProject4 (issue 16). */
+#define gluPickMatrix pgltest_gluPickMatrix
+#define gluUnProject4 pgltest_gluUnProject4
+#define gluGetString pgltest_gluGetString
+#define gluCheckExtension pgltest_gluCheckExtension
 #include "glu/glu.c"
+#include "glu/registry.c"

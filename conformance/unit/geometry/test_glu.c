@@ -23,6 +23,9 @@ void glTranslated(GLdouble x, GLdouble y, GLdouble z)
 {
     pgl_mat4_translate(cur, (float)x, (float)y, (float)z);
 }
+/* gluPickMatrix's two calls. */
+void glTranslatef(GLfloat x, GLfloat y, GLfloat z) { pgl_mat4_translate(cur, x, y, z); }
+void glScalef(GLfloat x, GLfloat y, GLfloat z) { pgl_mat4_scale(cur, x, y, z); }
 void glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
 {
     float m[16];

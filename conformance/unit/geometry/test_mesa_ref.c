@@ -22,6 +22,13 @@ GLint pgltest_gluProject(GLdouble, GLdouble, GLdouble, const GLdouble *, const G
 GLint pgltest_gluUnProject(GLdouble, GLdouble, GLdouble, const GLdouble *, const GLdouble *,
                            const GLint *, GLdouble *, GLdouble *, GLdouble *);
 const GLubyte *pgltest_gluErrorString(GLenum);
+/* Issue 16's GLU functions. */
+void pgltest_gluPickMatrix(GLdouble, GLdouble, GLdouble, GLdouble, GLint *);
+GLint pgltest_gluUnProject4(GLdouble, GLdouble, GLdouble, GLdouble, const GLdouble *,
+                            const GLdouble *, const GLint *, GLdouble, GLdouble, GLdouble *,
+                            GLdouble *, GLdouble *, GLdouble *);
+const GLubyte *pgltest_gluGetString(GLenum);
+GLboolean pgltest_gluCheckExtension(const GLubyte *, const GLubyte *);
 
 static int same_bits(const float *a, const float *b, int n, int *first)
 {
@@ -198,6 +205,92 @@ static void test_error_strings(void)
     }
 }
 
+/* gluPickMatrix to the bit on Mesa's matrix stack, refused regions included;
+ * gluUnProject4 to rounding (the inversion groups its cofactors otherwise), its
+ * failures (singular matrices, a result of w 0) alike; gluGetString and
+ * gluCheckExtension answer as the system GLU does, except GLU_EXTENSIONS
+ * (docs/differences.md: PGL has none of Mesa's two). */
+static void test_pick_unproject4_queries(void)
+{
+    for (int t = 0; t < 300; t++) {
+        float sys[16], ours[16];
+        int at = -1;
+        GLint view[4] = { (GLint)check_rand(-50, 50), (GLint)check_rand(-50, 50),
+                          (GLint)check_rand(1, 2000), (GLint)check_rand(1, 2000) };
+        const double x = check_rand(-100, 2100), y = check_rand(-100, 2100);
+        /* A tenth of the regions have no size or a negative one: the matrix stays. */
+        const double dx = t % 10 == 3 ? -check_rand(0, 5) : t % 10 == 7 ? 0.0
+                                                                         : check_rand(0.5, 50);
+        const double dy = t % 10 == 5 ? 0.0 : check_rand(0.5, 50);
+
+        glLoadIdentity();
+        glRotatef(30.0f, 1.0f, 2.0f, 3.0f);
+        gluPickMatrix(x, y, dx, dy, view);
+        mesa_matrix(sys);
+        glLoadIdentity();
+        glRotatef(30.0f, 1.0f, 2.0f, 3.0f);
+        pgltest_gluPickMatrix(x, y, dx, dy, view);
+        mesa_matrix(ours);
+        CHECK(same_bits(ours, sys, 16, &at), "gluPickMatrix %d: [%d]", t, at);
+
+        double model[16], proj[16];
+        for (int i = 0; i < 16; i++) {
+            model[i] = check_rand(-2, 2);
+            proj[i] = check_rand(-2, 2);
+        }
+        if (t % 25 == 0)                  /* singular: a zero column */
+            for (int i = 0; i < 4; i++)
+                model[4 + i] = 0.0;
+        if (t % 25 == 1) {                /* w of 0: the last row of the inverse is 0 . in */
+            for (int i = 0; i < 16; i++)
+                model[i] = proj[i] = (i % 5 == 0);
+        }
+        const double wx = check_rand(-100, 2100), wy = check_rand(-100, 2100);
+        const double wz = check_rand(0, 1), cw = t % 25 == 1 ? 0.0 : check_rand(-2, 2);
+        const double n = check_rand(0, 0.5), f = check_rand(0.5, 1);
+        double s[4] = { 7, 7, 7, 7 }, o[4] = { 7, 7, 7, 7 };
+        const GLint rs = gluUnProject4(wx, wy, wz, cw, model, proj, view, n, f, &s[0], &s[1],
+                                       &s[2], &s[3]);
+        const GLint ro = pgltest_gluUnProject4(wx, wy, wz, cw, model, proj, view, n, f, &o[0],
+                                               &o[1], &o[2], &o[3]);
+        double e = 0.0;
+        for (int i = 0; i < 4; i++)
+            e = fmax(e, fabs(s[i] - o[i]) / fmax(1.0, fabs(s[i])));
+        CHECK(rs == ro && e < 1e-9, "gluUnProject4 %d: %d vs system %d, difference %g", t, ro,
+              rs, e);
+        if (t % 25 <= 1)
+            CHECK(!ro && o[0] == 7, "gluUnProject4 %d must fail and leave its outputs", t);
+    }
+
+    const char *version = (const char *)gluGetString(GLU_VERSION);
+    const char *ours = (const char *)pgltest_gluGetString(GLU_VERSION);
+    CHECK(version && ours && strcmp(version, ours) == 0, "GLU_VERSION \"%s\" vs \"%s\"",
+          ours ? ours : "(null)", version ? version : "(null)");
+    CHECK(pgltest_gluGetString(0) == NULL && gluGetString(0) == NULL &&
+              pgltest_gluGetString(GLU_VERSION + 2) == NULL,
+          "gluGetString of an unknown name");
+    const char *ext = (const char *)gluGetString(GLU_EXTENSIONS);
+    const char *our_ext = (const char *)pgltest_gluGetString(GLU_EXTENSIONS);
+    CHECK(ext && strstr(ext, "GLU_EXT_nurbs_tessellator") && our_ext && our_ext[0] == 0,
+          "GLU_EXTENSIONS: \"%s\" (Mesa: \"%s\")", our_ext ? our_ext : "(null)",
+          ext ? ext : "(null)");
+
+    static const char *const lists[] = { "", "A", "A B", " A ", "AB", "A\tB", "A  B",
+                                         "GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess ",
+                                         "xA Ax A", "A B C D E", "   " };
+    static const char *const names[] = { "", "A", "B", "AB", "A B", "A\tB", " ", "x",
+                                         "GLU_EXT_object_space_tess", "GLU_EXT", "E" };
+    for (size_t l = 0; l < sizeof lists / sizeof lists[0]; l++)
+        for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
+            const GLubyte *name = (const GLubyte *)names[k], *list = (const GLubyte *)lists[l];
+            CHECK(gluCheckExtension(name, list) == pgltest_gluCheckExtension(name, list),
+                  "gluCheckExtension(\"%s\", \"%s\")", names[k], lists[l]);
+        }
+    CHECK(!pgltest_gluCheckExtension(NULL, (const GLubyte *)"A") &&
+              !pgltest_gluCheckExtension((const GLubyte *)"A", NULL),
+          "gluCheckExtension with NULL");
+}
+
 int main(void)
 {
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
@@ -209,6 +302,7 @@ int main(void)
     test_matrix_ops();
     test_glu_matrices();
     test_error_strings();
+    test_pick_unproject4_queries();
     CHECK(glGetError() == GL_NO_ERROR, "GL error during the test");
     OSMesaDestroyContext(ctx);
     return check_result("test_mesa_ref");
