@@ -1,4 +1,4 @@
-/* Forced into PGL's GLU sources when test_glu_quadric_mesa compiles them: their entry
+/* Forced into PGL's GLU sources when this folder's tests compile them: their entry
  * points get other names, so that the test can call them and Mesa's libGLU side by side
  * in one process, both drawing into the test's recording GL. */
 #define gluNewQuadric pgltest_gluNewQuadric
@@ -12,3 +12,11 @@
 #define gluCylinder pgltest_gluCylinder
 #define gluDisk pgltest_gluDisk
 #define gluPartialDisk pgltest_gluPartialDisk
+/* The image functions (mipmap.c, mipmap3d.c), for test_glu_mipmap3d_mesa. */
+#define gluScaleImage pgltest_gluScaleImage
+#define gluBuild1DMipmaps pgltest_gluBuild1DMipmaps
+#define gluBuild2DMipmaps pgltest_gluBuild2DMipmaps
+#define gluBuild1DMipmapLevels pgltest_gluBuild1DMipmapLevels
+#define gluBuild2DMipmapLevels pgltest_gluBuild2DMipmapLevels
+#define gluBuild3DMipmaps pgltest_gluBuild3DMipmaps
+#define gluBuild3DMipmapLevels pgltest_gluBuild3DMipmapLevels
