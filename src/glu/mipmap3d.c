@@ -15,7 +15,7 @@
  * the image is never read. */
 #include <GL/glu.h>
 
-#include "context/context.h"
+#include "glu/gl_error.h"
 #include "glu/mipmap.h"
 #include "pgl_visibility.h"
 
@@ -33,14 +33,11 @@ static GLint check_args(GLsizei width, GLsizei height, GLsizei depth, GLenum for
 }
 
 /* What the GL says to the levels: it has no 3D textures. */
-static GLint refuse_levels(void)
+static GLint refuse_levels(const char *entry)
 {
-    pgl_context *ctx = pgl_current_context();
-
-    if (ctx)
-        pgl_error_why(ctx, GL_INVALID_ENUM,
-                      "GL 1.1 has no 3D textures: the GLU 3D mipmap builders hand their "
-                      "levels to glTexImage3D, which it does not have");
+    pgl_glu_gl_error(entry, GL_INVALID_ENUM,
+                     "GL 1.1 has no 3D textures: the levels would go to glTexImage3D, "
+                     "which it does not have");
     return 0;
 }
 
@@ -65,7 +62,7 @@ PGL_API GLint GLAPIENTRY gluBuild3DMipmapLevels(GLenum target, GLint internalFor
     levels += level;        /* in 64 bits: `level` may be anything */
     if (base < 0 || base < level || max < base || levels < max || !data)
         return GLU_INVALID_VALUE;
-    return refuse_levels();
+    return refuse_levels("gluBuild3DMipmapLevels");
 }
 
 PGL_API GLint GLAPIENTRY gluBuild3DMipmaps(GLenum target, GLint internalFormat, GLsizei width,
@@ -79,5 +76,5 @@ PGL_API GLint GLAPIENTRY gluBuild3DMipmaps(GLenum target, GLint internalFormat, 
         return rc;
     if (!data)
         return GLU_INVALID_VALUE;
-    return refuse_levels();
+    return refuse_levels("gluBuild3DMipmaps");
 }

@@ -4,8 +4,7 @@
  * This test is that GL: it defines the entry points the static libGLU's image code calls
  * (glGetString says "1.1"; glTexImage3D and the GL_PROXY_TEXTURE_3D queries are refused,
  * as a GL without 3D textures refuses their targets, leaving every answer alone), and
- * the two PGL functions the 3D builders report through (pgl_current_context,
- * pgl_error_why). For every case both libraries get the same arguments; their return
+ * the PGL function the 3D builders record a GL error with (pgl_glu_gl_error). For every case both libraries get the same arguments; their return
  * codes must be equal, and where Mesa's GLU handed levels to glTexImage3D (all refused),
  * PGL's must have recorded exactly one GL_INVALID_ENUM, and none where it did not.
  *
@@ -73,24 +72,16 @@ void glTexImage3D(GLenum t, GLint l, GLint i, GLsizei w, GLsizei h, GLsizei d, G
     refused_3d++;
 }
 
-/* ---- PGL's error reporting, as the 3D builders reach it ---- */
+/* ---- PGL's GLU's way of recording a GL error (glu/gl_error.h) ---- */
 
-struct osmesa_context { int unused; };
-static struct osmesa_context the_context;
 static int errors_recorded;
 static GLenum last_error;
 
-struct osmesa_context *pgl_current_context(void);
-void pgl_error_why(struct osmesa_context *ctx, GLenum error, const char *why);
+void pgl_glu_gl_error(const char *entry, GLenum error, const char *why);
 
-struct osmesa_context *pgl_current_context(void)
+void pgl_glu_gl_error(const char *entry, GLenum error, const char *why)
 {
-    return &the_context;
-}
-
-void pgl_error_why(struct osmesa_context *ctx, GLenum error, const char *why)
-{
-    (void)ctx;
+    (void)entry;
     (void)why;
     errors_recorded++;
     last_error = error;
