@@ -68,6 +68,10 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribList,
 GLAPI void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx);
 /* No effect: the GL_UNSIGNED_BYTE buffers PGL binds always hold clamped colours. */
 GLAPI void GLAPIENTRY OSMesaColorClamp(GLboolean enable);
+/* Mesa's gallium post-process filters (pp_noblue, pp_celshade, ...): PGL has none, so
+ * every name is ignored, as Mesa ignores one it does not know (docs/differences.md). */
+GLAPI void GLAPIENTRY OSMesaPostprocess(OSMesaContext osmesa, const char *filter,
+                                        unsigned enable_value);
 GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void *buffer, GLenum type,
                                              GLsizei width, GLsizei height);
 GLAPI OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void);

@@ -4,9 +4,10 @@
  * This test is that GL: it defines the entry points the static libGLU's image code calls
  * (glGetString says "1.1"; glTexImage3D and the GL_PROXY_TEXTURE_3D queries are refused,
  * as a GL without 3D textures refuses their targets, leaving every answer alone), and
- * the PGL function the 3D builders record a GL error with (pgl_glu_gl_error). For every case both libraries get the same arguments; their return
- * codes must be equal, and where Mesa's GLU handed levels to glTexImage3D (all refused),
- * PGL's must have recorded exactly one GL_INVALID_ENUM, and none where it did not.
+ * the PGL function the 3D builders record a GL error with (pgl_glu_gl_error). For
+ * every case both libraries get the same arguments; their return codes must be equal,
+ * and where Mesa's GLU handed levels to glTexImage3D (all refused), PGL's must have
+ * recorded exactly one GL_INVALID_ENUM, and none where it did not.
  *
  * Only GL 1.1 formats and types are given (and values that are none): Mesa's GLU also
  * takes GL 1.2's, which PGL's builders refuse as they do in 1D and 2D. A NULL image,
