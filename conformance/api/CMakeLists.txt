@@ -36,5 +36,6 @@ set_tests_properties(api.osmesa_attribs PROPERTIES LABELS api TIMEOUT 60)
 # The cases of docs/differences.md that no other test holds.
 add_executable(api_differences differences.c)
 target_link_libraries(api_differences PRIVATE pgl)
+target_link_libraries(api_differences PRIVATE m)  # GLU checks (issue 16)
 add_test(NAME api.differences COMMAND api_differences)
 set_tests_properties(api.differences PROPERTIES LABELS api TIMEOUT 60)

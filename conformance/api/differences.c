@@ -2,7 +2,9 @@
  * differs from Mesa on purpose, until the feature behind each exists (then the row and
  * its check here go, and the case joins the probes against Mesa). */
 #include <GL/gl.h>
+#include <GL/glu.h>
 #include <GL/osmesa.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -429,6 +431,82 @@ static void stipple_textured(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* GLU and OSMesaPostprocess (issue 16): GLU_EXTENSIONS names none of Mesa's NURBS
+ * extensions; the 3D mipmap builders give what Mesa's GLU gives on a GL without 3D
+ * textures (0, and the GL's GL_INVALID_ENUM); no post-process filter runs; the normals
+ * Mesa's GLU leaves uncomputed for GLU_FLAT points and silhouettes are defined; NULL
+ * arguments that crash Mesa do nothing. */
+static void glu_and_postprocess(void)
+{
+    static unsigned char buffer[8 * 8 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
+    if (!ctx) {
+        check(0, "a context for the GLU checks");
+        return;
+    }
+    OSMesaPostprocess(ctx, "pp_noblue", 1);   /* before the first OSMesaMakeCurrent */
+    OSMesaPostprocess(NULL, "pp_noblue", 1);
+    OSMesaPostprocess(ctx, NULL, 1);
+    check(OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 8, 8), "an 8 x 8 context");
+    glClearColor(0.2f, 0.6f, 0.8f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    check(buffer[2] == 204, "pp_noblue is not applied: the cleared blue stays");
+
+    const char *ext = (const char *)gluGetString(GLU_EXTENSIONS);
+    check(ext && ext[0] == 0, "GLU_EXTENSIONS is empty");
+
+    static const GLubyte texels[2 * 2 * 2 * 4];
+    check(gluBuild3DMipmaps(0x806F, GL_RGBA, 2, 2, 2, GL_RGBA,
+                            GL_UNSIGNED_BYTE, texels) == 0 &&
+              glGetError() == GL_INVALID_ENUM,
+          "gluBuild3DMipmaps of GL_TEXTURE_3D returns 0, the GL refusing with GL_INVALID_ENUM");
+    check(gluBuild3DMipmapLevels(0x806F, GL_RGBA, 2, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0, 1,
+                                 texels) == 0 && glGetError() == GL_INVALID_ENUM,
+          "gluBuild3DMipmapLevels likewise");
+    check(gluBuild3DMipmaps(0x806F, GL_RGBA, 0, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, texels) ==
+              GLU_INVALID_VALUE && glGetError() == GL_NO_ERROR,
+          "gluBuild3DMipmaps' own argument errors are GLU's, without a GL error");
+
+    GLUquadric *q = gluNewQuadric();
+    check(q != NULL, "a quadric");
+    if (q) {
+        GLfloat n[3] = { 9, 9, 9 };
+        gluQuadricNormals(q, GLU_FLAT);
+        gluQuadricDrawStyle(q, GLU_POINT);
+        gluSphere(q, 1.0, 8, 4);       /* the last point is the -z pole's */
+        glGetFloatv(GL_CURRENT_NORMAL, n);
+        check(fabsf(n[0]) < 1e-6f && fabsf(n[1]) < 1e-6f && fabsf(n[2] + 1) < 1e-6f,
+              "a GLU_FLAT GLU_POINT sphere's points have the smooth normals");
+        gluQuadricDrawStyle(q, GLU_SILHOUETTE);
+        gluCylinder(q, 1.0, 1.0, 1.0, 8, 1);   /* the last slice line's, z 0 */
+        glGetFloatv(GL_CURRENT_NORMAL, n);
+        check(fabsf(n[0] + 0.70710678f) < 1e-6f && fabsf(n[1] - 0.70710678f) < 1e-6f &&
+                  n[2] == 0.0f,
+              "a GLU_FLAT GLU_SILHOUETTE cylinder's slice lines have GLU_LINE's normals");
+        gluDeleteQuadric(q);
+    }
+    gluQuadricDrawStyle(NULL, GLU_LINE);
+    gluQuadricCallback(NULL, GLU_ERROR, NULL);
+    gluSphere(NULL, 1.0, 8, 4);
+    gluCylinder(NULL, 1.0, 1.0, 1.0, 8, 4);
+    gluPartialDisk(NULL, 0.0, 1.0, 8, 4, 0.0, 90.0);
+    gluDeleteQuadric(NULL);
+    gluPickMatrix(1.0, 1.0, 2.0, 2.0, NULL);
+    GLdouble m[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 }, w[4];
+    const GLint view[4] = { 0, 0, 8, 8 };
+    check(gluUnProject4(1, 1, 0.5, 1, NULL, m, view, 0, 1, &w[0], &w[1], &w[2], &w[3]) ==
+              GL_FALSE &&
+              gluUnProject4(1, 1, 0.5, 1, m, m, view, 0, 1, &w[0], &w[1], &w[2], NULL) ==
+                  GL_FALSE,
+          "gluUnProject4 with a NULL argument fails");
+    check(!gluCheckExtension(NULL, (const GLubyte *)"A") &&
+              !gluCheckExtension((const GLubyte *)"A", NULL),
+          "gluCheckExtension with a NULL string is false");
+    check(glGetError() == GL_NO_ERROR, "no GL error from the NULL calls");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -478,6 +556,7 @@ int main(void)
           "GL_EXTENSIONS names the one extension PGL has");
     OSMesaDestroyContext(ctx);
     lists_in_begin_end();
+    glu_and_postprocess();
     textures();
     color_ops();
     stencil_bitmap();
