@@ -2,8 +2,9 @@
  *
  * Mesa 22 has six (pp_nored, pp_nogreen, pp_noblue, pp_celshade, pp_jimenezmlaa,
  * pp_jimenezmlaa_color), enabled on a context before it is first made current and run on
- * the colour buffer at each flush; a name it does not know it ignores, with a debug
- * message, and so it does any call once the context has been current. PGL has no
+ * the colour buffer at each flush (pp_noblue: blue 0 in the buffer and in glReadPixels,
+ * as measured); a name it does not know it ignores, and so it does any call once the
+ * context has been current. PGL has no
  * post-process stage, so it answers every name as Mesa answers an unknown one: no effect,
  * and a message on PGL's debug channel saying so (docs/differences.md). A NULL context,
  * which crashes Mesa, or a NULL name is ignored. */
