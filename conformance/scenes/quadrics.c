@@ -11,6 +11,7 @@
  *   textured  a textured sphere, cylinder, disk and partial disk (a checker texture,
  *             GL_NEAREST, GL_MODULATE over the lighting)
  *   unlit     every shape in every draw style, no lighting, no normals (GLU_NONE)
+ *   list      spheres and cylinders compiled into display lists and called many times
  *
  * The Mesa build draws with Mesa's libGLU, the PGL build with PGL's: what is compared
  * is the GLU's vertices, normals and texture coordinates as much as the GL's drawing. */
@@ -206,6 +207,34 @@ static int scene(const char *v)
         glDisable(GL_LIGHTING);
         gluQuadricDrawStyle(q, GLU_LINE);
         shapes(q, 2);
+        gluDeleteQuadric(q);
+        return 0;
+    }
+    if (!strcmp(v, "list")) {
+        /* A molecule viewer's idiom: one sphere and one bond compiled once, called at
+         * every atom; the quadric changed after compiling changes nothing drawn. */
+        lights_on();
+        GLUquadric *q = quadric(GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, GL_FALSE);
+        if (!q)
+            return 1;
+        const GLuint atom = glGenLists(2), bond = atom + 1;
+        glNewList(atom, GL_COMPILE);
+        gluSphere(q, 0.45, 16, 10);
+        glEndList();
+        glNewList(bond, GL_COMPILE);
+        gluCylinder(q, 0.12, 0.12, 1.0, 10, 1);
+        glEndList();
+        gluQuadricDrawStyle(q, GLU_POINT);
+        for (int k = 0; k < 12; k++) {
+            glLoadIdentity();
+            glTranslatef(-4.5f + 0.8f * (float)k, 0.8f * (float)((k % 3) - 1), -10.0f);
+            material4(GL_DIFFUSE, 0.3f + 0.05f * k, 0.8f - 0.05f * k, 0.4f, 1.0f);
+            glCallList(atom);
+            glRotatef(90.0f, 0.0f, 1.0f, 0.0f);
+            glRotatef(-30.0f + 20.0f * (float)(k % 4), 1.0f, 0.0f, 0.0f);
+            glCallList(bond);
+        }
+        glDeleteLists(atom, 2);
         gluDeleteQuadric(q);
         return 0;
     }

@@ -144,7 +144,7 @@ pgl_add_scene(batches_rastops_lines_clipped SOURCE rastops.c ARGS lines_clipped
 # interpolated colours (SMOOTH_COLOURS, as the lighting scenes); textured ones the
 # nearest texel's edge too (TEXTURE_COLOURS, textures.cmake). The vertices themselves are
 # held call for call against Mesa's GLU by glu_quadric.test_glu_quadric_mesa.
-foreach(v lit flat inside line silhouette point unlit)
+foreach(v lit flat inside line silhouette point unlit list)
   pgl_add_scene(quadrics_${v} SOURCE quadrics.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
 endforeach()
 pgl_add_scene(quadrics_textured SOURCE quadrics.c ARGS textured COMPARE ${TEXTURE_COLOURS})
