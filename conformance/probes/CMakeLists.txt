@@ -62,3 +62,6 @@ pgl_add_probe(stencil RANKS 3)
 # Polygon offset and the stipples (issue 15), also at 3 ranks.
 pgl_add_probe(rastops_errors RANKS 3)
 pgl_add_probe(rastops_depth)
+# OSMesaPostprocess where Mesa refuses (issue 16): unknown names, after the first
+# OSMesaMakeCurrent, off: the picture unfiltered in both.
+pgl_add_probe(osmesa_postprocess)
