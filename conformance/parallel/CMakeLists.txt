@@ -199,3 +199,8 @@ pgl_parallel_program(stencil_order)
 pgl_parallel_compare(stencil_order stencil_order order
   3 3,PGL_MESSAGE_SPANS=1 3,PGL_ROWS=strips,PGL_MESSAGE_SPANS=2 3,PGL_TRANSPORT=messages)
 pgl_parallel_compare(stencil_order_2 stencil_order order 2 2,PGL_TRANSPORT=messages)
+# GLU quadrics under partitioned streams (issue 16): each rank draws its own atoms with
+# its own quadric objects and display lists; the same bytes as one rank drawing them all.
+pgl_parallel_program(quadrics_partitioned)
+pgl_parallel_compare(quadrics_partitioned quadrics_partitioned split
+  1 2 3 4 3,PGL_MESSAGE_SPANS=1 2,PGL_ROWS=strips 3,PGL_TRANSPORT=messages)
