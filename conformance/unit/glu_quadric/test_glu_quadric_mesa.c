@@ -233,15 +233,22 @@ static void every_setting(const figure *f)
 }
 
 static const int sizes[][2] = { { 2, 1 }, { 3, 2 }, { 4, 3 }, { 7, 5 }, { 16, 8 },
-                                { 32, 16 }, { 24, 24 }, { 3, 7 }, { 5, 1 }, { 300, 250 } };
+                                { 32, 16 }, { 24, 24 }, { 3, 7 }, { 5, 1 } };
 
-static void every_size(figure f)
+/* Every size; with `beyond_cap` also one above the library's cap of 239 slices (and, for
+ * spheres, stacks), which is slow to compare and so done once per kind of shape. */
+static void every_size(figure f, bool beyond_cap)
 {
     for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
         f.slices = sizes[k][0];
         f.stacks = sizes[k][1];
-        if (f.kind == SPHERE && f.stacks > f.slices && f.slices < 239)
+        if (f.kind == SPHERE && f.stacks > f.slices)
             continue;
+        every_setting(&f);
+    }
+    if (beyond_cap) {
+        f.slices = 300;
+        f.stacks = 250;
         every_setting(&f);
     }
 }
@@ -249,25 +256,25 @@ static void every_size(figure f)
 int main(void)
 {
     /* Shapes at every setting and size. */
-    every_size((figure){ SPHERE, 1.0, 0, 0, 0, 0, 0, 0 });
-    every_size((figure){ SPHERE, 2.5, 0, 0, 0, 0, 0, 0 });
-    every_size((figure){ SPHERE, 0.0, 0, 0, 0, 0, 0, 0 });
-    every_size((figure){ CYLINDER, 1.0, 1.0, 2.0, 0, 0, 0, 0 });
-    every_size((figure){ CYLINDER, 1.0, 0.25, 3.0, 0, 0, 0, 0 });
-    every_size((figure){ CYLINDER, 0.0, 1.5, 1.0, 0, 0, 0, 0 });
-    every_size((figure){ CYLINDER, 0.5, 0.5, 0.0, 0, 0, 0, 0 });
-    every_size((figure){ CYLINDER, 0.0, 0.0, 1.0, 0, 0, 0, 0 });
-    every_size((figure){ DISK, 0.5, 1.0, 0, 0, 0, 0, 0 });
-    every_size((figure){ DISK, 0.0, 2.0, 0, 0, 0, 0, 0 });
-    every_size((figure){ DISK, 1.0, 1.0, 0, 0, 0, 0, 0 });
-    every_size((figure){ PARTIAL_DISK, 0.5, 1.0, 30, 90, 0, 0, 0 });
-    every_size((figure){ PARTIAL_DISK, 0.0, 1.5, 45, 270, 0, 0, 0 });
-    every_size((figure){ PARTIAL_DISK, 0.25, 1.0, 10, -120, 0, 0, 0 });
-    every_size((figure){ PARTIAL_DISK, 0.25, 1.0, 10, 400, 0, 0, 0 });
-    every_size((figure){ PARTIAL_DISK, 0.25, 1.0, 10, -400, 0, 0, 0 });
-    every_size((figure){ PARTIAL_DISK, 0.0, 1.0, 0, 360, 0, 0, 0 });
-    every_size((figure){ PARTIAL_DISK, 1.0, 1.0, 0, 180, 0, 0, 0 });
-    every_size((figure){ PARTIAL_DISK, 0.5, 1.0, 0, 0, 0, 0, 0 });
+    every_size((figure){ SPHERE, 1.0, 0, 0, 0, 0, 0, 0 }, true);
+    every_size((figure){ SPHERE, 2.5, 0, 0, 0, 0, 0, 0 }, false);
+    every_size((figure){ SPHERE, 0.0, 0, 0, 0, 0, 0, 0 }, false);
+    every_size((figure){ CYLINDER, 1.0, 1.0, 2.0, 0, 0, 0, 0 }, true);
+    every_size((figure){ CYLINDER, 1.0, 0.25, 3.0, 0, 0, 0, 0 }, false);
+    every_size((figure){ CYLINDER, 0.0, 1.5, 1.0, 0, 0, 0, 0 }, false);
+    every_size((figure){ CYLINDER, 0.5, 0.5, 0.0, 0, 0, 0, 0 }, false);
+    every_size((figure){ CYLINDER, 0.0, 0.0, 1.0, 0, 0, 0, 0 }, false);
+    every_size((figure){ DISK, 0.5, 1.0, 0, 0, 0, 0, 0 }, true);
+    every_size((figure){ DISK, 0.0, 2.0, 0, 0, 0, 0, 0 }, false);
+    every_size((figure){ DISK, 1.0, 1.0, 0, 0, 0, 0, 0 }, false);
+    every_size((figure){ PARTIAL_DISK, 0.5, 1.0, 30, 90, 0, 0, 0 }, true);
+    every_size((figure){ PARTIAL_DISK, 0.0, 1.5, 45, 270, 0, 0, 0 }, false);
+    every_size((figure){ PARTIAL_DISK, 0.25, 1.0, 10, -120, 0, 0, 0 }, false);
+    every_size((figure){ PARTIAL_DISK, 0.25, 1.0, 10, 400, 0, 0, 0 }, false);
+    every_size((figure){ PARTIAL_DISK, 0.25, 1.0, 10, -400, 0, 0, 0 }, false);
+    every_size((figure){ PARTIAL_DISK, 0.0, 1.0, 0, 360, 0, 0, 0 }, false);
+    every_size((figure){ PARTIAL_DISK, 1.0, 1.0, 0, 180, 0, 0, 0 }, false);
+    every_size((figure){ PARTIAL_DISK, 0.5, 1.0, 0, 0, 0, 0, 0 }, false);
 
     /* Argument errors: the callback's calls and nothing drawn, in both. */
     static const figure errors[] = {
