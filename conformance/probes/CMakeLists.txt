@@ -81,3 +81,6 @@ if(PGL_SCENE_CANDIDATE)
   set_tests_properties(probe.api_fuzz PROPERTIES LABELS probe TIMEOUT 900
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
+# OSMesaPostprocess where Mesa refuses (issue 16): unknown names, after the first
+# OSMesaMakeCurrent, off: the picture unfiltered in both.
+pgl_add_probe(osmesa_postprocess)

@@ -61,9 +61,45 @@ GLAPI GLint GLAPIENTRY gluBuild1DMipmapLevels(GLenum target, GLint internalForma
 GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLenum format, GLenum type, const void *data);
 GLAPI GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLenum format, GLenum type, GLint level, GLint base, GLint max, const void *data);
 GLAPI GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *data);
+/* The 3D builders: PGL has no 3D textures (GL 1.1), so after GLU's argument checks they
+ * return 0 and the GL records GL_INVALID_ENUM, as a GL without them does. */
+GLAPI GLint GLAPIENTRY gluBuild3DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, GLint level, GLint base, GLint max, const void *data);
+GLAPI GLint GLAPIENTRY gluBuild3DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void *data);
 GLAPI GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn, const void *dataIn, GLsizei wOut, GLsizei hOut, GLenum typeOut, GLvoid *dataOut);
 
 GLAPI const GLubyte *GLAPIENTRY gluErrorString(GLenum error);
+
+/* Queries, picking and gluUnProject4 (GLU 1.3 sections 2 and 4). */
+#define GLU_VERSION_1_1                  1
+#define GLU_VERSION_1_2                  1
+#define GLU_VERSION_1_3                  1
+GLAPI const GLubyte *GLAPIENTRY gluGetString(GLenum name);
+GLAPI GLboolean GLAPIENTRY gluCheckExtension(const GLubyte *extName, const GLubyte *extString);
+GLAPI void GLAPIENTRY gluPickMatrix(GLdouble x, GLdouble y, GLdouble delX, GLdouble delY, GLint *viewport);
+GLAPI GLint GLAPIENTRY gluUnProject4(GLdouble winX, GLdouble winY, GLdouble winZ, GLdouble clipW, const GLdouble *model, const GLdouble *proj, const GLint *view, GLdouble nearVal, GLdouble farVal, GLdouble *objX, GLdouble *objY, GLdouble *objZ, GLdouble *objW);
+
+/* Quadrics (GLU 1.3 chapter 6). */
+#define GLU_ERROR                        100103
+#define GLU_SMOOTH                       100000
+#define GLU_FLAT                         100001
+#define GLU_NONE                         100002
+#define GLU_POINT                        100010
+#define GLU_LINE                         100011
+#define GLU_FILL                         100012
+#define GLU_SILHOUETTE                   100013
+#define GLU_OUTSIDE                      100020
+#define GLU_INSIDE                       100021
+GLAPI GLUquadric *GLAPIENTRY gluNewQuadric(void);
+GLAPI void GLAPIENTRY gluDeleteQuadric(GLUquadric *quad);
+GLAPI void GLAPIENTRY gluQuadricCallback(GLUquadric *quad, GLenum which, _GLUfuncptr CallBackFunc);
+GLAPI void GLAPIENTRY gluQuadricDrawStyle(GLUquadric *quad, GLenum draw);
+GLAPI void GLAPIENTRY gluQuadricNormals(GLUquadric *quad, GLenum normal);
+GLAPI void GLAPIENTRY gluQuadricOrientation(GLUquadric *quad, GLenum orientation);
+GLAPI void GLAPIENTRY gluQuadricTexture(GLUquadric *quad, GLboolean texture);
+GLAPI void GLAPIENTRY gluSphere(GLUquadric *quad, GLdouble radius, GLint slices, GLint stacks);
+GLAPI void GLAPIENTRY gluCylinder(GLUquadric *quad, GLdouble base, GLdouble top, GLdouble height, GLint slices, GLint stacks);
+GLAPI void GLAPIENTRY gluDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices, GLint loops);
+GLAPI void GLAPIENTRY gluPartialDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices, GLint loops, GLdouble start, GLdouble sweep);
 
 #ifdef __cplusplus
 }
