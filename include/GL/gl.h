@@ -871,6 +871,16 @@ GLAPI void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, co
 GLAPI void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer);
 GLAPI void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid **params);
 
+/* 5.2, 5.3 Selection and feedback. */
+GLAPI GLint GLAPIENTRY glRenderMode(GLenum mode);
+GLAPI void GLAPIENTRY glSelectBuffer(GLsizei size, GLuint *buffer);
+GLAPI void GLAPIENTRY glInitNames(void);
+GLAPI void GLAPIENTRY glLoadName(GLuint name);
+GLAPI void GLAPIENTRY glPushName(GLuint name);
+GLAPI void GLAPIENTRY glPopName(void);
+GLAPI void GLAPIENTRY glFeedbackBuffer(GLsizei size, GLenum type, GLfloat *buffer);
+GLAPI void GLAPIENTRY glPassThrough(GLfloat token);
+
 /* 5.4 Display lists. */
 GLAPI void GLAPIENTRY glNewList(GLuint list, GLenum mode);
 GLAPI void GLAPIENTRY glEndList(void);

@@ -410,6 +410,14 @@ PGL_API void glGetPointerv(GLenum pname, GLvoid **params)
         if (params)
             *params = (GLvoid *)(uintptr_t)ctx->arrays.index_ptr;
         return;
+    case GL_SELECTION_BUFFER_POINTER: /* select/select.h */
+        if (params)
+            *params = ctx->select.select_buffer;
+        return;
+    case GL_FEEDBACK_BUFFER_POINTER:
+        if (params)
+            *params = ctx->select.feedback_buffer;
+        return;
     default:
         pgl_error_why(ctx, GL_INVALID_ENUM, "pname is not an array pointer (6.1.11)");
         return;

@@ -53,6 +53,7 @@ void pgl_apply_end(pgl_context *ctx, const pgl_list_arg *a)
     }
     GLenum mode = ctx->begin_mode;
     ctx->begin_mode = PGL_NO_PRIMITIVE;
+    const size_t commands = ctx->stream.commands;
     pgl_record_begin_end(ctx, mode);
     /* The buffer stays for the next glBegin; the frame's end decides whether it stays
      * longer (pgl_context_trim_begin_buffer). */
@@ -60,6 +61,9 @@ void pgl_apply_end(pgl_context *ctx, const pgl_list_arg *a)
         ctx->begin_frame_peak = ctx->begin_kept;
     ctx->begin_count = ctx->begin_kept = 0;
     pgl_lighting_end(ctx);
+    /* Selection and feedback take the primitive once its materials are attached. */
+    if (pgl_select_active(&ctx->select) && ctx->stream.commands > commands)
+        pgl_select_take_primitive(ctx);
 }
 
 PGL_API void glEnd(void)

@@ -112,6 +112,9 @@ GLenum pgl_check_clear(const pgl_list_arg *a, const char **why)
 
 void pgl_apply_clear(pgl_context *ctx, const pgl_list_arg *a)
 {
+    /* GL_SELECT and GL_FEEDBACK leave the framebuffer alone (5.2, 5.3). */
+    if (pgl_select_active(&ctx->select))
+        return;
     /* The accumulation buffer does not exist in PGL yet; clearing it is a no-op as GL
      * specifies for absent buffers (so is a stencil clear without a stencil buffer,
      * frame/segments.c). */

@@ -306,6 +306,13 @@ static const get_entry get_table[] = {
     { GL_LINE_STIPPLE, ENABLE },
     { GL_LINE_STIPPLE_PATTERN, ONE(ST_INT, gl.line.stipple_pattern) },
     { GL_LINE_STIPPLE_REPEAT, ONE(ST_INT, gl.line.stipple_factor) },
+    /* Selection and feedback (select/select.h) */
+    { GL_RENDER_MODE, ONE(ST_ENUM, select.mode) },
+    { GL_NAME_STACK_DEPTH, ONE(ST_INT, select.name_depth) },
+    { GL_MAX_NAME_STACK_DEPTH, CONST1(PGL_MAX_NAME_STACK_DEPTH) },
+    { GL_SELECTION_BUFFER_SIZE, ONE(ST_INT, select.select_size) },
+    { GL_FEEDBACK_BUFFER_SIZE, ONE(ST_INT, select.feedback_size) },
+    { GL_FEEDBACK_BUFFER_TYPE, ONE(ST_ENUM, select.feedback_type) },
 };
 
 /* Reads pname's values into out. Returns 0 for a pname PGL does not know. */

@@ -118,6 +118,7 @@ void pgl_context_init(pgl_context *ctx)
     ctx->y_up = GL_TRUE;
     pgl_array_state_init(&ctx->arrays);
     pgl_tex_table_init(&ctx->textures);
+    pgl_select_init(&ctx->select);
 }
 
 /* Growing the buffer again every frame is what costs: a 100,000-triangle glBegin/glEnd
@@ -145,7 +146,8 @@ void pgl_begin_cut_start(pgl_context *ctx, GLenum mode)
     const pgl_share *s = &ctx->begin_cut.share;
     /* Strips, fans and polygons share vertices between units: kept whole. */
     const uint32_t k = pgl_geometry_unit_vertices(mode);
-    ctx->begin_cut.active = s->size > 1 && k > 0;
+    /* In GL_SELECT and GL_FEEDBACK every rank keeps every vertex (select/select.h). */
+    ctx->begin_cut.active = s->size > 1 && k > 0 && !pgl_select_active(&ctx->select);
     ctx->begin_cut.first_batch = ctx->begin_cut.batch = ctx->stream.next_batch;
     ctx->begin_cut.batch_vertices = s->batch * k;
     ctx->begin_cut.in_batch = 0;

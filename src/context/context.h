@@ -15,6 +15,7 @@
 #include "fragment/fragment.h"
 #include "record/list.h"
 #include "record/share.h"
+#include "select/select.h"
 #include "record/stream.h"
 #include "record/vsource.h"
 #include "texture/object.h"
@@ -102,6 +103,9 @@ struct osmesa_context {
     /* The process the context renders in (context/process.h), set at creation; the
      * frame layer hands its parts down from here. */
     struct pgl_process *process;
+    /* Selection and feedback: the render mode, the name stack, the buffers and this
+     * rank's log of the pass (select/select.h). */
+    pgl_select_state select;
 };
 
 typedef struct osmesa_context pgl_context;

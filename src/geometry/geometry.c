@@ -185,6 +185,8 @@ static void transform(const pgl_geometry_setup *g, int defer_faces, const pgl_rv
         out->attr[PGL_ATTR_FOG] = fabsf(out->eye[2]);
     if (g->textured)
         texture_coords(g, in, out);
+    else if (g->feedback) /* feedback reports them, as Mesa does, untransformed */
+        memcpy(&out->attr[PGL_ATTR_TEX], in->texcoord, sizeof in->texcoord);
     out->edge = in->edge;
 }
 
@@ -262,6 +264,7 @@ typedef struct draw {
      * outline starts it again (not the second triangle of a quad, nor a polygon's). */
     uint32_t stipple_counter;
     int stipple_reset_per_triangle;
+    int stipple_reset;                 /* feedback: the next segment starts the counter */
 } draw;
 
 static void begin_primitive(draw *d, pgl_cvertex *provoking)
@@ -296,7 +299,10 @@ static void draw_point(draw *d, pgl_cvertex *v)
     begin_primitive(d, v);
     wvert w;
     to_window(d->g, v, 1, fb_height(d->g), &w);
-    pgl_raster_point(&d->raster, &w.w, d->sink, d->user);
+    if (d->g->feedback)
+        d->g->feedback->point(d->g->feedback->user, &w.w);
+    else
+        pgl_raster_point(&d->raster, &w.w, d->sink, d->user);
 }
 
 static void raster_whole_line(draw *d, const wvert *a, const wvert *b, int32_t height)
@@ -336,6 +342,11 @@ static void draw_stipple_piece(void *user, float t0, float t1)
 static void raster_line(draw *d, const wvert *a, const wvert *b, int32_t height)
 {
     const pgl_line_state *line = &d->g->state->line;
+    if (d->g->feedback) {
+        d->g->feedback->line(d->g->feedback->user, &a->w, &b->w, d->stipple_reset);
+        d->stipple_reset = 0;
+        return;
+    }
     if (!line->stipple_enabled) {
         raster_whole_line(d, a, b, height);
         return;
@@ -441,7 +452,15 @@ static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, in
         offset_vertices(d, w, n, offset_w);
         w = offset_w;
     }
-    if (mode == GL_FILL) {
+    const pgl_geometry_feedback *fb = d->g->feedback;
+    if (mode == GL_FILL && fb) {
+        /* As Mesa's clipper hands its polygons on (see pgl_geometry_feedback). */
+        if (poly_unclipped)
+            fb->triangle(fb->user, &w[0].w, &w[1].w, &w[2].w);
+        else
+            for (int i = 2; i < n; i++)
+                fb->triangle(fb->user, &w[i - 1].w, &w[i].w, &w[0].w);
+    } else if (mode == GL_FILL) {
         pgl_raster_params params = d->raster;
         if (polygon->stipple_enabled)
             params.stipple_rows = d->g->state->polygon_stipple.rows;
@@ -451,8 +470,10 @@ static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, in
             pgl_raster_triangle(&params, &w[0].w, &w[i].w, &w[i + 1].w, d->sink, d->user);
         }
     } else if (mode == GL_LINE) {
-        if (d->stipple_reset_per_triangle)
+        if (d->stipple_reset_per_triangle) {
             d->stipple_counter = 0;
+            d->stipple_reset = 1;
+        }
         /* Mesa's unfilled stage outlines each triangle it gets as v2 -> v0, v0 -> v1,
          * v1 -> v2, and where two edges cover the same pixel the later one's colour stays
          * (measured, smooth-shaded outlines of random triangles, strips and fans: 0 of
@@ -467,9 +488,14 @@ static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, in
                 raster_line(d, &w[i], &w[(i + 1) % n], height);
         }
     } else {
-        for (int i = 0; i < n; i++)
-            if (edge[i])
+        for (int i = 0; i < n; i++) {
+            if (!edge[i])
+                continue;
+            if (fb)
+                fb->point(fb->user, &w[i].w);
+            else
                 pgl_raster_point(&d->raster, &w[i].w, d->sink, d->user);
+        }
     }
 }
 
@@ -601,7 +627,7 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
                             uint32_t unit_count, uint32_t segment, uint32_t order,
                             pgl_span_sink sink, void *user)
 {
-    draw d = {.g = g, .raster = g->raster, .sink = sink, .user = user};
+    draw d = {.g = g, .raster = g->raster, .sink = sink, .user = user, .stipple_reset = 1};
     d.raster.segment = segment;
     d.raster.order = order;
     pgl_tex_stage stage;
@@ -645,6 +671,7 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
             transform(g, defer, &rv[2 * i], &v[0]);
             transform(g, defer, &rv[2 * i + 1], &v[1]);
             d.stipple_counter = 0; /* each segment of GL_LINES starts the pattern (3.4.2) */
+            d.stipple_reset = 1;
             draw_segment(&d, &v[0], &v[1]);
         }
         break;
@@ -653,6 +680,7 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
         /* Segment i joins vertices i and i + 1; a loop's last one closes on vertex 0. */
         if (g->state->line.stipple_enabled && u0 > 0)
             d.stipple_counter = strip_stipple_counter(&d, rv, u0);
+        d.stipple_reset = u0 == 0;
         transform(g, defer, &rv[u0], &v[0]);
         for (uint32_t i = u0; i < u1; i++) {
             if (i + 1 < count) {
@@ -708,6 +736,7 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
                 continue; /* wholly outside one plane: neither triangle shows */
             begin_primitive(&d, &v[3]);
             d.stipple_counter = 0;
+            d.stipple_reset = 1;
             /* Mesa 22 (llvmpipe) cuts a quad (a, b, c), (a, c, d) when it draws it as
              * it comes, and (a, b, d), (b, c, d) when its draw module's pipeline
              * decomposes it: for polygon modes other than GL_FILL, and whenever a vertex
@@ -724,7 +753,7 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
              * quad wholly inside, which Mesa cuts the first way. The triangles are
              * clipped one by one either way, so flat shading's provoking vertex (d) and
              * the edge flags stay the quad's, and the diagonal is never an edge. */
-            if ((c[0] | c[1] | c[2] | c[3]) || g->lighting ||
+            if ((c[0] | c[1] | c[2] | c[3]) || g->lighting || g->feedback ||
                 g->state->polygon.mode_front != GL_FILL ||
                 g->state->polygon.mode_back != GL_FILL) {
                 /* (a, b, d) keeps edges a-b and d-a; (b, c, d) keeps b-c, c-d. */
@@ -747,9 +776,10 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
              * (2i, 2i+1, 2i+3) and (2i, 2i+3, 2i+2); the diagonal is inner. */
             begin_primitive(&d, &v[3]);
             d.stipple_counter = 0;
-            if (g->state->polygon.mode_front != GL_FILL ||
+            d.stipple_reset = 1;
+            if (g->feedback || g->state->polygon.mode_front != GL_FILL ||
                 g->state->polygon.mode_back != GL_FILL) {
-                /* Outlined, Mesa's draw module splits the quad (2i+2, 2i, 2i+3) and
+                /* Outlined (and in feedback, which Mesa's pipeline makes), Mesa's draw module splits the quad (2i+2, 2i, 2i+3) and
                  * (2i, 2i+1, 2i+3), so its edges come as 2i+3 -> 2i+2, 2i+2 -> 2i,
                  * 2i -> 2i+1, 2i+1 -> 2i+3 (measured: random smooth-shaded strips agree
                  * to a unit with this split, 13 of 100 do not with the filled one). */
@@ -777,7 +807,7 @@ void pgl_geometry_primitive(const pgl_geometry_setup *g, GLenum mode,
                 edges |= EDGE0;
             if (i + 3 == count)
                 edges |= EDGE2;
-            if (outlined) {
+            if (outlined || g->feedback) {
                 /* Mesa's draw module has the triangle as (i+1, i+2, 0), and its clipper
                  * keeps that order: a clipped triangle's outline starts at i+1, which
                  * the stipple counter shows. The same edges, rotated. (Mesa also starts

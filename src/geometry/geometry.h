@@ -15,6 +15,21 @@
 #include "raster/raster.h"
 #include "record/stream.h"
 
+/* Selection and feedback (select/select.h): where the window-space points, segments
+ * and triangles go instead of the rasterizer. Vertices are as the rasterizer would get
+ * them (y up, z through glDepthRange, the colour of the facing), but with the vertex's
+ * own texture coordinates when texturing is off, and the triangles in the order and
+ * orientation Mesa's draw pipeline hands them on: a quad as (a, b, d), (b, c, d), a
+ * polygon as (i+1, i+2, 0), a clipped triangle as (c[i-1], c[i], c[0]). reset: the line
+ * stipple counter started again at this segment (5.3's GL_LINE_RESET_TOKEN). */
+typedef struct pgl_geometry_feedback {
+    void (*point)(void *user, const pgl_wvertex *v);
+    void (*line)(void *user, const pgl_wvertex *a, const pgl_wvertex *b, int reset);
+    void (*triangle)(void *user, const pgl_wvertex *a, const pgl_wvertex *b,
+                     const pgl_wvertex *c);
+    void *user;
+} pgl_geometry_feedback;
+
 /* What one draw state means for the geometry stage, derived once per state change. */
 typedef struct pgl_geometry_setup {
     const pgl_draw_state *state;
@@ -44,6 +59,8 @@ typedef struct pgl_geometry_setup {
     int32_t (*tex_visible)(const void *user, const pgl_span *span, int32_t first, int32_t n,
                            uint8_t *pass);
     const void *tex_visible_user;
+    /* Selection and feedback: set after pgl_geometry_setup_init, NULL to rasterize. */
+    const pgl_geometry_feedback *feedback;
 } pgl_geometry_setup;
 
 /* Derives the setup for drawing with state into a width x height framebuffer. */

@@ -33,4 +33,6 @@ void pgl_record_primitive_ref(pgl_context *ctx, GLenum mode, const pgl_rvertex *
     pgl_record_number_batches(ctx, cmd, &share);
     cmd->mine_only = 0;
     pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_PRIMITIVE);
+    if (pgl_select_active(&ctx->select))
+        pgl_select_take_primitive(ctx);
 }

@@ -1,0 +1,143 @@
+/* Selection and feedback (GL 1.1 sections 5.2 and 5.3): the render modes GL_SELECT and
+ * GL_FEEDBACK, the name stack, and what they hand back to the application.
+ *
+ * Conventions:
+ *   - A primitive drawn while the render mode is not GL_RENDER is recorded as any other
+ *     (so arrays, lists and materials are captured as usual), then taken out of the
+ *     frame at once and run through the geometry stage (transform, light, clip, cull,
+ *     polygon mode: no rasterization) with the geometry stage's feedback hook
+ *     (geometry.h, pgl_geometry_feedback). Nothing drawn in these modes reaches the
+ *     framebuffer, and the result depends only on what was current at the call.
+ *   - What a mode produces goes into this rank's log (select/log.c): feedback values,
+ *     or hit records with their minimum and maximum window z as floats. glRenderMode
+ *     leaving the mode writes the log into the application's buffer (select/output.c).
+ *   - Several ranks. Replicated streams: every rank keeps every vertex while the mode
+ *     is not GL_RENDER (context.c, pgl_begin_cut_start), so each rank's log is the
+ *     one-rank log and nothing is exchanged: selection is for small picking passes,
+ *     where drawing everything on every rank costs less than a merge. Partitioned
+ *     streams: each rank logs its own primitives, keyed by their batch (numbered as the
+ *     frame numbers them, docs/parallel.md) or, for hits, by the name-stack epoch (the
+ *     count of hit-closing events since the mode was entered); glRenderMode gathers
+ *     every rank's log and merges it on every rank (select/merge.c).
+ *   - glRenderMode is collective on several ranks: it ends a pending frame like
+ *     glFinish, and with partitioned streams gathers the logs.
+ *
+ * Workload: picking passes of a few hundred primitives; feedback of small models. */
+#ifndef PGL_SELECT_H
+#define PGL_SELECT_H
+
+#include <GL/gl.h>
+#include <stddef.h>
+#include <stdint.h>
+
+/* GL_MAX_NAME_STACK_DEPTH, as Mesa 22's. */
+#define PGL_MAX_NAME_STACK_DEPTH 64
+
+struct osmesa_context;
+struct pgl_cmd_primitive;
+struct pgl_draw_state;
+
+/* One item of a rank's log: a hit record, a primitive batch's feedback values, or a
+ * glPassThrough. key orders items across ranks (batch or epoch); values[offset ..
+ * offset + stored) are its values (as 32-bit patterns: floats for feedback; for a hit
+ * the name count, the minimum and maximum z as float bits, then the names); full is
+ * how many it had before the log stopped storing (see log.c). */
+typedef struct pgl_select_item {
+    uint64_t key;
+    uint32_t rank;
+    uint32_t offset, stored, full;
+} pgl_select_item;
+
+typedef struct pgl_select_log {
+    pgl_select_item *items;
+    size_t item_count, item_capacity;
+    uint32_t *values;
+    size_t value_count, value_capacity;
+    uint64_t total;             /* values produced, stored or not */
+    uint64_t cap;               /* values worth storing: the buffer's size */
+    int out_of_memory;          /* some values could not be stored */
+    int skipping;               /* the open item began past the buffer: not kept */
+} pgl_select_log;
+
+typedef struct pgl_select_state {
+    GLenum mode;                /* GL_RENDER, GL_SELECT or GL_FEEDBACK */
+    /* glSelectBuffer */
+    GLuint *select_buffer;
+    GLsizei select_size;
+    int select_given;           /* glSelectBuffer has been called (5.2) */
+    /* The name stack and the hit being gathered since the last hit-closing event. */
+    GLuint names[PGL_MAX_NAME_STACK_DEPTH];
+    int name_depth;
+    int hit;
+    float hit_min, hit_max;
+    uint64_t epoch;
+    uint64_t hits;              /* hit records made this pass */
+    /* glFeedbackBuffer */
+    GLfloat *feedback_buffer;
+    GLsizei feedback_size;
+    GLenum feedback_type;
+    int feedback_given;
+    /* Partitioned streams: the batches this rank has drawn in the mode so far. */
+    uint64_t batches;
+    pgl_select_log log;
+} pgl_select_state;
+
+/* Sets a context's selection and feedback state to GL's initial values. */
+void pgl_select_init(pgl_select_state *s);
+/* Releases the log. */
+void pgl_select_free(pgl_select_state *s);
+
+/* Whether primitives must go to selection or feedback instead of the frame. */
+static inline int pgl_select_active(const pgl_select_state *s)
+{
+    return s->mode != GL_RENDER;
+}
+
+/* Called after a primitive was appended to the stream while the mode is not GL_RENDER
+ * (record.c, record_ref.c, begin_end.c): runs the stream's last command through
+ * selection or feedback and leaves it there empty, so that the frame draws nothing of
+ * it. */
+void pgl_select_take_primitive(struct osmesa_context *ctx);
+
+/* Hooks for the raster position and pixel rectangles (glRasterPos, glBitmap,
+ * glDrawPixels, glCopyPixels; another part of PGL). window: the current raster
+ * position's x, y, z and clip w; color and texcoord: its associated colour and texture
+ * coordinates. In GL_SELECT a valid raster position is a hit at window[2]; in
+ * GL_FEEDBACK, pgl_select_pixel_token writes token (GL_BITMAP_TOKEN,
+ * GL_DRAW_PIXEL_TOKEN or GL_COPY_PIXEL_TOKEN) and the vertex. Both do nothing in
+ * GL_RENDER or when valid is 0. */
+void pgl_select_raster_pos(struct osmesa_context *ctx, int valid, const float window[4]);
+void pgl_select_pixel_token(struct osmesa_context *ctx, GLenum token, int valid,
+                            const float window[4], const float color[4],
+                            const float texcoord[4]);
+
+/* select/log.c: the log. */
+void pgl_select_log_reset(pgl_select_log *log, uint64_t cap);
+/* Starts an item of key; then append its values. */
+void pgl_select_log_begin(pgl_select_log *log, uint64_t key);
+void pgl_select_log_value(pgl_select_log *log, uint32_t value);
+void pgl_select_log_float(pgl_select_log *log, float value);
+/* Ends the open item (dropped when empty). */
+void pgl_select_log_end(pgl_select_log *log);
+
+/* select/names.c: the hit flag. A vertex at window depth z reached the end of the
+ * geometry stage in GL_SELECT. */
+void pgl_select_hit(pgl_select_state *s, float z);
+/* Closes the hit being gathered into a hit record, if any (a name-stack change,
+ * glRenderMode). */
+void pgl_select_close_hit(pgl_select_state *s);
+
+/* select/merge.c: with partitioned streams on several ranks, replaces the log by the
+ * merge of every rank's (collective). Returns 0, or -1 when some rank ran short of
+ * memory (every rank then answers the overflow). */
+int pgl_select_merge(pgl_select_state *s, int is_select);
+
+/* select/output.c: writes the log into the application's buffer; returns what
+ * glRenderMode returns for the mode left. */
+GLint pgl_select_write(pgl_select_state *s, GLenum mode_left, int short_of_memory);
+
+/* Window depth in [0, 1] to a hit record's unsigned value: z (2^32 - 1), rounded to
+ * the nearest (5.2). */
+GLuint pgl_select_depth_value(float z);
+
+#endif
