@@ -4,9 +4,10 @@
 # the two outputs to be the same text, and on a mismatch leaves both and a diff in
 # <build>/conformance/probes/out/<name>/.
 #
-#   pgl_add_probe(<name> [RANKS <n>...])   source <name>.c, plus the shared probe.c;
-#       RANKS: the PGL side also runs under mpiexec at these rank counts (every rank
-#       must print Mesa's answers)
+#   pgl_add_probe(<name> [RANKS <n>...] [PARTITIONED])   source <name>.c, plus the
+#       shared probe.c; RANKS: the PGL side also runs under mpiexec at these rank counts
+#       (every rank must print Mesa's answers); PARTITIONED: and again at each with
+#       PGL_STREAMS=partitioned
 # The Mesa/PGL link rules and options are shared with the scenes.
 include(${CMAKE_CURRENT_SOURCE_DIR}/../scenes/sides.cmake)
 if(NOT PGL_MESA_OSMESA_LIBRARY OR NOT PGL_MESA_GLU_LIBRARY)
@@ -14,7 +15,7 @@ if(NOT PGL_MESA_OSMESA_LIBRARY OR NOT PGL_MESA_GLU_LIBRARY)
 endif()
 
 function(pgl_add_probe name)
-  cmake_parse_arguments(P "" "" "RANKS" ${ARGN})
+  cmake_parse_arguments(P "PARTITIONED" "" "RANKS" ${ARGN})
   add_executable(probe_${name}_mesa ${name}.c probe.c)
   pgl_scene_link(probe_${name}_mesa mesa)
   set_property(GLOBAL APPEND PROPERTY PGL_CONFORMANCE_REFERENCES probe_${name}_mesa)
@@ -29,7 +30,7 @@ function(pgl_add_probe name)
   add_test(NAME probe.${name}
     COMMAND ${CMAKE_COMMAND} -DNAME=${name} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/${name}
             -DREF_EXE=$<TARGET_FILE:probe_${name}_mesa> -DCAND_EXE=${cand}
-            -DMPIEXEC=${MPIEXEC_EXECUTABLE} "-DRANKS=${ranks}"
+            -DMPIEXEC=${MPIEXEC_EXECUTABLE} "-DRANKS=${ranks}" -DPARTITIONED=${P_PARTITIONED}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_probe.cmake)
   # A sanitized MPI launch takes seconds per rank.
   set(timeout 120)
@@ -62,3 +63,9 @@ pgl_add_probe(stencil RANKS 3)
 # Polygon offset and the stipples (issue 15), also at 3 ranks.
 pgl_add_probe(rastops_errors RANKS 3)
 pgl_add_probe(rastops_depth)
+# Selection and feedback (issue 16): errors and state, hit records, feedback streams;
+# the streams at 2 to 4 ranks with replicated and with partitioned streams (every rank
+# prints the one-rank answer; run_probe.cmake's PARTITIONED).
+pgl_add_probe(select_errors RANKS 3)
+pgl_add_probe(select_hits RANKS 2 3 4 PARTITIONED)
+pgl_add_probe(feedback_stream RANKS 2 3 4 PARTITIONED)

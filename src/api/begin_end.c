@@ -28,6 +28,8 @@ GLenum pgl_check_begin(const pgl_list_arg *a, const char **why)
 void pgl_apply_begin(pgl_context *ctx, const pgl_list_arg *a)
 {
     ctx->begin_mode = a[0].u;
+    if (pgl_select_active(&ctx->select))
+        pgl_select_mark_stream(ctx, &ctx->select.begin_mark);
     pgl_begin_cut_start(ctx, ctx->begin_mode);
     pgl_lighting_begin(ctx);
 }
@@ -53,7 +55,6 @@ void pgl_apply_end(pgl_context *ctx, const pgl_list_arg *a)
     }
     GLenum mode = ctx->begin_mode;
     ctx->begin_mode = PGL_NO_PRIMITIVE;
-    const size_t commands = ctx->stream.commands;
     pgl_record_begin_end(ctx, mode);
     /* The buffer stays for the next glBegin; the frame's end decides whether it stays
      * longer (pgl_context_trim_begin_buffer). */
@@ -62,8 +63,8 @@ void pgl_apply_end(pgl_context *ctx, const pgl_list_arg *a)
     ctx->begin_count = ctx->begin_kept = 0;
     pgl_lighting_end(ctx);
     /* Selection and feedback take the primitive once its materials are attached. */
-    if (pgl_select_active(&ctx->select) && ctx->stream.commands > commands)
-        pgl_select_take_primitive(ctx);
+    if (pgl_select_active(&ctx->select))
+        pgl_select_take_primitive(ctx, &ctx->select.begin_mark);
 }
 
 PGL_API void glEnd(void)
@@ -259,7 +260,9 @@ static void rect(float x1, float y1, float x2, float y2)
         !pgl_list_save_error(ctx, GL_INVALID_OPERATION, 1, PGL_WHY_INSIDE_BEGIN_END))
         return;
     PGL_OUTSIDE_BEGIN_END(ctx);
-    glBegin(GL_POLYGON);
+    /* Mesa draws a rectangle as a quad, which only feedback can tell from a polygon: its
+     * triangles are (a, b, d), (b, c, d) there (probe.feedback_stream). */
+    glBegin(pgl_select_active(&ctx->select) ? GL_QUADS : GL_POLYGON);
     vertex4(x1, y1, 0.0f, 1.0f);
     vertex4(x2, y1, 0.0f, 1.0f);
     vertex4(x2, y2, 0.0f, 1.0f);

@@ -11,6 +11,9 @@ void pgl_record_primitive_ref(pgl_context *ctx, GLenum mode, const pgl_rvertex *
 {
     if (count == 0 || count > UINT32_MAX)
         return;
+    pgl_select_mark mark;
+    if (pgl_select_active(&ctx->select))
+        pgl_select_mark_stream(ctx, &mark);
     if (pgl_record_draw_state(ctx) != 0)
         return;
     pgl_cmd_primitive *cmd = pgl_stream_alloc(&ctx->stream, sizeof *cmd);
@@ -34,5 +37,5 @@ void pgl_record_primitive_ref(pgl_context *ctx, GLenum mode, const pgl_rvertex *
     cmd->mine_only = 0;
     pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_PRIMITIVE);
     if (pgl_select_active(&ctx->select))
-        pgl_select_take_primitive(ctx);
+        pgl_select_take_primitive(ctx, &mark);
 }

@@ -113,12 +113,43 @@ static void run_units(pgl_context *ctx, const pgl_geometry_setup *setup,
                                NULL, NULL);
 }
 
-void pgl_select_take_primitive(pgl_context *ctx)
+void pgl_select_mark_stream(pgl_context *ctx, pgl_select_mark *mark)
+{
+    const pgl_stream *stream = &ctx->stream;
+    mark->tail = stream->tail;
+    mark->commands = stream->commands;
+    mark->last_state = stream->last_state;
+    mark->next_batch = stream->next_batch;
+}
+
+/* Takes the commands recorded since mark out of the stream (their memory stays in the
+ * stream's arena until the frame ends, like every command's). */
+static void roll_back(pgl_context *ctx, const pgl_select_mark *mark)
+{
+    pgl_stream *stream = &ctx->stream;
+    if (stream->commands == mark->commands)
+        return;
+    stream->tail = mark->tail;
+    if (mark->tail)
+        mark->tail->next = NULL;
+    else
+        stream->head = NULL;
+    stream->commands = mark->commands;
+    stream->last_state = mark->last_state;
+    stream->next_batch = mark->next_batch;
+    /* A state command taken out must be captured again by the next primitive. */
+    ctx->draw_state_dirty = 1;
+}
+
+void pgl_select_take_primitive(pgl_context *ctx, const pgl_select_mark *mark)
 {
     pgl_stream *stream = &ctx->stream;
     pgl_select_state *s = &ctx->select;
-    if (!stream->tail || stream->tail->kind != PGL_CMD_PRIMITIVE || !stream->last_state)
+    if (stream->commands == mark->commands || !stream->tail ||
+        stream->tail->kind != PGL_CMD_PRIMITIVE || !stream->last_state) {
+        roll_back(ctx, mark);
         return;
+    }
     pgl_cmd_primitive *prim = (pgl_cmd_primitive *)stream->tail;
     const pgl_draw_state *state = &stream->last_state->state;
 
@@ -153,11 +184,7 @@ void pgl_select_take_primitive(pgl_context *ctx)
         if (s->mode == GL_FEEDBACK)
             pgl_select_log_end(&s->log);
     }
-    /* Left in the stream, drawing nothing: the frame numbers what it finds. */
-    prim->count = 0;
-    prim->units = 0;
-    prim->vertices = NULL;
-    prim->source = NULL;
+    roll_back(ctx, mark);
 }
 
 void pgl_select_raster_pos(pgl_context *ctx, int valid, const float window[4])

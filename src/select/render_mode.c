@@ -151,12 +151,13 @@ PGL_API void glSelectBuffer(GLsizei size, GLuint *buffer)
     PGL_GET_CONTEXT(ctx);
     PGL_OUTSIDE_BEGIN_END(ctx);
     pgl_select_state *s = &ctx->select;
-    if (s->mode == GL_SELECT) {
-        pgl_error_why(ctx, GL_INVALID_OPERATION, "glSelectBuffer in selection mode (5.2)");
-        return;
-    }
+    /* In Mesa's order (probe.select_errors). */
     if (size < 0) {
         pgl_error_why(ctx, GL_INVALID_VALUE, "size is negative (5.2)");
+        return;
+    }
+    if (s->mode == GL_SELECT) {
+        pgl_error_why(ctx, GL_INVALID_OPERATION, "glSelectBuffer in selection mode (5.2)");
         return;
     }
     /* A NULL buffer is taken, as by Mesa, and never written. */

@@ -3,11 +3,12 @@
  *
  * Conventions:
  *   - A primitive drawn while the render mode is not GL_RENDER is recorded as any other
- *     (so arrays, lists and materials are captured as usual), then taken out of the
- *     frame at once and run through the geometry stage (transform, light, clip, cull,
- *     polygon mode: no rasterization) with the geometry stage's feedback hook
- *     (geometry.h, pgl_geometry_feedback). Nothing drawn in these modes reaches the
- *     framebuffer, and the result depends only on what was current at the call.
+ *     (so arrays, lists and materials are captured as usual), then run at once through
+ *     the geometry stage (transform, light, clip, cull, polygon mode; no rasterization)
+ *     with its feedback hook (geometry.h, pgl_geometry_feedback), and taken out of the
+ *     frame again with the state commands recorded for it (pgl_select_mark). Nothing
+ *     drawn in these modes reaches the framebuffer, and the result depends only on what
+ *     was current at the call, as deferred rendering requires.
  *   - What a mode produces goes into this rank's log (select/log.c): feedback values,
  *     or hit records with their minimum and maximum window z as floats. glRenderMode
  *     leaving the mode writes the log into the application's buffer (select/output.c).
@@ -59,6 +60,17 @@ typedef struct pgl_select_log {
     int skipping;               /* the open item began past the buffer: not kept */
 } pgl_select_log;
 
+/* Where the stream stood before a primitive was recorded in these modes: the primitive
+ * and the state commands recorded for it are taken out again, so that the frame holds
+ * on every rank what it would hold had nothing been drawn (with partitioned streams a
+ * draw state only one rank recorded would make the ranks' frames disagree). */
+typedef struct pgl_select_mark {
+    struct pgl_cmd *tail;
+    size_t commands;
+    const struct pgl_cmd_state *last_state;
+    uint64_t next_batch;
+} pgl_select_mark;
+
 typedef struct pgl_select_state {
     GLenum mode;                /* GL_RENDER, GL_SELECT or GL_FEEDBACK */
     /* glSelectBuffer */
@@ -80,6 +92,7 @@ typedef struct pgl_select_state {
     /* Partitioned streams: the batches this rank has drawn in the mode so far. */
     uint64_t batches;
     pgl_select_log log;
+    pgl_select_mark begin_mark; /* at glBegin, for its glEnd */
 } pgl_select_state;
 
 /* Sets a context's selection and feedback state to GL's initial values. */
@@ -93,11 +106,13 @@ static inline int pgl_select_active(const pgl_select_state *s)
     return s->mode != GL_RENDER;
 }
 
-/* Called after a primitive was appended to the stream while the mode is not GL_RENDER
- * (record.c, record_ref.c, begin_end.c): runs the stream's last command through
- * selection or feedback and leaves it there empty, so that the frame draws nothing of
- * it. */
-void pgl_select_take_primitive(struct osmesa_context *ctx);
+/* Before a primitive is recorded while the mode is not GL_RENDER (at glBegin, and in
+ * record_ref.c): where the stream stands. */
+void pgl_select_mark_stream(struct osmesa_context *ctx, pgl_select_mark *mark);
+/* After it was recorded: runs the stream's last command, when it is a primitive
+ * recorded since mark, through selection or feedback, then takes everything recorded
+ * since mark out of the frame. */
+void pgl_select_take_primitive(struct osmesa_context *ctx, const pgl_select_mark *mark);
 
 /* Hooks for the raster position and pixel rectangles (glRasterPos, glBitmap,
  * glDrawPixels, glCopyPixels; another part of PGL). window: the current raster
