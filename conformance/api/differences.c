@@ -429,6 +429,103 @@ static void stipple_textured(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* Selection and feedback (select/select.h), where PGL follows GL 1.1 and Mesa 22 does
+ * not: a refused glRenderMode leaves the mode; a buffer of size 0 is a buffer; a refused
+ * glFeedbackBuffer changes nothing; hit depths are z (2^32 - 1) rounded, 1 included;
+ * each segment of GL_LINES and the first of a strip or loop is GL_LINE_RESET_TOKEN;
+ * glEdgeFlag does not stop feedback. */
+static void select_feedback(void)
+{
+    static unsigned char buffer[16 * 16 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 16, 16), "a 16 x 16 context");
+    if (!ctx)
+        return;
+    GLint mode = 0, size = -1;
+    check(glRenderMode(GL_SELECT) == 0 && glGetError() == GL_INVALID_OPERATION,
+          "GL_SELECT before any glSelectBuffer is GL_INVALID_OPERATION");
+    glGetIntegerv(GL_RENDER_MODE, &mode);
+    check(mode == GL_RENDER, "and leaves the mode GL_RENDER (Mesa enters GL_SELECT)");
+    glRenderMode(GL_FEEDBACK);
+    glGetIntegerv(GL_RENDER_MODE, &mode);
+    check(glGetError() == GL_INVALID_OPERATION && mode == GL_RENDER,
+          "GL_FEEDBACK before any glFeedbackBuffer likewise");
+
+    GLuint sb[8];
+    glSelectBuffer(0, sb);
+    glRenderMode(GL_SELECT);
+    check(glGetError() == GL_NO_ERROR, "GL_SELECT with a buffer of size 0 (Mesa refuses it)");
+    glRecti(-1, -1, 1, 1);
+    check(glRenderMode(GL_RENDER) == -1, "a hit does not fit a buffer of size 0");
+    GLfloat fb[64];
+    glFeedbackBuffer(64, GL_3D, fb);
+    glFeedbackBuffer(8, GL_2D, NULL);
+    check(glGetError() == GL_INVALID_VALUE, "a NULL feedback buffer of size 8 is refused");
+    glGetIntegerv(GL_FEEDBACK_BUFFER_SIZE, &size);
+    glGetIntegerv(GL_FEEDBACK_BUFFER_TYPE, &mode);
+    check(size == 64 && mode == GL_3D, "and keeps the buffer before it (Mesa's size becomes 0)");
+
+    /* Depth values: the far plane is 2^32 - 1 (Mesa's single-precision product wraps to
+     * 0), a quarter is 2^30 - 0.25 rounded (Mesa's truncation gives 2^30 too, but an
+     * odd z shows the rounding: 0.3 gives 1288490188.5 rounded up, not a multiple of
+     * 256). */
+    glSelectBuffer(8, sb);
+    glRenderMode(GL_SELECT);
+    glPushName(1);
+    glBegin(GL_POINTS);
+    glVertex3f(0.0f, 0.0f, 1.0f);
+    glEnd();
+    GLint hits = glRenderMode(GL_RENDER);
+    check(hits == 1 && sb[0] == 1 && sb[1] == 0xFFFFFFFFu && sb[2] == 0xFFFFFFFFu,
+          "a hit at window z 1 records 2^32 - 1");
+    glDepthRange(0.3, 0.3);
+    glRenderMode(GL_SELECT);
+    glBegin(GL_POINTS);
+    glVertex3f(0.0f, 0.0f, 0.0f);
+    glEnd();
+    hits = glRenderMode(GL_RENDER);
+    const double expect = (double)0.3f * 4294967295.0;
+    check(hits == 1 && sb[1] == (GLuint)(expect + 0.5), "a hit at z 0.3 records z (2^32 - 1) rounded");
+    glDepthRange(0.0, 1.0);
+
+    /* GL_LINE_RESET_TOKEN where the stipple counter starts (3.4.2, 5.3). */
+    glFeedbackBuffer(64, GL_2D, fb);
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_LINES);
+    glVertex2f(-0.5f, 0.0f);
+    glVertex2f(0.5f, 0.0f);
+    glVertex2f(-0.5f, 0.5f);
+    glVertex2f(0.5f, 0.5f);
+    glEnd();
+    glBegin(GL_LINE_STRIP);
+    glVertex2f(-0.5f, 0.0f);
+    glVertex2f(0.5f, 0.0f);
+    glVertex2f(0.5f, 0.5f);
+    glEnd();
+    GLint n = glRenderMode(GL_RENDER);
+    check(n == 20 && fb[0] == GL_LINE_RESET_TOKEN && fb[5] == GL_LINE_RESET_TOKEN &&
+              fb[10] == GL_LINE_RESET_TOKEN && fb[15] == GL_LINE_TOKEN,
+          "GL_LINES segments and a strip's first are GL_LINE_RESET_TOKEN, the strip's next "
+          "GL_LINE_TOKEN (Mesa: all GL_LINE_TOKEN)");
+
+    /* An edge flag in a feedback pass (Mesa then feeds nothing back at all). */
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_TRIANGLES);
+    glEdgeFlag(GL_TRUE);
+    glVertex2f(-0.5f, -0.5f);
+    glEdgeFlag(GL_FALSE);
+    glVertex2f(0.5f, -0.5f);
+    glEdgeFlag(GL_TRUE);
+    glVertex2f(0.0f, 0.5f);
+    glEnd();
+    n = glRenderMode(GL_RENDER);
+    check(n == 10 && fb[0] == GL_LINE_RESET_TOKEN && fb[5] == GL_LINE_TOKEN,
+          "a triangle with one edge flag off feeds back its two other edges");
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -484,6 +581,7 @@ int main(void)
     offset_other_mode();
     stipple_clipped_polygon();
     stipple_textured();
+    select_feedback();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");
