@@ -359,6 +359,112 @@ int main(void)
     glMatrixMode(GL_MODELVIEW);
     pass_end(GL_3D_COLOR_TEXTURE, 1);
 
+    pass_begin("texturing on: texture matrix and texgen, GL_4D_COLOR_TEXTURE", GL_4D_COLOR_TEXTURE);
+    {
+        static const GLubyte texels[4 * 4] = {255, 0, 0, 255, 0, 255, 0, 255,
+                                              0, 0, 255, 255, 255, 255, 255, 255};
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glEnable(GL_TEXTURE_2D);
+        glMatrixMode(GL_TEXTURE);
+        glTranslatef(0.5f, 0.25f, 0);
+        glScalef(2, 3, 4);
+        glMatrixMode(GL_MODELVIEW);
+        if (next_object()) {
+            glBegin(GL_TRIANGLES);
+            glColor3f(1, 1, 1);
+            glTexCoord2f(0, 0);
+            glVertex2f(1, 1);
+            glTexCoord2f(1, 0);
+            glVertex2f(10, 1);
+            glTexCoord4f(0, 1, 0.5f, 2);
+            glVertex2f(1, 10);
+            glEnd();
+        }
+        const GLfloat plane_s[4] = {0.1f, 0, 0, 0}, plane_t[4] = {0, 0.05f, 0, 0.5f};
+        glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+        glTexGenfv(GL_S, GL_OBJECT_PLANE, plane_s);
+        glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+        glTexGenfv(GL_T, GL_EYE_PLANE, plane_t);
+        glEnable(GL_TEXTURE_GEN_S);
+        glEnable(GL_TEXTURE_GEN_T);
+        if (next_object()) {
+            glBegin(GL_LINES);
+            glColor3f(1, 1, 1);
+            glTexCoord2f(0.5f, 0.5f);
+            glVertex2f(-10, 20); /* clipped: coordinates interpolated */
+            glVertex2f(30, 20);
+            glEnd();
+        }
+        glDisable(GL_TEXTURE_GEN_S);
+        glDisable(GL_TEXTURE_GEN_T);
+        glMatrixMode(GL_TEXTURE);
+        glLoadIdentity();
+        glMatrixMode(GL_MODELVIEW);
+        glDisable(GL_TEXTURE_2D);
+    }
+    pass_end(GL_4D_COLOR_TEXTURE, 1);
+
+    pass_begin("two-sided lighting, polygon offset, GL_3D_COLOR", GL_3D_COLOR);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    {
+        const GLfloat back[4] = {0.1f, 0.7f, 0.3f, 1};
+        glMaterialfv(GL_BACK, GL_DIFFUSE, back);
+    }
+    if (next_object()) {
+        glBegin(GL_TRIANGLES); /* back-facing */
+        glNormal3f(0, 0, 1);
+        glVertex2f(1, 1);
+        glVertex2f(1, 10);
+        glVertex2f(10, 1);
+        glEnd();
+    }
+    if (next_object())
+        tri(12, 1, 8, 0);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glDisable(GL_LIGHTING);
+    glPolygonOffset(2, 4);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    if (next_object()) {
+        glBegin(GL_TRIANGLES);
+        glColor3f(1, 1, 1);
+        glVertex3f(20, 20, 0);
+        glVertex3f(30, 20, 0.5f);
+        glVertex3f(20, 30, -0.5f);
+        glEnd();
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glShadeModel(GL_FLAT);
+    if (next_object())
+        tri(40, 20, 8, 0);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+    if (next_object())
+        tri(40, 30, 8, 0);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glEnable(GL_LIGHTING);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    if (next_object()) {
+        glBegin(GL_QUADS); /* back-facing, lit, flat, outlined */
+        glNormal3f(0, 0, 1);
+        glVertex2f(50, 1);
+        glNormal3f(0, 0.6f, 0.8f);
+        glVertex2f(50, 10);
+        glNormal3f(0.6f, 0, 0.8f);
+        glVertex2f(60, 10);
+        glNormal3f(0, 0, 1);
+        glVertex2f(60, 1);
+        glEnd();
+    }
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glDisable(GL_LIGHTING);
+    glShadeModel(GL_SMOOTH);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    pass_end(GL_3D_COLOR, 1);
+
     /* glPassThrough between objects (the owner of the next object writes it), compiled
      * into a list, and primitives from arrays and lists. */
     GLuint list = glGenLists(1);

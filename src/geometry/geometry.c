@@ -447,12 +447,26 @@ static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, in
                                 GLenum mode, int32_t height, int poly_unclipped)
 {
     const pgl_polygon_state *polygon = &d->g->state->polygon;
+    const pgl_geometry_feedback *fb = d->g->feedback;
     wvert offset_w[PGL_CLIP_MAX_VERTS];
-    if ((mode == GL_LINE && polygon->offset_line) || (mode == GL_POINT && polygon->offset_point)) {
+    if ((mode == GL_LINE && polygon->offset_line) || (mode == GL_POINT && polygon->offset_point) ||
+        (mode == GL_FILL && polygon->offset_fill && fb)) {
+        /* Feedback reports a filled polygon's offset in its vertices, as Mesa's draw
+         * pipeline moves them (probe.feedback_stream). */
         offset_vertices(d, w, n, offset_w);
         w = offset_w;
     }
-    const pgl_geometry_feedback *fb = d->g->feedback;
+    if (fb && mode != GL_FILL && d->g->flat) {
+        /* Mesa flat-shades a polygon before outlining it, so that feedback shows every
+         * outline and vertex in the provoking colour (a filled one keeps each vertex's:
+         * probe.feedback_stream). */
+        if (w != offset_w) {
+            memcpy(offset_w, w, (size_t)n * sizeof *w);
+            w = offset_w;
+        }
+        for (int i = 0; i < n; i++)
+            memcpy(offset_w[i].w.c, d->raster.flat_color, sizeof offset_w[i].w.c);
+    }
     if (mode == GL_FILL && fb) {
         /* As Mesa's clipper hands its polygons on (see pgl_geometry_feedback). */
         if (poly_unclipped)
