@@ -1,5 +1,6 @@
 /* A rank's log of what selection or feedback produced since the mode was entered (see
- * select.h).
+ * select.h), and the hit flag whose records go into it. Pure: no context, no MPI
+ * (conformance/unit/select).
  *
  * The log stores values only while they fit the application's buffer: a rank's items
  * come out in its own order in any merge, so a value past the buffer's size on this rank
@@ -90,4 +91,41 @@ void pgl_select_log_end(pgl_select_log *log)
     if (it && it->full == 0)
         log->item_count--;
     log->skipping = 0;
+}
+
+void pgl_select_free(pgl_select_state *s)
+{
+    free(s->log.items);
+    free(s->log.values);
+    s->log.items = NULL;
+    s->log.values = NULL;
+    s->log.item_capacity = s->log.value_capacity = 0;
+}
+
+void pgl_select_hit(pgl_select_state *s, float z)
+{
+    s->hit = 1;
+    if (z < s->hit_min)
+        s->hit_min = z;
+    if (z > s->hit_max)
+        s->hit_max = z;
+}
+
+void pgl_select_close_hit(pgl_select_state *s)
+{
+    if (s->hit) {
+        pgl_select_log *log = &s->log;
+        pgl_select_log_begin(log, s->epoch);
+        pgl_select_log_value(log, (uint32_t)s->name_depth);
+        pgl_select_log_float(log, s->hit_min);
+        pgl_select_log_float(log, s->hit_max);
+        for (int i = 0; i < s->name_depth; i++)
+            pgl_select_log_value(log, s->names[i]);
+        pgl_select_log_end(log);
+        s->hits++;
+    }
+    s->hit = 0;
+    s->hit_min = 1.0f;
+    s->hit_max = 0.0f;
+    s->epoch++;
 }

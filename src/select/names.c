@@ -12,40 +12,11 @@
  * The calls are compiled into display lists; the stack errors depend on the state, so
  * they are found when the list runs. Between glBegin and glEnd: GL_INVALID_OPERATION. */
 #include <GL/gl.h>
-#include <string.h>
 
 #include "api/state_ops.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
 #include "select/select.h"
-
-void pgl_select_hit(pgl_select_state *s, float z)
-{
-    s->hit = 1;
-    if (z < s->hit_min)
-        s->hit_min = z;
-    if (z > s->hit_max)
-        s->hit_max = z;
-}
-
-void pgl_select_close_hit(pgl_select_state *s)
-{
-    if (s->hit) {
-        pgl_select_log *log = &s->log;
-        pgl_select_log_begin(log, s->epoch);
-        pgl_select_log_value(log, (uint32_t)s->name_depth);
-        pgl_select_log_float(log, s->hit_min);
-        pgl_select_log_float(log, s->hit_max);
-        for (int i = 0; i < s->name_depth; i++)
-            pgl_select_log_value(log, s->names[i]);
-        pgl_select_log_end(log);
-        s->hits++;
-    }
-    s->hit = 0;
-    s->hit_min = 1.0f;
-    s->hit_max = 0.0f;
-    s->epoch++;
-}
 
 void pgl_apply_init_names(pgl_context *ctx, const pgl_list_arg *a)
 {

@@ -1,9 +1,8 @@
-/* glRenderMode and glSelectBuffer (GL 1.1 sections 5.2, 5.3), and writing a pass's log
- * into the application's buffer.
+/* glRenderMode and glSelectBuffer (GL 1.1 sections 5.2, 5.3), and the selection and
+ * feedback state of a context.
  *
  * glRenderMode leaving GL_SELECT or GL_FEEDBACK returns the hit records or values
- * written, or -1 when they did not fit (the buffer then holds as much of them as fits,
- * a record cut where the buffer ends, as Mesa does); the name stack is emptied and the
+ * written, or -1 when they did not fit (output.c); the name stack is emptied and the
  * hit flag cleared. Entering a mode starts a new log. On several ranks the call is
  * collective: it ends a pending frame (what GL_RENDER drew before must be drawn before
  * anything after it) and, with partitioned streams, merges the ranks' logs.
@@ -12,14 +11,8 @@
  * between glBegin and glEnd, and for GL_SELECT (GL_FEEDBACK) before glSelectBuffer
  * (glFeedbackBuffer) was ever called. A refused call leaves the mode as it was (section
  * 2.5; Mesa 22 enters the mode anyway: docs/differences.md). Neither command is
- * compiled into display lists (5.4).
- *
- * Hit depths: the window z of the record's nearest and farthest vertices, times
- * 2^32 - 1, rounded to the nearest integer (5.2). Mesa multiplies in single precision
- * and truncates, so its low bits differ, and z = 1 wraps to 0 there
- * (docs/differences.md). */
+ * compiled into display lists (5.4). */
 #include <GL/gl.h>
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -38,54 +31,6 @@ void pgl_select_init(pgl_select_state *s)
     s->feedback_type = GL_2D;
     s->hit_min = 1.0f;
     s->hit_max = 0.0f;
-}
-
-void pgl_select_free(pgl_select_state *s)
-{
-    free(s->log.items);
-    free(s->log.values);
-    s->log.items = NULL;
-    s->log.values = NULL;
-    s->log.item_capacity = s->log.value_capacity = 0;
-}
-
-GLuint pgl_select_depth_value(float z)
-{
-    if (!(z > 0.0f))
-        return 0;
-    if (z >= 1.0f)
-        return 0xFFFFFFFFu;
-    return (GLuint)floor((double)z * 4294967295.0 + 0.5);
-}
-
-GLint pgl_select_write(pgl_select_state *s, GLenum mode_left, int short_of_memory)
-{
-    const pgl_select_log *log = &s->log;
-    const int selecting = mode_left == GL_SELECT;
-    const uint64_t size = (uint64_t)(selecting ? s->select_size : s->feedback_size);
-    GLuint *sel = s->select_buffer;
-    GLfloat *feed = s->feedback_buffer;
-    uint64_t at = 0;
-    for (size_t i = 0; i < log->item_count && at < size; i++) {
-        const pgl_select_item *it = &log->items[i];
-        for (uint32_t k = 0; k < it->stored && at < size; k++, at++) {
-            uint32_t v = log->values[it->offset + k];
-            if (selecting) {
-                if (k == 1 || k == 2) {
-                    float z;
-                    memcpy(&z, &v, sizeof z);
-                    v = pgl_select_depth_value(z);
-                }
-                if (sel)
-                    sel[at] = v;
-            } else if (feed) {
-                memcpy(&feed[at], &v, sizeof v);
-            }
-        }
-    }
-    if (short_of_memory || log->out_of_memory || log->total > size)
-        return -1;
-    return selecting ? (GLint)s->hits : (GLint)log->total;
 }
 
 /* Whether this rank's log must be merged with the other ranks'. */

@@ -97,7 +97,7 @@ typedef struct pgl_select_state {
 
 /* Sets a context's selection and feedback state to GL's initial values. */
 void pgl_select_init(pgl_select_state *s);
-/* Releases the log. */
+/* Releases the log (select/log.c). */
 void pgl_select_free(pgl_select_state *s);
 
 /* Whether primitives must go to selection or feedback instead of the frame. */
@@ -135,7 +135,7 @@ void pgl_select_log_float(pgl_select_log *log, float value);
 /* Ends the open item (dropped when empty). */
 void pgl_select_log_end(pgl_select_log *log);
 
-/* select/names.c: the hit flag. A vertex at window depth z reached the end of the
+/* select/log.c: the hit flag. A vertex at window depth z reached the end of the
  * geometry stage in GL_SELECT. */
 void pgl_select_hit(pgl_select_state *s, float z);
 /* Closes the hit being gathered into a hit record, if any (a name-stack change,
