@@ -106,6 +106,28 @@ int main(void)
         printf("FAIL: gluProject or gluUnProject with a NULL argument did not return GL_FALSE\n");
         failures++;
     }
+    /* Selection into a NULL buffer (taken, as by Mesa, which would then write through
+     * it): hits are counted and nothing is written; a NULL feedback buffer of size 0. */
+    glGetPointerv(GL_SELECTION_BUFFER_POINTER, NULL);
+    glSelectBuffer(8, NULL);
+    glRenderMode(GL_SELECT);
+    glPushName(1);
+    glRecti(-1, -1, 1, 1);
+    glPushName(2);
+    glRecti(-1, -1, 1, 1);
+    if (glRenderMode(GL_RENDER) != -1) {
+        printf("FAIL: two hits of 4 and 5 values in a NULL buffer of 8 do not overflow\n");
+        failures++;
+    }
+    glFeedbackBuffer(0, GL_4D_COLOR_TEXTURE, NULL);
+    glRenderMode(GL_FEEDBACK);
+    glPassThrough(1);
+    glRecti(-1, -1, 1, 1);
+    if (glRenderMode(GL_RENDER) != -1) {
+        printf("FAIL: feedback into a NULL buffer of size 0 does not overflow\n");
+        failures++;
+    }
+    expect_no_error("selection and feedback into NULL buffers");
     glFinish();
     expect_no_error("glFinish");
     glDeleteLists(list, 1);
