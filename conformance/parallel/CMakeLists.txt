@@ -199,3 +199,13 @@ pgl_parallel_program(stencil_order)
 pgl_parallel_compare(stencil_order stencil_order order
   3 3,PGL_MESSAGE_SPANS=1 3,PGL_ROWS=strips,PGL_MESSAGE_SPANS=2 3,PGL_TRANSPORT=messages)
 pgl_parallel_compare(stencil_order_2 stencil_order order 2 2,PGL_TRANSPORT=messages)
+
+# Selection and feedback with partitioned streams (issue 16): every rank's own data,
+# the merged answer on every rank against the documented order (the program makes the
+# expectation under replicated streams), hits of one name drawn on several ranks.
+pgl_parallel_program(select_partitioned)
+target_link_libraries(par_select_partitioned PRIVATE m)
+pgl_parallel_test(select_partitioned_1 1 select_partitioned 256)
+pgl_parallel_test(select_partitioned_3 3 select_partitioned 256)
+pgl_parallel_test(select_partitioned_4_batch2 4 select_partitioned 2)
+pgl_parallel_test(select_partitioned_2_batch1 2 select_partitioned 1)
