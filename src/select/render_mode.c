@@ -21,6 +21,7 @@
 #include "context/process.h"
 #include "frame/config.h"
 #include "frame/frame.h"
+#include "record/stream.h"
 #include "pgl_visibility.h"
 #include "select/select.h"
 
@@ -47,6 +48,11 @@ static GLint leave_mode(pgl_context *ctx)
     if (left == GL_RENDER)
         return 0;
     pgl_frame_finish_before_rebind(ctx);
+    /* No rank had a frame to end; what the pass recorded and took out again is given
+     * back (every rank comes here alike), so that passes without frames in between do
+     * not pile up in the stream's arena. */
+    if (ctx->stream.commands == 0 && ctx->stream.bytes > 0)
+        pgl_stream_reset(&ctx->stream);
     if (left == GL_SELECT)
         pgl_select_close_hit(s);
     int short_of_memory = 0;
