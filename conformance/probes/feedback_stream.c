@@ -202,40 +202,38 @@ int main(void)
     glEnable(GL_LINE_STIPPLE);
     glLineStipple(2, 0x0F0F);
     pass_begin("polygon mode GL_LINE, stippled: polygon outlines' reset tokens", GL_2D);
-    for (int k = 4; k < 10; k++) {
-        /* the polygons of shapes(): triangles, strip, fan, quads, quad strip, polygon */
-        object_number = 0;
-        if (next_object() && k == 4)
-            tri(20, 20, 10, 0.25f);
-        if (next_object() && k == 5) {
-            glBegin(GL_TRIANGLE_STRIP);
-            glVertex2f(30, 1);
-            glVertex2f(40, 1);
-            glVertex2f(30, 10);
-            glVertex2f(40, 10);
-            glEnd();
-        }
-        if (next_object() && k == 6) {
-            glBegin(GL_QUADS);
-            glVertex2f(1, 30);
-            glVertex2f(10, 30);
-            glVertex2f(10, 40);
-            glVertex2f(1, 40);
-            glVertex2f(11, 30);
-            glVertex2f(20, 30);
-            glVertex2f(20, 40);
-            glVertex2f(11, 40);
-            glEnd();
-        }
-        if (next_object() && k == 7) {
-            glBegin(GL_POLYGON);
-            glVertex2f(30, 30);
-            glVertex2f(40, 30);
-            glVertex2f(42, 35);
-            glVertex2f(40, 40);
-            glVertex2f(30, 40);
-            glEnd();
-        }
+    /* Unclipped: Mesa starts the counter again at each triangle of a clipped polygon,
+     * GL 1.1 once per polygon (docs/differences.md). */
+    if (next_object())
+        tri(20, 20, 10, 0.25f);
+    if (next_object()) {
+        glBegin(GL_TRIANGLE_STRIP);
+        glVertex2f(30, 1);
+        glVertex2f(40, 1);
+        glVertex2f(30, 10);
+        glVertex2f(40, 10);
+        glEnd();
+    }
+    if (next_object()) {
+        glBegin(GL_QUADS);
+        glVertex2f(1, 30);
+        glVertex2f(10, 30);
+        glVertex2f(10, 40);
+        glVertex2f(1, 40);
+        glVertex2f(11, 30);
+        glVertex2f(20, 30);
+        glVertex2f(20, 40);
+        glVertex2f(11, 40);
+        glEnd();
+    }
+    if (next_object()) {
+        glBegin(GL_POLYGON);
+        glVertex2f(30, 30);
+        glVertex2f(40, 30);
+        glVertex2f(42, 35);
+        glVertex2f(40, 40);
+        glVertex2f(30, 40);
+        glEnd();
     }
     pass_end(GL_2D, 0);
     glDisable(GL_LINE_STIPPLE);
