@@ -6,7 +6,9 @@
  * triangles / segments / points in the order Mesa's draw module uses (so that
  * interpolation and provoking vertices agree with Mesa), lights them (geometry/lighting.h),
  * clips in homogeneous space, maps to the viewport, culls, chooses the lit colour of the
- * facing, applies the polygon mode, and rasterizes. */
+ * facing, applies the polygon mode, and rasterizes; or, in GL_SELECT and GL_FEEDBACK,
+ * hands the window-space points, segments and triangles to a feedback hook instead
+ * (pgl_geometry_feedback, select/select.h). */
 #ifndef PGL_GEOMETRY_H
 #define PGL_GEOMETRY_H
 
