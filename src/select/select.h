@@ -35,8 +35,6 @@
 #define PGL_MAX_NAME_STACK_DEPTH 64
 
 struct osmesa_context;
-struct pgl_cmd_primitive;
-struct pgl_draw_state;
 
 /* One item of a rank's log: a hit record, a primitive batch's feedback values, or a
  * glPassThrough. key orders items across ranks (batch or epoch); values[offset ..
@@ -115,7 +113,8 @@ void pgl_select_mark_stream(struct osmesa_context *ctx, pgl_select_mark *mark);
 void pgl_select_take_primitive(struct osmesa_context *ctx, const pgl_select_mark *mark);
 
 /* Hooks for the raster position and pixel rectangles (glRasterPos, glBitmap,
- * glDrawPixels, glCopyPixels; another part of PGL). window: the current raster
+ * glDrawPixels, glCopyPixels: their entry points call these, and draw nothing while
+ * pgl_select_active). window: the current raster
  * position's x, y, z and clip w; color and texcoord: its associated colour and texture
  * coordinates. In GL_SELECT a valid raster position is a hit at window[2]; in
  * GL_FEEDBACK, pgl_select_pixel_token writes token (GL_BITMAP_TOKEN,
