@@ -114,12 +114,13 @@ void pgl_select_take_primitive(struct osmesa_context *ctx, const pgl_select_mark
 
 /* Hooks for the raster position and pixel rectangles (glRasterPos, glBitmap,
  * glDrawPixels, glCopyPixels: their entry points call these, and draw nothing while
- * pgl_select_active). window: the current raster
- * position's x, y, z and clip w; color and texcoord: its associated colour and texture
- * coordinates. In GL_SELECT a valid raster position is a hit at window[2]; in
- * GL_FEEDBACK, pgl_select_pixel_token writes token (GL_BITMAP_TOKEN,
- * GL_DRAW_PIXEL_TOKEN or GL_COPY_PIXEL_TOKEN) and the vertex. Both do nothing in
- * GL_RENDER or when valid is 0. */
+ * pgl_select_active). window: the current raster position's x, y (GL window
+ * coordinates), z and clip w; color, texcoord: its colour and texture coordinates;
+ * valid: GL_CURRENT_RASTER_POSITION_VALID. In GL_SELECT a valid raster position is a
+ * hit at window[2]; in GL_FEEDBACK pgl_select_pixel_token writes token
+ * (GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN or GL_COPY_PIXEL_TOKEN) and the vertex in the
+ * feedback type's layout (Mesa 22 writes nothing for an invalid raster position). Both
+ * do nothing in GL_RENDER or when valid is 0. */
 void pgl_select_raster_pos(struct osmesa_context *ctx, int valid, const float window[4]);
 void pgl_select_pixel_token(struct osmesa_context *ctx, GLenum token, int valid,
                             const float window[4], const float color[4],
