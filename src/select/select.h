@@ -119,8 +119,9 @@ void pgl_select_take_primitive(struct osmesa_context *ctx, const pgl_select_mark
  * valid: GL_CURRENT_RASTER_POSITION_VALID. In GL_SELECT a valid raster position is a
  * hit at window[2]; in GL_FEEDBACK pgl_select_pixel_token writes token
  * (GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN or GL_COPY_PIXEL_TOKEN) and the vertex in the
- * feedback type's layout (Mesa 22 writes nothing for an invalid raster position). Both
- * do nothing in GL_RENDER or when valid is 0. */
+ * feedback type's layout (measured, Mesa 22: glBitmap's vertex is the raster position
+ * before the bitmap moves it; an invalid raster position writes nothing and is no
+ * hit). Both do nothing in GL_RENDER or when valid is 0. */
 void pgl_select_raster_pos(struct osmesa_context *ctx, int valid, const float window[4]);
 void pgl_select_pixel_token(struct osmesa_context *ctx, GLenum token, int valid,
                             const float window[4], const float color[4],
