@@ -49,14 +49,17 @@ static int by_key_rank_sequence(const void *pa, const void *pb)
     return a->sequence < b->sequence ? -1 : a->sequence > b->sequence;
 }
 
-/* Whether two whole hit records name the same stack. */
+/* Whether two hit records name the same stack, as far as both were stored: a record cut
+ * by the buffer's end still merges, so that the part of it that is written carries
+ * every rank's depths. */
 static int same_names(const sort_item *a, const sort_item *b)
 {
-    if (a->item.stored != a->item.full || b->item.stored != b->item.full ||
-        a->item.stored != b->item.stored || a->item.stored < 3)
+    if (a->item.full != b->item.full || a->item.stored == 0 || b->item.stored == 0 ||
+        a->values[0] != b->values[0])
         return 0;
-    return memcmp(a->values, b->values, sizeof(uint32_t)) == 0 &&
-           memcmp(a->values + 3, b->values + 3, (a->item.stored - 3) * sizeof(uint32_t)) == 0;
+    const uint32_t common = a->item.stored < b->item.stored ? a->item.stored : b->item.stored;
+    return common <= 3 ||
+           memcmp(a->values + 3, b->values + 3, (common - 3) * sizeof(uint32_t)) == 0;
 }
 
 static float float_of(uint32_t bits)
@@ -64,13 +67,6 @@ static float float_of(uint32_t bits)
     float f;
     memcpy(&f, &bits, sizeof f);
     return f;
-}
-
-static uint32_t bits_of(float f)
-{
-    uint32_t b;
-    memcpy(&b, &f, sizeof b);
-    return b;
 }
 
 /* This rank's log as bytes; NULL when out of memory. */
@@ -129,11 +125,12 @@ static int rebuild(pgl_select_state *s, int is_select, sort_item *all, size_t n,
             }
             if (j > 0 && items[j - 1].key == x->item.key) {
                 uint32_t *v = vals + items[j - 1].offset;
-                const float lo = float_of(x->values[1]), hi = float_of(x->values[2]);
-                if (lo < float_of(v[1]))
-                    v[1] = bits_of(lo);
-                if (hi > float_of(v[2]))
-                    v[2] = bits_of(hi);
+                const uint32_t both = items[j - 1].stored < x->item.stored ? items[j - 1].stored
+                                                                          : x->item.stored;
+                if (both > 1 && float_of(x->values[1]) < float_of(v[1]))
+                    v[1] = x->values[1];
+                if (both > 2 && float_of(x->values[2]) > float_of(v[2]))
+                    v[2] = x->values[2];
                 continue;
             }
         }
