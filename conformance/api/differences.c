@@ -508,6 +508,22 @@ static void select_feedback(void)
           "GL_LINES segments and a strip's first are GL_LINE_RESET_TOKEN, the strip's next "
           "GL_LINE_TOKEN (Mesa: all GL_LINE_TOKEN)");
 
+    /* Polygon offset moves fragments, not the vertices fed back (Mesa moves them). */
+    glPolygonOffset(4, 8);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glFeedbackBuffer(64, GL_3D, fb);
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_TRIANGLES);
+    glVertex3f(-0.5f, -0.5f, 0.0f);
+    glVertex3f(0.5f, -0.5f, 0.5f);
+    glVertex3f(0.0f, 0.5f, -0.5f);
+    glEnd();
+    n = glRenderMode(GL_RENDER);
+    check(n == 11 && fb[4] == 0.5f && fb[7] == 0.75f && fb[10] == 0.25f,
+          "an offset triangle feeds back its vertices' own depths");
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glFeedbackBuffer(64, GL_2D, fb);
+
     /* An edge flag in a feedback pass (Mesa then feeds nothing back at all). */
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glRenderMode(GL_FEEDBACK);

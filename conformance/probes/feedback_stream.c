@@ -13,7 +13,7 @@
  *
  * Left out where PGL and Mesa differ (docs/differences.md, api.differences): any
  * glEdgeFlag call in a feedback pass makes Mesa 22 feed back nothing at all; a size-0
- * buffer. And the first segment of a line strip or loop and every
+ * buffer; polygon offset, which Mesa adds to the vertices fed back. And the first segment of a line strip or loop and every
  * segment of GL_LINES start the stipple counter (3.4.2), so GL 1.1 marks them
  * GL_LINE_RESET_TOKEN; Mesa 22 marks them GL_LINE_TOKEN. The line-primitive sections
  * print both tokens alike, and api.differences checks PGL's tokens. */
@@ -403,7 +403,7 @@ int main(void)
     }
     pass_end(GL_4D_COLOR_TEXTURE, 1);
 
-    pass_begin("two-sided lighting, polygon offset, GL_3D_COLOR", GL_3D_COLOR);
+    pass_begin("two-sided lighting, flat outlines, GL_3D_COLOR", GL_3D_COLOR);
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
@@ -423,8 +423,6 @@ int main(void)
         tri(12, 1, 8, 0);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
     glDisable(GL_LIGHTING);
-    glPolygonOffset(2, 4);
-    glEnable(GL_POLYGON_OFFSET_FILL);
     if (next_object()) {
         glBegin(GL_TRIANGLES);
         glColor3f(1, 1, 1);
@@ -433,7 +431,6 @@ int main(void)
         glVertex3f(20, 30, -0.5f);
         glEnd();
     }
-    glDisable(GL_POLYGON_OFFSET_FILL);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glShadeModel(GL_FLAT);
     if (next_object())

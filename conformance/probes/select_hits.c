@@ -154,6 +154,30 @@ int main(void)
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     pass_end();
 
+    pass_begin("polygon offset (no effect on hits), two-sided lighting, arrays");
+    glInitNames();
+    glPushName(1);
+    glPolygonOffset(4, 8);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    quad(-0.5f, -0.5f, 0.0f, 0.5f);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glLoadName(2);
+    glEnable(GL_LIGHTING);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    quad(-0.5f, -0.5f, 0.2f, 0.5f);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glDisable(GL_LIGHTING);
+    glLoadName(3);
+    if (select_mine(primitive_number++)) {
+        static const GLfloat strip[] = {-0.5f, -0.5f, 0.1f, 0.5f, -0.5f, 0.3f,
+                                        -0.5f, 0.5f, -0.1f, 0.5f, 0.5f, 0.4f};
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, strip);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        glDisableClientState(GL_VERTEX_ARRAY);
+    }
+    pass_end();
+
     pass_begin("nested names, a hit without names");
     glInitNames();
     quad(-0.5f, -0.5f, 0.1f, 0.5f);

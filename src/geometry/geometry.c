@@ -449,10 +449,11 @@ static void draw_window_polygon(draw *d, const wvert *w, const uint8_t *edge, in
     const pgl_polygon_state *polygon = &d->g->state->polygon;
     const pgl_geometry_feedback *fb = d->g->feedback;
     wvert offset_w[PGL_CLIP_MAX_VERTS];
-    if ((mode == GL_LINE && polygon->offset_line) || (mode == GL_POINT && polygon->offset_point) ||
-        (mode == GL_FILL && polygon->offset_fill && fb)) {
-        /* Feedback reports a filled polygon's offset in its vertices, as Mesa's draw
-         * pipeline moves them (probe.feedback_stream). */
+    /* Polygon offset moves fragments' depths (3.5.5), not vertices: selection and
+     * feedback report the vertices' own (Mesa 22 offsets feedback's, not selection's:
+     * docs/differences.md). */
+    if (!fb && ((mode == GL_LINE && polygon->offset_line) ||
+                (mode == GL_POINT && polygon->offset_point))) {
         offset_vertices(d, w, n, offset_w);
         w = offset_w;
     }
