@@ -28,6 +28,8 @@ GLenum pgl_check_begin(const pgl_list_arg *a, const char **why)
 void pgl_apply_begin(pgl_context *ctx, const pgl_list_arg *a)
 {
     ctx->begin_mode = a[0].u;
+    if (pgl_select_active(&ctx->select))
+        pgl_select_mark_stream(ctx, &ctx->select.begin_mark);
     pgl_begin_cut_start(ctx, ctx->begin_mode);
     pgl_lighting_begin(ctx);
 }
@@ -60,6 +62,9 @@ void pgl_apply_end(pgl_context *ctx, const pgl_list_arg *a)
         ctx->begin_frame_peak = ctx->begin_kept;
     ctx->begin_count = ctx->begin_kept = 0;
     pgl_lighting_end(ctx);
+    /* Selection and feedback take the primitive once its materials are attached. */
+    if (pgl_select_active(&ctx->select))
+        pgl_select_take_primitive(ctx, &ctx->select.begin_mark);
 }
 
 PGL_API void glEnd(void)
@@ -255,7 +260,9 @@ static void rect(float x1, float y1, float x2, float y2)
         !pgl_list_save_error(ctx, GL_INVALID_OPERATION, 1, PGL_WHY_INSIDE_BEGIN_END))
         return;
     PGL_OUTSIDE_BEGIN_END(ctx);
-    glBegin(GL_POLYGON);
+    /* Mesa draws a rectangle as a quad, which only feedback can tell from a polygon: its
+     * triangles are (a, b, d), (b, c, d) there (probe.feedback_stream). */
+    glBegin(pgl_select_active(&ctx->select) ? GL_QUADS : GL_POLYGON);
     vertex4(x1, y1, 0.0f, 1.0f);
     vertex4(x2, y1, 0.0f, 1.0f);
     vertex4(x2, y2, 0.0f, 1.0f);
