@@ -5,7 +5,7 @@
  * mask names, from the table below (state.h keeps each group in a struct of its own).
  * GL_ENABLE_BIT restores every capability glEnable knows (api/enable.h), wherever its
  * flag lives in pgl_gl_state, so a capability added there is covered without an edit
- * here. A group whose feature PGL lacks (accumulation, pixel modes, evaluators) is
+ * here. A group whose feature PGL lacks (accumulation, pixel modes) is
  * accepted and has nothing to restore. GL_STENCIL_BUFFER_BIT is the stencil struct,
  * GL_STENCIL_TEST included.
  *
@@ -62,6 +62,8 @@ static const attrib_group groups[] = {
     GROUP(GL_STENCIL_BUFFER_BIT, stencil),
     /* The polygon stipple (api/rastops.c). */
     GROUP(GL_POLYGON_STIPPLE_BIT, polygon_stipple),
+    /* Evaluators: the map enables, GL_AUTO_NORMAL and the grids (api/eval_*.c). */
+    GROUP(GL_EVAL_BIT, eval),
 };
 #undef GROUP
 

@@ -61,6 +61,20 @@ static GLboolean *state_flag(pgl_gl_state *gl, GLenum cap, pgl_enable_bit *bit)
         bit->mask = &gl->texture.gen.enabled;
         bit->bit = 1u << (cap - GL_TEXTURE_GEN_S);
         return NULL;
+    /* Evaluators (api/eval_*.c): the maps' enables as bits, one per target. */
+    case GL_AUTO_NORMAL: return &gl->eval.auto_normal;
+    case GL_MAP1_COLOR_4: case GL_MAP1_INDEX: case GL_MAP1_NORMAL:
+    case GL_MAP1_TEXTURE_COORD_1: case GL_MAP1_TEXTURE_COORD_2: case GL_MAP1_TEXTURE_COORD_3:
+    case GL_MAP1_TEXTURE_COORD_4: case GL_MAP1_VERTEX_3: case GL_MAP1_VERTEX_4:
+        bit->mask = &gl->eval.map1;
+        bit->bit = 1u << (cap - GL_MAP1_COLOR_4);
+        return NULL;
+    case GL_MAP2_COLOR_4: case GL_MAP2_INDEX: case GL_MAP2_NORMAL:
+    case GL_MAP2_TEXTURE_COORD_1: case GL_MAP2_TEXTURE_COORD_2: case GL_MAP2_TEXTURE_COORD_3:
+    case GL_MAP2_TEXTURE_COORD_4: case GL_MAP2_VERTEX_3: case GL_MAP2_VERTEX_4:
+        bit->mask = &gl->eval.map2;
+        bit->bit = 1u << (cap - GL_MAP2_COLOR_4);
+        return NULL;
     default:
         return NULL;
     }

@@ -306,6 +306,21 @@ static const get_entry get_table[] = {
     { GL_LINE_STIPPLE, ENABLE },
     { GL_LINE_STIPPLE_PATTERN, ONE(ST_INT, gl.line.stipple_pattern) },
     { GL_LINE_STIPPLE_REPEAT, ONE(ST_INT, gl.line.stipple_factor) },
+    /* Evaluators (api/eval_*.c): GL_EVAL_BIT, and the largest order glMap takes. */
+    { GL_AUTO_NORMAL, ENABLE },
+    { GL_MAP1_COLOR_4, ENABLE }, { GL_MAP1_INDEX, ENABLE }, { GL_MAP1_NORMAL, ENABLE },
+    { GL_MAP1_TEXTURE_COORD_1, ENABLE }, { GL_MAP1_TEXTURE_COORD_2, ENABLE },
+    { GL_MAP1_TEXTURE_COORD_3, ENABLE }, { GL_MAP1_TEXTURE_COORD_4, ENABLE },
+    { GL_MAP1_VERTEX_3, ENABLE }, { GL_MAP1_VERTEX_4, ENABLE },
+    { GL_MAP2_COLOR_4, ENABLE }, { GL_MAP2_INDEX, ENABLE }, { GL_MAP2_NORMAL, ENABLE },
+    { GL_MAP2_TEXTURE_COORD_1, ENABLE }, { GL_MAP2_TEXTURE_COORD_2, ENABLE },
+    { GL_MAP2_TEXTURE_COORD_3, ENABLE }, { GL_MAP2_TEXTURE_COORD_4, ENABLE },
+    { GL_MAP2_VERTEX_3, ENABLE }, { GL_MAP2_VERTEX_4, ENABLE },
+    { GL_MAP1_GRID_SEGMENTS, ONE(ST_INT, gl.eval.grid1_n) },
+    { GL_MAP1_GRID_DOMAIN, TWO(ST_FLOAT, gl.eval.grid1_u[0], gl.eval.grid1_u[1]) },
+    { GL_MAP2_GRID_SEGMENTS, TWO(ST_INT, gl.eval.grid2_n[0], gl.eval.grid2_n[1]) },
+    { GL_MAP2_GRID_DOMAIN, ARRAY4(ST_FLOAT, 0, gl.eval.grid2_domain) },
+    { GL_MAX_EVAL_ORDER, CONST1(PGL_MAX_EVAL_ORDER) },
 };
 
 /* Reads pname's values into out. Returns 0 for a pname PGL does not know. */

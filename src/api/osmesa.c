@@ -122,6 +122,7 @@ PGL_API void OSMesaDestroyContext(OSMesaContext ctx)
     free(ctx->begin_vertices);
     free(ctx->begin_materials);
     free(ctx->depth_export);
+    pgl_eval_maps_free(&ctx->eval_maps);
     free(ctx);
 }
 

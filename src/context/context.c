@@ -93,6 +93,9 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
     s->stencil.fail = s->stencil.zfail = s->stencil.zpass = GL_KEEP;
     for (int r = 0; r < 32; r++)
         s->polygon_stipple.rows[r] = 0xFFFFFFFFu;
+    /* Evaluators (table 6.22): every map disabled, one-segment grids over [0, 1]. */
+    s->eval.grid1_n = s->eval.grid2_n[0] = s->eval.grid2_n[1] = 1;
+    s->eval.grid1_u[1] = s->eval.grid2_domain[1] = s->eval.grid2_domain[3] = 1.0f;
 }
 
 static void stack_init(pgl_matrix_stack *stack, float (*store)[16], int max_depth)
@@ -118,6 +121,7 @@ void pgl_context_init(pgl_context *ctx)
     ctx->y_up = GL_TRUE;
     pgl_array_state_init(&ctx->arrays);
     pgl_tex_table_init(&ctx->textures);
+    pgl_eval_maps_init(&ctx->eval_maps);
 }
 
 /* Growing the buffer again every frame is what costs: a 100,000-triangle glBegin/glEnd

@@ -11,6 +11,7 @@
 
 #include "context/client.h"
 #include "context/debug.h"
+#include "context/eval_maps.h"
 #include "context/state.h"
 #include "fragment/fragment.h"
 #include "record/list.h"
@@ -102,6 +103,8 @@ struct osmesa_context {
     /* The process the context renders in (context/process.h), set at creation; the
      * frame layer hands its parts down from here. */
     struct pgl_process *process;
+    /* The evaluators' maps (context/eval_maps.h), their control points copied at glMap. */
+    pgl_eval_maps eval_maps;
 };
 
 typedef struct osmesa_context pgl_context;

@@ -194,6 +194,19 @@ typedef struct pgl_stencil_state {
     GLint clear;                /* glClearStencil, as given (masked when used) */
 } pgl_stencil_state;
 
+/* GL_EVAL_BIT (GL 1.1 table 6.22), evaluators (api/eval_*.c): the map enables, bit t
+ * of map1 / map2 for target GL_MAP1_COLOR_4 + t / GL_MAP2_COLOR_4 + t (they are in
+ * GL_ENABLE_BIT too), GL_AUTO_NORMAL, and the grids of glMapGrid. The control points
+ * are in no attribute group: they live in the context (context/eval_maps.h). */
+typedef struct pgl_eval_state {
+    unsigned map1, map2;
+    GLboolean auto_normal;
+    GLint grid1_n;              /* glMapGrid1: segments, and the domain u1, u2 */
+    float grid1_u[2];
+    GLint grid2_n[2];           /* glMapGrid2: un, vn; then u1, u2, v1, v2 */
+    float grid2_domain[4];
+} pgl_eval_state;
+
 /* All user-visible server state that a snapshot captures. */
 typedef struct pgl_gl_state {
     pgl_current_state current;
@@ -215,6 +228,8 @@ typedef struct pgl_gl_state {
     GLenum read_buffer;
     pgl_stencil_state stencil;
     pgl_polygon_stipple_state polygon_stipple;
+    /* Evaluators (api/eval_*.c). */
+    pgl_eval_state eval;
 } pgl_gl_state;
 
 void pgl_state_init(pgl_gl_state *state, int width, int height);
