@@ -429,6 +429,67 @@ static void stipple_textured(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* Evaluation changes no current value (GL 1.1 section 5.1): after glColor3f, Mesa 22's
+ * glEvalCoord with a colour map leaves the current alpha 0 (and the next glVertex takes
+ * it); PGL keeps 1. */
+static void eval_keeps_current_alpha(void)
+{
+    static unsigned char buffer[8 * 8 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 8, 8), "an 8 x 8 context");
+    if (!ctx)
+        return;
+    static const GLfloat colors[2][4] = {{1.0f, 0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 1.0f, 1.0f}};
+    static const GLfloat line[2][3] = {{-1.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}};
+    glMap1f(GL_MAP1_COLOR_4, 0.0f, 1.0f, 4, 2, &colors[0][0]);
+    glMap1f(GL_MAP1_VERTEX_3, 0.0f, 1.0f, 3, 2, &line[0][0]);
+    glEnable(GL_MAP1_COLOR_4);
+    glEnable(GL_MAP1_VERTEX_3);
+    glColor3f(0.5f, 0.5f, 0.5f);
+    glBegin(GL_POINTS);
+    glEvalCoord1f(0.5f);
+    glVertex2f(0.9f, 0.9f);
+    glEnd();
+    glFinish();
+    GLfloat current[4];
+    glGetFloatv(GL_CURRENT_COLOR, current);
+    check(current[0] == 0.5f && current[3] == 1.0f,
+          "glEvalCoord with a colour map leaves the current colour's alpha 1");
+    const unsigned char *corner = &buffer[(7 * 8 + 7) * 4];
+    check(corner[0] == 128 && corner[3] == 255,
+          "a glVertex after glEvalCoord takes the current alpha 1");
+    OSMesaDestroyContext(ctx);
+}
+
+/* glEvalMesh2(GL_FILL) is quad strips (GL 1.1 section 5.1); Mesa 22 sends triangle
+ * strips, so outlined its quads show a diagonal. PGL's outline of a one-quad mesh has
+ * none (its flat-shaded quads take the colour of their last vertex, as quads do). */
+static void eval_mesh_quads(void)
+{
+    enum { S = 32 };
+    static unsigned char buffer[S * S * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, S, S), "a 32 x 32 context");
+    if (!ctx)
+        return;
+    static const GLfloat square[2][2][3] = {{{-0.8f, -0.8f, 0.0f}, {-0.8f, 0.8f, 0.0f}},
+                                            {{0.8f, -0.8f, 0.0f}, {0.8f, 0.8f, 0.0f}}};
+    glMap2f(GL_MAP2_VERTEX_3, 0.0f, 1.0f, 6, 2, 0.0f, 1.0f, 3, 2, &square[0][0][0]);
+    glEnable(GL_MAP2_VERTEX_3);
+    glMapGrid2f(1, 0.0f, 1.0f, 1, 0.0f, 1.0f);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glEvalMesh2(GL_FILL, 0, 1, 0, 1);
+    glFinish();
+    int lit = 0, centre = 0;
+    for (int i = 0; i < S * S; i++)
+        lit += buffer[i * 4] != 0;
+    for (int y = S / 2 - 3; y <= S / 2 + 3; y++)
+        for (int x = S / 2 - 3; x <= S / 2 + 3; x++)
+            centre += buffer[(y * S + x) * 4] != 0;
+    check(lit > 60 && centre == 0, "an outlined glEvalMesh2(GL_FILL) quad has no diagonal");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -483,6 +544,8 @@ int main(void)
     offset_other_mode();
     stipple_clipped_polygon();
     stipple_textured();
+    eval_keeps_current_alpha();
+    eval_mesh_quads();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

@@ -139,3 +139,17 @@ pgl_add_scene(batches_rastops_lines SOURCE rastops.c ARGS lines COMPARE ${SMOOTH
               VARIANTS ${PGL_BATCH_VARIANTS})
 pgl_add_scene(batches_rastops_lines_clipped SOURCE rastops.c ARGS lines_clipped
               COMPARE ${SMOOTH_COLOURS} VARIANTS ${PGL_BATCH_VARIANTS})
+# Evaluators (issue 16): Bezier patches filled (auto normals, rational, a normal map,
+# flat shaded), outlined and as points, textured by a map; curves of orders 2 to 8, by
+# mesh, coordinate and grid point; maps in display lists and under GL_EVAL_BIT. Lit and
+# smooth surfaces: SMOOTH_COLOURS.
+foreach(variant patch_fill patch_normal patch_texture lists)
+  pgl_add_scene(eval_${variant} SOURCE eval.c ARGS ${variant} COMPARE ${SMOOTH_COLOURS})
+endforeach()
+# Lines and points: PGL evaluates in double by de Casteljau, Mesa in float by another
+# scheme; a vertex that lands within a rounding error of a pixel boundary can move a line
+# pixel over (seen: 2 of 19200), so these allow 0.05 % of pixels beyond +-2.
+foreach(variant patch_line curves)
+  pgl_add_scene(eval_${variant} SOURCE eval.c ARGS ${variant}
+                COMPARE --min-identical 0 --tolerance 2 --min-within 99.95)
+endforeach()
