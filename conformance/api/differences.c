@@ -487,6 +487,13 @@ static void eval_mesh_quads(void)
         for (int x = S / 2 - 3; x <= S / 2 + 3; x++)
             centre += buffer[(y * S + x) * 4] != 0;
     check(lit > 60 && centre == 0, "an outlined glEvalMesh2(GL_FILL) quad has no diagonal");
+    /* glMap2 of NULL points is GL_INVALID_VALUE, as glMap1's is in Mesa too; Mesa's
+     * glMap2 takes it and answers zeros for its points. */
+    glMap2f(GL_MAP2_VERTEX_3, 0.0f, 2.0f, 3, 2, 0.0f, 3.0f, 6, 2, NULL);
+    check(glGetError() == GL_INVALID_VALUE, "glMap2f of NULL points is GL_INVALID_VALUE");
+    GLfloat domain[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glGetMapfv(GL_MAP2_VERTEX_3, GL_DOMAIN, domain);
+    check(domain[1] == 1.0f && domain[3] == 1.0f, "and leaves the map as it was");
     OSMesaDestroyContext(ctx);
 }
 

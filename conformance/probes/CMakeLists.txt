@@ -62,3 +62,6 @@ pgl_add_probe(stencil RANKS 3)
 # Polygon offset and the stipples (issue 15), also at 3 ranks.
 pgl_add_probe(rastops_errors RANKS 3)
 pgl_add_probe(rastops_depth)
+# Evaluators (issue 16): maps, grids, queries, errors, lists and attributes, also at 3
+# ranks (evaluation happens on every rank as it records).
+pgl_add_probe(eval_errors RANKS 3)
