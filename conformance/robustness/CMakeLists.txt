@@ -30,3 +30,10 @@ foreach(how double segv abort)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_ends.cmake)
   set_tests_properties(robust.crash_ends_${how} PROPERTIES LABELS robustness TIMEOUT 120)
 endforeach()
+
+# The evaluators (issue 16): NULL pointers, meshes over the whole integer range, large
+# maps in a list.
+add_executable(robust_eval_hostile eval_hostile.c)
+target_link_libraries(robust_eval_hostile PRIVATE pgl m)
+add_test(NAME robust.eval_hostile COMMAND robust_eval_hostile)
+set_tests_properties(robust.eval_hostile PROPERTIES LABELS robustness TIMEOUT 300)

@@ -217,9 +217,12 @@ static void end(pgl_context *ctx)
     pgl_apply_end(ctx, NULL);
 }
 
-static int too_large(pgl_context *ctx, long long vertices)
+/* Whether copies x ni x nj vertices exceed the bound (each count at most 2^32, so the
+ * product is formed only once both are known to be small). */
+static int too_large(pgl_context *ctx, long long copies, long long ni, long long nj)
 {
-    if (vertices <= PGL_EVAL_MESH_MAX)
+    if (ni <= PGL_EVAL_MESH_MAX && nj <= PGL_EVAL_MESH_MAX &&
+        copies * ni * nj <= PGL_EVAL_MESH_MAX)
         return 0;
     pgl_error_why(ctx, GL_OUT_OF_MEMORY,
                   "the mesh has more vertices than PGL evaluates in one call (2^26)");
@@ -229,7 +232,7 @@ static int too_large(pgl_context *ctx, long long vertices)
 void pgl_apply_eval_mesh1(pgl_context *ctx, const pgl_list_arg *a)
 {
     const GLint i1 = a[1].i, i2 = a[2].i;
-    if (i2 < i1 || too_large(ctx, (long long)i2 - i1 + 1))
+    if (i2 < i1 || too_large(ctx, 1, (long long)i2 - i1 + 1, 1))
         return;
     begin(ctx, a[0].u == GL_POINT ? GL_POINTS : GL_LINE_STRIP);
     for (long long i = i1; i <= i2; i++)
@@ -245,7 +248,7 @@ void pgl_apply_eval_mesh2(pgl_context *ctx, const pgl_list_arg *a)
     const long long ni = (long long)i2 - i1 + 1, nj = (long long)j2 - j1 + 1;
     switch (a[0].u) {
     case GL_POINT:
-        if (too_large(ctx, ni * nj))
+        if (too_large(ctx, 1, ni, nj))
             return;
         begin(ctx, GL_POINTS);
         for (long long j = j1; j <= j2; j++)
@@ -254,7 +257,7 @@ void pgl_apply_eval_mesh2(pgl_context *ctx, const pgl_list_arg *a)
         end(ctx);
         break;
     case GL_LINE:
-        if (too_large(ctx, 2 * ni * nj))
+        if (too_large(ctx, 2, ni, nj))
             return;
         for (long long j = j1; j <= j2; j++) {
             begin(ctx, GL_LINE_STRIP);
@@ -270,7 +273,7 @@ void pgl_apply_eval_mesh2(pgl_context *ctx, const pgl_list_arg *a)
         }
         break;
     default: { /* GL_FILL */
-        if (too_large(ctx, 2 * ni * (nj - 1)))
+        if (too_large(ctx, 2, ni, nj - 1))
             return;
         const pgl_gl_state *g = &ctx->gl;
         const GLenum strip = g->polygon.mode_front == GL_FILL && g->polygon.mode_back == GL_FILL &&
