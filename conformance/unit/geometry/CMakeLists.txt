@@ -41,3 +41,13 @@ if(PGL_REF_OSMESA AND PGL_REF_GLU_STATIC AND PGL_REF_OSMESA_INCLUDE)
 else()
   message(STATUS "geometry: OSMesa or static libGLU not found, test_mesa_ref skipped")
 endif()
+
+# The evaluators' arithmetic against Mesa's feedback (issue 16), when OSMesa is there.
+if(PGL_REF_OSMESA AND PGL_REF_OSMESA_INCLUDE)
+  add_executable(test_eval_mesa test_eval_mesa.c ${PGL_SRC}/geometry/eval.c)
+  target_include_directories(test_eval_mesa PRIVATE ${PGL_SRC} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_eval_mesa PRIVATE ${PGL_REF_OSMESA} m)
+  add_test(NAME geometry.test_eval_mesa COMMAND test_eval_mesa)
+  set_tests_properties(geometry.test_eval_mesa PROPERTIES LABELS unit
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LSAN_OPTIONS=fast_unwind_on_malloc=1")
+endif()
