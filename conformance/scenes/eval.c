@@ -1,7 +1,7 @@
 /* Scene: evaluators (GL 1.1 section 5.1), one picture per argument:
  *   patch_fill: a lit bicubic Bezier patch (GL_MAP2_VERTEX_3, GL_AUTO_NORMAL, two-sided
  *     lighting) by glEvalMesh2(GL_FILL) in perspective, a second patch beside it as a
- *     rational GL_MAP2_VERTEX_4 with auto normals;
+ *     rational GL_MAP2_VERTEX_4 with auto normals over a domain given from high to low;
  *   patch_line: the patch as glEvalMesh2(GL_LINE) with a GL_MAP2_COLOR_4 map, and its
  *     grid points by glEvalMesh2(GL_POINT), unlit;
  *   patch_normal: the patch lit through a GL_MAP2_NORMAL map (no GL_AUTO_NORMAL), a
@@ -103,14 +103,15 @@ static void patch_fill(void)
     glTranslatef(-1.1f, 0.0f, 0.0f);
     glEvalMesh2(GL_FILL, 0, 16, 0, 12);
     glPopMatrix();
-    /* The rational patch, by glMap2d, its domain [2, 4] x [-1, 1]; the 4-component map
-     * wins over the 3-component one, both enabled. */
+    /* The rational patch, by glMap2d, its domain [4, 2] x [-1, 1] (from high to low: the
+     * normal is not turned over); the 4-component map wins over the 3-component one,
+     * both enabled. */
     GLdouble d[4][4][4];
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++)
             for (int c = 0; c < 4; c++)
                 d[i][j][c] = rational[i][j][c];
-    glMap2d(GL_MAP2_VERTEX_4, 2.0, 4.0, 16, 4, -1.0, 1.0, 4, 4, &d[0][0][0]);
+    glMap2d(GL_MAP2_VERTEX_4, 4.0, 2.0, 16, 4, -1.0, 1.0, 4, 4, &d[0][0][0]);
     glEnable(GL_MAP2_VERTEX_4);
     glMapGrid2d(10, 2.0, 4.0, 10, -1.0, 1.0);
     glTranslatef(1.1f, 0.0f, 0.0f);

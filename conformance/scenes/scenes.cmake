@@ -153,3 +153,10 @@ foreach(variant patch_line curves)
   pgl_add_scene(eval_${variant} SOURCE eval.c ARGS ${variant}
                 COMPARE --min-identical 0 --tolerance 2 --min-within 99.95)
 endforeach()
+# Evaluated strips cut between ranks at record time (replicated streams, batches of 1
+# and 2 units), as glBegin/glEnd strips are.
+pgl_add_scene(batches_eval_patch_fill SOURCE eval.c ARGS patch_fill COMPARE ${SMOOTH_COLOURS}
+              VARIANTS ${PGL_BATCH_VARIANTS})
+pgl_add_scene(batches_eval_curves SOURCE eval.c ARGS curves
+              COMPARE --min-identical 0 --tolerance 2 --min-within 99.95
+              VARIANTS ${PGL_BATCH_VARIANTS})

@@ -10,9 +10,10 @@
  * the one of most components; without an enabled vertex map nothing happens. The
  * colour index map is evaluated by nobody: an RGBA context's vertices carry no index.
  * GL_AUTO_NORMAL with a 2D vertex map gives the normal (dp/du x dp/dv) / |...|, with
- * p = (x, y, z) / w for GL_MAP2_VERTEX_4, the derivatives taken with respect to u and v
- * (so a domain given from high to low turns the normal over); it overrides
- * GL_MAP2_NORMAL. A zero cross product stays zero.
+ * p = (x, y, z) / w for GL_MAP2_VERTEX_4, the derivatives taken with respect to the
+ * map's own parameters u' = (u - u1) / (u2 - u1) and v' (equation 5.1's p is a Bernstein
+ * polynomial in u'), as Mesa 22 takes them: a domain given from high to low does not turn
+ * the normal over. It overrides GL_MAP2_NORMAL. A zero cross product stays zero.
  *
  * glEvalMesh: grid point i is u1 + i (u2 - u1) / n in float. GL_LINE and GL_POINT are
  * the line strips and points of the specification; GL_FILL is its quad strips, except
@@ -59,11 +60,6 @@ static void evaluate(const pgl_eval_map *m, int t, int dims, double u, double v,
     }
     const double tt = (v - m->v1) / ((double)m->v2 - m->v1);
     pgl_eval_surface(pgl_eval_points(m, t), m->uorder, m->vorder, k, s, tt, out, du, dv);
-    if (du)
-        for (int c = 0; c < k; c++) {
-            du[c] /= (double)m->u2 - m->u1;
-            dv[c] /= (double)m->v2 - m->v1;
-        }
 }
 
 /* The normalised cross product of the position's partial derivatives. */
