@@ -59,7 +59,10 @@ void pgl_eval_maps_init(pgl_eval_maps *maps)
 
 void pgl_eval_maps_free(pgl_eval_maps *maps)
 {
-    pgl_eval_maps_init(maps);
+    for (int t = 0; t < PGL_EVAL_TARGETS; t++) {
+        map_reset(&maps->map1[t]);
+        map_reset(&maps->map2[t]);
+    }
 }
 
 /* The index of target among dims's nine, or -1. */
