@@ -494,6 +494,36 @@ static void eval_mesh_quads(void)
     GLfloat domain[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glGetMapfv(GL_MAP2_VERTEX_3, GL_DOMAIN, domain);
     check(domain[1] == 1.0f && domain[3] == 1.0f, "and leaves the map as it was");
+    /* GL_COLOR_MATERIAL follows the current colour, which evaluation leaves alone; after
+     * evaluated colours Mesa lights the next vertices with the material glMaterial set
+     * (orange), as if the tracking had stopped. */
+    static const GLfloat colors[2][2][4] = {{{1.0f, 0.0f, 0.0f, 1.0f}, {0.0f, 1.0f, 0.0f, 1.0f}},
+                                            {{0.0f, 0.0f, 1.0f, 1.0f}, {1.0f, 1.0f, 0.0f, 1.0f}}};
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glMap2f(GL_MAP2_COLOR_4, 0.0f, 1.0f, 8, 2, 0.0f, 1.0f, 4, 2, &colors[0][0][0]);
+    glEnable(GL_MAP2_COLOR_4);
+    static const GLfloat orange[4] = {0.9f, 0.6f, 0.2f, 1.0f};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, orange);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_COLOR_MATERIAL);
+    glColor4f(0.8f, 0.8f, 0.8f, 1.0f);
+    glMapGrid2f(4, 0.0f, 1.0f, 4, 0.0f, 1.0f);
+    glEvalMesh2(GL_FILL, 0, 4, 0, 4);
+    glFinish();
+    /* Then a quad of plain vertices in the current grey, lit head on: grey. */
+    glDisable(GL_MAP2_COLOR_4);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    glVertex2f(-1.0f, -1.0f);
+    glVertex2f(1.0f, -1.0f);
+    glVertex2f(1.0f, 1.0f);
+    glVertex2f(-1.0f, 1.0f);
+    glEnd();
+    glFinish();
+    const unsigned char *middle = &buffer[(S / 2 * S + S / 2) * 4];
+    check(middle[0] > 100 && middle[0] == middle[1] && middle[1] == middle[2],
+          "lit vertices after evaluated colours take GL_COLOR_MATERIAL's current grey");
     OSMesaDestroyContext(ctx);
 }
 

@@ -8,6 +8,8 @@
  *     sub-range of the grid in each direction;
  *   patch_texture: the patch textured by a GL_MAP2_TEXTURE_COORD_2 map (a checker),
  *     with GL_MAP2_COLOR_4 modulating it;
+ *   patch_color_material: the lit patch's material from a GL_MAP2_COLOR_4 map through
+ *     GL_COLOR_MATERIAL;
  *   curves: GL_MAP1_VERTEX_3 and GL_MAP1_VERTEX_4 curves of orders 2 to 8 by
  *     glEvalMesh1(GL_LINE), with colour maps; glEvalCoord1 in a line strip of its own;
  *     glEvalPoint1 and glEvalMesh1(GL_POINT) points; a glVertex after glEvalCoord calls
@@ -189,6 +191,24 @@ static void patch_texture(void)
     glEvalMesh2(GL_FILL, 0, 12, 0, 12);
 }
 
+/* Lit, the material's diffuse colour from a colour map (GL_COLOR_MATERIAL). */
+static void patch_color_material(void)
+{
+    perspective();
+    lights();
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glColor4f(0.8f, 0.8f, 0.8f, 1.0f);
+    glEnable(GL_AUTO_NORMAL);
+    glMap2f(GL_MAP2_VERTEX_3, 0.0f, 1.0f, 12, 4, 0.0f, 1.0f, 3, 4, &patch[0][0][0]);
+    glEnable(GL_MAP2_VERTEX_3);
+    color_map2();
+    glMapGrid2f(12, 0.0f, 1.0f, 12, 0.0f, 1.0f);
+    glEvalMesh2(GL_FILL, 0, 12, 0, 12);
+    /* (Drawn again without the colour map, Mesa 22 lights it with the material of
+     * lights(), not the current colour: docs/differences.md.) */
+}
+
 static void curves(void)
 {
     glMatrixMode(GL_PROJECTION);
@@ -321,6 +341,8 @@ int main(int argc, char **argv)
         patch_normal();
     else if (!strcmp(what, "patch_texture"))
         patch_texture();
+    else if (!strcmp(what, "patch_color_material"))
+        patch_color_material();
     else if (!strcmp(what, "curves"))
         curves();
     else if (!strcmp(what, "lists"))

@@ -143,7 +143,7 @@ pgl_add_scene(batches_rastops_lines_clipped SOURCE rastops.c ARGS lines_clipped
 # flat shaded), outlined and as points, textured by a map; curves of orders 2 to 8, by
 # mesh, coordinate and grid point; maps in display lists and under GL_EVAL_BIT. Lit and
 # smooth surfaces: SMOOTH_COLOURS.
-foreach(variant patch_fill patch_normal patch_texture lists)
+foreach(variant patch_fill patch_normal patch_texture patch_color_material lists)
   pgl_add_scene(eval_${variant} SOURCE eval.c ARGS ${variant} COMPARE ${SMOOTH_COLOURS})
 endforeach()
 # Lines and points: PGL evaluates in double by de Casteljau, Mesa in float by another

@@ -20,8 +20,9 @@
  * that when both faces are filled and smooth shaded each strip is sent as the triangle
  * strip of the same vertices in the same order: the same surface, split along the
  * diagonal Mesa 22's picture shows (GL leaves a quad's split open). Outlined or flat
- * shaded, the quads' edges and provoking vertices are the specification's. A mesh of
- * more than PGL_EVAL_MESH_MAX vertices is GL_OUT_OF_MEMORY and draws nothing.
+ * shaded, the quads' edges and provoking vertices are the specification's, where Mesa's
+ * triangle strips differ (docs/differences.md). A mesh of more than PGL_EVAL_MESH_MAX
+ * (2^26) vertices is GL_OUT_OF_MEMORY and draws nothing.
  *
  * Display lists: glEvalCoord, glEvalPoint, glEvalMesh and glMapGrid are compiled as
  * they are called; glEvalMesh's mode and glMapGrid's segment counts are checked then.
