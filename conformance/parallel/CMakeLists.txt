@@ -199,3 +199,9 @@ pgl_parallel_program(stencil_order)
 pgl_parallel_compare(stencil_order stencil_order order
   3 3,PGL_MESSAGE_SPANS=1 3,PGL_ROWS=strips,PGL_MESSAGE_SPANS=2 3,PGL_TRANSPORT=messages)
 pgl_parallel_compare(stencil_order_2 stencil_order order 2 2,PGL_TRANSPORT=messages)
+
+# Partitioned streams with evaluators (issue 16): every rank evaluates its own patches
+# and curves with maps of its own; one rank's picture at every count and setting.
+pgl_parallel_program(eval_partitioned)
+pgl_parallel_compare(eval_partitioned eval_partitioned split
+  1 2 3 4 3,PGL_MESSAGE_SPANS=1 2,PGL_ROWS=strips)
