@@ -3,7 +3,8 @@
  *     lighting) by glEvalMesh2(GL_FILL) in perspective, a second patch beside it as a
  *     rational GL_MAP2_VERTEX_4 with auto normals over a domain given from high to low;
  *   patch_line: the patch as glEvalMesh2(GL_LINE) with a GL_MAP2_COLOR_4 map, and its
- *     grid points by glEvalMesh2(GL_POINT), unlit;
+ *     grid points by glEvalMesh2(GL_POINT), unlit; glEvalCoord2 and glEvalPoint2 mixed
+ *     with glVertex in one line strip;
  *   patch_normal: the patch lit through a GL_MAP2_NORMAL map (no GL_AUTO_NORMAL), a
  *     sub-range of the grid in each direction;
  *   patch_texture: the patch textured by a GL_MAP2_TEXTURE_COORD_2 map (a checker),
@@ -141,6 +142,19 @@ static void patch_line(void)
     glColor3f(1.0f, 1.0f, 1.0f);
     glTranslatef(0.0f, 0.0f, 0.05f);
     glEvalMesh2(GL_POINT, 0, 10, 0, 8);
+    /* Immediate glEvalCoord2 and glEvalPoint2 in one strip with plain vertices: these
+     * take the current colour and normal, the evaluated ones the colour map's. */
+    glEnable(GL_MAP2_COLOR_4);
+    glColor4f(0.9f, 0.9f, 0.9f, 1.0f);
+    glTranslatef(0.0f, 0.0f, 0.1f);
+    glBegin(GL_LINE_STRIP);
+    for (int i = 0; i <= 10; i++) {
+        glEvalCoord2f(-1.0f + 0.2f * (float)i, -1.0f + 0.2f * (float)i);
+        glEvalPoint2(i, 8 - (i * 8) / 10);
+        if (i % 3 == 0)
+            glVertex3f(-1.0f + 0.2f * (float)i, 0.0f, 0.8f);
+    }
+    glEnd();
 }
 
 static void patch_normal(void)
