@@ -656,6 +656,104 @@ static void select_feedback(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* Evaluation changes no current value (GL 1.1 section 5.1): after glColor3f, Mesa 22's
+ * glEvalCoord with a colour map leaves the current alpha 0 (and the next glVertex takes
+ * it); PGL keeps 1. */
+static void eval_keeps_current_alpha(void)
+{
+    static unsigned char buffer[8 * 8 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 8, 8), "an 8 x 8 context");
+    if (!ctx)
+        return;
+    static const GLfloat colors[2][4] = {{1.0f, 0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 1.0f, 1.0f}};
+    static const GLfloat line[2][3] = {{-1.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}};
+    glMap1f(GL_MAP1_COLOR_4, 0.0f, 1.0f, 4, 2, &colors[0][0]);
+    glMap1f(GL_MAP1_VERTEX_3, 0.0f, 1.0f, 3, 2, &line[0][0]);
+    glEnable(GL_MAP1_COLOR_4);
+    glEnable(GL_MAP1_VERTEX_3);
+    glColor3f(0.5f, 0.5f, 0.5f);
+    glBegin(GL_POINTS);
+    glEvalCoord1f(0.5f);
+    glVertex2f(0.9f, 0.9f);
+    glEnd();
+    glFinish();
+    GLfloat current[4];
+    glGetFloatv(GL_CURRENT_COLOR, current);
+    check(current[0] == 0.5f && current[3] == 1.0f,
+          "glEvalCoord with a colour map leaves the current colour's alpha 1");
+    const unsigned char *corner = &buffer[(7 * 8 + 7) * 4];
+    check(corner[0] == 128 && corner[3] == 255,
+          "a glVertex after glEvalCoord takes the current alpha 1");
+    OSMesaDestroyContext(ctx);
+}
+
+/* glEvalMesh2(GL_FILL) is quad strips (GL 1.1 section 5.1); Mesa 22 sends triangle
+ * strips, so outlined its quads show a diagonal. PGL's outline of a one-quad mesh has
+ * none (its flat-shaded quads take the colour of their last vertex, as quads do). */
+static void eval_mesh_quads(void)
+{
+    enum { S = 32 };
+    static unsigned char buffer[S * S * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, S, S), "a 32 x 32 context");
+    if (!ctx)
+        return;
+    static const GLfloat square[2][2][3] = {{{-0.8f, -0.8f, 0.0f}, {-0.8f, 0.8f, 0.0f}},
+                                            {{0.8f, -0.8f, 0.0f}, {0.8f, 0.8f, 0.0f}}};
+    glMap2f(GL_MAP2_VERTEX_3, 0.0f, 1.0f, 6, 2, 0.0f, 1.0f, 3, 2, &square[0][0][0]);
+    glEnable(GL_MAP2_VERTEX_3);
+    glMapGrid2f(1, 0.0f, 1.0f, 1, 0.0f, 1.0f);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glEvalMesh2(GL_FILL, 0, 1, 0, 1);
+    glFinish();
+    int lit = 0, centre = 0;
+    for (int i = 0; i < S * S; i++)
+        lit += buffer[i * 4] != 0;
+    for (int y = S / 2 - 3; y <= S / 2 + 3; y++)
+        for (int x = S / 2 - 3; x <= S / 2 + 3; x++)
+            centre += buffer[(y * S + x) * 4] != 0;
+    check(lit > 60 && centre == 0, "an outlined glEvalMesh2(GL_FILL) quad has no diagonal");
+    /* glMap2 of NULL points is GL_INVALID_VALUE, as glMap1's is in Mesa too; Mesa's
+     * glMap2 takes it and answers zeros for its points. */
+    glMap2f(GL_MAP2_VERTEX_3, 0.0f, 2.0f, 3, 2, 0.0f, 3.0f, 6, 2, NULL);
+    check(glGetError() == GL_INVALID_VALUE, "glMap2f of NULL points is GL_INVALID_VALUE");
+    GLfloat domain[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glGetMapfv(GL_MAP2_VERTEX_3, GL_DOMAIN, domain);
+    check(domain[1] == 1.0f && domain[3] == 1.0f, "and leaves the map as it was");
+    /* GL_COLOR_MATERIAL follows the current colour, which evaluation leaves alone; after
+     * evaluated colours Mesa lights the next vertices with the material glMaterial set
+     * (orange), as if the tracking had stopped. */
+    static const GLfloat colors[2][2][4] = {{{1.0f, 0.0f, 0.0f, 1.0f}, {0.0f, 1.0f, 0.0f, 1.0f}},
+                                            {{0.0f, 0.0f, 1.0f, 1.0f}, {1.0f, 1.0f, 0.0f, 1.0f}}};
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glMap2f(GL_MAP2_COLOR_4, 0.0f, 1.0f, 8, 2, 0.0f, 1.0f, 4, 2, &colors[0][0][0]);
+    glEnable(GL_MAP2_COLOR_4);
+    static const GLfloat orange[4] = {0.9f, 0.6f, 0.2f, 1.0f};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, orange);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_COLOR_MATERIAL);
+    glColor4f(0.8f, 0.8f, 0.8f, 1.0f);
+    glMapGrid2f(4, 0.0f, 1.0f, 4, 0.0f, 1.0f);
+    glEvalMesh2(GL_FILL, 0, 4, 0, 4);
+    glFinish();
+    /* Then a quad of plain vertices in the current grey, lit head on: grey. */
+    glDisable(GL_MAP2_COLOR_4);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    glVertex2f(-1.0f, -1.0f);
+    glVertex2f(1.0f, -1.0f);
+    glVertex2f(1.0f, 1.0f);
+    glVertex2f(-1.0f, 1.0f);
+    glEnd();
+    glFinish();
+    const unsigned char *middle = &buffer[(S / 2 * S + S / 2) * 4];
+    check(middle[0] > 100 && middle[0] == middle[1] && middle[1] == middle[2],
+          "lit vertices after evaluated colours take GL_COLOR_MATERIAL's current grey");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -692,8 +790,7 @@ int main(void)
     check(stencil == 8, "asking for stencil bits gives 8");
     /* Capabilities whose features other issues bring: refused until then (Mesa takes
      * them), so that a program learns they do nothing. */
-    static const GLenum later[] = {GL_LINE_SMOOTH, GL_POINT_SMOOTH, GL_POLYGON_SMOOTH,
-                                   GL_AUTO_NORMAL};
+    static const GLenum later[] = {GL_LINE_SMOOTH, GL_POINT_SMOOTH, GL_POLYGON_SMOOTH};
     for (size_t i = 0; i < sizeof later / sizeof later[0]; i++) {
         glEnable(later[i]);
         check(glGetError() == GL_INVALID_ENUM, "glEnable of a smoothing or GL_AUTO_NORMAL cap");
@@ -714,6 +811,8 @@ int main(void)
     stipple_textured();
     fuzz_found();
     select_feedback();
+    eval_keeps_current_alpha();
+    eval_mesh_quads();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

@@ -214,3 +214,9 @@ pgl_parallel_test(select_partitioned_1 1 select_partitioned 256)
 pgl_parallel_test(select_partitioned_3 3 select_partitioned 256)
 pgl_parallel_test(select_partitioned_4_batch2 4 select_partitioned 2)
 pgl_parallel_test(select_partitioned_2_batch1 2 select_partitioned 1)
+
+# Partitioned streams with evaluators (issue 16): every rank evaluates its own patches
+# and curves with maps of its own; one rank's picture at every count and setting.
+pgl_parallel_program(eval_partitioned)
+pgl_parallel_compare(eval_partitioned eval_partitioned split
+  1 2 3 4 3,PGL_MESSAGE_SPANS=1 2,PGL_ROWS=strips)

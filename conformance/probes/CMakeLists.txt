@@ -91,3 +91,6 @@ pgl_add_probe(osmesa_postprocess)
 pgl_add_probe(select_errors RANKS 3)
 pgl_add_probe(select_hits RANKS 2 3 4 PARTITIONED)
 pgl_add_probe(feedback_stream RANKS 2 3 4 PARTITIONED)
+# Evaluators (issue 16): maps, grids, queries, errors, lists and attributes, also at 3
+# ranks (evaluation happens on every rank as it records).
+pgl_add_probe(eval_errors RANKS 3)

@@ -57,3 +57,10 @@ add_test(NAME robust.out_of_step_extra
           -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_ends.cmake)
 set_tests_properties(robust.out_of_step_read robust.out_of_step_extra
                      PROPERTIES LABELS robustness TIMEOUT 120)
+
+# The evaluators (issue 16): NULL pointers, meshes over the whole integer range, large
+# maps in a list.
+add_executable(robust_eval_hostile eval_hostile.c)
+target_link_libraries(robust_eval_hostile PRIVATE pgl m)
+add_test(NAME robust.eval_hostile COMMAND robust_eval_hostile)
+set_tests_properties(robust.eval_hostile PROPERTIES LABELS robustness TIMEOUT 300)

@@ -148,3 +148,24 @@ foreach(v lit flat inside line silhouette point unlit list)
   pgl_add_scene(quadrics_${v} SOURCE quadrics.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
 endforeach()
 pgl_add_scene(quadrics_textured SOURCE quadrics.c ARGS textured COMPARE ${TEXTURE_COLOURS})
+# Evaluators (issue 16): Bezier patches filled (auto normals, rational, a normal map,
+# flat shaded), outlined and as points, textured by a map; curves of orders 2 to 8, by
+# mesh, coordinate and grid point; maps in display lists and under GL_EVAL_BIT. Lit and
+# smooth surfaces: SMOOTH_COLOURS.
+foreach(variant patch_fill patch_normal patch_texture patch_color_material lists)
+  pgl_add_scene(eval_${variant} SOURCE eval.c ARGS ${variant} COMPARE ${SMOOTH_COLOURS})
+endforeach()
+# Lines and points: PGL evaluates in double by de Casteljau, Mesa in float by another
+# scheme; a vertex that lands within a rounding error of a pixel boundary can move a line
+# pixel over (seen: 2 of 19200), so these allow 0.05 % of pixels beyond +-2.
+foreach(variant patch_line curves)
+  pgl_add_scene(eval_${variant} SOURCE eval.c ARGS ${variant}
+                COMPARE --min-identical 0 --tolerance 2 --min-within 99.95)
+endforeach()
+# Evaluated strips cut between ranks at record time (replicated streams, batches of 1
+# and 2 units), as glBegin/glEnd strips are.
+pgl_add_scene(batches_eval_patch_fill SOURCE eval.c ARGS patch_fill COMPARE ${SMOOTH_COLOURS}
+              VARIANTS ${PGL_BATCH_VARIANTS})
+pgl_add_scene(batches_eval_curves SOURCE eval.c ARGS curves
+              COMPARE --min-identical 0 --tolerance 2 --min-within 99.95
+              VARIANTS ${PGL_BATCH_VARIANTS})

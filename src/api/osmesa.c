@@ -123,6 +123,7 @@ PGL_API void OSMesaDestroyContext(OSMesaContext ctx)
     free(ctx->begin_materials);
     free(ctx->depth_export);
     pgl_select_free(&ctx->select);
+    pgl_eval_maps_free(&ctx->eval_maps);
     free(ctx);
 }
 

@@ -11,6 +11,7 @@
 
 #include "context/client.h"
 #include "context/debug.h"
+#include "context/eval_maps.h"
 #include "context/state.h"
 #include "fragment/fragment.h"
 #include "record/list.h"
@@ -106,6 +107,8 @@ struct osmesa_context {
     /* Selection and feedback: the render mode, the name stack, the buffers and this
      * rank's log of the pass (select/select.h). */
     pgl_select_state select;
+    /* The evaluators' maps (context/eval_maps.h), their control points copied at glMap. */
+    pgl_eval_maps eval_maps;
 };
 
 typedef struct osmesa_context pgl_context;
