@@ -64,3 +64,11 @@ add_executable(robust_eval_hostile eval_hostile.c)
 target_link_libraries(robust_eval_hostile PRIVATE pgl m)
 add_test(NAME robust.eval_hostile COMMAND robust_eval_hostile)
 set_tests_properties(robust.eval_hostile PROPERTIES LABELS robustness TIMEOUT 300)
+# OSMesaDestroyContext with a frame pending (issue 13): dropped, said, no rank waiting.
+add_executable(robust_destroy_pending destroy_pending.c)
+target_link_libraries(robust_destroy_pending PRIVATE pgl)
+add_test(NAME robust.destroy_pending
+  COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+          -DPROGRAM=$<TARGET_FILE:robust_destroy_pending>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/destroy_pending.cmake)
+set_tests_properties(robust.destroy_pending PROPERTIES LABELS robustness TIMEOUT 120)

@@ -114,6 +114,15 @@ PGL_API void OSMesaDestroyContext(OSMesaContext ctx)
         return;
     if (pgl_current_context() == ctx)
         pgl_set_current_context(NULL);
+    /* Not a frame end: destroying is this rank's own business (a frame end here would be
+     * collective, and a rank that destroys alone would wait for ever). So a frame drawn
+     * and not ended is dropped, and said so on stderr: GL 1.1 leaves the results of
+     * commands not finished undefined, but the program is told. */
+    if (ctx->buffer && ctx->stream.commands > 0)
+        fprintf(stderr,
+                "pgl: rank %d: OSMesaDestroyContext dropped the frame drawn since the last "
+                "frame end (%zu commands); glFinish before destroying the context keeps it\n",
+                pglRank(), ctx->stream.commands);
     pgl_frame_release(ctx);
     pgl_lists_free(ctx);
     pgl_tex_table_free(&ctx->textures);
