@@ -220,3 +220,15 @@ pgl_parallel_test(select_partitioned_2_batch1 2 select_partitioned 1)
 pgl_parallel_program(eval_partitioned)
 pgl_parallel_compare(eval_partitioned eval_partitioned split
   1 2 3 4 3,PGL_MESSAGE_SPANS=1 2,PGL_ROWS=strips)
+# Junk on the wire (issue 13): at frame 2 every rank sends the next a 1 KiB credit message
+# and a 1 KiB spans message of no valid header, as a hostile or broken peer might; once
+# with messages of one span (the junk larger than the receive buffer: taken off the wire
+# without allocating, Open MPI's truncation error not fatal) and once of 512 (the junk
+# read and refused). Frame 2 must render as if nothing had come.
+foreach(np 2 3)
+  pgl_parallel_test(junk_messages_small_${np} ${np} oom ok TIMEOUT 30
+    ENV PGL_TEST_FAIL_ALLOC=junk_credit:2,junk_spans:2 PGL_TRANSPORT=messages
+        PGL_MESSAGE_SPANS=1)
+  pgl_parallel_test(junk_messages_${np} ${np} oom ok TIMEOUT 30
+    ENV PGL_TEST_FAIL_ALLOC=junk_credit:2,junk_spans:2 PGL_TRANSPORT=messages)
+endforeach()

@@ -71,6 +71,10 @@ int pgl_comm_probe(int tag, int *source, size_t *bytes);
  * bytes received, or -1. */
 long pgl_comm_recv(void *buf, size_t bytes, int source, int tag);
 
+/* Takes the message found by pgl_comm_probe off the wire and drops it, whatever its
+ * size, allocating nothing: what a rank does with a message it cannot trust. */
+void pgl_comm_discard(int source, int tag);
+
 /* Collectives over PGL's communicator. */
 void pgl_comm_barrier(void);
 /* recv gets every rank's bytes, rank order. */

@@ -187,6 +187,20 @@ int pgl_comm_probe(int tag, int *source, size_t *bytes)
     return 1;
 }
 
+void pgl_comm_discard(int source, int tag)
+{
+    /* Into a few bytes, whatever the message's size: MPI reports the truncation, which
+     * must not be fatal here, and the message is consumed all the same. */
+    MPI_Comm comm = handle_of(state());
+    MPI_Errhandler fatal;
+    MPI_Comm_get_errhandler(comm, &fatal);
+    MPI_Comm_set_errhandler(comm, MPI_ERRORS_RETURN);
+    unsigned char tiny[16];
+    MPI_Recv(tiny, (int)sizeof tiny, MPI_BYTE, source, tag, comm, MPI_STATUS_IGNORE);
+    MPI_Comm_set_errhandler(comm, fatal);
+    MPI_Errhandler_free(&fatal);
+}
+
 long pgl_comm_recv(void *buf, size_t bytes, int source, int tag)
 {
     const pgl_comm_state *c = state();

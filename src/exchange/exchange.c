@@ -14,6 +14,7 @@
 
 #include "comm/comm.h"
 #include "exchange/exchange_impl.h"
+#include "exchange/fault.h"
 
 pgl_exchange *pgl_exchange_create(const pgl_exchange_config *cfg)
 {
@@ -200,6 +201,20 @@ int pgl_exchange_check_relay(const void *msg, size_t bytes, int max_spans, int m
     return 0;
 }
 
+/* Tests only (exchange/fault.h): what a hostile or broken peer might send, small enough
+ * to go out at once (an eager send), so the frame's end can wait for it. */
+static void send_junk(pgl_exchange *x)
+{
+    static const unsigned char junk[1024];
+    if (x->shm || x->relay || x->p < 2)
+        return;
+    const int to = (x->rank + 1) % x->p;
+    if (pgl_fault_hit(PGL_FAULT_JUNK_CREDIT))
+        pgl_comm_isend(junk, sizeof junk, to, PGL_TAG_CREDIT, &x->junk[0]);
+    if (pgl_fault_hit(PGL_FAULT_JUNK_SPANS))
+        pgl_comm_isend(junk, sizeof junk, to, PGL_TAG_SPANS, &x->junk[1]);
+}
+
 int pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
                              pgl_exchange_event_fn event, void *user)
 {
@@ -220,6 +235,7 @@ int pgl_exchange_begin_frame(pgl_exchange *x, pgl_exchange_apply_fn apply,
     }
     x->frame++;
     memset(&x->stats, 0, sizeof x->stats);
+    send_junk(x);
     memset(x->talked, 0, (size_t)x->p);
     for (int r = 0; r < x->p; r++) {
         if (!x->in[r].ch) /* a shared queue's position runs on from frame to frame */
@@ -335,24 +351,19 @@ void pgl_xchg_drain(pgl_exchange *x)
 static void receive_spans(pgl_exchange *x, int source, size_t bytes)
 {
     unsigned char *buf = x->scratch;
-    unsigned char *big = NULL;
-    if (bytes > x->scratch_bytes) {
-        /* Never larger for a well-behaved peer; take it off the wire and drop it. */
-        big = malloc(bytes);
-        buf = big;
-    }
-    long got = buf ? pgl_comm_recv(buf, bytes, source, PGL_TAG_SPANS) : -1;
     inbox *in = &x->in[source];
-    if (got < 0 || big || source == x->rank ||
+    if (bytes > x->scratch_bytes) {
+        /* Never larger for a well-behaved peer: off the wire, allocating nothing. */
+        pgl_comm_discard(source, PGL_TAG_SPANS);
+        fprintf(stderr, "pgl[%d]: dropped a malformed exchange message from rank %d\n",
+                x->rank, source);
+        return;
+    }
+    long got = pgl_comm_recv(buf, bytes, source, PGL_TAG_SPANS);
+    if (got < 0 || source == x->rank ||
         pgl_exchange_check_message(buf, (size_t)got, (int)x->L) != 0) {
         fprintf(stderr, "pgl[%d]: dropped a malformed exchange message from rank %d\n",
                 x->rank, source);
-        free(big);
-        if (!buf) {
-            /* Out of memory: still consume the message so the channel stays in step. */
-            unsigned char tiny[sizeof(pgl_exchange_header)];
-            pgl_comm_recv(tiny, sizeof tiny, source, PGL_TAG_SPANS);
-        }
         return;
     }
     pgl_exchange_header h;
@@ -379,11 +390,8 @@ static void receive_credit(pgl_exchange *x, int source, size_t bytes)
 {
     uint32_t n = 0;
     if (bytes != sizeof n || source == x->rank) {
-        /* Take it off the wire whatever it is, and ignore it. */
-        unsigned char *junk = malloc(bytes ? bytes : 1);
-        if (junk)
-            pgl_comm_recv(junk, bytes, source, PGL_TAG_CREDIT);
-        free(junk);
+        /* Take it off the wire whatever it is, allocating nothing, and ignore it. */
+        pgl_comm_discard(source, PGL_TAG_CREDIT);
         fprintf(stderr, "pgl[%d]: dropped a malformed credit message from rank %d\n",
                 x->rank, source);
         return;
@@ -656,6 +664,8 @@ void pgl_exchange_end_frame(pgl_exchange *x)
         count_partners(x);
         return;
     }
+    pgl_comm_wait(&x->junk[0]);
+    pgl_comm_wait(&x->junk[1]);
     for (int d = 0; d < x->p; d++)
         if (d != x->rank)
             flush(x, d); /* counts its own waiting */

@@ -134,6 +134,7 @@ struct pgl_exchange {
     pgl_exchange_event_fn event;
     void *user;
     pgl_exchange_stats stats;
+    pgl_comm_request junk[2]; /* tests only: junk sent this frame (exchange/fault.h) */
 };
 
 static inline size_t message_bytes(uint32_t spans)

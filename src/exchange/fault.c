@@ -19,6 +19,7 @@ static pgl_fault_state *faults(void)
 
 static const char *const site_names[PGL_FAULT_SITES] = {
     "settings", "segments", "segment_list", "shm_release", "shm_stage", "shm_create",
+    "junk_credit", "junk_spans",
 };
 
 /* One <site>:<frame>[:<rank>] entry; 0 when it reads. */

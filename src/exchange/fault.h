@@ -19,6 +19,10 @@
  *   shm_create    the shared segments themselves: fails on every rank whatever the rank
  *                 given, since the segments are made collectively and fail on every rank
  *                 alike (comm/comm.h)
+ *   junk_credit   not an allocation: the rank sends the next rank a 1 KiB credit message,
+ *                 as a hostile or broken peer might, at the frame's start (the message
+ *                 transport's direct exchange, exchange/exchange.c)
+ *   junk_spans    the same with a 1 KiB spans message of no valid header
  *
  * It lives in src/exchange/, the lowest layer with a site, so that frame/ can use it too.
  * Unarmed, each site costs one predictable branch; none is on a per-span path. */
@@ -34,6 +38,8 @@ typedef enum pgl_fault_site {
     PGL_FAULT_SHM_RELEASE,
     PGL_FAULT_SHM_STAGE,
     PGL_FAULT_SHM_CREATE,
+    PGL_FAULT_JUNK_CREDIT,
+    PGL_FAULT_JUNK_SPANS,
     PGL_FAULT_SITES
 } pgl_fault_site;
 

@@ -327,21 +327,15 @@ static void receive_message(pgl_exchange *x, int source, size_t bytes)
 {
     relay_link *lk = pgl_relay_link_to(x, source);
     unsigned char *buf = x->scratch;
-    unsigned char *big = NULL;
     if (bytes > x->scratch_bytes) {
-        big = malloc(bytes);
-        buf = big;
-    }
-    if (!buf) {
-        unsigned char tiny[sizeof(pgl_exchange_header)];
-        pgl_comm_recv(tiny, sizeof tiny, source, PGL_TAG_SPANS);
+        /* Never larger for a well-behaved peer: off the wire, allocating nothing. */
+        pgl_comm_discard(source, PGL_TAG_SPANS);
         drop(x, source, "too large");
         return;
     }
     long got = pgl_comm_recv(buf, bytes, source, PGL_TAG_SPANS);
     pgl_exchange_header h;
-    if (got < (long)sizeof h || big || !lk) {
-        free(big);
+    if (got < (long)sizeof h || !lk) {
         drop(x, source, "size or sender");
         return;
     }
@@ -364,9 +358,8 @@ static void receive_credit(pgl_exchange *x, int source, size_t bytes)
         buf = junk;
     }
     long got = buf ? pgl_comm_recv(buf, bytes, source, PGL_TAG_CREDIT) : -1;
-    if (!buf) {
-        pgl_comm_recv(e, sizeof e, source, PGL_TAG_CREDIT);
-    }
+    if (!buf) /* out of memory: off the wire all the same, and no truncation error */
+        pgl_comm_discard(source, PGL_TAG_CREDIT);
     if (got < 0 || !lk || (size_t)got % sizeof(credit_entry) != 0) {
         free(junk);
         drop(x, source, "credit");
