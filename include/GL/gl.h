@@ -818,6 +818,9 @@ GLAPI void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask);
 GLAPI void GLAPIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
 GLAPI void GLAPIENTRY glStencilMask(GLuint mask);
 GLAPI void GLAPIENTRY glClearStencil(GLint s);
+/* The accumulation buffer (section 4.2.4). */
+GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value);
+GLAPI void GLAPIENTRY glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
 
 /* Chapter 4: alpha test, blending, logic op, the draw and read buffers. */
 GLAPI void GLAPIENTRY glAlphaFunc(GLenum func, GLclampf ref);

@@ -5,7 +5,7 @@
  * mask names, from the table below (state.h keeps each group in a struct of its own).
  * GL_ENABLE_BIT restores every capability glEnable knows (api/enable.h), wherever its
  * flag lives in pgl_gl_state, so a capability added there is covered without an edit
- * here. A group whose feature PGL lacks (accumulation, pixel modes, evaluators) is
+ * here. A group whose feature PGL lacks (pixel modes, evaluators) is
  * accepted and has nothing to restore. GL_STENCIL_BUFFER_BIT is the stencil struct,
  * GL_STENCIL_TEST included.
  *
@@ -60,6 +60,8 @@ static const attrib_group groups[] = {
     GROUP(GL_PIXEL_MODE_BIT, read_buffer),
     /* The stencil buffer */
     GROUP(GL_STENCIL_BUFFER_BIT, stencil),
+    /* The accumulation buffer's clear value (api/accum.c) */
+    GROUP(GL_ACCUM_BUFFER_BIT, accum_clear),
     /* The polygon stipple (api/rastops.c). */
     GROUP(GL_POLYGON_STIPPLE_BIT, polygon_stipple),
 };

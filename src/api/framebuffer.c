@@ -112,10 +112,10 @@ GLenum pgl_check_clear(const pgl_list_arg *a, const char **why)
 
 void pgl_apply_clear(pgl_context *ctx, const pgl_list_arg *a)
 {
-    /* The accumulation buffer does not exist in PGL yet; clearing it is a no-op as GL
-     * specifies for absent buffers (so is a stencil clear without a stencil buffer,
-     * frame/segments.c). */
-    GLbitfield mask = a[0].u & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    /* Clearing a buffer the context lacks is a no-op, as GL specifies (the stencil and
+     * accumulation clears without their buffers, frame/segments.c). */
+    GLbitfield mask = a[0].u & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT |
+                                GL_ACCUM_BUFFER_BIT);
     if (mask)
         pgl_record_clear(ctx, mask);
 }

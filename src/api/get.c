@@ -254,10 +254,13 @@ static const get_entry get_table[] = {
     { GL_DEPTH_BITS, FUNC(1, get_buffer_bits) },
     { GL_STENCIL_BITS, FUNC(1, get_buffer_bits) },
     { GL_INDEX_BITS, CONST1(0) },
-    { GL_ACCUM_RED_BITS, CONST1(0) },
-    { GL_ACCUM_GREEN_BITS, CONST1(0) },
-    { GL_ACCUM_BLUE_BITS, CONST1(0) },
-    { GL_ACCUM_ALPHA_BITS, CONST1(0) },
+    /* The accumulation buffer (api/accum.c): 16 bits a channel when there is one, alpha
+     * too in the formats without alpha, as Mesa 22 answers. */
+    { GL_ACCUM_RED_BITS, ONE(ST_INT, accum_bits) },
+    { GL_ACCUM_GREEN_BITS, ONE(ST_INT, accum_bits) },
+    { GL_ACCUM_BLUE_BITS, ONE(ST_INT, accum_bits) },
+    { GL_ACCUM_ALPHA_BITS, ONE(ST_INT, accum_bits) },
+    { GL_ACCUM_CLEAR_VALUE, ARRAY4(ST_FLOAT, 1, gl.accum_clear) },
     { GL_AUX_BUFFERS, CONST1(0) },
     { GL_RGBA_MODE, CONST1(GL_TRUE) },
     { GL_INDEX_MODE, CONST1(GL_FALSE) },

@@ -58,11 +58,10 @@ PGL_API OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLi
     ctx->format = format;
     ctx->depth_bits = pgl_osmesa_depth_bits(depthBits, stencilBits);
     /* Stencil: Mesa's one depth-stencil buffer has 8 stencil bits, whatever was asked
-     * (the probe.osmesa_sizes test holds it). There is no accumulation buffer yet, so a
-     * request for one gets 0 bits, which GL_ACCUM_*_BITS report (Mesa's would be 16:
-     * docs/differences.md). */
+     * (the probe.osmesa_sizes test holds it). Accumulation: Mesa's buffer has 16 bits
+     * a channel, whatever was asked above 0 (fragment/accum.h). */
     ctx->stencil_bits = stencilBits > 0 ? 8 : 0;
-    ctx->accum_bits = 0;
+    ctx->accum_bits = accumBits > 0 ? 16 : 0;
     return ctx;
 }
 

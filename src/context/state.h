@@ -215,6 +215,8 @@ typedef struct pgl_gl_state {
     GLenum read_buffer;
     pgl_stencil_state stencil;
     pgl_polygon_stipple_state polygon_stipple;
+    /* GL_ACCUM_BUFFER_BIT: glClearAccum's value, clamped to [-1, 1] (api/accum.c). */
+    float accum_clear[4];
 } pgl_gl_state;
 
 void pgl_state_init(pgl_gl_state *state, int width, int height);

@@ -10,6 +10,7 @@
  * checks this on random spans, at both widths). A span under the stencil test always
  * takes the general loop. */
 #include "fragment/fragment.h"
+#include "fragment/accum.h"
 
 #include "fragment/color_ops.h"
 #include "fragment/fog.h"
@@ -843,4 +844,6 @@ void pgl_frag_apply_clear(const pgl_band *band, const pgl_frag_clear *clear)
                 s[x] = (uint8_t)((s[x] & keep) | put);
         }
     }
+    if (clear->clear_accum)
+        pgl_frag_clear_accum(band, x0, clear->y0, x1, clear->y1, clear->accum);
 }

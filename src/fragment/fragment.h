@@ -30,6 +30,9 @@ typedef struct pgl_band {
      * alpha as 1 (fragment/color_ops.h). */
     uint8_t no_alpha;
     uint8_t *stencil;           /* rows * width 8-bit values, or NULL without a stencil buffer */
+    /* The accumulation buffer (fragment/accum.h): rows * width * 4 signed 16-bit values,
+     * or NULL without one. */
+    int16_t *accum;
 } pgl_band;
 
 /* Depth functions in the order of their GL tokens (GL_NEVER + i). */
@@ -68,6 +71,10 @@ typedef struct pgl_frag_clear {
     uint8_t clear_stencil;      /* GL_STENCIL_BUFFER_BIT, with a stencil buffer */
     uint8_t stencil;            /* glClearStencil's low 8 bits */
     uint8_t stencil_write_mask; /* glStencilMask's low 8 bits */
+    /* GL_ACCUM_BUFFER_BIT, with an accumulation buffer: glClearAccum's value in buffer
+     * units (fragment/accum.h); the colour mask does not apply (4.2.3). */
+    uint8_t clear_accum;
+    int16_t accum[4];
 } pgl_frag_clear;
 
 /* Local row index of window row y, or -1 when this band does not own it. */

@@ -116,15 +116,20 @@ int pgl_frame_bind(pgl_context *ctx, int width, int height)
     uint32_t *depth = ctx->depth_bits ? calloc(pixels ? pixels : 1, sizeof *depth) : NULL;
     /* The stencil plane: one byte a pixel of this rank's rows, like depth. */
     uint8_t *stencil = ctx->stencil_bits ? calloc(pixels ? pixels : 1, 1) : NULL;
-    if (!color || (ctx->depth_bits && !depth) || (ctx->stencil_bits && !stencil)) {
+    /* The accumulation plane: four 16-bit values a pixel of this rank's rows. */
+    int16_t *accum = ctx->accum_bits ? calloc(pixels ? pixels : 1, 4 * sizeof *accum) : NULL;
+    if (!color || (ctx->depth_bits && !depth) || (ctx->stencil_bits && !stencil) ||
+        (ctx->accum_bits && !accum)) {
         free(color);
         free(depth);
         free(stencil);
+        free(accum);
         return -1;
     }
     free(b->color);
     free(b->depth);
     free(b->stencil);
+    free(b->accum);
     b->width = width;
     b->height = height;
     b->y0 = y0;
@@ -133,6 +138,7 @@ int pgl_frame_bind(pgl_context *ctx, int width, int height)
     b->color = color;
     b->depth = depth;
     b->stencil = stencil;
+    b->accum = accum;
     b->depth_max = depth_max_for_bits(ctx->depth_bits);
     fd->image_valid = 0;
     return 0;
@@ -143,6 +149,7 @@ void pgl_frame_release(pgl_context *ctx)
     free(ctx->band.color);
     free(ctx->band.depth);
     free(ctx->band.stencil);
+    free(ctx->band.accum);
     memset(&ctx->band, 0, sizeof ctx->band);
     free(ctx->depth_export);
     ctx->depth_export = NULL;
@@ -228,6 +235,13 @@ static void replay_local(pgl_context *ctx, int wide, PGLframestats *st)
                 pgl_frag_apply_clear(band, &c);
             }
             break;
+        case PGL_CMD_ACCUM:
+            if (state) {
+                pgl_frag_accum a;
+                pgl_accum_from_command((const pgl_cmd_accum *)cmd, state, band, &a);
+                pgl_frag_apply_accum(band, &a);
+            }
+            break;
         }
     }
 }
@@ -262,6 +276,8 @@ static void owner_event(void *user, uint32_t segment)
     const pgl_segment *s = &o->segments->items[segment];
     if (s->kind == PGL_SEGMENT_CLEAR)
         pgl_frag_apply_clear(o->band, &s->clear);
+    else if (s->kind == PGL_SEGMENT_ACCUM)
+        pgl_frag_apply_accum(o->band, &s->accum);
 }
 
 /* Early depth for the texture stage on several ranks, for the rows this rank owns. The
@@ -532,7 +548,8 @@ void pgl_frame_finish(pgl_context *ctx)
         st.total = pgl_comm_time() - t0;
         st.exchange_bytes = fd->exchange ? pgl_config_of(process)->exchange_bytes : 0;
         st.framebuffer_bytes = (size_t)ctx->band.width * (size_t)ctx->band.rows *
-                               (4 + (ctx->band.depth ? 4 : 0) + (ctx->band.stencil ? 1 : 0));
+                               (4 + (ctx->band.depth ? 4 : 0) + (ctx->band.stencil ? 1 : 0) +
+                                (ctx->band.accum ? 8 : 0));
         fd->stats = st;
         fd->last_frame_end = pgl_comm_time();
         if (ready && cfg->stats)

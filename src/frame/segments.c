@@ -86,6 +86,34 @@ void pgl_clear_from_command(const pgl_cmd_clear *cmd, const pgl_draw_state *s,
     c->clear_stencil = (cmd->mask & GL_STENCIL_BUFFER_BIT) && band->stencil != NULL;
     c->stencil = (uint8_t)(cmd->stencil & 0xFF);
     c->stencil_write_mask = (uint8_t)(s->stencil.write_mask & 0xFFu);
+    /* Accumulation clears: the scissor box, not the colour mask (4.2.3). */
+    c->clear_accum = (cmd->mask & GL_ACCUM_BUFFER_BIT) && band->accum != NULL;
+    for (int i = 0; i < 4 && c->clear_accum; i++)
+        c->accum[i] = pgl_accum_clear_value(cmd->accum[i]);
+}
+
+void pgl_accum_from_command(const pgl_cmd_accum *cmd, const pgl_draw_state *s,
+                            const pgl_band *band, pgl_frag_accum *a)
+{
+    /* The same rectangle a clear covers: the framebuffer, cut by the scissor box. */
+    pgl_cmd_clear none;
+    memset(&none, 0, sizeof none);
+    pgl_frag_clear box;
+    pgl_clear_from_command(&none, s, band, &box);
+    memset(a, 0, sizeof *a);
+    a->x0 = box.x0;
+    a->y0 = box.y0;
+    a->x1 = box.x1;
+    a->y1 = box.y1;
+    const int op = pgl_accum_op_of(cmd->op);
+    a->op = (uint8_t)(op < 0 ? PGL_ACCUM_MULT : op);
+    a->value = cmd->value;
+    if (a->op == PGL_ACCUM_MULT && op < 0)
+        a->value = 1.0f; /* not made by glAccum, which checks op: change nothing */
+    a->read_color = !cmd->read_none;
+    /* RETURN writes the draw buffer through the colour mask; GL_NONE writes nothing. */
+    for (int i = 0; i < 4; i++)
+        a->color_write[i] = s->color_ops.draw_buffer != GL_NONE && s->color_mask[i];
 }
 
 uint32_t pgl_segment_cursor_step(pgl_segment_cursor *cur, const pgl_cmd *cmd,
@@ -101,7 +129,7 @@ uint32_t pgl_segment_cursor_step(pgl_segment_cursor *cur, const pgl_cmd *cmd,
             cur->coop = c;
             cur->segment++;
         }
-    } else if (cmd->kind == PGL_CMD_CLEAR) {
+    } else if (cmd->kind == PGL_CMD_CLEAR || cmd->kind == PGL_CMD_ACCUM) {
         cur->segment++;
     }
     return cur->segment;
@@ -128,7 +156,8 @@ int pgl_segments_build(pgl_segment_table *t, const pgl_stream *stream, const pgl
     t->count = 0;
     t->drew = 0;
     for (const pgl_cmd *cmd = stream->head; cmd && !t->drew; cmd = cmd->next)
-        t->drew = cmd->kind == PGL_CMD_PRIMITIVE || cmd->kind == PGL_CMD_CLEAR;
+        t->drew = cmd->kind == PGL_CMD_PRIMITIVE || cmd->kind == PGL_CMD_CLEAR ||
+                  cmd->kind == PGL_CMD_ACCUM;
     pgl_segment_cursor cur = {0};
     const pgl_draw_state *state = NULL;
     pgl_segment seg;
@@ -154,6 +183,10 @@ int pgl_segments_build(pgl_segment_table *t, const pgl_stream *stream, const pgl
             seg.kind = PGL_SEGMENT_CLEAR;
             if (state)
                 pgl_clear_from_command((const pgl_cmd_clear *)cmd, state, band, &seg.clear);
+        } else if (cmd->kind == PGL_CMD_ACCUM) {
+            seg.kind = PGL_SEGMENT_ACCUM;
+            if (state)
+                pgl_accum_from_command((const pgl_cmd_accum *)cmd, state, band, &seg.accum);
         } else {
             seg.kind = PGL_SEGMENT_STATE;
         }
@@ -207,7 +240,10 @@ static const char *depth_func_name(int f)
 
 static const char *kind_name(pgl_segment_kind k)
 {
-    return k == PGL_SEGMENT_CLEAR ? "glClear" : k == PGL_SEGMENT_STATE ? "state change" : "start";
+    return k == PGL_SEGMENT_CLEAR   ? "glClear"
+           : k == PGL_SEGMENT_ACCUM ? "glAccum"
+           : k == PGL_SEGMENT_STATE ? "state change"
+                                    : "start";
 }
 
 /* The stencil part of first_field. */
@@ -251,6 +287,29 @@ static int stencil_field(const pgl_segment *a, const pgl_segment *b, difference 
         snprintf(d->field, sizeof d->field, "glClearStencil (or the glClear mask)");
         snprintf(d->mine, sizeof d->mine, "%d %d", c->clear_stencil, c->stencil);
         snprintf(d->root, sizeof d->root, "%d %d", e->clear_stencil, e->stencil);
+        return 1;
+    }
+    return 0;
+}
+
+/* The accumulation part of first_field: a glAccum's operation, value and rectangle, and
+ * a clear's accumulation value. */
+static int accum_field(const pgl_segment *a, const pgl_segment *b, difference *d)
+{
+    const pgl_frag_accum *x = &a->accum, *y = &b->accum;
+    if (memcmp(x, y, sizeof *x) != 0) {
+        snprintf(d->field, sizeof d->field, "glAccum (or its scissor box or colour mask)");
+        snprintf(d->mine, sizeof d->mine, "op %d value %g", x->op, x->value);
+        snprintf(d->root, sizeof d->root, "op %d value %g", y->op, y->value);
+        return 1;
+    }
+    const pgl_frag_clear *c = &a->clear, *e = &b->clear;
+    if (c->clear_accum != e->clear_accum || memcmp(c->accum, e->accum, sizeof c->accum) != 0) {
+        snprintf(d->field, sizeof d->field, "glClearAccum (or the glClear mask)");
+        snprintf(d->mine, sizeof d->mine, "%d %d %d %d %d", c->clear_accum, c->accum[0],
+                 c->accum[1], c->accum[2], c->accum[3]);
+        snprintf(d->root, sizeof d->root, "%d %d %d %d %d", e->clear_accum, e->accum[0],
+                 e->accum[1], e->accum[2], e->accum[3]);
         return 1;
     }
     return 0;
@@ -335,7 +394,9 @@ static int first_field(const pgl_segment *a, const pgl_segment *b, difference *d
         snprintf(d->root, sizeof d->root, "%u", e->depth);
         return 1;
     }
-    return stencil_field(a, b, d);
+    if (stencil_field(a, b, d))
+        return 1;
+    return accum_field(a, b, d);
 }
 
 /* Summaries first, then differences: both have 8-byte alignment and sizes. */
@@ -403,6 +464,7 @@ int pgl_segments_agree(const pgl_segment_table *t, int width, int height, void *
             pgl_segment b = root_count > n ? root[n] : root[n - 1];
             b.kind = a.kind;
             b.clear = a.clear;
+            b.accum = a.accum;
             if (first_field(&a, &b, &d))
                 d.segment = (int64_t)n;
         }

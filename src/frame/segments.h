@@ -12,6 +12,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "fragment/accum.h"
 #include "fragment/fragment.h"
 #include "record/stream.h"
 
@@ -19,6 +20,7 @@ typedef enum pgl_segment_kind {
     PGL_SEGMENT_START,      /* the frame's first segment: no event */
     PGL_SEGMENT_STATE,      /* cooperative state changed */
     PGL_SEGMENT_CLEAR,      /* a glClear */
+    PGL_SEGMENT_ACCUM,      /* a glAccum (fragment/accum.h) */
 } pgl_segment_kind;
 
 /* The cooperative state a span is drawn with, as compared between ranks. */
@@ -32,6 +34,7 @@ typedef struct pgl_segment {
     pgl_segment_kind kind;
     pgl_coop_state coop;
     pgl_frag_clear clear;       /* for PGL_SEGMENT_CLEAR */
+    pgl_frag_accum accum;       /* for PGL_SEGMENT_ACCUM */
 } pgl_segment;
 
 typedef struct pgl_segment_table {
@@ -46,6 +49,10 @@ void pgl_coop_from_state(const pgl_draw_state *s, const pgl_band *band, pgl_coop
 /* The clear a glClear command makes with draw state s. */
 void pgl_clear_from_command(const pgl_cmd_clear *cmd, const pgl_draw_state *s,
                             const pgl_band *band, pgl_frag_clear *c);
+
+/* The operation a glAccum command makes with draw state s. */
+void pgl_accum_from_command(const pgl_cmd_accum *cmd, const pgl_draw_state *s,
+                            const pgl_band *band, pgl_frag_accum *a);
 
 /* Walks the stream and lists its segments. Returns 0, or -1 when out of memory. */
 int pgl_segments_build(pgl_segment_table *t, const pgl_stream *stream, const pgl_band *band);

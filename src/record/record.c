@@ -221,5 +221,21 @@ void pgl_record_clear(pgl_context *ctx, GLbitfield mask)
     memcpy(cmd->color, ctx->gl.color.clear, sizeof cmd->color);
     cmd->depth = ctx->gl.depth.clear;
     cmd->stencil = ctx->gl.stencil.clear;
+    memcpy(cmd->accum, ctx->gl.accum_clear, sizeof cmd->accum);
     pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_CLEAR);
+}
+
+void pgl_record_accum(pgl_context *ctx, GLenum op, float value)
+{
+    if (pgl_record_draw_state(ctx) != 0)
+        return;
+    pgl_cmd_accum *cmd = pgl_stream_alloc(&ctx->stream, sizeof *cmd);
+    if (!cmd) {
+        out_of_memory(ctx);
+        return;
+    }
+    cmd->op = op;
+    cmd->value = value;
+    cmd->read_none = ctx->gl.read_buffer == GL_NONE;
+    pgl_stream_append(&ctx->stream, &cmd->hdr, PGL_CMD_ACCUM);
 }

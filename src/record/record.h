@@ -37,5 +37,7 @@ void pgl_record_primitive_ref(pgl_context *ctx, GLenum mode, const pgl_rvertex *
 
 /* Appends a glClear. */
 void pgl_record_clear(pgl_context *ctx, GLbitfield mask);
+/* glAccum, checked (fragment/accum.h): a frame-level event like a clear. */
+void pgl_record_accum(pgl_context *ctx, GLenum op, float value);
 
 #endif

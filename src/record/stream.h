@@ -69,6 +69,7 @@ typedef enum pgl_cmd_kind {
     PGL_CMD_STATE,      /* later commands are drawn with this state */
     PGL_CMD_PRIMITIVE,  /* one glBegin/glEnd (or glRect) */
     PGL_CMD_CLEAR,      /* glClear, with the state current at the call */
+    PGL_CMD_ACCUM,      /* glAccum, with the state current at the call */
 } pgl_cmd_kind;
 
 typedef struct pgl_cmd {
@@ -109,7 +110,18 @@ typedef struct pgl_cmd_clear {
     float color[4];
     double depth;
     GLint stencil;              /* glClearStencil as given */
+    float accum[4];             /* glClearAccum, clamped to [-1, 1] */
 } pgl_cmd_clear;
+
+/* glAccum (fragment/accum.h): the operation and its value; the scissor box, colour mask
+ * and draw buffer are the preceding state command's, and the read buffer is read at the
+ * call (it is not drawing state). */
+typedef struct pgl_cmd_accum {
+    pgl_cmd hdr;
+    GLenum op;
+    float value;
+    int read_none;              /* glReadBuffer(GL_NONE): LOAD and ACCUM read nothing */
+} pgl_cmd_accum;
 
 typedef struct pgl_stream_chunk pgl_stream_chunk;
 
