@@ -128,10 +128,10 @@ int main(void)
     glGetError();
 
     /* A stub, as any other error. */
-    OSMESAproc accum = OSMesaGetProcAddress("glAccum");
-    if (accum)
-        ((void (*)(GLenum, GLfloat))accum)(GL_LOAD, 1.0f);
-    check(has(pglLastMessage(), "glAccum: GL_INVALID_OPERATION: not implemented"),
+    OSMESAproc stub = OSMesaGetProcAddress("glEvalMesh1");
+    if (stub)
+        ((void (*)(GLenum, GLint, GLint))stub)(GL_POINT, 0, 1);
+    check(has(pglLastMessage(), "glEvalMesh1: GL_INVALID_OPERATION: not implemented"),
           "a stub is told as GL_INVALID_OPERATION");
     glGetError();
 

@@ -3,6 +3,7 @@
  * its check here go, and the case joins the probes against Mesa). */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -441,10 +442,10 @@ int main(void)
     check(stencil == 8, "GL_STENCIL_BITS is 8, as Mesa's (probe.osmesa_sizes compares)");
     OSMesaDestroyContext(ctx);
 
-    /* A request PGL cannot satisfy (accumulation, more depth than 24 bits, more than 8
-     * stencil bits) is met as Mesa meets one it cannot: a context with the nearest
-     * buffers there are, here none for accumulation, 8 stencil bits and Mesa's depth
-     * bits for the request (probe.osmesa_sizes holds those against Mesa). */
+    /* A request PGL cannot satisfy (more depth than 24 bits, more than 8 stencil bits)
+     * is met as Mesa meets one it cannot: a context with the nearest buffers there are,
+     * 8 stencil bits and Mesa's depth bits for the request (probe.osmesa_sizes holds
+     * those, and the 16 accumulation bits, against Mesa). */
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 64, 16, 64, NULL);
     check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4),
           "a context for depth 64, stencil 16, accumulation 64");
@@ -454,8 +455,15 @@ int main(void)
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
     glGetIntegerv(GL_ACCUM_RED_BITS, &accum);
     glGetIntegerv(GL_DEPTH_BITS, &depth);
-    check(stencil == 8 && accum == 0, "asking for stencil and accumulation bits gives 8 and 0");
+    check(stencil == 8 && accum == 16, "asking for stencil and accumulation bits gives 8 and 16");
     check(depth == 24, "and the 24 depth bits Mesa gives");
+    /* The accumulation clear value -1 as an integer: the most negative one (6.1.2),
+     * where Mesa answers -(2^31 - 1). */
+    glClearAccum(-1.0f, -2.0f, 1.0f, 0.0f);
+    GLint clear[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_ACCUM_CLEAR_VALUE, clear);
+    check(clear[0] == INT32_MIN && clear[1] == INT32_MIN && clear[2] == INT32_MAX && clear[3] == 0,
+          "glGetIntegerv(GL_ACCUM_CLEAR_VALUE) maps -1 to the most negative integer");
     OSMesaDestroyContext(ctx);
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
     check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4), "a context asking for stencil");

@@ -70,18 +70,18 @@ static void stubs(void)
     check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H), "a context");
     if (!ctx)
         return;
-    typedef void (*accum_fn)(GLenum, GLfloat);
+    typedef void (*eval_mesh_fn)(GLenum, GLint, GLint);
     typedef GLint (*render_mode_fn)(GLenum);
-    accum_fn accum = (accum_fn)OSMesaGetProcAddress("glAccum");
+    eval_mesh_fn eval_mesh = (eval_mesh_fn)OSMesaGetProcAddress("glEvalMesh1");
     render_mode_fn render_mode = (render_mode_fn)OSMesaGetProcAddress("glRenderMode");
-    check(accum && render_mode, "the stubs of glAccum and glRenderMode are found");
-    if (accum && render_mode) {
-        /* glAccum stays a stub until the accumulation buffer exists, glRenderMode until
-         * selection and feedback do: if one became real, pick another stub here. */
-        accum(GL_LOAD, 1.0f);
+    check(eval_mesh && render_mode, "the stubs of glEvalMesh1 and glRenderMode are found");
+    if (eval_mesh && render_mode) {
+        /* glEvalMesh1 stays a stub until evaluators exist, glRenderMode until selection
+         * and feedback do: if one became real, pick another stub here. */
+        eval_mesh(GL_POINT, 0, 1);
         check(glGetError() == GL_INVALID_OPERATION, "a stub records GL_INVALID_OPERATION");
         check(glGetError() == GL_NO_ERROR, "once");
-        check(strstr(pglLastMessage(), "glAccum") != NULL, "pglLastMessage names the stub");
+        check(strstr(pglLastMessage(), "glEvalMesh1") != NULL, "pglLastMessage names the stub");
         check(render_mode(GL_SELECT) == 0, "a stub returning GLint returns 0");
         check(glGetError() == GL_INVALID_OPERATION, "that stub records its error too");
         check(strstr(pglLastMessage(), "glRenderMode") != NULL, "and names itself");
@@ -96,8 +96,8 @@ static void stubs(void)
     OSMesaDestroyContext(ctx);
 
     /* Without a current context a stub does nothing, as every GL call. */
-    if (accum)
-        accum(GL_LOAD, 1.0f);
+    if (eval_mesh)
+        eval_mesh(GL_POINT, 0, 1);
 }
 
 int main(void)

@@ -62,3 +62,6 @@ pgl_add_probe(stencil RANKS 3)
 # Polygon offset and the stipples (issue 15), also at 3 ranks.
 pgl_add_probe(rastops_errors RANKS 3)
 pgl_add_probe(rastops_depth)
+# The accumulation buffer (issue 15): state, errors, lists, attributes and Mesa's values
+# of every operation, also at 3 ranks (each rank applies glAccum to its rows).
+pgl_add_probe(accum RANKS 3)

@@ -3,8 +3,8 @@
  * met with the nearest buffer it has; a depth request is rounded down to 16 or 24 bits
  * (below 16: no depth buffer), and asking for stencil bits gives Mesa its packed
  * 24-bit depth and 8-bit stencil buffer, so 24 depth bits for any depth request then.
- * The depth and stencil bits are printed; the accumulation bits PGL gives (0, having no
- * accumulation buffer yet) are in docs/differences.md and api.differences.
+ * The depth, stencil and accumulation bits (16 a channel, alpha included, for any
+ * request above 0) are printed, for the RGBA and the RGB format.
  * OSMesaCreateContext is (24, 8, 0) and OSMesaCreateContextAttribs goes through the
  * same rule. */
 #include <stdio.h>
@@ -25,11 +25,16 @@ static void report(const char *what, OSMesaContext c)
         OSMesaDestroyContext(c);
         return;
     }
-    GLint depth = -1, stencil = -1;
+    GLint depth = -1, stencil = -1, accum[4] = {-1, -1, -1, -1};
     glGetIntegerv(GL_DEPTH_BITS, &depth);
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
-    printf("%s: a context, GL_DEPTH_BITS = %d, GL_STENCIL_BITS = %d", what, (int)depth,
-           (int)stencil);
+    glGetIntegerv(GL_ACCUM_RED_BITS, &accum[0]);
+    glGetIntegerv(GL_ACCUM_GREEN_BITS, &accum[1]);
+    glGetIntegerv(GL_ACCUM_BLUE_BITS, &accum[2]);
+    glGetIntegerv(GL_ACCUM_ALPHA_BITS, &accum[3]);
+    printf("%s: a context, GL_DEPTH_BITS = %d, GL_STENCIL_BITS = %d, GL_ACCUM_*_BITS = %d %d "
+           "%d %d", what, (int)depth, (int)stencil, (int)accum[0], (int)accum[1],
+           (int)accum[2], (int)accum[3]);
     probe_error("");
     OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(c);
@@ -52,6 +57,10 @@ int main(void)
         report(what, OSMesaCreateContextExt(OSMESA_RGBA, r[0], r[1], r[2], NULL));
     }
     report("OSMesaCreateContext(RGBA)", OSMesaCreateContext(OSMESA_RGBA, NULL));
+    report("OSMesaCreateContextExt(RGB, depth 16, stencil 0, accum 16)",
+           OSMesaCreateContextExt(OSMESA_RGB, 16, 0, 16, NULL));
+    report("OSMesaCreateContextExt(BGRA, depth 0, stencil 0, accum 1)",
+           OSMesaCreateContextExt(OSMESA_BGRA, 0, 0, 1, NULL));
     const int stencil16[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 16,
                              OSMESA_STENCIL_BITS, 16, OSMESA_ACCUM_BITS, 64, 0};
     report("OSMesaCreateContextAttribs(depth 16, stencil 16, accum 64)",
