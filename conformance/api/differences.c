@@ -430,6 +430,32 @@ static void stipple_textured(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* A frame whose only change is glAccum(GL_RETURN) reaches the application's buffer at its
+ * end (section 5.5: glFinish completes every command's effect), where Mesa 22 leaves the
+ * buffer as the previous frame end copied it (glReadPixels sees the result there). */
+static void accum_return_frame(void)
+{
+    static unsigned char buffer[4 * 4 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 16, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4),
+          "a context with an accumulation buffer");
+    if (!ctx)
+        return;
+    glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glAccum(GL_LOAD, 1.0f);
+    glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    check(buffer[0] == 255 && buffer[1] == 0, "the red frame is in the buffer");
+    glAccum(GL_RETURN, 1.0f);
+    glFinish();
+    check(buffer[0] == 0 && buffer[1] == 255 && buffer[2] == 0 && buffer[3] == 255,
+          "a frame of glAccum(GL_RETURN) alone reaches the application's buffer");
+    check(glGetError() == GL_NO_ERROR, "without errors");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -492,6 +518,7 @@ int main(void)
     offset_other_mode();
     stipple_clipped_polygon();
     stipple_textured();
+    accum_return_frame();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

@@ -139,3 +139,11 @@ pgl_add_scene(batches_rastops_lines SOURCE rastops.c ARGS lines COMPARE ${SMOOTH
               VARIANTS ${PGL_BATCH_VARIANTS})
 pgl_add_scene(batches_rastops_lines_clipped SOURCE rastops.c ARGS lines_clipped
               COMPARE ${SMOOTH_COLOURS} VARIANTS ${PGL_BATCH_VARIANTS})
+# The accumulation buffer (issue 15): motion blur within a frame and across frame ends,
+# jittered antialiasing, every operation under scissor boxes with negative values; the
+# blur also over every exchange setting and transport (glAccum is an event every owner
+# applies at its place in the order).
+foreach(v blur blur_frames jitter ops)
+  pgl_add_scene(accum_${v} SOURCE accum.c ARGS ${v})
+endforeach()
+pgl_add_scene(exchange_settings_accum SOURCE accum.c ARGS blur VARIANTS ${PGL_EXCHANGE_VARIANTS})
