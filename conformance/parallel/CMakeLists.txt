@@ -199,3 +199,11 @@ pgl_parallel_program(stencil_order)
 pgl_parallel_compare(stencil_order stencil_order order
   3 3,PGL_MESSAGE_SPANS=1 3,PGL_ROWS=strips,PGL_MESSAGE_SPANS=2 3,PGL_TRANSPORT=messages)
 pgl_parallel_compare(stencil_order_2 stencil_order order 2 2,PGL_TRANSPORT=messages)
+# The accumulation buffer under partitioned streams (issue 15): glAccum applied by every
+# owner to its rows in order, scissored; its memory reported; a disagreeing glAccum.
+pgl_parallel_program(accum_partitioned)
+pgl_parallel_test(accum_partitioned_1 1 accum_partitioned TIMEOUT 30)
+pgl_parallel_test(accum_partitioned_3 3 accum_partitioned TIMEOUT 60)
+pgl_parallel_test(accum_partitioned_4_strips 4 accum_partitioned TIMEOUT 60 ENV PGL_ROWS=strips)
+pgl_parallel_test(accum_partitioned_2_messages 2 accum_partitioned TIMEOUT 60
+                  ENV PGL_TRANSPORT=messages)
