@@ -499,8 +499,7 @@ int main(void)
     check(stencil == 8, "asking for stencil bits gives 8");
     /* Capabilities whose features other issues bring: refused until then (Mesa takes
      * them), so that a program learns they do nothing. */
-    static const GLenum later[] = {GL_LINE_SMOOTH, GL_POINT_SMOOTH, GL_POLYGON_SMOOTH,
-                                   GL_AUTO_NORMAL};
+    static const GLenum later[] = {GL_POINT_SMOOTH, GL_POLYGON_SMOOTH, GL_AUTO_NORMAL};
     for (size_t i = 0; i < sizeof later / sizeof later[0]; i++) {
         glEnable(later[i]);
         check(glGetError() == GL_INVALID_ENUM, "glEnable of a smoothing or GL_AUTO_NORMAL cap");

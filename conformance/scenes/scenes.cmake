@@ -147,3 +147,16 @@ foreach(v blur blur_frames jitter ops)
   pgl_add_scene(accum_${v} SOURCE accum.c ARGS ${v})
 endforeach()
 pgl_add_scene(exchange_settings_accum SOURCE accum.c ARGS blur VARIANTS ${PGL_EXCHANGE_VARIANTS})
+# Antialiased lines (issue 15): coverage in alpha, blended and not, at every angle and
+# width, strips, loops, stipple, outlines, depth. Colours interpolate along the segments
+# (SMOOTH_COLOURS); the coverage is llvmpipe's approximation of GL 1.1 section 3.4.2's
+# area, which PGL computes the same way (raster/smooth.c).
+foreach(v lines lines_alpha)
+  pgl_add_scene(smooth_${v} SOURCE smooth.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
+endforeach()
+# Stippled smooth lines: the dashes' ends are points interpolated along the segment in
+# float, where Mesa's draw module and PGL round a little differently, and a dash end
+# moved by 1/100 pixel changes its end pixels' coverage by a few units (section 3.4.2
+# asks for the area of each dash's rectangle, which neither computes exactly).
+pgl_add_scene(smooth_lines_stipple SOURCE smooth.c ARGS lines_stipple
+              COMPARE --min-identical 0 --tolerance 2 --min-within 99)

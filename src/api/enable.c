@@ -52,6 +52,8 @@ static GLboolean *state_flag(pgl_gl_state *gl, GLenum cap, pgl_enable_bit *bit)
     case GL_POLYGON_OFFSET_POINT: return &gl->polygon.offset_point;
     case GL_POLYGON_STIPPLE: return &gl->polygon.stipple_enabled;
     case GL_LINE_STIPPLE: return &gl->line.stipple_enabled;
+    /* Antialiasing (raster/smooth.c). */
+    case GL_LINE_SMOOTH: return &gl->line.smooth;
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
     case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
         bit->mask = &gl->transform.clip_enabled;

@@ -55,6 +55,7 @@ typedef struct pgl_line_state {
     GLboolean stipple_enabled;
     GLint stipple_pattern;     /* 16 bits, kept as a GLint for glGet */
     GLint stipple_factor;
+    GLboolean smooth;          /* GL_LINE_SMOOTH (raster/smooth.c) */
 } pgl_line_state;
 
 /* GL_POLYGON_BIT. */

@@ -74,6 +74,10 @@ void pgl_raster_line_ydown(const pgl_raster_params *params, const pgl_wvertex *v
                            const pgl_wvertex *v1, int32_t height, float y0_down,
                            float y1_down, pgl_span_sink sink, void *user)
 {
+    if (params->smooth & PGL_RASTER_SMOOTH_LINES) {
+        pgl_raster_line_smooth(params, v0, v1, sink, user);
+        return;
+    }
     /* Flipped-space end points: a = first vertex, b = second. */
     float ax = v0->x, ay = y0_down;
     float bx = v1->x, by = y1_down;

@@ -30,6 +30,11 @@ void pgl_raster_line_ydown(const pgl_raster_params *params, const pgl_wvertex *v
                            const pgl_wvertex *v1, int32_t height, float y0_down,
                            float y1_down, pgl_span_sink sink, void *user);
 
+/* An antialiased line segment (raster/smooth.c): coverage in alpha. pgl_raster_line and
+ * pgl_raster_line_ydown draw this one when params->smooth has PGL_RASTER_SMOOTH_LINES. */
+void pgl_raster_line_smooth(const pgl_raster_params *params, const pgl_wvertex *v0,
+                            const pgl_wvertex *v1, pgl_span_sink sink, void *user);
+
 /* A non-antialiased point of size params->point_size. */
 void pgl_raster_point(const pgl_raster_params *params, const pgl_wvertex *v,
                       pgl_span_sink sink, void *user);

@@ -103,7 +103,12 @@ typedef struct pgl_raster_params {
      * off; and the polygon offset added to every pixel's depth. */
     const uint32_t *stipple_rows;
     float depth_offset;
+    /* Antialiasing (raster/smooth.c): PGL_RASTER_SMOOTH_* of the primitives drawn with
+     * coverage in alpha (GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH). */
+    uint8_t smooth;
 } pgl_raster_params;
+
+enum { PGL_RASTER_SMOOTH_LINES = 1u << 1 };
 
 /* Where spans go. The one-rank frame applies them to the framebuffer at once; the
  * parallel frame packs them into messages for the owning rank. */
