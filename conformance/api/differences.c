@@ -456,6 +456,53 @@ static void accum_return_frame(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* Smooth points and polygons carry their coverage in alpha (sections 3.3.1, 3.5.1,
+ * 3.10), where Mesa 22 writes alpha 1 or nothing: some pixel of each has an alpha
+ * strictly between 0 and 1, and none outside the region is written. */
+static void smooth_coverage(void)
+{
+    enum { S = 16 };
+    static unsigned char buffer[S * S * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, S, S), "a context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0.0, S, 0.0, S, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    for (int prim = 0; prim < 2; prim++) {
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+        if (prim == 0) {
+            glEnable(GL_POINT_SMOOTH);
+            glPointSize(5.0f);
+            glBegin(GL_POINTS);
+            glVertex2f(8.3f, 7.6f);
+            glEnd();
+            glDisable(GL_POINT_SMOOTH);
+        } else {
+            glEnable(GL_POLYGON_SMOOTH);
+            glBegin(GL_TRIANGLES);
+            glVertex2f(1.3f, 1.2f);
+            glVertex2f(14.6f, 3.7f);
+            glVertex2f(5.2f, 13.9f);
+            glEnd();
+            glDisable(GL_POLYGON_SMOOTH);
+        }
+        glFinish();
+        int partial = 0, full = 0;
+        for (int i = 0; i < S * S; i++) {
+            partial += buffer[i * 4 + 3] > 0 && buffer[i * 4 + 3] < 255;
+            full += buffer[i * 4 + 3] == 255;
+        }
+        check(partial > 0 && full > 0, prim == 0 ? "a smooth point has partly covered pixels"
+                                                 : "a smooth triangle has partly covered pixels");
+    }
+    check(glGetError() == GL_NO_ERROR, "without errors");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -499,12 +546,12 @@ int main(void)
     check(stencil == 8, "asking for stencil bits gives 8");
     /* Capabilities whose features other issues bring: refused until then (Mesa takes
      * them), so that a program learns they do nothing. */
-    static const GLenum later[] = {GL_POINT_SMOOTH, GL_POLYGON_SMOOTH, GL_AUTO_NORMAL};
+    static const GLenum later[] = {GL_AUTO_NORMAL};
     for (size_t i = 0; i < sizeof later / sizeof later[0]; i++) {
         glEnable(later[i]);
-        check(glGetError() == GL_INVALID_ENUM, "glEnable of a smoothing or GL_AUTO_NORMAL cap");
+        check(glGetError() == GL_INVALID_ENUM, "glEnable of GL_AUTO_NORMAL");
         check(glIsEnabled(later[i]) == GL_FALSE && glGetError() == GL_INVALID_ENUM,
-              "glIsEnabled of a smoothing or GL_AUTO_NORMAL cap");
+              "glIsEnabled of GL_AUTO_NORMAL");
     }
     const char *ext = (const char *)glGetString(GL_EXTENSIONS);
     check(ext && strcmp(ext, "GL_EXT_rescale_normal") == 0,
@@ -518,6 +565,7 @@ int main(void)
     stipple_clipped_polygon();
     stipple_textured();
     accum_return_frame();
+    smooth_coverage();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

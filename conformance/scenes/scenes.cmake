@@ -160,3 +160,12 @@ endforeach()
 # asks for the area of each dash's rectangle, which neither computes exactly).
 pgl_add_scene(smooth_lines_stipple SOURCE smooth.c ARGS lines_stipple
               COMPARE --min-identical 0 --tolerance 2 --min-within 99)
+# Antialiased points and polygons (issue 15): the area of each pixel square the disc or
+# polygon covers, in alpha. Mesa 22 draws neither with coverage (docs/differences.md), so
+# the Mesa side draws the same regions aliased at 16 x 16 times the pixels and averages
+# each block (smooth_area.c); within +-2 everywhere, as blending rounds coverage to 8 bits.
+set(SMOOTH_AREA --min-identical 0 --tolerance 2 --min-within 100)
+foreach(v points polygons)
+  pgl_add_scene(smooth_${v} SOURCE smooth_area.c ARGS ${v} REF_ARGS ${v}_ref
+                COMPARE ${SMOOTH_AREA})
+endforeach()

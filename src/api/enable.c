@@ -54,6 +54,8 @@ static GLboolean *state_flag(pgl_gl_state *gl, GLenum cap, pgl_enable_bit *bit)
     case GL_LINE_STIPPLE: return &gl->line.stipple_enabled;
     /* Antialiasing (raster/smooth.c). */
     case GL_LINE_SMOOTH: return &gl->line.smooth;
+    case GL_POINT_SMOOTH: return &gl->point.smooth;
+    case GL_POLYGON_SMOOTH: return &gl->polygon.smooth;
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
     case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
         bit->mask = &gl->transform.clip_enabled;

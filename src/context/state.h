@@ -47,7 +47,10 @@ typedef struct pgl_transform_state {
 } pgl_transform_state;
 
 /* GL_POINT_BIT, GL_LINE_BIT. */
-typedef struct pgl_point_state { float size; } pgl_point_state;
+typedef struct pgl_point_state {
+    float size;
+    GLboolean smooth;          /* GL_POINT_SMOOTH (raster/smooth_area.c) */
+} pgl_point_state;
 typedef struct pgl_line_state {
     float width;
     /* Line stipple (GL 1.1 section 3.4.2): GL_LINE_STIPPLE, the pattern and the repeat
@@ -68,6 +71,7 @@ typedef struct pgl_polygon_state {
     float offset_factor, offset_units;
     GLboolean offset_fill, offset_line, offset_point;
     GLboolean stipple_enabled;
+    GLboolean smooth;           /* GL_POLYGON_SMOOTH (raster/smooth_area.c) */
 } pgl_polygon_state;
 
 /* GL_POLYGON_STIPPLE_BIT: the 32 x 32 pattern, row r (window y mod 32) in rows[r], bit

@@ -100,7 +100,9 @@ void pgl_geometry_setup_init(pgl_geometry_setup *g, const pgl_draw_state *s, int
     }
     r->point_size = s->point.size;
     r->line_width = s->line.width;
-    r->smooth = s->line.smooth ? PGL_RASTER_SMOOTH_LINES : 0;
+    r->smooth = (uint8_t)((s->point.smooth ? PGL_RASTER_SMOOTH_POINTS : 0) |
+                          (s->line.smooth ? PGL_RASTER_SMOOTH_LINES : 0) |
+                          (s->polygon.smooth ? PGL_RASTER_SMOOTH_POLYGONS : 0));
     g->flat = s->shading.shade_model == GL_FLAT;
 
     if (s->polygon.cull_enabled) {

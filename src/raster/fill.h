@@ -55,6 +55,12 @@ void pgl_raster_fill_stippled(const pgl_raster_params *params, const int64_t *x,
                               const int64_t *y, int n, const pgl_raster_planes *planes,
                               const uint32_t *rows, pgl_span_sink sink, void *user);
 
+/* The attribute planes of a filled triangle (and its texture planes, when
+ * params->tex_planes is set), as pgl_raster_triangle fits them (triangle.c). */
+void pgl_raster_triangle_planes(const pgl_raster_params *params, const pgl_wvertex *v0,
+                                const pgl_wvertex *v1, const pgl_wvertex *v2,
+                                pgl_raster_planes *out);
+
 /* Evaluate the planes at pixel (px, py) into a span's start values and steps. */
 void pgl_raster_eval(const pgl_raster_params *params, const pgl_raster_planes *planes,
                      int32_t px, int32_t py, pgl_span *span);

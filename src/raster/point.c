@@ -22,6 +22,10 @@ static inline int64_t floor_shift(int64_t v)
 void pgl_raster_point(const pgl_raster_params *params, const pgl_wvertex *v,
                       pgl_span_sink sink, void *user)
 {
+    if (params->smooth & PGL_RASTER_SMOOTH_POINTS) {
+        pgl_raster_point_smooth(params, v, sink, user);
+        return;
+    }
     float size = params->point_size;
     int64_t fsize = pgl_raster_iround(size * (float)PGL_FIX_ONE);
     int64_t w = (fsize + PGL_FIX_ONE / 2 - 1) >> PGL_FIX_ORDER;

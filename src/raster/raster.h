@@ -35,6 +35,15 @@ void pgl_raster_line_ydown(const pgl_raster_params *params, const pgl_wvertex *v
 void pgl_raster_line_smooth(const pgl_raster_params *params, const pgl_wvertex *v0,
                             const pgl_wvertex *v1, pgl_span_sink sink, void *user);
 
+/* An antialiased point and filled triangle (raster/smooth_area.c): coverage in alpha,
+ * drawn by pgl_raster_point and pgl_raster_triangle under PGL_RASTER_SMOOTH_POINTS and
+ * PGL_RASTER_SMOOTH_POLYGONS. */
+void pgl_raster_point_smooth(const pgl_raster_params *params, const pgl_wvertex *v,
+                             pgl_span_sink sink, void *user);
+void pgl_raster_triangle_smooth(const pgl_raster_params *params, const pgl_wvertex *v0,
+                                const pgl_wvertex *v1, const pgl_wvertex *v2,
+                                pgl_span_sink sink, void *user);
+
 /* A non-antialiased point of size params->point_size. */
 void pgl_raster_point(const pgl_raster_params *params, const pgl_wvertex *v,
                       pgl_span_sink sink, void *user);

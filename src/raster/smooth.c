@@ -22,7 +22,8 @@
  * product) is multiplied by the coverage. Spans stay the wire format of the exchange,
  * unchanged; a textured line multiplies the primary colour's alpha before the texture
  * environment, which is the coverage applied after it for every environment but
- * GL_REPLACE of a texture with alpha (docs/differences.md).
+ * GL_REPLACE of a texture with alpha, which drops it (a known gap: section 3.10 applies
+ * coverage after texturing).
  *
  * Workload: a line costs a span a row for its inside and one per edge pixel, a few per
  * row: smooth lines are drawn by the thousand, not the million. */

@@ -108,7 +108,8 @@ typedef struct pgl_raster_params {
     uint8_t smooth;
 } pgl_raster_params;
 
-enum { PGL_RASTER_SMOOTH_LINES = 1u << 1 };
+enum { PGL_RASTER_SMOOTH_POINTS = 1u << 0, PGL_RASTER_SMOOTH_LINES = 1u << 1,
+       PGL_RASTER_SMOOTH_POLYGONS = 1u << 2 };
 
 /* Where spans go. The one-rank frame applies them to the framebuffer at once; the
  * parallel frame packs them into messages for the owning rank. */

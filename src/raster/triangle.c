@@ -35,6 +35,10 @@ void pgl_raster_triangle(const pgl_raster_params *params, const pgl_wvertex *v0,
                          const pgl_wvertex *v1, const pgl_wvertex *v2,
                          pgl_span_sink sink, void *user)
 {
+    if (params->smooth & PGL_RASTER_SMOOTH_POLYGONS) {
+        pgl_raster_triangle_smooth(params, v0, v1, v2, sink, user);
+        return;
+    }
     int64_t x[3], y[3];
     x[0] = pgl_raster_snap(v0->x);
     y[0] = pgl_raster_snap(v0->y);
@@ -58,6 +62,18 @@ void pgl_raster_triangle(const pgl_raster_params *params, const pgl_wvertex *v0,
         || ymin >= (int64_t)params->clip_y1 * PGL_FIX_ONE)
         return;
 
+    pgl_raster_planes pl;
+    pgl_raster_triangle_planes(params, v0, v1, v2, &pl);
+    if (params->stipple_rows)
+        pgl_raster_fill_stippled(params, x, y, 3, &pl, params->stipple_rows, sink, user);
+    else
+        pgl_raster_fill(params, x, y, 3, &pl, sink, user);
+}
+
+void pgl_raster_triangle_planes(const pgl_raster_params *params, const pgl_wvertex *v0,
+                                const pgl_wvertex *v1, const pgl_wvertex *v2,
+                                pgl_raster_planes *out)
+{
     /* Planes through the float vertices. det is twice the signed area. */
     float dx1 = v1->x - v0->x, dy1 = v1->y - v0->y;
     float dx2 = v2->x - v0->x, dy2 = v2->y - v0->y;
@@ -116,9 +132,5 @@ void pgl_raster_triangle(const pgl_raster_params *params, const pgl_wvertex *v0,
         fit_plane(&w, v0->tex[3] * v0->inv_w, v1->tex[3] * v1->inv_w, v2->tex[3] * v2->inv_w,
                   &tp->q0, &tp->qx, &tp->qy);
     }
-
-    if (params->stipple_rows)
-        pgl_raster_fill_stippled(params, x, y, 3, &pl, params->stipple_rows, sink, user);
-    else
-        pgl_raster_fill(params, x, y, 3, &pl, sink, user);
+    *out = pl;
 }
