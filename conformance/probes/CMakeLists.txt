@@ -65,3 +65,5 @@ pgl_add_probe(rastops_depth)
 # The accumulation buffer (issue 15): state, errors, lists, attributes and Mesa's values
 # of every operation, also at 3 ranks (each rank applies glAccum to its rows).
 pgl_add_probe(accum RANKS 3)
+# Antialiasing state (issue 15): the three caps, their attribute groups, lists, hints.
+pgl_add_probe(smooth_state)

@@ -309,6 +309,8 @@ static const get_entry get_table[] = {
     { GL_LINE_STIPPLE, ENABLE },
     { GL_LINE_STIPPLE_PATTERN, ONE(ST_INT, gl.line.stipple_pattern) },
     { GL_LINE_STIPPLE_REPEAT, ONE(ST_INT, gl.line.stipple_factor) },
+    /* Antialiasing (raster/smooth.c, raster/smooth_area.c) */
+    { GL_POINT_SMOOTH, ENABLE }, { GL_LINE_SMOOTH, ENABLE }, { GL_POLYGON_SMOOTH, ENABLE },
 };
 
 /* Reads pname's values into out. Returns 0 for a pname PGL does not know. */
