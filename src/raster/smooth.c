@@ -117,7 +117,9 @@ void pgl_raster_line_smooth(const pgl_raster_params *params, const pgl_wvertex *
     const float length = sqrtf(dx * dx + dy * dy);
     if (!(length > 0.0f) || !isfinite(length))
         return;
-    const float width = params->line_width > 1.0f ? params->line_width : 1.0f;
+    /* Widths clamped to the range glGet(GL_LINE_WIDTH_RANGE) reports, [1, 255]. */
+    const float width = params->line_width < 1.0f ? 1.0f
+                        : params->line_width > 255.0f ? 255.0f : params->line_width;
     line_cover l = {
         .ox = v0->x, .oy = v0->y, .ux = dx / length, .uy = dy / length, .length = length,
         .half_band = width / 2.0f + 0.5f, .sink = sink, .user = user,

@@ -5,6 +5,7 @@
  * wholly covered or not, and GL_POLYGON_SMOOTH changes nothing (docs/differences.md).
  * PGL follows the specification: the region of a point is the disc of diameter the
  * point size (not rounded) centred on the vertex; that of a polygon, the triangle itself.
+ * The size is clamped to [1, 255], the range glGet answers.
  * Coverage is the area of the region within the pixel square, counted on a grid of
  * 16 x 16 samples at (x + (i + 0.5) / 16, y + (j + 0.5) / 16), so within 1/256 of the
  * area; a pixel whose square lies wholly inside (or outside) is found from its corners
@@ -79,7 +80,11 @@ static float disc_coverage(const disc *d, int32_t x, int32_t y)
 void pgl_raster_point_smooth(const pgl_raster_params *params, const pgl_wvertex *v,
                              pgl_span_sink sink, void *user)
 {
-    const float r = params->point_size * 0.5f;
+    /* The size clamped to the range glGet(GL_POINT_SIZE_RANGE) reports, [1, 255]
+     * (section 3.3.1: an antialiased point's size is clamped to the supported range). */
+    const float size = params->point_size < 1.0f ? 1.0f
+                       : params->point_size > 255.0f ? 255.0f : params->point_size;
+    const float r = size * 0.5f;
     if (!(r > 0.0f) || !isfinite(r) || !isfinite(v->x) || !isfinite(v->y))
         return;
     const disc d = {v->x, v->y, r * r};
