@@ -30,3 +30,9 @@ foreach(how double segv abort)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_ends.cmake)
   set_tests_properties(robust.crash_ends_${how} PROPERTIES LABELS robustness TIMEOUT 120)
 endforeach()
+
+# The accumulation buffer and antialiasing under hostile values (issue 15).
+add_executable(robust_hostile_accum_smooth hostile_accum_smooth.c)
+target_link_libraries(robust_hostile_accum_smooth PRIVATE pgl m)
+add_test(NAME robust.hostile_accum_smooth COMMAND robust_hostile_accum_smooth)
+set_tests_properties(robust.hostile_accum_smooth PROPERTIES LABELS robustness TIMEOUT 300)
