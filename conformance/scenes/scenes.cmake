@@ -151,7 +151,7 @@ pgl_add_scene(exchange_settings_accum SOURCE accum.c ARGS blur VARIANTS ${PGL_EX
 # width, strips, loops, stipple, outlines, depth. Colours interpolate along the segments
 # (SMOOTH_COLOURS); the coverage is llvmpipe's approximation of GL 1.1 section 3.4.2's
 # area, which PGL computes the same way (raster/smooth.c).
-foreach(v lines lines_alpha)
+foreach(v lines lines_alpha lines_textured)
   pgl_add_scene(smooth_${v} SOURCE smooth.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
 endforeach()
 # Stippled smooth lines: the dashes' ends are points interpolated along the segment in

@@ -8,6 +8,9 @@
  *                 what the colour buffer's alpha holds.
  *   lines_stipple "lines" and stippled smooth lines of three widths: each dash a
  *                 rectangle of its own (section 3.4.2).
+ *   lines_textured a fan of smooth lines textured with GL_REPLACE by an RGBA texture
+ *                 whose alpha varies, blended: coverage multiplies the textured alpha,
+ *                 after the texture environment (section 3.10).
  * Colours are interpolated along each segment (SMOOTH_COLOURS in scenes.cmake) and the
  * coverage is llvmpipe's approximation of the section 3.4.2 area (raster/smooth.c), which
  * PGL follows within a unit. */
@@ -110,10 +113,43 @@ static void scene_lines(int blend, int stipple)
     glDisable(GL_DEPTH_TEST);
 }
 
+static void scene_textured(void)
+{
+    static const unsigned char texels[8][4] = {
+        {255, 64, 64, 255}, {64, 255, 64, 200}, {64, 64, 255, 150}, {255, 255, 64, 255},
+        {255, 64, 255, 100}, {64, 255, 255, 255}, {255, 160, 64, 220}, {200, 200, 200, 180},
+    };
+    glClearColor(0.05f, 0.05f, 0.1f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_LINE_SMOOTH);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    for (int k = 0; k < 3; k++) {
+        glLineWidth(1.0f + 1.5f * (float)k);
+        glBegin(GL_LINES);
+        for (int i = 0; i < 10; i++) {
+            const float a = 6.2831853f * ((float)i + 0.29f) / 10.0f;
+            const float cx = 30.0f + 50.0f * (float)k, cy = 60.0f;
+            glTexCoord2f(0.0f, 0.5f);
+            glVertex2f(cx + 3.0f * cosf(a), cy + 3.0f * sinf(a));
+            glTexCoord2f(1.0f, 0.5f);
+            glVertex2f(cx + 24.0f * cosf(a), cy + 40.0f * sinf(a));
+        }
+        glEnd();
+    }
+    glDisable(GL_TEXTURE_2D);
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 3) {
-        fprintf(stderr, "usage: %s out.png lines|lines_alpha|lines_stipple\n", argv[0]);
+        fprintf(stderr, "usage: %s out.png lines|lines_alpha|lines_stipple|lines_textured\n",
+                argv[0]);
         return 2;
     }
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
@@ -128,7 +164,10 @@ int main(int argc, char **argv)
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     const char *which = argv[2];
-    scene_lines(strcmp(which, "lines_alpha") != 0, strcmp(which, "lines_stipple") == 0);
+    if (strcmp(which, "lines_textured") == 0)
+        scene_textured();
+    else
+        scene_lines(strcmp(which, "lines_alpha") != 0, strcmp(which, "lines_stipple") == 0);
     glFinish();
     GLenum error = glGetError();
     if (error != GL_NO_ERROR)

@@ -61,6 +61,11 @@ void pgl_raster_triangle_planes(const pgl_raster_params *params, const pgl_wvert
                                 const pgl_wvertex *v1, const pgl_wvertex *v2,
                                 pgl_raster_planes *out);
 
+/* Applies coverage (in [0, 1]) to a one-pixel span: into its alpha, or, for a textured
+ * primitive (whose colour the texture environment may replace), into its flags for the
+ * texture stage (span.h, raster/smooth.c). */
+void pgl_raster_cover(pgl_span *s, float coverage, int textured);
+
 /* Evaluate the planes at pixel (px, py) into a span's start values and steps. */
 void pgl_raster_eval(const pgl_raster_params *params, const pgl_raster_planes *planes,
                      int32_t px, int32_t py, pgl_span *span);

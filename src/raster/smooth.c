@@ -20,16 +20,16 @@
  * here into the runs of its fully covered pixels, which stay ordinary spans, and one
  * span a pixel for the others, whose alpha (divided by w or not, the same
  * product) is multiplied by the coverage. Spans stay the wire format of the exchange,
- * unchanged; a textured line multiplies the primary colour's alpha before the texture
- * environment, which is the coverage applied after it for every environment but
- * GL_REPLACE of a texture with alpha, which drops it (a known gap: section 3.10 applies
- * coverage after texturing).
+ * unchanged. A textured line's spans go to the texture stage first, and coverage is
+ * applied after the texture environment (section 3.10): such a span carries its
+ * coverage in its flags (span.h), which the stage multiplies into the textured alpha.
  *
  * Workload: a line costs a span a row for its inside and one per edge pixel, a few per
  * row: smooth lines are drawn by the thousand, not the million. */
 #include "raster/raster.h"
 
 #include <math.h>
+#include <stddef.h>
 
 #include "raster/fill.h"
 
@@ -39,6 +39,7 @@ typedef struct line_cover {
     float ux, uy;           /* unit direction v0 -> v1 */
     float length;
     float half_band;        /* w / 2 + 0.5 */
+    int textured;           /* coverage goes to the texture stage in the flags */
     pgl_span_sink sink;
     void *user;
 } line_cover;
@@ -55,6 +56,16 @@ static float line_coverage(const line_cover *l, int32_t x, int32_t y)
     const float d = py * l->ux - px * l->uy;
     const float along = t < l->length - t ? t : l->length - t;
     return clamp01(l->half_band - fabsf(d)) * clamp01(along + 0.5f);
+}
+
+void pgl_raster_cover(pgl_span *s, float coverage, int textured)
+{
+    if (!textured) {
+        s->c[3] *= coverage;
+        return;
+    }
+    const float c = coverage > 0.0f ? (coverage < 1.0f ? coverage : 1.0f) : 0.0f;
+    s->flags |= PGL_SPAN_COVERAGE_FLAGS((uint32_t)(c * 255.0f + 0.5f));
 }
 
 /* Pixels [i, i + n) of span s as a span of their own: the start values moved to pixel i. */
@@ -93,7 +104,7 @@ static void cover_span(void *user, const pgl_span *s)
          * without blending). */
         if (i < s->n) {
             sub_span(s, i, 1, &out);
-            out.c[3] *= c;
+            pgl_raster_cover(&out, c, l->textured);
             l->sink(l->user, &out);
         }
     }
@@ -122,7 +133,8 @@ void pgl_raster_line_smooth(const pgl_raster_params *params, const pgl_wvertex *
                         : params->line_width > 255.0f ? 255.0f : params->line_width;
     line_cover l = {
         .ox = v0->x, .oy = v0->y, .ux = dx / length, .uy = dy / length, .length = length,
-        .half_band = width / 2.0f + 0.5f, .sink = sink, .user = user,
+        .half_band = width / 2.0f + 0.5f, .textured = params->tex_planes != NULL,
+        .sink = sink, .user = user,
     };
 
     /* The widened rectangle, in lattice fixed point (fill.h). */

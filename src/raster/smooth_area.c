@@ -17,7 +17,7 @@
  * pixels whose centre is not inside). Runs of fully covered pixels are ordinary spans,
  * the other pixels spans of one pixel whose alpha is multiplied by their coverage, so
  * coverage needs nothing of the wire format (raster/smooth.c says the same of lines,
- * and what it means for textures). The polygon stipple and the polygon offset apply.
+ * and how textured primitives take coverage after the texture environment). The polygon stipple and the polygon offset apply.
  *
  * Workload: a smooth point costs about its perimeter in sampled pixels; a smooth
  * triangle is walked over its bounding box, sampling the pixels its edges cross: meant
@@ -25,6 +25,7 @@
 #include "raster/raster.h"
 
 #include <math.h>
+#include <stddef.h>
 
 #include "raster/fill.h"
 
@@ -42,7 +43,7 @@ static void emit(const emitter *e, const pgl_span *at_pixel, int32_t n, float co
     pgl_span s = *at_pixel;
     s.n = n;
     if (coverage < 1.0f)
-        s.c[3] *= coverage;
+        pgl_raster_cover(&s, coverage, e->params->tex_planes != NULL);
     e->sink(e->user, &s);
 }
 

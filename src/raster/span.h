@@ -36,7 +36,15 @@ enum {
     PGL_SPAN_FLAT = 1u << 1,
     PGL_SPAN_FOG = 1u << 2,     /* f, df carry the fog coordinate (see below) */
     PGL_SPAN_PIXELS = 1u << 3,  /* px[] carries the pixels' colours (see above) */
+    /* Antialiasing of a textured primitive (raster/smooth.c): the span's pixels are
+     * covered PGL_SPAN_COVERAGE_OF(flags) / 255, which the texture stage multiplies into
+     * their alpha after the texture environment (GL 1.1 section 3.10). Never on a span
+     * that leaves the texture stage, so never on the wire. */
+    PGL_SPAN_COVERAGE = 1u << 4,
 };
+
+#define PGL_SPAN_COVERAGE_OF(flags) (((uint32_t)(flags) >> 8) & 0xFFu)
+#define PGL_SPAN_COVERAGE_FLAGS(c255) (PGL_SPAN_COVERAGE | ((uint32_t)(c255) << 8))
 
 #define PGL_SPAN_MAX_PIXELS 12
 #define PGL_SPAN_PIXELS_FIRST(flags) ((uint32_t)(flags) >> 16)

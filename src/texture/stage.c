@@ -70,6 +70,12 @@ void pgl_tex_stage_sink(void *user, const pgl_span *span)
         if (fog)
             for (int32_t i = lo; i < hi; i++)
                 pgl_frag_fog(&stage->fog, pgl_frag_fog_coord(span, first + i), rgba[i]);
+        /* Antialiasing's coverage, after texturing and fog (GL 1.1 section 3.10). */
+        if (span->flags & PGL_SPAN_COVERAGE) {
+            const float coverage = (float)PGL_SPAN_COVERAGE_OF(span->flags) / 255.0f;
+            for (int32_t i = lo; i < hi; i++)
+                rgba[i][3] *= coverage;
+        }
         for (int32_t piece = lo - lo % PGL_SPAN_MAX_PIXELS; piece < hi;
              piece += PGL_SPAN_MAX_PIXELS) {
             const int32_t m = k - piece < PGL_SPAN_MAX_PIXELS ? k - piece : PGL_SPAN_MAX_PIXELS;

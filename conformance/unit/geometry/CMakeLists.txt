@@ -17,7 +17,8 @@ pgl_geometry_test(test_clip test_clip.c ${PGL_SRC}/geometry/clip.c ${PGL_SRC}/ma
 pgl_geometry_test(test_glu test_glu.c ${PGL_SRC}/glu/glu.c ${PGL_SRC}/math/matrix.c)
 # Polygon offset and the stipples (issue 15).
 pgl_geometry_test(test_rastops test_rastops.c ${PGL_SRC}/geometry/rastops.c
-  ${PGL_SRC}/raster/fill.c ${PGL_SRC}/raster/triangle.c ${PGL_SRC}/raster/smooth_area.c)
+  ${PGL_SRC}/raster/fill.c ${PGL_SRC}/raster/triangle.c ${PGL_SRC}/raster/smooth_area.c
+  ${PGL_SRC}/raster/smooth.c)
 
 # Bit-exactness against the reference itself: Mesa's matrix stack (through OSMesa) and
 # the system's SGI GLU, when both are installed. Built against the system headers only,
