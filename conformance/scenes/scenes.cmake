@@ -169,3 +169,7 @@ foreach(v points polygons)
   pgl_add_scene(smooth_${v} SOURCE smooth_area.c ARGS ${v} REF_ARGS ${v}_ref
                 COMPARE ${SMOOTH_AREA})
 endforeach()
+# Blended smooth lines over every exchange setting and transport: the one-rank order of
+# the one-pixel spans at their owners.
+pgl_add_scene(exchange_settings_smooth_lines SOURCE smooth.c ARGS lines COMPARE ${SMOOTH_COLOURS}
+              VARIANTS ${PGL_EXCHANGE_VARIANTS})
