@@ -5,7 +5,7 @@
  * 16-bit values a pixel, red first, for the band's rows only; a value v stands for
  * v / 32767. That is Mesa 22's accumulation buffer (RGBA16_SNORM), and its arithmetic is
  * followed step by step, so that a sequence of operations gives Mesa's bytes (measured:
- * probe.accum_values):
+ * probe.accum):
  *   - a colour component is read as c * (1 / 255) and an operation's product is cut to
  *     16 bits by truncation towards zero, then wrapped modulo 2^16 (a C conversion from
  *     float to short on x86: to 32 bits, keep the low 16), so a sum above 1 wraps to a

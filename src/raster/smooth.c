@@ -1,16 +1,16 @@
 /* Antialiased lines (GL 1.1 sections 3.4.2 and 3.10): each fragment's coverage goes
  * into its alpha, as llvmpipe computes it.
  *
- * The region is the segment's rectangle: width w (at least 1, as llvmpipe draws
- * narrower smooth lines), its long edges parallel to the segment at w / 2 either side,
+ * The region is the segment's rectangle: width w (clamped to [1, 255]: llvmpipe draws
+ * narrower smooth lines as 1 wide), its long edges parallel to the segment at w / 2 either side,
  * its short edges through the end points. Section 3.4.2 asks for the area of the
  * rectangle's intersection with each pixel square; llvmpipe (Mesa 22's draw module)
  * takes the separable approximation of that area in the segment's own frame, and so
  * does PGL, measured against it (scene.smooth_lines): for a pixel centre at distance d
  * from the segment's line and at t along it (0 at v0, the length L at v1),
  *     coverage = clamp(w / 2 + 0.5 - |d|) * clamp(min(t, L - t) + 0.5),
- * which is the exact area for axis-aligned segments and within a few percent of it at
- * any angle. The attributes follow section 3.4.1's equation 3.1 on the segment
+ * which is the exact area for axis-aligned segments and an approximation of it at
+ * other angles. The attributes follow section 3.4.1's equation 3.1 on the segment
  * lengthened by half a pixel at each end, as llvmpipe's widened quad carries them
  * (measured: a ramp from 0 to 1 over 20 pixels reads 12/255 at the first pixel):
  * a = a0 + (t + 0.5) / (L + 1) (a1 - a0), constant across the width.
