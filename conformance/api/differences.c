@@ -503,6 +503,43 @@ static void smooth_coverage(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* A smooth line under a perspective projection takes the coverage of its window-space
+ * rectangle (section 3.4.2), where Mesa 22's ramp across the line is distorted by the
+ * depth of its ends: a line level in window space has the same coverage in every
+ * column between its ends. */
+static void smooth_line_perspective(void)
+{
+    enum { W = 60, H = 40 };
+    static unsigned char buffer[W * H * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H), "a context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glFrustum(-1.0, 1.0, -0.75, 0.75, 1.0, 20.0);
+    glMatrixMode(GL_MODELVIEW);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_LINE_SMOOTH);
+    glLineWidth(3.0f);
+    glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+    /* Eye y proportional to depth: both ends at window y = H / 2 + 5.3. */
+    glBegin(GL_LINES);
+    glVertex3f(-0.9f, 0.2f * 1.5f, -1.5f);
+    glVertex3f(4.0f, 0.2f * 12.0f, -12.0f);
+    glEnd();
+    glFinish();
+    int same = 1, seen = 0;
+    for (int x = 16; x < 34; x++)
+        for (int y = 0; y < H; y++) {
+            seen |= buffer[(y * W + x) * 4 + 3] != 0;
+            same &= buffer[(y * W + x) * 4 + 3] == buffer[(y * W + 15) * 4 + 3];
+        }
+    check(seen && same, "a smooth line level in window space covers every column alike "
+                        "under a perspective projection");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -566,6 +603,7 @@ int main(void)
     stipple_textured();
     accum_return_frame();
     smooth_coverage();
+    smooth_line_perspective();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");
