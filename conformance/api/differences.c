@@ -5,6 +5,7 @@
 #include <GL/glu.h>
 #include <GL/osmesa.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -754,6 +755,116 @@ static void eval_mesh_quads(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* A frame whose only change is glAccum(GL_RETURN) reaches the application's buffer at its
+ * end (section 5.5: glFinish completes every command's effect), where Mesa 22 leaves the
+ * buffer as the previous frame end copied it (glReadPixels sees the result there). */
+static void accum_return_frame(void)
+{
+    static unsigned char buffer[4 * 4 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 16, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4),
+          "a context with an accumulation buffer");
+    if (!ctx)
+        return;
+    glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glAccum(GL_LOAD, 1.0f);
+    glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    check(buffer[0] == 255 && buffer[1] == 0, "the red frame is in the buffer");
+    glAccum(GL_RETURN, 1.0f);
+    glFinish();
+    check(buffer[0] == 0 && buffer[1] == 255 && buffer[2] == 0 && buffer[3] == 255,
+          "a frame of glAccum(GL_RETURN) alone reaches the application's buffer");
+    check(glGetError() == GL_NO_ERROR, "without errors");
+    OSMesaDestroyContext(ctx);
+}
+
+/* Smooth points and polygons carry their coverage in alpha (sections 3.3.1, 3.5.1,
+ * 3.10), where Mesa 22 writes alpha 1 or nothing: some pixel of each has an alpha
+ * strictly between 0 and 1, and none outside the region is written. */
+static void smooth_coverage(void)
+{
+    enum { S = 16 };
+    static unsigned char buffer[S * S * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, S, S), "a context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0.0, S, 0.0, S, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    for (int prim = 0; prim < 2; prim++) {
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+        if (prim == 0) {
+            glEnable(GL_POINT_SMOOTH);
+            glPointSize(5.0f);
+            glBegin(GL_POINTS);
+            glVertex2f(8.3f, 7.6f);
+            glEnd();
+            glDisable(GL_POINT_SMOOTH);
+        } else {
+            glEnable(GL_POLYGON_SMOOTH);
+            glBegin(GL_TRIANGLES);
+            glVertex2f(1.3f, 1.2f);
+            glVertex2f(14.6f, 3.7f);
+            glVertex2f(5.2f, 13.9f);
+            glEnd();
+            glDisable(GL_POLYGON_SMOOTH);
+        }
+        glFinish();
+        int partial = 0, full = 0;
+        for (int i = 0; i < S * S; i++) {
+            partial += buffer[i * 4 + 3] > 0 && buffer[i * 4 + 3] < 255;
+            full += buffer[i * 4 + 3] == 255;
+        }
+        check(partial > 0 && full > 0, prim == 0 ? "a smooth point has partly covered pixels"
+                                                 : "a smooth triangle has partly covered pixels");
+    }
+    check(glGetError() == GL_NO_ERROR, "without errors");
+    OSMesaDestroyContext(ctx);
+}
+
+/* A smooth line under a perspective projection takes the coverage of its window-space
+ * rectangle (section 3.4.2), where Mesa 22's ramp across the line is distorted by the
+ * depth of its ends: a line level in window space has the same coverage in every
+ * column between its ends. */
+static void smooth_line_perspective(void)
+{
+    enum { W = 60, H = 40 };
+    static unsigned char buffer[W * H * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H), "a context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glFrustum(-1.0, 1.0, -0.75, 0.75, 1.0, 20.0);
+    glMatrixMode(GL_MODELVIEW);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_LINE_SMOOTH);
+    glLineWidth(3.0f);
+    glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+    /* Eye y proportional to depth: both ends at window y = H / 2 + 5.3. */
+    glBegin(GL_LINES);
+    glVertex3f(-0.9f, 0.2f * 1.5f, -1.5f);
+    glVertex3f(4.0f, 0.2f * 12.0f, -12.0f);
+    glEnd();
+    glFinish();
+    int same = 1, seen = 0;
+    for (int x = 16; x < 34; x++)
+        for (int y = 0; y < H; y++) {
+            seen |= buffer[(y * W + x) * 4 + 3] != 0;
+            same &= buffer[(y * W + x) * 4 + 3] == buffer[(y * W + 15) * 4 + 3];
+        }
+    check(seen && same, "a smooth line level in window space covers every column alike "
+                        "under a perspective projection");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -766,10 +877,10 @@ int main(void)
     check(stencil == 8, "GL_STENCIL_BITS is 8, as Mesa's (probe.osmesa_sizes compares)");
     OSMesaDestroyContext(ctx);
 
-    /* A request PGL cannot satisfy (accumulation, more depth than 24 bits, more than 8
-     * stencil bits) is met as Mesa meets one it cannot: a context with the nearest
-     * buffers there are, here none for accumulation, 8 stencil bits and Mesa's depth
-     * bits for the request (probe.osmesa_sizes holds those against Mesa). */
+    /* A request PGL cannot satisfy (more depth than 24 bits, more than 8 stencil bits)
+     * is met as Mesa meets one it cannot: a context with the nearest buffers there are,
+     * 8 stencil bits and Mesa's depth bits for the request (probe.osmesa_sizes holds
+     * those, and the 16 accumulation bits, against Mesa). */
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 64, 16, 64, NULL);
     check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4),
           "a context for depth 64, stencil 16, accumulation 64");
@@ -779,8 +890,15 @@ int main(void)
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
     glGetIntegerv(GL_ACCUM_RED_BITS, &accum);
     glGetIntegerv(GL_DEPTH_BITS, &depth);
-    check(stencil == 8 && accum == 0, "asking for stencil and accumulation bits gives 8 and 0");
+    check(stencil == 8 && accum == 16, "asking for stencil and accumulation bits gives 8 and 16");
     check(depth == 24, "and the 24 depth bits Mesa gives");
+    /* The accumulation clear value -1 as an integer: the most negative one (6.1.2),
+     * where Mesa answers -(2^31 - 1). */
+    glClearAccum(-1.0f, -2.0f, 1.0f, 0.0f);
+    GLint clear[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_ACCUM_CLEAR_VALUE, clear);
+    check(clear[0] == INT32_MIN && clear[1] == INT32_MIN && clear[2] == INT32_MAX && clear[3] == 0,
+          "glGetIntegerv(GL_ACCUM_CLEAR_VALUE) maps -1 to the most negative integer");
     OSMesaDestroyContext(ctx);
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
     check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4), "a context asking for stencil");
@@ -788,15 +906,6 @@ int main(void)
         return 1;
     glGetIntegerv(GL_STENCIL_BITS, &stencil);
     check(stencil == 8, "asking for stencil bits gives 8");
-    /* Capabilities whose features other issues bring: refused until then (Mesa takes
-     * them), so that a program learns they do nothing. */
-    static const GLenum later[] = {GL_LINE_SMOOTH, GL_POINT_SMOOTH, GL_POLYGON_SMOOTH};
-    for (size_t i = 0; i < sizeof later / sizeof later[0]; i++) {
-        glEnable(later[i]);
-        check(glGetError() == GL_INVALID_ENUM, "glEnable of a smoothing or GL_AUTO_NORMAL cap");
-        check(glIsEnabled(later[i]) == GL_FALSE && glGetError() == GL_INVALID_ENUM,
-              "glIsEnabled of a smoothing or GL_AUTO_NORMAL cap");
-    }
     const char *ext = (const char *)glGetString(GL_EXTENSIONS);
     check(ext && strcmp(ext, "GL_EXT_rescale_normal") == 0,
           "GL_EXTENSIONS names the one extension PGL has");
@@ -813,6 +922,9 @@ int main(void)
     select_feedback();
     eval_keeps_current_alpha();
     eval_mesh_quads();
+    accum_return_frame();
+    smooth_coverage();
+    smooth_line_perspective();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

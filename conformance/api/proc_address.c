@@ -70,21 +70,21 @@ static void stubs(void)
     check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H), "a context");
     if (!ctx)
         return;
-    typedef void (*accum_fn)(GLenum, GLfloat);
-    typedef GLint (*render_mode_fn)(GLenum);
-    accum_fn accum = (accum_fn)OSMesaGetProcAddress("glAccum");
-    render_mode_fn render_mode = (render_mode_fn)OSMesaGetProcAddress("glRenderMode");
-    check(accum && render_mode, "the stubs of glAccum and glRenderMode are found");
-    if (accum && render_mode) {
-        /* glAccum stays a stub until the accumulation buffer exists, glRenderMode until
-         * selection and feedback do: if one became real, pick another stub here. */
-        accum(GL_LOAD, 1.0f);
+    typedef void (*begin_curve_fn)(void *);
+    typedef void *(*new_nurbs_fn)(void);
+    begin_curve_fn begin_curve = (begin_curve_fn)OSMesaGetProcAddress("gluBeginCurve");
+    new_nurbs_fn new_nurbs = (new_nurbs_fn)OSMesaGetProcAddress("gluNewNurbsRenderer");
+    check(begin_curve && new_nurbs, "the stubs of gluBeginCurve and gluNewNurbsRenderer are found");
+    if (begin_curve && new_nurbs) {
+        /* GLU's NURBS stay stubs until they are written: if they became real, pick
+         * another stub here. */
+        begin_curve(NULL);
         check(glGetError() == GL_INVALID_OPERATION, "a stub records GL_INVALID_OPERATION");
         check(glGetError() == GL_NO_ERROR, "once");
-        check(strstr(pglLastMessage(), "glAccum") != NULL, "pglLastMessage names the stub");
-        check(render_mode(GL_SELECT) == 0, "a stub returning GLint returns 0");
+        check(strstr(pglLastMessage(), "gluBeginCurve") != NULL, "pglLastMessage names the stub");
+        check(new_nurbs() == NULL, "a stub returning a pointer returns NULL");
         check(glGetError() == GL_INVALID_OPERATION, "that stub records its error too");
-        check(strstr(pglLastMessage(), "glRenderMode") != NULL, "and names itself");
+        check(strstr(pglLastMessage(), "gluNewNurbsRenderer") != NULL, "and names itself");
     }
     glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -96,8 +96,8 @@ static void stubs(void)
     OSMesaDestroyContext(ctx);
 
     /* Without a current context a stub does nothing, as every GL call. */
-    if (accum)
-        accum(GL_LOAD, 1.0f);
+    if (begin_curve)
+        begin_curve(NULL);
 }
 
 int main(void)

@@ -232,3 +232,11 @@ foreach(np 2 3)
   pgl_parallel_test(junk_messages_${np} ${np} oom ok TIMEOUT 30
     ENV PGL_TEST_FAIL_ALLOC=junk_credit:2,junk_spans:2 PGL_TRANSPORT=messages)
 endforeach()
+# The accumulation buffer under partitioned streams (issue 15): glAccum applied by every
+# owner to its rows in order, scissored; its memory reported; a disagreeing glAccum.
+pgl_parallel_program(accum_partitioned)
+pgl_parallel_test(accum_partitioned_1 1 accum_partitioned TIMEOUT 30)
+pgl_parallel_test(accum_partitioned_3 3 accum_partitioned TIMEOUT 60)
+pgl_parallel_test(accum_partitioned_4_strips 4 accum_partitioned TIMEOUT 60 ENV PGL_ROWS=strips)
+pgl_parallel_test(accum_partitioned_2_messages 2 accum_partitioned TIMEOUT 60
+                  ENV PGL_TRANSPORT=messages)

@@ -94,3 +94,8 @@ pgl_add_probe(feedback_stream RANKS 2 3 4 PARTITIONED)
 # Evaluators (issue 16): maps, grids, queries, errors, lists and attributes, also at 3
 # ranks (evaluation happens on every rank as it records).
 pgl_add_probe(eval_errors RANKS 3)
+# The accumulation buffer (issue 15): state, errors, lists, attributes and Mesa's values
+# of every operation, also at 3 ranks (each rank applies glAccum to its rows).
+pgl_add_probe(accum RANKS 3)
+# Antialiasing state (issue 15): the three caps, their attribute groups, lists, hints.
+pgl_add_probe(smooth_state)

@@ -72,3 +72,9 @@ add_test(NAME robust.destroy_pending
           -DPROGRAM=$<TARGET_FILE:robust_destroy_pending>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/destroy_pending.cmake)
 set_tests_properties(robust.destroy_pending PROPERTIES LABELS robustness TIMEOUT 120)
+
+# The accumulation buffer and antialiasing under hostile values (issue 15).
+add_executable(robust_hostile_accum_smooth hostile_accum_smooth.c)
+target_link_libraries(robust_hostile_accum_smooth PRIVATE pgl m)
+add_test(NAME robust.hostile_accum_smooth COMMAND robust_hostile_accum_smooth)
+set_tests_properties(robust.hostile_accum_smooth PROPERTIES LABELS robustness TIMEOUT 300)

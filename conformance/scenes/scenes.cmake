@@ -169,3 +169,37 @@ pgl_add_scene(batches_eval_patch_fill SOURCE eval.c ARGS patch_fill COMPARE ${SM
 pgl_add_scene(batches_eval_curves SOURCE eval.c ARGS curves
               COMPARE --min-identical 0 --tolerance 2 --min-within 99.95
               VARIANTS ${PGL_BATCH_VARIANTS})
+# The accumulation buffer (issue 15): motion blur within a frame and across frame ends,
+# jittered antialiasing, every operation under scissor boxes with negative values; the
+# blur also over every exchange setting and transport (glAccum is an event every owner
+# applies at its place in the order).
+foreach(v blur blur_frames jitter ops)
+  pgl_add_scene(accum_${v} SOURCE accum.c ARGS ${v})
+endforeach()
+pgl_add_scene(exchange_settings_accum SOURCE accum.c ARGS blur VARIANTS ${PGL_EXCHANGE_VARIANTS})
+# Antialiased lines (issue 15): coverage in alpha, blended and not, at every angle and
+# width, strips, loops, stipple, outlines, depth. Colours interpolate along the segments
+# (SMOOTH_COLOURS); the coverage is llvmpipe's approximation of GL 1.1 section 3.4.2's
+# area, which PGL computes the same way (raster/smooth.c).
+foreach(v lines lines_alpha lines_textured)
+  pgl_add_scene(smooth_${v} SOURCE smooth.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
+endforeach()
+# Stippled smooth lines: the dashes' ends are points interpolated along the segment in
+# float, where Mesa's draw module and PGL round a little differently, and a dash end
+# moved by 1/100 pixel changes its end pixels' coverage by a few units (section 3.4.2
+# asks for the area of each dash's rectangle, which neither computes exactly).
+pgl_add_scene(smooth_lines_stipple SOURCE smooth.c ARGS lines_stipple
+              COMPARE --min-identical 0 --tolerance 2 --min-within 99)
+# Antialiased points and polygons (issue 15): the area of each pixel square the disc or
+# polygon covers, in alpha. Mesa 22 draws neither with coverage (docs/differences.md), so
+# the Mesa side draws the same regions aliased at 16 x 16 times the pixels and averages
+# each block (smooth_area.c); within +-2 everywhere, as blending rounds coverage to 8 bits.
+set(SMOOTH_AREA --min-identical 0 --tolerance 2 --min-within 100)
+foreach(v points polygons)
+  pgl_add_scene(smooth_${v} SOURCE smooth_area.c ARGS ${v} REF_ARGS ${v}_ref
+                COMPARE ${SMOOTH_AREA})
+endforeach()
+# Blended smooth lines over every exchange setting and transport: the one-rank order of
+# the one-pixel spans at their owners.
+pgl_add_scene(exchange_settings_smooth_lines SOURCE smooth.c ARGS lines COMPARE ${SMOOTH_COLOURS}
+              VARIANTS ${PGL_EXCHANGE_VARIANTS})

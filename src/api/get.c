@@ -254,10 +254,13 @@ static const get_entry get_table[] = {
     { GL_DEPTH_BITS, FUNC(1, get_buffer_bits) },
     { GL_STENCIL_BITS, FUNC(1, get_buffer_bits) },
     { GL_INDEX_BITS, CONST1(0) },
-    { GL_ACCUM_RED_BITS, CONST1(0) },
-    { GL_ACCUM_GREEN_BITS, CONST1(0) },
-    { GL_ACCUM_BLUE_BITS, CONST1(0) },
-    { GL_ACCUM_ALPHA_BITS, CONST1(0) },
+    /* The accumulation buffer (api/accum.c): 16 bits a channel when there is one, alpha
+     * too in the formats without alpha, as Mesa 22 answers. */
+    { GL_ACCUM_RED_BITS, ONE(ST_INT, accum_bits) },
+    { GL_ACCUM_GREEN_BITS, ONE(ST_INT, accum_bits) },
+    { GL_ACCUM_BLUE_BITS, ONE(ST_INT, accum_bits) },
+    { GL_ACCUM_ALPHA_BITS, ONE(ST_INT, accum_bits) },
+    { GL_ACCUM_CLEAR_VALUE, ARRAY4(ST_FLOAT, 1, gl.accum_clear) },
     { GL_AUX_BUFFERS, CONST1(0) },
     { GL_RGBA_MODE, CONST1(GL_TRUE) },
     { GL_INDEX_MODE, CONST1(GL_FALSE) },
@@ -328,6 +331,8 @@ static const get_entry get_table[] = {
     { GL_MAP2_GRID_SEGMENTS, TWO(ST_INT, gl.eval.grid2_n[0], gl.eval.grid2_n[1]) },
     { GL_MAP2_GRID_DOMAIN, ARRAY4(ST_FLOAT, 0, gl.eval.grid2_domain) },
     { GL_MAX_EVAL_ORDER, CONST1(PGL_MAX_EVAL_ORDER) },
+    /* Antialiasing (raster/smooth.c, raster/smooth_area.c) */
+    { GL_POINT_SMOOTH, ENABLE }, { GL_LINE_SMOOTH, ENABLE }, { GL_POLYGON_SMOOTH, ENABLE },
 };
 
 /* Reads pname's values into out. Returns 0 for a pname PGL does not know. */

@@ -36,7 +36,15 @@ enum {
     PGL_SPAN_FLAT = 1u << 1,
     PGL_SPAN_FOG = 1u << 2,     /* f, df carry the fog coordinate (see below) */
     PGL_SPAN_PIXELS = 1u << 3,  /* px[] carries the pixels' colours (see above) */
+    /* Antialiasing of a textured primitive (raster/smooth.c): the span's pixels are
+     * covered PGL_SPAN_COVERAGE_OF(flags) / 255, which the texture stage multiplies into
+     * their alpha after the texture environment (GL 1.1 section 3.10). Never on a span
+     * that leaves the texture stage, so never on the wire. */
+    PGL_SPAN_COVERAGE = 1u << 4,
 };
+
+#define PGL_SPAN_COVERAGE_OF(flags) (((uint32_t)(flags) >> 8) & 0xFFu)
+#define PGL_SPAN_COVERAGE_FLAGS(c255) (PGL_SPAN_COVERAGE | ((uint32_t)(c255) << 8))
 
 #define PGL_SPAN_MAX_PIXELS 12
 #define PGL_SPAN_PIXELS_FIRST(flags) ((uint32_t)(flags) >> 16)
@@ -103,7 +111,13 @@ typedef struct pgl_raster_params {
      * off; and the polygon offset added to every pixel's depth. */
     const uint32_t *stipple_rows;
     float depth_offset;
+    /* Antialiasing (raster/smooth.c): PGL_RASTER_SMOOTH_* of the primitives drawn with
+     * coverage in alpha (GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH). */
+    uint8_t smooth;
 } pgl_raster_params;
+
+enum { PGL_RASTER_SMOOTH_POINTS = 1u << 0, PGL_RASTER_SMOOTH_LINES = 1u << 1,
+       PGL_RASTER_SMOOTH_POLYGONS = 1u << 2 };
 
 /* Where spans go. The one-rank frame applies them to the framebuffer at once; the
  * parallel frame packs them into messages for the owning rank. */
