@@ -17,7 +17,7 @@ set_tests_properties(api.proc_address PROPERTIES LABELS api TIMEOUT 60)
 # The debug channel: the reports through pglLastMessage and the callback, then the same
 # program with PGL_DEBUG=1, whose stderr must carry the reports with the rank.
 add_executable(api_debug debug.c)
-target_link_libraries(api_debug PRIVATE pgl)
+target_link_libraries(api_debug PRIVATE pgl ${CMAKE_DL_LIBS})
 add_test(NAME api.debug COMMAND api_debug)
 add_test(NAME api.debug_print COMMAND api_debug)
 set_tests_properties(api.debug PROPERTIES LABELS api TIMEOUT 60

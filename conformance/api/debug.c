@@ -9,6 +9,7 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <GL/pgl.h>
+#include <dlfcn.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -128,9 +129,12 @@ int main(void)
     glGetError();
 
     /* A stub, as any other error. */
-    OSMESAproc stub = OSMesaGetProcAddress("gluBeginCurve");
+    void *self = dlopen(NULL, RTLD_NOW);
+    void (*stub)(void *) = self ? (void (*)(void *))dlsym(self, "gluBeginCurve") : NULL;
     if (stub)
-        ((void (*)(void *))stub)(NULL);
+        stub(NULL);
+    if (self)
+        dlclose(self);
     check(has(pglLastMessage(), "gluBeginCurve: GL_INVALID_OPERATION: not implemented"),
           "a stub is told as GL_INVALID_OPERATION");
     glGetError();

@@ -72,8 +72,10 @@ static void stubs(void)
         return;
     typedef void (*begin_curve_fn)(void *);
     typedef void *(*new_nurbs_fn)(void);
-    begin_curve_fn begin_curve = (begin_curve_fn)OSMesaGetProcAddress("gluBeginCurve");
-    new_nurbs_fn new_nurbs = (new_nurbs_fn)OSMesaGetProcAddress("gluNewNurbsRenderer");
+    /* GLU's are exported, not OSMesaGetProcAddress's (it answers GL's names). */
+    void *self = dlopen(NULL, RTLD_NOW);
+    begin_curve_fn begin_curve = self ? (begin_curve_fn)dlsym(self, "gluBeginCurve") : NULL;
+    new_nurbs_fn new_nurbs = self ? (new_nurbs_fn)dlsym(self, "gluNewNurbsRenderer") : NULL;
     check(begin_curve && new_nurbs, "the stubs of gluBeginCurve and gluNewNurbsRenderer are found");
     if (begin_curve && new_nurbs) {
         /* GLU's NURBS stay stubs until they are written: if they became real, pick
@@ -98,6 +100,8 @@ static void stubs(void)
     /* Without a current context a stub does nothing, as every GL call. */
     if (begin_curve)
         begin_curve(NULL);
+    if (self)
+        dlclose(self);
 }
 
 int main(void)
