@@ -52,12 +52,17 @@ install(FILES
   ${PROJECT_SOURCE_DIR}/include/GL/gl.h ${PROJECT_SOURCE_DIR}/include/GL/glu.h
   ${PROJECT_SOURCE_DIR}/include/GL/osmesa.h ${PROJECT_SOURCE_DIR}/include/GL/pgl.h
   DESTINATION ${PGL_INSTALL_INCLUDEDIR}/GL)
+# GLUT's header, installed beside the others.
+install(FILES ${PROJECT_SOURCE_DIR}/include/GL/glut.h DESTINATION ${PGL_INSTALL_INCLUDEDIR}/GL)
 
 # Binary drop-in: a directory of its own, <libdir>/pgl, holding the names programs built
 # against Mesa are linked with, each a link to libpgl, which exports every GL 1.1, GLU
 # and OSMesa entry point of Mesa's libraries (api/entries.def). Nothing there is on the
 # loader's path unless asked for: pglrun puts it first for one run.
 set(PGL_DROPIN_NAMES libOSMesa.so.8 libGL.so.1 libOpenGL.so.0 libGLU.so.1)
+# GLUT (src/glut/) is part of libpgl too: freeglut's name in the issue, and the one
+# Debian 12's freeglut 3.4 binaries are linked against.
+list(APPEND PGL_DROPIN_NAMES libglut.so.3 libglut.so.3.12)
 install(CODE "
   set(dir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pgl\")
   file(MAKE_DIRECTORY \"\${dir}\")

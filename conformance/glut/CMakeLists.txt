@@ -1,0 +1,60 @@
+# GLUT programs of the project's own, each built twice from one source: against freeglut
+# on the system's Mesa (libglut, libGLU, libGL, the system headers) and against PGL's
+# GLUT (libpgl, include/GL/glut.h). run_glut.sh drives the freeglut build under Xvfb
+# with xdotool and PGL's by PGL_GLUT_EVENTS at 1, 2 and 4 ranks, and compares the
+# pictures: ranks byte for byte, PGL against Mesa by imgcmp.
+#
+#   pgl_add_glut_test(<name> SOURCE <file.c> TITLE <window title>
+#                     XDO <xdotool arguments> EVENTS <PGL_GLUT_EVENTS script>
+#                     [COMPARE <imgcmp thresholds>...])
+# The script's events are separated by '|' here (a ';' would split the CMake argument);
+# run_glut.sh turns them into lines.
+include(${PROJECT_SOURCE_DIR}/conformance/scenes/sides.cmake) # PGL_SCENE_LAUNCH
+find_library(PGL_FREEGLUT_LIBRARY NAMES glut)
+find_library(PGL_MESA_GL_LIBRARY NAMES GL)
+find_library(PGL_MESA_GLU_FOR_GLUT NAMES GLU)
+find_program(PGL_XVFB_FOR_GLUT Xvfb)
+find_program(PGL_XDOTOOL_FOR_GLUT xdotool)
+if(NOT PGL_FREEGLUT_LIBRARY OR NOT PGL_MESA_GL_LIBRARY OR NOT PGL_MESA_GLU_FOR_GLUT
+   OR NOT PGL_MESA_OSMESA_LIBRARY)
+  message(STATUS "glut: no freeglut or Mesa libGL, the GLUT comparisons are not built")
+  return()
+endif()
+
+# Unit tests of GLUT's pure parts, against PGL only.
+add_executable(glut_script_test script_test.c)
+target_link_libraries(glut_script_test PRIVATE pgl_core)
+add_test(NAME glut.script COMMAND glut_script_test)
+set_tests_properties(glut.script PROPERTIES LABELS glut TIMEOUT 60)
+
+function(pgl_add_glut_test name)
+  cmake_parse_arguments(G "" "SOURCE;TITLE;XDO;EVENTS" "COMPARE" ${ARGN})
+  get_filename_component(stem ${G_SOURCE} NAME_WE)
+  if(NOT TARGET glut_${stem}_mesa)
+    add_executable(glut_${stem}_mesa ${G_SOURCE})
+    target_link_libraries(glut_${stem}_mesa PRIVATE scene_png ${PGL_FREEGLUT_LIBRARY}
+                          ${PGL_MESA_GLU_FOR_GLUT} ${PGL_MESA_GL_LIBRARY} m)
+    if(PGL_SANITIZE)
+      target_compile_options(glut_${stem}_mesa PRIVATE -fno-sanitize=all)
+      target_link_options(glut_${stem}_mesa PRIVATE -fno-sanitize=all)
+    endif()
+    add_executable(glut_${stem}_pgl ${G_SOURCE})
+    target_link_libraries(glut_${stem}_pgl PRIVATE scene_png pgl m)
+  endif()
+  if(NOT PGL_XVFB_FOR_GLUT OR NOT PGL_XDOTOOL_FOR_GLUT)
+    return()
+  endif()
+  add_test(NAME glut.${name}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_glut.sh ${name}
+            ${CMAKE_CURRENT_BINARY_DIR}/out/${name}
+            $<TARGET_FILE:glut_${stem}_mesa> $<TARGET_FILE:glut_${stem}_pgl>
+            $<TARGET_FILE:imgcmp> "${G_TITLE}" "${G_XDO}" "${G_EVENTS}"
+            "${PGL_SCENE_LAUNCH}" "1 2 4" ${G_COMPARE})
+  set_tests_properties(glut.${name} PROPERTIES LABELS glut TIMEOUT 600 RESOURCE_LOCK xvfb)
+endfunction()
+
+# A lit object turned by arrow keys, a mouse drag and zoom keys, lighting switched off
+# and on, flat shading: the same keys through xdotool and through the script.
+pgl_add_glut_test(keys SOURCE keys.c TITLE "glut keys"
+  XDO "key Left Left Up plus s mousemove 60 50 mousedown 1 mousemove 90 70 mouseup 1 key l l p"
+  EVENTS "0 special left|0 special left|0 special up|0 key +|0 key s|0 motion 60 50|0 mouse left down 60 50|0 motion 90 70|0 mouse left up 90 70|0 key l|0 key l|0 key p")

@@ -1,0 +1,338 @@
+/* PGL's GLUT: the freeglut 3 API that GL 1.x programs use, on PGL's offscreen contexts.
+ *
+ * A window is an offscreen OSMesa context of the window's size; nothing is shown on a
+ * screen. Every rank of an MPI job runs the same main loop: each redisplay ends a
+ * collective frame, which goes to PGL_OUTPUT files and to pgl-view viewers like any
+ * other frame, and the input typed into a viewer reaches every rank at the same loop
+ * turn. Time (GLUT_ELAPSED_TIME, timers) comes from one clock all ranks agree on.
+ * PGL_GLUT_EVENTS scripts input and PGL_GLUT_FRAMES ends the loop after N frames
+ * (docs/api.md, "GLUT").
+ *
+ * The constants and the font handles have freeglut's values, so that a binary built
+ * against freeglut runs on this library unchanged (pglrun). Only what is implemented is
+ * declared: a program needing more fails to build instead of failing at run time. */
+#ifndef __glut_h__
+#define __glut_h__
+
+#include <GL/gl.h>
+#include <GL/glu.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifndef GLAPI
+#define GLAPI extern
+#endif
+#ifndef GLAPIENTRY
+#define GLAPIENTRY
+#endif
+
+/* Which GLUT this is: freeglut's API level, as programs test it. */
+#define FREEGLUT 1
+#define GLUT_API_VERSION 4
+#define GLUT_XLIB_IMPLEMENTATION 13
+#define FREEGLUT_VERSION_2_0 1
+
+/* Special keys (the special and special-up callbacks). */
+#define GLUT_KEY_F1 0x0001
+#define GLUT_KEY_F2 0x0002
+#define GLUT_KEY_F3 0x0003
+#define GLUT_KEY_F4 0x0004
+#define GLUT_KEY_F5 0x0005
+#define GLUT_KEY_F6 0x0006
+#define GLUT_KEY_F7 0x0007
+#define GLUT_KEY_F8 0x0008
+#define GLUT_KEY_F9 0x0009
+#define GLUT_KEY_F10 0x000A
+#define GLUT_KEY_F11 0x000B
+#define GLUT_KEY_F12 0x000C
+#define GLUT_KEY_LEFT 0x0064
+#define GLUT_KEY_UP 0x0065
+#define GLUT_KEY_RIGHT 0x0066
+#define GLUT_KEY_DOWN 0x0067
+#define GLUT_KEY_PAGE_UP 0x0068
+#define GLUT_KEY_PAGE_DOWN 0x0069
+#define GLUT_KEY_HOME 0x006A
+#define GLUT_KEY_END 0x006B
+#define GLUT_KEY_INSERT 0x006C
+#define GLUT_KEY_NUM_LOCK 0x006D
+#define GLUT_KEY_BEGIN 0x006E
+#define GLUT_KEY_DELETE 0x006F
+#define GLUT_KEY_SHIFT_L 0x0070
+#define GLUT_KEY_SHIFT_R 0x0071
+#define GLUT_KEY_CTRL_L 0x0072
+#define GLUT_KEY_CTRL_R 0x0073
+#define GLUT_KEY_ALT_L 0x0074
+#define GLUT_KEY_ALT_R 0x0075
+#define GLUT_KEY_SUPER_L 0x0076
+#define GLUT_KEY_SUPER_R 0x0077
+
+/* Mouse buttons and their states; window entry. */
+#define GLUT_LEFT_BUTTON 0x0000
+#define GLUT_MIDDLE_BUTTON 0x0001
+#define GLUT_RIGHT_BUTTON 0x0002
+#define GLUT_DOWN 0x0000
+#define GLUT_UP 0x0001
+#define GLUT_LEFT 0x0000
+#define GLUT_ENTERED 0x0001
+
+/* Display modes (glutInitDisplayMode), bits. */
+#define GLUT_RGB 0x0000
+#define GLUT_RGBA 0x0000
+#define GLUT_INDEX 0x0001
+#define GLUT_SINGLE 0x0000
+#define GLUT_DOUBLE 0x0002
+#define GLUT_ACCUM 0x0004
+#define GLUT_ALPHA 0x0008
+#define GLUT_DEPTH 0x0010
+#define GLUT_STENCIL 0x0020
+#define GLUT_MULTISAMPLE 0x0080
+#define GLUT_STEREO 0x0100
+#define GLUT_LUMINANCE 0x0200
+#define GLUT_AUX 0x1000
+#define GLUT_AUX1 0x1000
+#define GLUT_AUX2 0x2000
+#define GLUT_AUX3 0x4000
+#define GLUT_AUX4 0x8000
+#define GLUT_CAPTIONLESS 0x0400
+#define GLUT_BORDERLESS 0x0800
+#define GLUT_SRGB 0x1000
+
+/* Menu usage, visibility and window status. */
+#define GLUT_MENU_NOT_IN_USE 0x0000
+#define GLUT_MENU_IN_USE 0x0001
+#define GLUT_NOT_VISIBLE 0x0000
+#define GLUT_VISIBLE 0x0001
+#define GLUT_HIDDEN 0x0000
+#define GLUT_FULLY_RETAINED 0x0001
+#define GLUT_PARTIALLY_RETAINED 0x0002
+#define GLUT_FULLY_COVERED 0x0003
+
+/* glutGet. */
+#define GLUT_WINDOW_X 0x0064
+#define GLUT_WINDOW_Y 0x0065
+#define GLUT_WINDOW_WIDTH 0x0066
+#define GLUT_WINDOW_HEIGHT 0x0067
+#define GLUT_WINDOW_BUFFER_SIZE 0x0068
+#define GLUT_WINDOW_STENCIL_SIZE 0x0069
+#define GLUT_WINDOW_DEPTH_SIZE 0x006A
+#define GLUT_WINDOW_RED_SIZE 0x006B
+#define GLUT_WINDOW_GREEN_SIZE 0x006C
+#define GLUT_WINDOW_BLUE_SIZE 0x006D
+#define GLUT_WINDOW_ALPHA_SIZE 0x006E
+#define GLUT_WINDOW_ACCUM_RED_SIZE 0x006F
+#define GLUT_WINDOW_ACCUM_GREEN_SIZE 0x0070
+#define GLUT_WINDOW_ACCUM_BLUE_SIZE 0x0071
+#define GLUT_WINDOW_ACCUM_ALPHA_SIZE 0x0072
+#define GLUT_WINDOW_DOUBLEBUFFER 0x0073
+#define GLUT_WINDOW_RGBA 0x0074
+#define GLUT_WINDOW_PARENT 0x0075
+#define GLUT_WINDOW_NUM_CHILDREN 0x0076
+#define GLUT_WINDOW_COLORMAP_SIZE 0x0077
+#define GLUT_WINDOW_NUM_SAMPLES 0x0078
+#define GLUT_WINDOW_STEREO 0x0079
+#define GLUT_WINDOW_CURSOR 0x007A
+#define GLUT_WINDOW_FORMAT_ID 0x007B
+#define GLUT_INIT_STATE 0x007C
+#define GLUT_WINDOW_SRGB 0x007D
+#define GLUT_SCREEN_WIDTH 0x00C8
+#define GLUT_SCREEN_HEIGHT 0x00C9
+#define GLUT_SCREEN_WIDTH_MM 0x00CA
+#define GLUT_SCREEN_HEIGHT_MM 0x00CB
+#define GLUT_MENU_NUM_ITEMS 0x012C
+#define GLUT_DISPLAY_MODE_POSSIBLE 0x0190
+#define GLUT_INIT_WINDOW_X 0x01F4
+#define GLUT_INIT_WINDOW_Y 0x01F5
+#define GLUT_INIT_WINDOW_WIDTH 0x01F6
+#define GLUT_INIT_WINDOW_HEIGHT 0x01F7
+#define GLUT_INIT_DISPLAY_MODE 0x01F8
+#define GLUT_ACTION_ON_WINDOW_CLOSE 0x01F9
+#define GLUT_WINDOW_BORDER_WIDTH 0x01FA
+#define GLUT_WINDOW_BORDER_HEIGHT 0x01FB
+#define GLUT_WINDOW_HEADER_HEIGHT 0x01FB
+#define GLUT_VERSION 0x01FC
+#define GLUT_RENDERING_CONTEXT 0x01FD
+#define GLUT_DIRECT_RENDERING 0x01FE
+#define GLUT_FULL_SCREEN 0x01FF
+#define GLUT_SKIP_STALE_MOTION_EVENTS 0x0204
+#define GLUT_GEOMETRY_VISUALIZE_NORMALS 0x0205
+#define GLUT_STROKE_FONT_DRAW_JOIN_DOTS 0x0206
+#define GLUT_ALLOW_NEGATIVE_WINDOW_POSITION 0x0207
+#define GLUT_ELAPSED_TIME 0x02BC
+
+/* glutDeviceGet. */
+#define GLUT_HAS_KEYBOARD 0x0258
+#define GLUT_HAS_MOUSE 0x0259
+#define GLUT_HAS_SPACEBALL 0x025A
+#define GLUT_HAS_DIAL_AND_BUTTON_BOX 0x025B
+#define GLUT_HAS_TABLET 0x025C
+#define GLUT_NUM_MOUSE_BUTTONS 0x025D
+#define GLUT_NUM_SPACEBALL_BUTTONS 0x025E
+#define GLUT_NUM_BUTTON_BOX_BUTTONS 0x025F
+#define GLUT_NUM_DIALS 0x0260
+#define GLUT_NUM_TABLET_BUTTONS 0x0261
+#define GLUT_DEVICE_IGNORE_KEY_REPEAT 0x0262
+#define GLUT_DEVICE_KEY_REPEAT 0x0263
+#define GLUT_HAS_JOYSTICK 0x0264
+#define GLUT_OWNS_JOYSTICK 0x0265
+#define GLUT_JOYSTICK_BUTTONS 0x0266
+#define GLUT_JOYSTICK_AXES 0x0267
+#define GLUT_JOYSTICK_POLL_RATE 0x0268
+
+/* glutLayerGet and layers. */
+#define GLUT_OVERLAY_POSSIBLE 0x0320
+#define GLUT_LAYER_IN_USE 0x0321
+#define GLUT_HAS_OVERLAY 0x0322
+#define GLUT_TRANSPARENT_INDEX 0x0323
+#define GLUT_NORMAL_DAMAGED 0x0324
+#define GLUT_OVERLAY_DAMAGED 0x0325
+#define GLUT_NORMAL 0x0000
+#define GLUT_OVERLAY 0x0001
+
+/* glutGetModifiers. */
+#define GLUT_ACTIVE_SHIFT 0x0001
+#define GLUT_ACTIVE_CTRL 0x0002
+#define GLUT_ACTIVE_ALT 0x0004
+#define GLUT_ACTIVE_SUPER 0x0008
+
+/* Cursors (glutSetCursor: recorded, nothing to show). */
+#define GLUT_CURSOR_RIGHT_ARROW 0x0000
+#define GLUT_CURSOR_LEFT_ARROW 0x0001
+#define GLUT_CURSOR_INFO 0x0002
+#define GLUT_CURSOR_DESTROY 0x0003
+#define GLUT_CURSOR_HELP 0x0004
+#define GLUT_CURSOR_CYCLE 0x0005
+#define GLUT_CURSOR_SPRAY 0x0006
+#define GLUT_CURSOR_WAIT 0x0007
+#define GLUT_CURSOR_TEXT 0x0008
+#define GLUT_CURSOR_CROSSHAIR 0x0009
+#define GLUT_CURSOR_UP_DOWN 0x000A
+#define GLUT_CURSOR_LEFT_RIGHT 0x000B
+#define GLUT_CURSOR_TOP_SIDE 0x000C
+#define GLUT_CURSOR_BOTTOM_SIDE 0x000D
+#define GLUT_CURSOR_LEFT_SIDE 0x000E
+#define GLUT_CURSOR_RIGHT_SIDE 0x000F
+#define GLUT_CURSOR_TOP_LEFT_CORNER 0x0010
+#define GLUT_CURSOR_TOP_RIGHT_CORNER 0x0011
+#define GLUT_CURSOR_BOTTOM_RIGHT_CORNER 0x0012
+#define GLUT_CURSOR_BOTTOM_LEFT_CORNER 0x0013
+#define GLUT_CURSOR_INHERIT 0x0064
+#define GLUT_CURSOR_NONE 0x0065
+#define GLUT_CURSOR_FULL_CROSSHAIR 0x0066
+
+/* Key repeat. */
+#define GLUT_KEY_REPEAT_OFF 0x0000
+#define GLUT_KEY_REPEAT_ON 0x0001
+#define GLUT_KEY_REPEAT_DEFAULT 0x0002
+
+/* glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, ...) and the context options. */
+#define GLUT_ACTION_EXIT 0
+#define GLUT_ACTION_GLUTMAINLOOP_RETURNS 1
+#define GLUT_ACTION_CONTINUE_EXECUTION 2
+#define GLUT_CREATE_NEW_CONTEXT 0
+#define GLUT_USE_CURRENT_CONTEXT 1
+#define GLUT_FORCE_INDIRECT_CONTEXT 0
+#define GLUT_ALLOW_DIRECT_CONTEXT 1
+#define GLUT_TRY_DIRECT_CONTEXT 2
+#define GLUT_FORCE_DIRECT_CONTEXT 3
+
+/* Initialisation. glutInit takes the X options freeglut takes (-geometry WxH+X+Y sets
+ * the initial size and position, -iconic, -direct, -indirect, -gldebug, -sync and
+ * -display NAME are accepted and have nothing to act on) and removes them from argv. */
+GLAPI void GLAPIENTRY glutInit(int *pargc, char **argv);
+GLAPI void GLAPIENTRY glutInitWindowPosition(int x, int y);
+GLAPI void GLAPIENTRY glutInitWindowSize(int width, int height);
+GLAPI void GLAPIENTRY glutInitDisplayMode(unsigned int displayMode);
+GLAPI void GLAPIENTRY glutInitDisplayString(const char *displayMode);
+
+/* The main loop. Collective: every rank runs it. */
+GLAPI void GLAPIENTRY glutMainLoop(void);
+GLAPI void GLAPIENTRY glutMainLoopEvent(void);
+GLAPI void GLAPIENTRY glutLeaveMainLoop(void);
+GLAPI void GLAPIENTRY glutExit(void);
+
+/* Windows: offscreen contexts of their size. Identifiers count from 1. */
+GLAPI int GLAPIENTRY glutCreateWindow(const char *title);
+GLAPI int GLAPIENTRY glutCreateSubWindow(int window, int x, int y, int width, int height);
+GLAPI void GLAPIENTRY glutDestroyWindow(int window);
+GLAPI void GLAPIENTRY glutSetWindow(int window);
+GLAPI int GLAPIENTRY glutGetWindow(void);
+GLAPI void GLAPIENTRY glutSetWindowTitle(const char *title);
+GLAPI void GLAPIENTRY glutSetIconTitle(const char *title);
+GLAPI void GLAPIENTRY glutReshapeWindow(int width, int height);
+GLAPI void GLAPIENTRY glutPositionWindow(int x, int y);
+GLAPI void GLAPIENTRY glutShowWindow(void);
+GLAPI void GLAPIENTRY glutHideWindow(void);
+GLAPI void GLAPIENTRY glutIconifyWindow(void);
+GLAPI void GLAPIENTRY glutPushWindow(void);
+GLAPI void GLAPIENTRY glutPopWindow(void);
+GLAPI void GLAPIENTRY glutFullScreen(void);
+GLAPI void GLAPIENTRY glutFullScreenToggle(void);
+GLAPI void GLAPIENTRY glutLeaveFullScreen(void);
+GLAPI void GLAPIENTRY glutPostWindowRedisplay(int window);
+GLAPI void GLAPIENTRY glutPostRedisplay(void);
+GLAPI void GLAPIENTRY glutSwapBuffers(void);
+GLAPI void GLAPIENTRY glutWarpPointer(int x, int y);
+GLAPI void GLAPIENTRY glutSetCursor(int cursor);
+GLAPI void *GLAPIENTRY glutGetWindowData(void);
+GLAPI void GLAPIENTRY glutSetWindowData(void *data);
+
+/* Menus: a choice arrives as an event (from PGL_GLUT_EVENTS). */
+GLAPI int GLAPIENTRY glutCreateMenu(void (*callback)(int menu));
+GLAPI void GLAPIENTRY glutDestroyMenu(int menu);
+GLAPI int GLAPIENTRY glutGetMenu(void);
+GLAPI void GLAPIENTRY glutSetMenu(int menu);
+GLAPI void GLAPIENTRY glutAddMenuEntry(const char *label, int value);
+GLAPI void GLAPIENTRY glutAddSubMenu(const char *label, int subMenu);
+GLAPI void GLAPIENTRY glutChangeToMenuEntry(int item, const char *label, int value);
+GLAPI void GLAPIENTRY glutChangeToSubMenu(int item, const char *label, int value);
+GLAPI void GLAPIENTRY glutRemoveMenuItem(int item);
+GLAPI void GLAPIENTRY glutAttachMenu(int button);
+GLAPI void GLAPIENTRY glutDetachMenu(int button);
+GLAPI void *GLAPIENTRY glutGetMenuData(void);
+GLAPI void GLAPIENTRY glutSetMenuData(void *data);
+
+/* Callbacks. */
+GLAPI void GLAPIENTRY glutTimerFunc(unsigned int time, void (*callback)(int), int value);
+GLAPI void GLAPIENTRY glutIdleFunc(void (*callback)(void));
+GLAPI void GLAPIENTRY glutKeyboardFunc(void (*callback)(unsigned char, int, int));
+GLAPI void GLAPIENTRY glutSpecialFunc(void (*callback)(int, int, int));
+GLAPI void GLAPIENTRY glutReshapeFunc(void (*callback)(int, int));
+GLAPI void GLAPIENTRY glutVisibilityFunc(void (*callback)(int));
+GLAPI void GLAPIENTRY glutDisplayFunc(void (*callback)(void));
+GLAPI void GLAPIENTRY glutMouseFunc(void (*callback)(int, int, int, int));
+GLAPI void GLAPIENTRY glutMotionFunc(void (*callback)(int, int));
+GLAPI void GLAPIENTRY glutPassiveMotionFunc(void (*callback)(int, int));
+GLAPI void GLAPIENTRY glutEntryFunc(void (*callback)(int));
+GLAPI void GLAPIENTRY glutKeyboardUpFunc(void (*callback)(unsigned char, int, int));
+GLAPI void GLAPIENTRY glutSpecialUpFunc(void (*callback)(int, int, int));
+GLAPI void GLAPIENTRY glutMenuStateFunc(void (*callback)(int));
+GLAPI void GLAPIENTRY glutMenuStatusFunc(void (*callback)(int, int, int));
+GLAPI void GLAPIENTRY glutWindowStatusFunc(void (*callback)(int));
+GLAPI void GLAPIENTRY glutMouseWheelFunc(void (*callback)(int, int, int, int));
+GLAPI void GLAPIENTRY glutPositionFunc(void (*callback)(int, int));
+GLAPI void GLAPIENTRY glutCloseFunc(void (*callback)(void));
+GLAPI void GLAPIENTRY glutWMCloseFunc(void (*callback)(void));
+GLAPI void GLAPIENTRY glutMenuDestroyFunc(void (*callback)(void));
+
+/* State. */
+GLAPI int GLAPIENTRY glutGet(GLenum query);
+GLAPI int GLAPIENTRY glutDeviceGet(GLenum query);
+GLAPI int GLAPIENTRY glutGetModifiers(void);
+GLAPI int GLAPIENTRY glutLayerGet(GLenum query);
+GLAPI void GLAPIENTRY glutSetOption(GLenum option_flag, int value);
+GLAPI int GLAPIENTRY glutExtensionSupported(const char *extension);
+GLAPI void GLAPIENTRY glutReportErrors(void);
+GLAPI void GLAPIENTRY glutIgnoreKeyRepeat(int ignore);
+GLAPI void GLAPIENTRY glutSetKeyRepeat(int repeatMode);
+
+/* GLUT, GL and GLU functions by name (NULL for one this library lacks). */
+typedef void (*GLUTproc)(void);
+GLAPI GLUTproc GLAPIENTRY glutGetProcAddress(const char *procName);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
