@@ -58,3 +58,16 @@ endfunction()
 pgl_add_glut_test(keys SOURCE keys.c TITLE "glut keys"
   XDO "key Left Left Up plus s mousemove 60 50 mousedown 1 mousemove 90 70 mouseup 1 key l l p"
   EVENTS "0 special left|0 special left|0 special up|0 key +|0 key s|0 motion 60 50|0 mouse left down 60 50|0 motion 90 70|0 mouse left up 90 70|0 key l|0 key l|0 key p")
+
+# A fog mode chosen twice from a right-button menu: freeglut's menu is pressed open at
+# the pointer and released on an item by xdotool (items measured on freeglut 3.4 under
+# Xvfb: 25 pixels apart, the first centred 13 below the pointer); PGL's choice is the
+# scripted "menu" event. (freeglut's submenus do not open reliably under Xvfb, so the
+# submenu path is held by PGL's own glut.menu_path test.)
+pgl_add_glut_test(fog_menu SOURCE fog_menu.c TITLE "glut fog menu"
+  XDO "mousemove 100 60 mousedown 3 sleep 0.3 mousemove 150 123 sleep 0.3 mouseup 3 sleep 0.3 mousemove 100 60 mousedown 3 sleep 0.3 mousemove 150 98 sleep 0.3 mouseup 3 sleep 0.3 key p"
+  EVENTS "0 menu right 3|0 menu right 2|0 key p")
+
+# Idle animation handing over to a chain of timers, no input: PGL runs it on the clock
+# broadcast from rank 0 (no script), freeglut on its own.
+pgl_add_glut_test(timers SOURCE timers.c TITLE "glut timers" XDO "" EVENTS "")

@@ -34,12 +34,14 @@ export DISPLAY
 GLUT_TEST_DUMP="$out/mesa.png" GALLIUM_DRIVER=llvmpipe LIBGL_ALWAYS_SOFTWARE=1 "$mesa" \
   > mesa.log 2>&1 &
 app=$!
-wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^$title\$" | head -1) ||
-  fail "the freeglut window did not appear"
-xdotool mousemove --window "$wid" 0 0
-sleep 0.3
-# shellcheck disable=SC2086 # the argument list is meant to split
-xdotool $xdo
+if [ -n "$xdo" ]; then # a program that needs no input may be gone before it is seen
+  wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^$title\$" | head -1)
+  [ -n "$wid" ] || fail "the freeglut window did not appear"
+  xdotool mousemove --window "$wid" 0 0
+  sleep 0.3
+  # shellcheck disable=SC2086 # the argument list is meant to split
+  xdotool $xdo
+fi
 i=0
 while kill -0 $app 2> /dev/null; do
   i=$((i + 1)); [ $i -lt 300 ] || { kill $app; fail "the freeglut build did not end"; }
