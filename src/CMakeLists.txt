@@ -52,8 +52,8 @@ install(FILES
   ${PROJECT_SOURCE_DIR}/include/GL/gl.h ${PROJECT_SOURCE_DIR}/include/GL/glu.h
   ${PROJECT_SOURCE_DIR}/include/GL/osmesa.h ${PROJECT_SOURCE_DIR}/include/GL/pgl.h
   DESTINATION ${PGL_INSTALL_INCLUDEDIR}/GL)
-# GLUT's header, installed beside the others.
-install(FILES ${PROJECT_SOURCE_DIR}/include/GL/glut.h DESTINATION ${PGL_INSTALL_INCLUDEDIR}/GL)
+# GLUT's headers (freeglut.h only includes glut.h), installed beside the others.
+install(FILES ${PROJECT_SOURCE_DIR}/include/GL/glut.h ${PROJECT_SOURCE_DIR}/include/GL/freeglut.h DESTINATION ${PGL_INSTALL_INCLUDEDIR}/GL)
 
 # Binary drop-in: a directory of its own, <libdir>/pgl, holding the names programs built
 # against Mesa are linked with, each a link to libpgl, which exports every GL 1.1, GLU

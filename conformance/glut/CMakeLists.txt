@@ -71,3 +71,14 @@ pgl_add_glut_test(fog_menu SOURCE fog_menu.c TITLE "glut fog menu"
 # Idle animation handing over to a chain of timers, no input: PGL runs it on the clock
 # broadcast from rank 0 (no script), freeglut on its own.
 pgl_add_glut_test(timers SOURCE timers.c TITLE "glut timers" XDO "" EVENTS "")
+
+# Every shape, solid and lit, then wire and unlit: freeglut's shapes against PGL's.
+# Solid: PGL computes the polyhedra's normals where freeglut keeps rounded decimal
+# tables, so a last bit may differ and move a lit colour by 1 at a few pixels (3 of
+# 120000 measured); coverage may not differ. Wire is compared unlit: PGL finds the
+# polyhedra's faces itself and draws them in another order than freeglut, so where two
+# faces' loops draw one edge the lit colour shows which came first.
+pgl_add_glut_test(shapes_solid SOURCE shapes.c TITLE "glut shapes" XDO "key p"
+  EVENTS "0 key p" COMPARE --min-identical 99.99 --tolerance 1 --min-within 100 --max-diff 1)
+pgl_add_glut_test(shapes_wire SOURCE shapes.c TITLE "glut shapes" XDO "key w l p"
+  EVENTS "0 key w|0 key l|0 key p")

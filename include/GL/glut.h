@@ -327,6 +327,32 @@ GLAPI void GLAPIENTRY glutReportErrors(void);
 GLAPI void GLAPIENTRY glutIgnoreKeyRepeat(int ignore);
 GLAPI void GLAPIENTRY glutSetKeyRepeat(int repeatMode);
 
+/* Shapes, as freeglut draws them (normals included; no teapot: see docs/api.md). */
+GLAPI void GLAPIENTRY glutWireCube(double size);
+GLAPI void GLAPIENTRY glutSolidCube(double size);
+GLAPI void GLAPIENTRY glutWireSphere(double radius, GLint slices, GLint stacks);
+GLAPI void GLAPIENTRY glutSolidSphere(double radius, GLint slices, GLint stacks);
+GLAPI void GLAPIENTRY glutWireCone(double base, double height, GLint slices, GLint stacks);
+GLAPI void GLAPIENTRY glutSolidCone(double base, double height, GLint slices, GLint stacks);
+GLAPI void GLAPIENTRY glutWireTorus(double innerRadius, double outerRadius, GLint sides,
+                                    GLint rings);
+GLAPI void GLAPIENTRY glutSolidTorus(double innerRadius, double outerRadius, GLint sides,
+                                     GLint rings);
+GLAPI void GLAPIENTRY glutWireDodecahedron(void);
+GLAPI void GLAPIENTRY glutSolidDodecahedron(void);
+GLAPI void GLAPIENTRY glutWireOctahedron(void);
+GLAPI void GLAPIENTRY glutSolidOctahedron(void);
+GLAPI void GLAPIENTRY glutWireTetrahedron(void);
+GLAPI void GLAPIENTRY glutSolidTetrahedron(void);
+GLAPI void GLAPIENTRY glutWireIcosahedron(void);
+GLAPI void GLAPIENTRY glutSolidIcosahedron(void);
+GLAPI void GLAPIENTRY glutWireRhombicDodecahedron(void);
+GLAPI void GLAPIENTRY glutSolidRhombicDodecahedron(void);
+GLAPI void GLAPIENTRY glutWireSierpinskiSponge(int num_levels, double offset[3], double scale);
+GLAPI void GLAPIENTRY glutSolidSierpinskiSponge(int num_levels, double offset[3], double scale);
+GLAPI void GLAPIENTRY glutWireCylinder(double radius, double height, GLint slices, GLint stacks);
+GLAPI void GLAPIENTRY glutSolidCylinder(double radius, double height, GLint slices, GLint stacks);
+
 /* GLUT, GL and GLU functions by name (NULL for one this library lacks). */
 typedef void (*GLUTproc)(void);
 GLAPI GLUTproc GLAPIENTRY glutGetProcAddress(const char *procName);
