@@ -8,7 +8,10 @@ packages=(build-essential cmake pkg-config libopenmpi-dev openmpi-bin libpng-dev
           zlib1g-dev liblz4-dev libglfw3-dev clang libclang-rt-14-dev xvfb xdotool
           x11-apps imagemagick
           # the benchmark report's plots (samples/bench/run.sh; no test uses it)
-          gnuplot-nox)
+          gnuplot-nox
+          # GLUT: freeglut to compare with, and the X bitmap fonts GLUT's fonts are made
+          # from at build time
+          freeglut3-dev xfonts-base xfonts-75dpi)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -24,6 +24,9 @@ target_compile_definitions(pgl_objects PRIVATE PGL_BUILDING_LIBRARY)
 target_compile_options(pgl_objects PRIVATE -fno-math-errno)
 target_link_libraries(pgl_objects PRIVATE MPI::MPI_C PNG::PNG ${PGL_CODEC_LIBS})
 
+# GLUT's bitmap fonts, generated at build time from the X fonts.
+include(${CMAKE_CURRENT_SOURCE_DIR}/glut/fonts.cmake)
+
 add_library(pgl_core STATIC $<TARGET_OBJECTS:pgl_objects>)
 target_include_directories(pgl_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pgl_core PUBLIC MPI::MPI_C PNG::PNG m ${PGL_CODEC_LIBS})

@@ -82,3 +82,32 @@ pgl_add_glut_test(shapes_solid SOURCE shapes.c TITLE "glut shapes" XDO "key p"
   EVENTS "0 key p" COMPARE --min-identical 99.99 --tolerance 1 --min-within 100 --max-diff 1)
 pgl_add_glut_test(shapes_wire SOURCE shapes.c TITLE "glut shapes" XDO "key w l p"
   EVENTS "0 key w|0 key l|0 key p")
+
+# The bitmap fonts' metrics against freeglut's: heights, every width, string lengths.
+add_executable(glut_font_metrics_mesa font_metrics.c)
+target_link_libraries(glut_font_metrics_mesa PRIVATE ${PGL_FREEGLUT_LIBRARY} ${PGL_MESA_GL_LIBRARY})
+if(PGL_SANITIZE)
+  target_compile_options(glut_font_metrics_mesa PRIVATE -fno-sanitize=all)
+  target_link_options(glut_font_metrics_mesa PRIVATE -fno-sanitize=all)
+endif()
+add_executable(glut_font_metrics_pgl font_metrics.c)
+target_link_libraries(glut_font_metrics_pgl PRIVATE pgl)
+if(PGL_XVFB_FOR_GLUT)
+  add_test(NAME glut.font_metrics
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_font_metrics.sh
+            ${CMAKE_CURRENT_BINARY_DIR}/out/font_metrics
+            $<TARGET_FILE:glut_font_metrics_mesa> $<TARGET_FILE:glut_font_metrics_pgl>)
+  set_tests_properties(glut.font_metrics PROPERTIES LABELS glut TIMEOUT 120 RESOURCE_LOCK xvfb)
+endif()
+
+# Bitmap text in every font against freeglut's. The glyphs are drawn with glBitmap at
+# glRasterPos, which the pixels stage provides: until both are IMPLEMENTED in the entry
+# table the picture cannot be made, and the test is not declared (said at configure).
+file(STRINGS ${PROJECT_SOURCE_DIR}/src/api/entries.def pgl_bitmap_rows
+     REGEX "PGL_ENTRY\\(GL, IMPLEMENTED, void, gl(Bitmap|RasterPos2i),")
+list(LENGTH pgl_bitmap_rows pgl_bitmap_ready)
+if(pgl_bitmap_ready EQUAL 2)
+  pgl_add_glut_test(text SOURCE text.c TITLE "glut text" XDO "key p" EVENTS "0 key p")
+else()
+  message(STATUS "glut: glBitmap or glRasterPos2i is still a stub, glut.text is not run")
+endif()

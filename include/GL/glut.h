@@ -327,6 +327,29 @@ GLAPI void GLAPIENTRY glutReportErrors(void);
 GLAPI void GLAPIENTRY glutIgnoreKeyRepeat(int ignore);
 GLAPI void GLAPIENTRY glutSetKeyRepeat(int repeatMode);
 
+/* Bitmap fonts, made at build time from the X bitmap fonts Debian ships (8x13, 9x15,
+ * and the 75 dpi Adobe Times and Helvetica, Latin-1). The handles are the addresses of
+ * freeglut's variables. Drawn with glBitmap. The stroke fonts are not provided. */
+extern void *glutBitmap9By15;
+extern void *glutBitmap8By13;
+extern void *glutBitmapTimesRoman10;
+extern void *glutBitmapTimesRoman24;
+extern void *glutBitmapHelvetica10;
+extern void *glutBitmapHelvetica12;
+extern void *glutBitmapHelvetica18;
+#define GLUT_BITMAP_9_BY_15 ((void *)&glutBitmap9By15)
+#define GLUT_BITMAP_8_BY_13 ((void *)&glutBitmap8By13)
+#define GLUT_BITMAP_TIMES_ROMAN_10 ((void *)&glutBitmapTimesRoman10)
+#define GLUT_BITMAP_TIMES_ROMAN_24 ((void *)&glutBitmapTimesRoman24)
+#define GLUT_BITMAP_HELVETICA_10 ((void *)&glutBitmapHelvetica10)
+#define GLUT_BITMAP_HELVETICA_12 ((void *)&glutBitmapHelvetica12)
+#define GLUT_BITMAP_HELVETICA_18 ((void *)&glutBitmapHelvetica18)
+GLAPI void GLAPIENTRY glutBitmapCharacter(void *font, int character);
+GLAPI int GLAPIENTRY glutBitmapWidth(void *font, int character);
+GLAPI int GLAPIENTRY glutBitmapLength(void *font, const unsigned char *string);
+GLAPI int GLAPIENTRY glutBitmapHeight(void *font);
+GLAPI void GLAPIENTRY glutBitmapString(void *font, const unsigned char *string);
+
 /* Shapes, as freeglut draws them (normals included; no teapot: see docs/api.md). */
 GLAPI void GLAPIENTRY glutWireCube(double size);
 GLAPI void GLAPIENTRY glutSolidCube(double size);
