@@ -111,3 +111,16 @@ if(pgl_bitmap_ready EQUAL 2)
 else()
   message(STATUS "glut: glBitmap or glRasterPos2i is still a stub, glut.text is not run")
 endif()
+
+# Keys typed into pgl-view's window drive the keys program on every rank (the viewer
+# test: Xvfb, xdotool, a windowed pgl-view).
+if(PGL_XVFB_FOR_GLUT AND PGL_XDOTOOL_FOR_GLUT AND TARGET pgl-view)
+  foreach(p 2 3)
+    add_test(NAME glut.viewer_keys.p${p}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_keys.sh
+              ${CMAKE_CURRENT_BINARY_DIR}/out/viewer_keys_p${p} $<TARGET_FILE:glut_keys_pgl>
+              $<TARGET_FILE:pgl-view> ${p})
+    set_tests_properties(glut.viewer_keys.p${p} PROPERTIES LABELS glut TIMEOUT 300
+      RESOURCE_LOCK xvfb)
+  endforeach()
+endif()
