@@ -2,7 +2,9 @@
 # on the system's Mesa (libglut, libGLU, libGL, the system headers) and against PGL's
 # GLUT (libpgl, include/GL/glut.h). run_glut.sh drives the freeglut build under Xvfb
 # with xdotool and PGL's by PGL_GLUT_EVENTS at 1, 2 and 4 ranks, and compares the
-# pictures: ranks byte for byte, PGL against Mesa by imgcmp.
+# pictures: ranks byte for byte, PGL against Mesa by imgcmp. The freeglut build is then
+# run unchanged on PGL too (libpgl under the names it was linked with) and must give
+# the PGL build's picture.
 #
 #   pgl_add_glut_test(<name> SOURCE <file.c> TITLE <window title>
 #                     XDO <xdotool arguments> EVENTS <PGL_GLUT_EVENTS script>
@@ -50,7 +52,8 @@ function(pgl_add_glut_test name)
             $<TARGET_FILE:glut_${stem}_mesa> $<TARGET_FILE:glut_${stem}_pgl>
             $<TARGET_FILE:imgcmp> "${G_TITLE}" "${G_XDO}" "${G_EVENTS}"
             "${PGL_SCENE_LAUNCH}" "1 2 4" ${G_COMPARE})
-  set_tests_properties(glut.${name} PROPERTIES LABELS glut TIMEOUT 600 RESOURCE_LOCK xvfb)
+  set_tests_properties(glut.${name} PROPERTIES LABELS glut TIMEOUT 600 RESOURCE_LOCK xvfb
+    ENVIRONMENT PGL_GLUT_DROPIN_LIB=$<TARGET_FILE:pgl>)
 endfunction()
 
 # A lit object turned by arrow keys, a mouse drag and zoom keys, lighting switched off
@@ -97,7 +100,8 @@ if(PGL_XVFB_FOR_GLUT)
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_font_metrics.sh
             ${CMAKE_CURRENT_BINARY_DIR}/out/font_metrics
             $<TARGET_FILE:glut_font_metrics_mesa> $<TARGET_FILE:glut_font_metrics_pgl>)
-  set_tests_properties(glut.font_metrics PROPERTIES LABELS glut TIMEOUT 120 RESOURCE_LOCK xvfb)
+  set_tests_properties(glut.font_metrics PROPERTIES LABELS glut TIMEOUT 120 RESOURCE_LOCK xvfb
+    ENVIRONMENT PGL_GLUT_DROPIN_LIB=$<TARGET_FILE:pgl>)
 endif()
 
 # Bitmap text in every font against freeglut's. The glyphs are drawn with glBitmap at

@@ -65,4 +65,25 @@ for n in $ranks; do
   "$imgcmp" --name "${name}_$n" --out-dir "$out" "$@" mesa.png "pgl_$n.png" ||
     fail "PGL at $n ranks differs from freeglut on Mesa"
 done
-echo "PASS $name: ranks $ranks agree byte for byte and match freeglut on Mesa"
+# The freeglut build itself, unchanged, on PGL: with PGL_GLUT_DROPIN_LIB naming libpgl,
+# a folder of the library names the binary was linked with (libglut.so.3.12, libGL.so.1,
+# libGLU.so.1), each a link to libpgl, goes first on the loader's path, as pglrun does
+# with the installed drop-in folder.
+if [ -n "${PGL_GLUT_DROPIN_LIB:-}" ]; then
+  mkdir -p dropin
+  for lib in libglut.so.3 libglut.so.3.12 libGL.so.1 libGLU.so.1 libOpenGL.so.0 libOSMesa.so.8; do
+    ln -sf "$PGL_GLUT_DROPIN_LIB" "dropin/$lib"
+  done
+  for n in $ranks; do
+    cmd=$(echo "$launch" | sed "s/\bN\b/$n/")
+    # shellcheck disable=SC2086
+    LD_LIBRARY_PATH="$out/dropin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
+      GLUT_TEST_DUMP="$out/dropin_$n.png" PGL_GLUT_EVENTS="$events" timeout 120 $cmd "$mesa" \
+      > "dropin_$n.log" 2>&1 || fail "the freeglut binary on PGL at $n ranks failed: $(cat "dropin_$n.log")"
+    grep -q "freeglut (pgl)" "dropin_$n.log" && fail "the freeglut binary did not run on PGL quietly: $(cat "dropin_$n.log")"
+    cmp -s "pgl_$n.png" "dropin_$n.png" ||
+      fail "the freeglut binary on PGL at $n ranks differs from the program built against PGL"
+  done
+  dropin_note=", and so does the freeglut binary run on PGL"
+fi
+echo "PASS $name: ranks $ranks agree byte for byte and match freeglut on Mesa${dropin_note:-}"
