@@ -2,8 +2,9 @@
 # Keys typed into pgl-view drive a GLUT program on every rank. Under Xvfb: the keys
 # program (keys.c, PGL's build) runs on RANKS ranks listening for viewers, with no
 # script (the loop runs on rank 0's broadcast clock); a windowed pgl-view attaches, and
-# xdotool types into it: two Left arrows, an Up arrow, then 'p', which makes every rank
-# save its frame and end. Every rank's picture must be the same bytes, must equal the
+# xdotool types into it: two Left arrows, an Up arrow, resizes the viewer's window to
+# 300x200 (the program reshapes), then 'p', which makes every rank save its frame and
+# end. Every rank's picture must be the same bytes, must equal the
 # picture of the same keys given as a PGL_GLUT_EVENTS script, and must differ from the
 # picture with no keys at all (so the keys did change it).
 #
@@ -51,7 +52,12 @@ sleep 0.2
 xdotool key --window "$wid" Left
 sleep 0.2
 xdotool key --window "$wid" Up
-sleep 0.5
+sleep 0.3
+# The viewer's window resized by hand: the program reshapes to it, and the viewer
+# takes the new frames' size.
+xdotool windowsize "$wid" 300 200
+wait_for "xdotool search --name 'pgl-view 127.0.0.1:$port frame [0-9]+ [0-9.]+ fps 300x200' > /dev/null 2>&1" 30 ||
+  fail "the program's frames did not take the viewer's new size: $(xdotool getwindowname "$wid")"
 xdotool key --window "$wid" p
 wait_for "! kill -0 $job 2> /dev/null" 60 || fail "the program did not end on 'p'"
 wait "$job" || fail "the program failed"
@@ -62,7 +68,7 @@ while [ $k -lt "$ranks" ]; do
   k=$((k + 1))
 done
 
-GLUT_TEST_DUMP="$out/scripted.png" PGL_GLUT_EVENTS="0 special left; 0 special left; 0 special up; 0 key p" \
+GLUT_TEST_DUMP="$out/scripted.png" PGL_GLUT_EVENTS="0 special left; 0 special left; 0 special up; 0 reshape 300 200; 0 key p" \
   mpirun --oversubscribe -np 1 "$exe" > scripted.out 2>&1 || fail "the scripted run failed"
 GLUT_TEST_DUMP="$out/untouched.png" PGL_GLUT_EVENTS="0 key p" \
   mpirun --oversubscribe -np 1 "$exe" > untouched.out 2>&1 || fail "the run without keys failed"

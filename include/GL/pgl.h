@@ -206,6 +206,9 @@ GLAPI void GLAPIENTRY pglGetStreamStats(PGLstreamstats *stats);
 #define PGL_EVENT_BUTTON 2    /* key: button; action: 1 press, 0 release; x, y */
 #define PGL_EVENT_MOTION 3    /* the cursor moved with a button held: x, y */
 #define PGL_EVENT_SCROLL 4    /* x, y: the wheel's offsets (y > 0: away from the user) */
+#define PGL_EVENT_RESIZE 5    /* the viewer's window was resized: x, y the new width and
+                                 height in pixels (whole numbers, 1 to 16384); GLUT turns
+                                 it into glutReshapeWindow */
 #define PGL_MOD_SHIFT 0x1
 #define PGL_MOD_CONTROL 0x2
 #define PGL_MOD_ALT 0x4

@@ -4,7 +4,8 @@
  * pgl-view reports GLFW key codes, buttons numbered left 0, right 1, middle 2, and
  * positions in image pixels from the bottom left; GLUT wants characters (shifted as a
  * US keyboard shifts them), special-key codes, GLUT buttons and positions from the top
- * left, so they are translated here. A button with a menu attached belongs to the menu
+ * left, so they are translated here; a resize of the viewer's window reshapes the
+ * input window. A button with a menu attached belongs to the menu
  * (as in GLUT, the mouse callback does not see it), and a viewer cannot choose from a
  * menu it does not show: such presses are dropped. Every rank receives the same
  * events at the same frame end (stream/server.c), so every rank runs the same
@@ -229,6 +230,11 @@ void pgl_glut_deliver_viewer_events(void)
         case PGL_EVENT_MOTION:
             ev.kind = PGL_GLUT_EV_MOTION;
             window_xy(w, pe.x, pe.y, &ev.x, &ev.y);
+            break;
+        case PGL_EVENT_RESIZE: /* checked on the wire: whole pixels, 1 to 16384 */
+            ev.kind = PGL_GLUT_EV_RESHAPE;
+            ev.x = (int)pe.x;
+            ev.y = (int)pe.y;
             break;
         case PGL_EVENT_SCROLL:
             if (pe.y == 0.0f || pe.y != pe.y)

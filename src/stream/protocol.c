@@ -211,9 +211,9 @@ int pgl_msg_parse_event(const uint8_t *p, size_t n, pgl_msg_event *ev, char *err
         say(err, errlen, "event message of %zu bytes, expected %d", n, PGL_PROTO_EVENT_BYTES);
         return -1;
     }
-    /* Types 1..4 are PGL_EVENT_KEY .. PGL_EVENT_SCROLL; actions 0..2 release, press,
+    /* Types 1..5 are PGL_EVENT_KEY .. PGL_EVENT_RESIZE; actions 0..2 release, press,
      * repeat (GL/pgl.h). */
-    if (p[0] < 1 || p[0] > 4 || p[1] > 2) {
+    if (p[0] < 1 || p[0] > PGL_WIRE_RESIZE || p[1] > 2) {
         say(err, errlen, "event of unknown type %u or action %u", p[0], p[1]);
         return -1;
     }
@@ -228,6 +228,14 @@ int pgl_msg_parse_event(const uint8_t *p, size_t n, pgl_msg_event *ev, char *err
     if (!(ev->x == ev->x && ev->y == ev->y) || ev->x > 1e9f || ev->x < -1e9f ||
         ev->y > 1e9f || ev->y < -1e9f) {
         say(err, errlen, "event with coordinates out of range");
+        return -1;
+    }
+    /* A resize names a size a window can have. */
+    if (ev->type == PGL_WIRE_RESIZE &&
+        (ev->action != 0 || ev->x < 1.0f || ev->y < 1.0f || ev->x > PGL_WIRE_MAX_SIZE ||
+         ev->y > PGL_WIRE_MAX_SIZE || ev->x != (float)(int)ev->x || ev->y != (float)(int)ev->y)) {
+        say(err, errlen, "resize event of %g x %g (whole pixels, 1 to %d, action 0)",
+            (double)ev->x, (double)ev->y, PGL_WIRE_MAX_SIZE);
         return -1;
     }
     return 0;

@@ -40,6 +40,10 @@ enum { PGL_ROLE_SERVER = 1, PGL_ROLE_VIEWER = 2 };
 /* Event types and actions on the wire; GL/pgl.h's PGL_EVENT_* and PGL_MOD_* have the
  * same values (the viewer does not include GL/pgl.h: it draws with the system's GL). */
 enum { PGL_WIRE_KEY = 1, PGL_WIRE_BUTTON = 2, PGL_WIRE_MOTION = 3, PGL_WIRE_SCROLL = 4 };
+/* The viewer's window was resized by its user: x, y are the new width and height in
+ * pixels, whole numbers from 1 to PGL_WIRE_MAX_SIZE, action 0 (GLUT's reshape). */
+enum { PGL_WIRE_RESIZE = 5 };
+#define PGL_WIRE_MAX_SIZE 16384
 #define PGL_FRAME_KEY 1u
 
 /* Writes a message header at out (PGL_PROTO_HEADER bytes). */

@@ -54,6 +54,7 @@
 _Static_assert(PGL_EVENT_KEY == PGL_WIRE_KEY && PGL_EVENT_BUTTON == PGL_WIRE_BUTTON &&
                PGL_EVENT_MOTION == PGL_WIRE_MOTION && PGL_EVENT_SCROLL == PGL_WIRE_SCROLL,
                "pgl.h's event types are the protocol's");
+_Static_assert(PGL_EVENT_RESIZE == PGL_WIRE_RESIZE, "GL/pgl.h and the wire agree on resize");
 
 /* What rank 0 broadcasts at each frame end. */
 enum { ACTION_NONE = 0, ACTION_DELTA = 1, ACTION_KEY = 2 };

@@ -205,6 +205,17 @@ static void on_scroll(GLFWwindow *w, double dx, double dy)
     send_event(PGL_WIRE_SCROLL, 0, 0, 0, (float)dx, (float)dy);
 }
 
+/* The user resized the window: ask the job for frames of that size (a GLUT program
+ * reshapes). The viewer's own resizing to the stream's size asks for nothing. */
+static void on_window_size(GLFWwindow *w, int width, int height)
+{
+    (void)w;
+    if (width < 1 || height < 1 || width > PGL_WIRE_MAX_SIZE || height > PGL_WIRE_MAX_SIZE ||
+        (width == V.image.width && height == V.image.height))
+        return;
+    send_event(PGL_WIRE_RESIZE, 0, 0, 0, (float)width, (float)height);
+}
+
 static void draw(GLFWwindow *w)
 {
     int fw, fh;
@@ -419,6 +430,7 @@ int main(int argc, char **argv)
         glfwSetMouseButtonCallback(win, on_button);
         glfwSetCursorPosCallback(win, on_motion);
         glfwSetScrollCallback(win, on_scroll);
+        glfwSetWindowSizeCallback(win, on_window_size);
         glfwSetWindowRefreshCallback(win, on_refresh);
         glDisable(GL_DITHER);
     }
