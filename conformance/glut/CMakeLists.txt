@@ -33,6 +33,18 @@ target_link_libraries(glut_wire_test PRIVATE pgl_core)
 add_test(NAME glut.wire_resize COMMAND glut_wire_test)
 set_tests_properties(glut.wire_resize PROPERTIES LABELS glut TIMEOUT 60)
 
+# GLUT's behaviour that only a script can show (api_test.c), at 1 and 2 ranks.
+add_executable(glut_api_test api_test.c)
+target_link_libraries(glut_api_test PRIVATE pgl)
+foreach(p 1 2)
+  string(REPLACE "N" "${p}" api_launch "${PGL_SCENE_LAUNCH}")
+  separate_arguments(api_launch)
+  add_test(NAME glut.api.p${p} COMMAND ${api_launch} $<TARGET_FILE:glut_api_test>)
+  set_tests_properties(glut.api.p${p} PROPERTIES LABELS glut TIMEOUT 120
+    ENVIRONMENT "PGL_GLUT_EVENTS=0 key A ctrl\;0 keyup a\;0 special up\;0 specialup f12\;0 motion 7 8\;0 mouse left down 9 10\;0 motion 11 12\;0 mouse left up 11 12\;0 wheel -1 3 4\;0 entry left\;1 menu right 2 2\;1 menu right 3\;2 reshape 90 70\;40 close"
+    PASS_REGULAR_EXPRESSION "glut api: all checks passed")
+endforeach()
+
 function(pgl_add_glut_test name)
   cmake_parse_arguments(G "" "SOURCE;TITLE;XDO;EVENTS" "COMPARE" ${ARGN})
   get_filename_component(stem ${G_SOURCE} NAME_WE)

@@ -48,6 +48,7 @@ typedef struct pgl_glut_window {
     OSMesaContext context;
     unsigned char *buffer;      /* width * height RGBA, the context's colour buffer */
     int shown;                  /* the first reshape and visibility have been sent */
+    int need_reshape;           /* resized since: the reshape callback is due */
     int redisplay;
     int hidden;
     int fullscreen;

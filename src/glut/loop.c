@@ -1,9 +1,10 @@
 /* The GLUT main loop, run by every rank in step.
  *
- * One turn (glutMainLoopEvent): agree on the time, deliver the input (pgl-view's
- * events, which frame ends hand every rank alike, then the scripted events due), fire
- * the timers that are due, show new and resized windows (reshape, visibility), and run
- * the display callback of every window with a redisplay posted. glutMainLoop repeats
+ * One turn (glutMainLoopEvent): agree on the time, show new windows (reshape,
+ * visibility), deliver the input (pgl-view's events, which frame ends hand every rank
+ * alike, then the scripted events due), fire the timers that are due, reshape the
+ * windows that were resized, and run the display callback of every window with a
+ * redisplay posted. glutMainLoop repeats
  * turns, calling the idle callback between them, or waiting when there is nothing to do.
  *
  * Time: GLUT_ELAPSED_TIME and timers read one clock. Normally it is rank 0's monotonic
@@ -189,10 +190,11 @@ static void show_windows(pgl_glut_state *G)
 {
     for (int i = 0; i < G->nwindows; i++) {
         pgl_glut_window *w = &G->windows[i];
-        if (!w->id || w->shown || w->hidden)
+        if (!w->id || w->hidden || (w->shown && !w->need_reshape))
             continue;
-        const int id = w->id;
+        const int id = w->id, first = !w->shown;
         w->shown = 1;
+        w->need_reshape = 0;
         w->redisplay = 1;
         pgl_glut_bind(w);
         if (w->cb.reshape)
@@ -200,6 +202,8 @@ static void show_windows(pgl_glut_state *G)
         else
             glViewport(0, 0, w->width, w->height);
         w = pgl_glut_window_get(id);
+        if (!first)
+            continue;
         if (w && w->cb.window_status)
             w->cb.window_status(GLUT_FULLY_RETAINED);
         else if (w && w->cb.visibility)
@@ -239,7 +243,7 @@ static int work_pending(const pgl_glut_state *G)
 {
     for (int i = 0; i < G->nwindows; i++) {
         const pgl_glut_window *w = &G->windows[i];
-        if (w->id && !w->hidden && (w->redisplay || !w->shown))
+        if (w->id && !w->hidden && (w->redisplay || !w->shown || w->need_reshape))
             return 1;
     }
     const int t = earliest_timer(G);
@@ -254,10 +258,11 @@ static void turn(pgl_glut_state *G, unsigned long release_until)
     if (!G->script_loaded)
         load_settings(G);
     agree_time(G);
+    show_windows(G); /* a new window is shown before any input reaches it */
     pgl_glut_deliver_viewer_events();
     deliver_script(G, release_until);
     fire_timers(G);
-    show_windows(G);
+    show_windows(G); /* the windows input resized */
     display_windows(G);
 }
 

@@ -105,7 +105,7 @@ void pgl_glut_resize(pgl_glut_window *w, int width, int height)
         if (back)
             pgl_glut_bind(back);
     }
-    w->shown = 0; /* the reshape callback at the next turn, then a redisplay */
+    w->need_reshape = 1; /* the reshape callback at the next turn, then a redisplay */
 }
 
 static int create(int parent, int x, int y, int width, int height, const char *title)
@@ -269,7 +269,7 @@ PGL_API void glutShowWindow(void)
     pgl_glut_window *w = pgl_glut_current("glutShowWindow");
     if (w && w->hidden) {
         w->hidden = 0;
-        w->shown = 0;
+        w->shown = 0; /* shown again: reshape and visibility */
     }
 }
 
