@@ -58,6 +58,8 @@ static void main_menu(int v) { note("menu:%d", v, 0, 0); }
 static void sub_menu(int v) { note("submenu:%d", v, 0, 0); note("current-menu:%d", glutGetMenu(), 0, 0); }
 static void on_close(void) { note("close:%d", glutGetWindow(), 0, 0); }
 static void timer(int v) { note("timer:%d@%d", v, glutGet(GLUT_ELAPSED_TIME), 0); }
+static int warnings;
+static void count_warning(const char *fmt, va_list ap) { (void)fmt; (void)ap; warnings++; }
 
 int main(int argc, char **argv)
 {
@@ -123,6 +125,20 @@ int main(int argc, char **argv)
     CHECK(glutGetProcAddress("glClear") != NULL);
     CHECK(glutGetProcAddress("OSMesaCreateContext") == NULL && glutGetProcAddress(NULL) == NULL);
     glutSolidSphere(1.0, -3, 100000); /* nothing drawn, nothing allocated */
+    /* The absent parts answer "absent"; game mode is a window of the screen's size. */
+    CHECK(glutGetColor(1, GLUT_RED) == -1.0f && glutVideoResizeGet(GLUT_VIDEO_RESIZE_POSSIBLE) == 0);
+    CHECK(glutJoystickNotWorking(0) == 1 && glutGameModeGet(GLUT_GAME_MODE_ACTIVE) == 0);
+    const int game = glutEnterGameMode();
+    CHECK(game == 3 && glutGetWindow() == 3 && glutGet(GLUT_WINDOW_WIDTH) == glutGet(GLUT_SCREEN_WIDTH));
+    CHECK(glutGameModeGet(GLUT_GAME_MODE_ACTIVE) == 1);
+    glutLeaveGameMode();
+    CHECK(glutGameModeGet(GLUT_GAME_MODE_ACTIVE) == 0 && glutGetWindow() == 0);
+    glutSetWindow(main_window);
+    /* The program's warning hook gets GLUT's warnings, on rank 0. */
+    glutInitWarningFunc(count_warning);
+    glutSetWindow(42);
+    glutInitWarningFunc(NULL);
+    CHECK(warnings == (getenv("OMPI_COMM_WORLD_RANK") && atoi(getenv("OMPI_COMM_WORLD_RANK")) ? 0 : 1));
     glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
     glutMainLoop();
 

@@ -16,6 +16,7 @@
 
 #include <GL/gl.h>
 #include <GL/glu.h>
+#include <stdarg.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -375,6 +376,104 @@ GLAPI void GLAPIENTRY glutWireSierpinskiSponge(int num_levels, double offset[3],
 GLAPI void GLAPIENTRY glutSolidSierpinskiSponge(int num_levels, double offset[3], double scale);
 GLAPI void GLAPIENTRY glutWireCylinder(double radius, double height, GLint slices, GLint stacks);
 GLAPI void GLAPIENTRY glutSolidCylinder(double radius, double height, GLint slices, GLint stacks);
+
+/* What is absent offscreen, answered as freeglut answers for an absent thing (overlays,
+ * colour maps, spaceball, dials, tablet, joysticks, multi-touch, video resizing:
+ * callbacks kept and never called, queries answering "none"), context hints (PGL is
+ * GL 1.1), and game mode (a window of the screen's size). */
+#define GLUT_RED 0x0000
+#define GLUT_GREEN 0x0001
+#define GLUT_BLUE 0x0002
+#define GLUT_GAME_MODE_ACTIVE 0x0000
+#define GLUT_GAME_MODE_POSSIBLE 0x0001
+#define GLUT_GAME_MODE_WIDTH 0x0002
+#define GLUT_GAME_MODE_HEIGHT 0x0003
+#define GLUT_GAME_MODE_PIXEL_DEPTH 0x0004
+#define GLUT_GAME_MODE_REFRESH_RATE 0x0005
+#define GLUT_GAME_MODE_DISPLAY_CHANGED 0x0006
+#define GLUT_VIDEO_RESIZE_POSSIBLE 0x0384
+#define GLUT_VIDEO_RESIZE_IN_USE 0x0385
+#define GLUT_VIDEO_RESIZE_X_DELTA 0x0386
+#define GLUT_VIDEO_RESIZE_Y_DELTA 0x0387
+#define GLUT_VIDEO_RESIZE_WIDTH_DELTA 0x0388
+#define GLUT_VIDEO_RESIZE_HEIGHT_DELTA 0x0389
+#define GLUT_VIDEO_RESIZE_X 0x038A
+#define GLUT_VIDEO_RESIZE_Y 0x038B
+#define GLUT_VIDEO_RESIZE_WIDTH 0x038C
+#define GLUT_VIDEO_RESIZE_HEIGHT 0x038D
+#define GLUT_JOYSTICK_BUTTON_A 0x0001
+#define GLUT_JOYSTICK_BUTTON_B 0x0002
+#define GLUT_JOYSTICK_BUTTON_C 0x0004
+#define GLUT_JOYSTICK_BUTTON_D 0x0008
+#define GLUT_INIT_MAJOR_VERSION 0x0200
+#define GLUT_INIT_MINOR_VERSION 0x0201
+#define GLUT_INIT_FLAGS 0x0202
+#define GLUT_INIT_PROFILE 0x0203
+#define GLUT_DEBUG 0x0001
+#define GLUT_FORWARD_COMPATIBLE 0x0002
+#define GLUT_CORE_PROFILE 0x0001
+#define GLUT_COMPATIBILITY_PROFILE 0x0002
+#define GLUT_APPSTATUS_PAUSE 0x0001
+#define GLUT_APPSTATUS_RESUME 0x0002
+GLAPI void GLAPIENTRY glutEstablishOverlay(void);
+GLAPI void GLAPIENTRY glutRemoveOverlay(void);
+GLAPI void GLAPIENTRY glutUseLayer(GLenum layer);
+GLAPI void GLAPIENTRY glutPostOverlayRedisplay(void);
+GLAPI void GLAPIENTRY glutPostWindowOverlayRedisplay(int window);
+GLAPI void GLAPIENTRY glutShowOverlay(void);
+GLAPI void GLAPIENTRY glutHideOverlay(void);
+GLAPI void GLAPIENTRY glutOverlayDisplayFunc(void (*callback)(void));
+GLAPI void GLAPIENTRY glutSetColor(int color, GLfloat red, GLfloat green, GLfloat blue);
+GLAPI GLfloat GLAPIENTRY glutGetColor(int color, int component);
+GLAPI void GLAPIENTRY glutCopyColormap(int window);
+GLAPI void GLAPIENTRY glutSpaceballMotionFunc(void (*callback)(int, int, int));
+GLAPI void GLAPIENTRY glutSpaceballRotateFunc(void (*callback)(int, int, int));
+GLAPI void GLAPIENTRY glutSpaceballButtonFunc(void (*callback)(int, int));
+GLAPI void GLAPIENTRY glutButtonBoxFunc(void (*callback)(int, int));
+GLAPI void GLAPIENTRY glutDialsFunc(void (*callback)(int, int));
+GLAPI void GLAPIENTRY glutTabletMotionFunc(void (*callback)(int, int));
+GLAPI void GLAPIENTRY glutTabletButtonFunc(void (*callback)(int, int, int, int));
+GLAPI void GLAPIENTRY glutJoystickFunc(void (*callback)(unsigned int, int, int, int),
+                                       int pollInterval);
+GLAPI void GLAPIENTRY glutForceJoystickFunc(void);
+GLAPI void GLAPIENTRY glutMultiEntryFunc(void (*callback)(int, int));
+GLAPI void GLAPIENTRY glutMultiButtonFunc(void (*callback)(int, int, int, int, int));
+GLAPI void GLAPIENTRY glutMultiMotionFunc(void (*callback)(int, int, int));
+GLAPI void GLAPIENTRY glutMultiPassiveFunc(void (*callback)(int, int, int));
+GLAPI void GLAPIENTRY glutAppStatusFunc(void (*callback)(int));
+GLAPI int GLAPIENTRY glutJoystickGetNumAxes(int ident);
+GLAPI int GLAPIENTRY glutJoystickGetNumButtons(int ident);
+GLAPI int GLAPIENTRY glutJoystickNotWorking(int ident);
+GLAPI float GLAPIENTRY glutJoystickGetDeadBand(int ident, int axis);
+GLAPI void GLAPIENTRY glutJoystickSetDeadBand(int ident, int axis, float db);
+GLAPI float GLAPIENTRY glutJoystickGetSaturation(int ident, int axis);
+GLAPI void GLAPIENTRY glutJoystickSetSaturation(int ident, int axis, float st);
+GLAPI void GLAPIENTRY glutJoystickSetMinRange(int ident, float *axes);
+GLAPI void GLAPIENTRY glutJoystickSetMaxRange(int ident, float *axes);
+GLAPI void GLAPIENTRY glutJoystickSetCenter(int ident, float *axes);
+GLAPI void GLAPIENTRY glutJoystickGetMinRange(int ident, float *axes);
+GLAPI void GLAPIENTRY glutJoystickGetMaxRange(int ident, float *axes);
+GLAPI void GLAPIENTRY glutJoystickGetCenter(int ident, float *axes);
+GLAPI int GLAPIENTRY glutVideoResizeGet(GLenum query);
+GLAPI void GLAPIENTRY glutSetupVideoResizing(void);
+GLAPI void GLAPIENTRY glutStopVideoResizing(void);
+GLAPI void GLAPIENTRY glutVideoResize(int x, int y, int width, int height);
+GLAPI void GLAPIENTRY glutVideoPan(int x, int y, int width, int height);
+GLAPI void GLAPIENTRY glutInitContextVersion(int majorVersion, int minorVersion);
+GLAPI void GLAPIENTRY glutInitContextFlags(int flags);
+GLAPI void GLAPIENTRY glutInitContextProfile(int profile);
+GLAPI void GLAPIENTRY glutInitContextFunc(void (*callback)(void));
+GLAPI void GLAPIENTRY glutSetVertexAttribCoord3(GLint attrib);
+GLAPI void GLAPIENTRY glutSetVertexAttribNormal(GLint attrib);
+GLAPI void GLAPIENTRY glutSetVertexAttribTexCoord2(GLint attrib);
+GLAPI void GLAPIENTRY glutSetMenuFont(int menuID, void *font);
+GLAPI int *GLAPIENTRY glutGetModeValues(GLenum mode, int *size);
+GLAPI void GLAPIENTRY glutInitErrorFunc(void (*callback)(const char *fmt, va_list ap));
+GLAPI void GLAPIENTRY glutInitWarningFunc(void (*callback)(const char *fmt, va_list ap));
+GLAPI void GLAPIENTRY glutGameModeString(const char *string);
+GLAPI int GLAPIENTRY glutEnterGameMode(void);
+GLAPI void GLAPIENTRY glutLeaveGameMode(void);
+GLAPI int GLAPIENTRY glutGameModeGet(GLenum query);
 
 /* GLUT, GL and GLU functions by name (NULL for one this library lacks). */
 typedef void (*GLUTproc)(void);

@@ -27,26 +27,50 @@ pgl_glut_state *pgl_glut(void)
     return &glut_state;
 }
 
+/* glutInitWarningFunc / glutInitErrorFunc: the program's own reporters. */
+static void (*warning_hook)(const char *, va_list);
+static void (*error_hook)(const char *, va_list);
+
+PGL_API void glutInitWarningFunc(void (*callback)(const char *fmt, va_list ap))
+{
+    warning_hook = callback;
+}
+
+PGL_API void glutInitErrorFunc(void (*callback)(const char *fmt, va_list ap))
+{
+    error_hook = callback;
+}
+
+/* Messages are said once, by rank 0, as every rank meets them alike. */
 void pgl_glut_warn(const char *fmt, ...)
 {
     if (pgl_comm_rank() != 0)
         return;
     va_list ap;
     va_start(ap, fmt);
-    fputs("freeglut (pgl): ", stderr);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
+    if (warning_hook) {
+        warning_hook(fmt, ap);
+    } else {
+        fputs("freeglut (pgl): ", stderr);
+        vfprintf(stderr, fmt, ap);
+        fputc('\n', stderr);
+    }
     va_end(ap);
 }
 
+/* The error hook may not return either: GLUT ends the program after it. */
 void pgl_glut_fatal(const char *fmt, ...)
 {
     if (pgl_comm_rank() == 0) {
         va_list ap;
         va_start(ap, fmt);
-        fputs("freeglut (pgl): ", stderr);
-        vfprintf(stderr, fmt, ap);
-        fputc('\n', stderr);
+        if (error_hook) {
+            error_hook(fmt, ap);
+        } else {
+            fputs("freeglut (pgl): ", stderr);
+            vfprintf(stderr, fmt, ap);
+            fputc('\n', stderr);
+        }
         va_end(ap);
     }
     exit(1);
