@@ -45,6 +45,26 @@ foreach(p 1 2)
     PASS_REGULAR_EXPRESSION "glut api: all checks passed")
 endforeach()
 
+# The script parser reads an environment variable or a file: fuzzed like the stream's
+# readers (clang's libFuzzer with ASan and UBSan, a bounded run as a test).
+find_program(PGL_GLUT_CLANG NAMES clang clang-14)
+if(PGL_GLUT_CLANG)
+  set(fuzz_out ${CMAKE_CURRENT_BINARY_DIR}/fuzz_script)
+  add_custom_command(OUTPUT ${fuzz_out}
+    COMMAND ${PGL_GLUT_CLANG} -std=c11 -g -O1 -Wall -Wextra -Werror
+            -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -I${PROJECT_SOURCE_DIR}/src -I${PROJECT_SOURCE_DIR}/include
+            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_script.c ${PROJECT_SOURCE_DIR}/src/glut/script.c
+            -o ${fuzz_out}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_script.c ${PROJECT_SOURCE_DIR}/src/glut/script.c
+            ${PROJECT_SOURCE_DIR}/src/glut/script.h
+    COMMENT "libFuzzer harness fuzz_script")
+  add_custom_target(glut_fuzz_script_build ALL DEPENDS ${fuzz_out})
+  add_test(NAME fuzz.glut_script COMMAND ${fuzz_out} -runs=300000 -max_total_time=15
+           -rss_limit_mb=1024 -seed=1 -print_final_stats=1)
+  set_tests_properties(fuzz.glut_script PROPERTIES LABELS "fuzz;glut" TIMEOUT 120)
+endif()
+
 function(pgl_add_glut_test name)
   cmake_parse_arguments(G "" "SOURCE;TITLE;XDO;EVENTS" "COMPARE" ${ARGN})
   get_filename_component(stem ${G_SOURCE} NAME_WE)
