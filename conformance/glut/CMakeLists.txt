@@ -95,8 +95,8 @@ endfunction()
 # A lit object turned by arrow keys, a mouse drag and zoom keys, lighting switched off
 # and on, flat shading: the same keys through xdotool and through the script.
 pgl_add_glut_test(keys SOURCE keys.c TITLE "glut keys"
-  XDO "key Left Left Up plus s mousemove 60 50 mousedown 1 mousemove 90 70 mouseup 1 key l l p"
-  EVENTS "0 special left|0 special left|0 special up|0 key +|0 key s|0 motion 60 50|0 mouse left down 60 50|0 motion 90 70|0 mouse left up 90 70|0 key l|0 key l|0 key p")
+  XDO "key Left Left Up plus s mousemove 60 50 mousedown 1 mousemove 90 70 mouseup 1 key l l mousemove 40 30 click 2 key p"
+  EVENTS "0 special left|0 special left|0 special up|0 key +|0 key s|0 motion 60 50|0 mouse left down 60 50|0 motion 90 70|0 mouse left up 90 70|0 key l|0 key l|0 motion 40 30|0 mouse middle down 40 30|0 mouse middle up 40 30|0 key p")
 
 # A fog mode chosen twice from a right-button menu: freeglut's menu is pressed open at
 # the pointer and released on an item by xdotool (items measured on freeglut 3.4 under

@@ -1,7 +1,8 @@
 /* A lit object turned by keys and mouse drags, in the style of the GL 1.x era's GLUT
  * demos: the arrow keys turn it 15 degrees, '+' and '-' move it nearer and farther,
  * 'l' switches lighting, 's' flat or smooth shading, a left-button drag turns it half
- * a degree a pixel; 'p' saves the frame (glut_dump.h) and ends, Esc ends. The picture
+ * a degree a pixel, a middle-button press puts a marker where it was pressed (so the
+ * press's window coordinates show); 'p' saves the frame (glut_dump.h) and ends. The picture
  * depends only on the input, never on time, so the freeglut build under Xvfb (keys sent
  * by xdotool) and PGL's (keys scripted by PGL_GLUT_EVENTS) must agree. */
 #include <GL/glut.h>
@@ -12,6 +13,7 @@
 static float turn_x = 20.0f, turn_y = 30.0f, distance = 6.0f;
 static int lit = 1, smooth = 1;
 static int drag_x, drag_y, dragging;
+static int marker_x = -1, marker_y = -1;
 
 /* A box of half-sizes a, b, c with outward normals, one quad a face. */
 static void box(float a, float b, float c)
@@ -51,6 +53,25 @@ static void display(void)
     glTranslatef(0.0f, 1.0f, 0.0f);
     glColor3f(0.2f, 0.5f, 0.9f);
     box(0.3f, 0.4f, 0.3f);
+    if (marker_x >= 0) {
+        /* A 5 x 5 square centred on the pressed pixel, in window pixels. */
+        const int w = glutGet(GLUT_WINDOW_WIDTH), h = glutGet(GLUT_WINDOW_HEIGHT);
+        glDisable(GL_LIGHTING);
+        glDisable(GL_DEPTH_TEST);
+        glMatrixMode(GL_PROJECTION);
+        glPushMatrix();
+        glLoadIdentity();
+        gluOrtho2D(0.0, w, 0.0, h);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        glColor3f(1.0f, 1.0f, 1.0f);
+        const int gl_y = h - 1 - marker_y; /* GLUT's y runs down from the top */
+        glRecti(marker_x - 2, gl_y - 2, marker_x + 3, gl_y + 3);
+        glMatrixMode(GL_PROJECTION);
+        glPopMatrix();
+        glMatrixMode(GL_MODELVIEW);
+        glEnable(GL_DEPTH_TEST);
+    }
     glut_dump_if_requested();
     glutSwapBuffers();
 }
@@ -100,6 +121,10 @@ static void mouse(int button, int state, int x, int y)
         dragging = state == GLUT_DOWN;
         drag_x = x;
         drag_y = y;
+    } else if (button == GLUT_MIDDLE_BUTTON && state == GLUT_DOWN) {
+        marker_x = x;
+        marker_y = y;
+        glutPostRedisplay();
     }
 }
 

@@ -3,8 +3,8 @@
 # program (keys.c, PGL's build) runs on RANKS ranks listening for viewers, with no
 # script (the loop runs on rank 0's broadcast clock); a windowed pgl-view attaches, and
 # xdotool types into it: two Left arrows, an Up arrow, resizes the viewer's window to
-# 300x200 (the program reshapes), then 'p', which makes every rank save its frame and
-# end. Every rank's picture must be the same bytes, must equal the
+# 300x200 (the program reshapes), drags with the left button, then 'p', which makes
+# every rank save its frame and end. Every rank's picture must be the same bytes, must equal the
 # picture of the same keys given as a PGL_GLUT_EVENTS script, and must differ from the
 # picture with no keys at all (so the keys did change it).
 #
@@ -58,6 +58,18 @@ sleep 0.3
 xdotool windowsize "$wid" 300 200
 wait_for "xdotool search --name 'pgl-view 127.0.0.1:$port frame [0-9]+ [0-9.]+ fps 300x200' > /dev/null 2>&1" 30 ||
   fail "the program's frames did not take the viewer's new size: $(xdotool getwindowname "$wid")"
+# A left-button drag in the viewer turns the object as the same drag scripted does
+# (GLUT's coordinates from the top left, as the viewer's window has them).
+xdotool mousemove --window "$wid" 100 80 mousedown 1
+sleep 0.3
+xdotool mousemove --window "$wid" 130 100
+sleep 0.3
+xdotool mouseup 1
+sleep 0.3
+# A middle-button press puts a marker where it was: the viewer's coordinates must
+# arrive as the window's.
+xdotool mousemove --window "$wid" 40 30 click 2
+sleep 0.3
 xdotool key --window "$wid" p
 wait_for "! kill -0 $job 2> /dev/null" 60 || fail "the program did not end on 'p'"
 wait "$job" || fail "the program failed"
@@ -68,7 +80,7 @@ while [ $k -lt "$ranks" ]; do
   k=$((k + 1))
 done
 
-GLUT_TEST_DUMP="$out/scripted.png" PGL_GLUT_EVENTS="0 special left; 0 special left; 0 special up; 0 reshape 300 200; 0 key p" \
+GLUT_TEST_DUMP="$out/scripted.png" PGL_GLUT_EVENTS="0 special left; 0 special left; 0 special up; 0 reshape 300 200; 0 mouse left down 100 80; 0 motion 130 100; 0 mouse left up 130 100; 0 mouse middle down 40 30; 0 mouse middle up 40 30; 0 key p" \
   mpirun --oversubscribe -np 1 "$exe" > scripted.out 2>&1 || fail "the scripted run failed"
 GLUT_TEST_DUMP="$out/untouched.png" PGL_GLUT_EVENTS="0 key p" \
   mpirun --oversubscribe -np 1 "$exe" > untouched.out 2>&1 || fail "the run without keys failed"

@@ -181,17 +181,22 @@ static int glut_mods(int pgl_mods)
            ((pgl_mods & PGL_MOD_ALT) ? GLUT_ACTIVE_ALT : 0);
 }
 
-/* Image pixels from the bottom left to window coordinates from the top left. */
+/* Image pixels from the bottom left to window coordinates from the top left. The
+ * viewer measures y up from the image's bottom edge (a cursor on the top row of
+ * pixels is at height - 0 .. height - 1), so the row from the top is height - y,
+ * rounded down; both are clamped to the window. */
 static void window_xy(const pgl_glut_window *w, float x, float y, int *wx, int *wy)
 {
+    const float h = (float)w->height;
     float fx = x < 0.0f ? 0.0f : x > (float)PGL_GLUT_MAX_SIZE ? (float)PGL_GLUT_MAX_SIZE : x;
-    float fy = y < 0.0f ? 0.0f : y > (float)PGL_GLUT_MAX_SIZE ? (float)PGL_GLUT_MAX_SIZE : y;
+    float fy = y < 0.0f ? 0.0f : y > h ? h : y;
     if (fx != fx)
         fx = 0.0f; /* NaN */
     if (fy != fy)
         fy = 0.0f;
+    int row = (int)(h - fy);
     *wx = (int)fx;
-    *wy = w->height - 1 - (int)fy;
+    *wy = row < 0 ? 0 : row >= w->height ? w->height - 1 : row;
 }
 
 void pgl_glut_deliver_viewer_events(void)
