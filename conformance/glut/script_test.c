@@ -89,7 +89,8 @@ static void malformed(void)
     refused("0 mouse left down 1 2000000", "integers");
     refused("0 motion 1", "motion takes");
     refused("0 wheel 0 1 2", "wheel takes");
-    refused("0 reshape 0 10", "at least 1");
+    refused("0 reshape 0 10", "1 to 16384");
+    refused("0 reshape 16385 10", "1 to 16384");
     refused("0 menu right 0", "numbered from 1");
     refused("0 menu right 1 1 1 1 1 1 1 1 1", "8 menus deep");
     refused("0 close now", "close takes");

@@ -159,8 +159,9 @@ static const char *event_from(char tokens[][MAX_TOKEN], int n, pgl_glut_event *e
         ev->code = (int)dir;
     } else if (strcasecmp(kind, "reshape") == 0) {
         ev->kind = PGL_GLUT_EV_RESHAPE;
-        if (n != 4 || coords(tokens, 2, &ev->x, &ev->y) != 0 || ev->x < 1 || ev->y < 1)
-            return "reshape takes a width and a height, each at least 1";
+        if (n != 4 || coords(tokens, 2, &ev->x, &ev->y) != 0 || ev->x < 1 || ev->y < 1 ||
+            ev->x > PGL_GLUT_SCRIPT_MAX_SIDE || ev->y > PGL_GLUT_SCRIPT_MAX_SIDE)
+            return "reshape takes a width and a height, each 1 to 16384";
     } else if (strcasecmp(kind, "menu") == 0) {
         ev->kind = PGL_GLUT_EV_MENU;
         if (n < 4 || code_or_name(button_names, tokens[2], 2, &ev->code) != 0)

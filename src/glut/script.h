@@ -10,7 +10,8 @@
  *   FRAME mouse BUTTON down|up X Y [MODS]   BUTTON: left, middle, right or 0..7
  *   FRAME motion X Y           motion callback while a button is down, else passive
  *   FRAME wheel DIRECTION X Y  the mouse-wheel callback (DIRECTION +1 or -1)
- *   FRAME reshape W H          the window is resized to W x H (as by glutReshapeWindow)
+ *   FRAME reshape W H          the window is resized to W x H, 1 to 16384 each (as by
+ *                              glutReshapeWindow)
  *   FRAME menu BUTTON I [J...] item I (from 1) of the menu attached to BUTTON; J... go
  *                              on into submenus
  *   FRAME entry left|entered   the entry callback
@@ -27,6 +28,7 @@
 #define PGL_GLUT_SCRIPT_MAX_EVENTS 65536
 #define PGL_GLUT_SCRIPT_MAX_BYTES (1u << 20)
 #define PGL_GLUT_MENU_DEPTH 8
+#define PGL_GLUT_SCRIPT_MAX_SIDE 16384 /* a reshape's width or height */
 
 enum pgl_glut_event_kind {
     PGL_GLUT_EV_KEY = 1,
