@@ -88,8 +88,12 @@ function(pgl_add_glut_test name)
             $<TARGET_FILE:glut_${stem}_mesa> $<TARGET_FILE:glut_${stem}_pgl>
             $<TARGET_FILE:imgcmp> "${G_TITLE}" "${G_XDO}" "${G_EVENTS}"
             "${PGL_SCENE_LAUNCH}" "1 2 4" ${G_COMPARE})
-  set_tests_properties(glut.${name} PROPERTIES LABELS glut TIMEOUT 600 RESOURCE_LOCK xvfb
-    ENVIRONMENT PGL_GLUT_DROPIN_LIB=$<TARGET_FILE:pgl>)
+  set_tests_properties(glut.${name} PROPERTIES LABELS glut TIMEOUT 600 RESOURCE_LOCK xvfb)
+  if(NOT PGL_SANITIZE)
+    # A sanitized libpgl cannot serve an unsanitized binary (the sanitizer's runtime
+    # must load first), so the freeglut binary runs on PGL only in plain builds.
+    set_tests_properties(glut.${name} PROPERTIES ENVIRONMENT PGL_GLUT_DROPIN_LIB=$<TARGET_FILE:pgl>)
+  endif()
 endfunction()
 
 # A lit object turned by arrow keys, a mouse drag and zoom keys, lighting switched off
@@ -136,8 +140,10 @@ if(PGL_XVFB_FOR_GLUT)
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_font_metrics.sh
             ${CMAKE_CURRENT_BINARY_DIR}/out/font_metrics
             $<TARGET_FILE:glut_font_metrics_mesa> $<TARGET_FILE:glut_font_metrics_pgl>)
-  set_tests_properties(glut.font_metrics PROPERTIES LABELS glut TIMEOUT 120 RESOURCE_LOCK xvfb
-    ENVIRONMENT PGL_GLUT_DROPIN_LIB=$<TARGET_FILE:pgl>)
+  set_tests_properties(glut.font_metrics PROPERTIES LABELS glut TIMEOUT 120 RESOURCE_LOCK xvfb)
+  if(NOT PGL_SANITIZE) # as above: the freeglut binary on a sanitized libpgl cannot load
+    set_tests_properties(glut.font_metrics PROPERTIES ENVIRONMENT PGL_GLUT_DROPIN_LIB=$<TARGET_FILE:pgl>)
+  endif()
 endif()
 
 # Bitmap text in every font against freeglut's. The glyphs are drawn with glBitmap at
