@@ -9,7 +9,8 @@
  *   - reshape resizes the window and calls the reshape callback;
  *   - timers fire on the frame clock, in order, at the agreed time;
  *   - hostile arguments give warnings and bounded results;
- *   - close runs the close callback, and glutMainLoop returns as asked. */
+ *   - close runs the close callback, and glutMainLoop returns as asked;
+ *   - freeglut 3.4's Ucall forms pass their user data. */
 #include <GL/freeglut.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -45,7 +46,12 @@ static void keyboard(unsigned char k, int x, int y)
     note("mods:%d", glutGetModifiers(), 0, 0);
 }
 static void keyboard_up(unsigned char k, int x, int y) { note("keyup:%d@%d,%d", k, x, y); }
-static void special(int k, int x, int y) { note("special:%d@%d,%d", k, x, y); }
+static int user_marker, user_calls;
+static void special(int k, int x, int y, void *data)
+{
+    note("special:%d@%d,%d", k, x, y);
+    user_calls += data == &user_marker;
+}
 static void special_up(int k, int x, int y) { note("specialup:%d@%d,%d", k, x, y); }
 static void mouse(int b, int s, int x, int y) { note("mouse:%d,%d", b, s, 0); note("at:%d,%d", x, y, 0); }
 static void motion(int x, int y) { note("motion:%d,%d", x, y, 0); }
@@ -55,9 +61,19 @@ static void entry(int s) { note("entry:%d", s, 0, 0); }
 static void visibility(int s) { note("visible:%d", s, 0, 0); }
 static void menu_status(int s, int x, int y) { (void)x; (void)y; note("menustatus:%d", s, 0, 0); }
 static void main_menu(int v) { note("menu:%d", v, 0, 0); }
-static void sub_menu(int v) { note("submenu:%d", v, 0, 0); note("current-menu:%d", glutGetMenu(), 0, 0); }
+static void sub_menu(int v, void *data)
+{
+    note("submenu:%d", v, 0, 0);
+    note("current-menu:%d", glutGetMenu(), 0, 0);
+    user_calls += data == &user_marker;
+}
 static void on_close(void) { note("close:%d", glutGetWindow(), 0, 0); }
 static void timer(int v) { note("timer:%d@%d", v, glutGet(GLUT_ELAPSED_TIME), 0); }
+static void timer_u(int v, void *data)
+{
+    timer(v);
+    user_calls += data == &user_marker;
+}
 static int warnings;
 static void count_warning(const char *fmt, va_list ap) { (void)fmt; (void)ap; warnings++; }
 
@@ -83,7 +99,8 @@ int main(int argc, char **argv)
     glutReshapeFunc(reshape);
     glutKeyboardFunc(keyboard);
     glutKeyboardUpFunc(keyboard_up);
-    glutSpecialFunc(special);
+    glutSpecialFunc(NULL);
+    glutSpecialFuncUcall(special, &user_marker); /* freeglut 3.4's form, with user data */
     glutSpecialUpFunc(special_up);
     glutMouseFunc(mouse);
     glutMotionFunc(motion);
@@ -97,7 +114,7 @@ int main(int argc, char **argv)
     glutDisplayFunc(sub_display);
     glutSetWindow(main_window);
     CHECK(glutGet(GLUT_WINDOW_NUM_CHILDREN) == 1);
-    int sub = glutCreateMenu(sub_menu);
+    int sub = glutCreateMenuUcall(sub_menu, &user_marker);
     glutAddMenuEntry("one", 11);
     glutAddMenuEntry("two", 12);
     glutCreateMenu(main_menu);
@@ -109,7 +126,7 @@ int main(int argc, char **argv)
     glutAttachMenu(GLUT_RIGHT_BUTTON);
     glutMenuStatusFunc(menu_status);
     glutTimerFunc(500, timer, 2);
-    glutTimerFunc(100, timer, 1);
+    glutTimerFuncUcall(100, timer_u, 1, &user_marker);
     glutTimerFunc(500, timer, 3);
     /* Hostile arguments: warnings, nothing changed, nothing broken. */
     glutReshapeWindow(-5, 10);
@@ -155,6 +172,7 @@ int main(int argc, char **argv)
     /* The whole order is fixed by the script and the frame clock: the window shown
      * before any input, events in the script's order, the timers once the loop waits
      * (the clock jumping to 100, then 500 ms, the equal ones in the order set). */
+    CHECK(user_calls == 3); /* the special key, the submenu choice, the first timer */
     if (strcmp(log_text, expected) != 0) {
         fprintf(stderr, "FAIL: callbacks\n got: %s\nwant: %s\n", log_text, expected);
         failures++;

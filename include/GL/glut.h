@@ -475,6 +475,51 @@ GLAPI int GLAPIENTRY glutEnterGameMode(void);
 GLAPI void GLAPIENTRY glutLeaveGameMode(void);
 GLAPI int GLAPIENTRY glutGameModeGet(GLenum query);
 
+/* freeglut 3.4's callbacks with user data ("Ucall"): each like its plain twin, the
+ * callback also receiving user_data; setting either form replaces the other. */
+GLAPI int GLAPIENTRY glutCreateMenuUcall(void (*callback)(int menu, void *user_data), void *user_data);
+GLAPI void GLAPIENTRY glutTimerFuncUcall(unsigned int time, void (*callback)(int, void *), int value,
+                                         void *user_data);
+GLAPI void GLAPIENTRY glutIdleFuncUcall(void (*callback)(void *), void *user_data);
+GLAPI void GLAPIENTRY glutKeyboardFuncUcall(void (*callback)(unsigned char, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutSpecialFuncUcall(void (*callback)(int, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutReshapeFuncUcall(void (*callback)(int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutVisibilityFuncUcall(void (*callback)(int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutDisplayFuncUcall(void (*callback)(void *), void *user_data);
+GLAPI void GLAPIENTRY glutMouseFuncUcall(void (*callback)(int, int, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutMotionFuncUcall(void (*callback)(int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutPassiveMotionFuncUcall(void (*callback)(int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutEntryFuncUcall(void (*callback)(int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutKeyboardUpFuncUcall(void (*callback)(unsigned char, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutSpecialUpFuncUcall(void (*callback)(int, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutJoystickFuncUcall(void (*callback)(unsigned int, int, int, int, void *),
+                                            int pollInterval, void *user_data);
+GLAPI void GLAPIENTRY glutMenuStatusFuncUcall(void (*callback)(int, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutOverlayDisplayFuncUcall(void (*callback)(void *), void *user_data);
+GLAPI void GLAPIENTRY glutWindowStatusFuncUcall(void (*callback)(int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutSpaceballMotionFuncUcall(void (*callback)(int, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutSpaceballRotateFuncUcall(void (*callback)(int, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutSpaceballButtonFuncUcall(void (*callback)(int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutButtonBoxFuncUcall(void (*callback)(int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutDialsFuncUcall(void (*callback)(int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutTabletMotionFuncUcall(void (*callback)(int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutTabletButtonFuncUcall(void (*callback)(int, int, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutMouseWheelFuncUcall(void (*callback)(int, int, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutPositionFuncUcall(void (*callback)(int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutCloseFuncUcall(void (*callback)(void *), void *user_data);
+GLAPI void GLAPIENTRY glutWMCloseFuncUcall(void (*callback)(void *), void *user_data);
+GLAPI void GLAPIENTRY glutMenuDestroyFuncUcall(void (*callback)(void *), void *user_data);
+GLAPI void GLAPIENTRY glutMultiEntryFuncUcall(void (*callback)(int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutMultiButtonFuncUcall(void (*callback)(int, int, int, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutMultiMotionFuncUcall(void (*callback)(int, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutMultiPassiveFuncUcall(void (*callback)(int, int, int, void *), void *user_data);
+GLAPI void GLAPIENTRY glutInitErrorFuncUcall(void (*callback)(const char *fmt, va_list ap, void *user_data),
+                                             void *user_data);
+GLAPI void GLAPIENTRY glutInitWarningFuncUcall(void (*callback)(const char *fmt, va_list ap, void *user_data),
+                                               void *user_data);
+GLAPI void GLAPIENTRY glutInitContextFuncUcall(void (*callback)(void *), void *user_data);
+GLAPI void GLAPIENTRY glutAppStatusFuncUcall(void (*callback)(int, void *), void *user_data);
+
 /* GLUT, GL and GLU functions by name (NULL for one this library lacks). */
 typedef void (*GLUTproc)(void);
 GLAPI GLUTproc GLAPIENTRY glutGetProcAddress(const char *procName);

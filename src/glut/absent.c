@@ -56,6 +56,28 @@ PGL_API void glutMultiButtonFunc(void (*callback)(int, int, int, int, int)) { (v
 PGL_API void glutMultiMotionFunc(void (*callback)(int, int, int)) { (void)callback; }
 PGL_API void glutMultiPassiveFunc(void (*callback)(int, int, int)) { (void)callback; }
 PGL_API void glutAppStatusFunc(void (*callback)(int)) { (void)callback; }
+/* Their Ucall forms, as absent. */
+#define ABSENT_UCALL(name, ...) \
+    PGL_API void name(void (*callback)(__VA_ARGS__), void *user_data) { (void)callback; (void)user_data; }
+ABSENT_UCALL(glutSpaceballMotionFuncUcall, int, int, int, void *)
+ABSENT_UCALL(glutSpaceballRotateFuncUcall, int, int, int, void *)
+ABSENT_UCALL(glutSpaceballButtonFuncUcall, int, int, void *)
+ABSENT_UCALL(glutButtonBoxFuncUcall, int, int, void *)
+ABSENT_UCALL(glutDialsFuncUcall, int, int, void *)
+ABSENT_UCALL(glutTabletMotionFuncUcall, int, int, void *)
+ABSENT_UCALL(glutTabletButtonFuncUcall, int, int, int, int, void *)
+ABSENT_UCALL(glutMultiEntryFuncUcall, int, int, void *)
+ABSENT_UCALL(glutMultiButtonFuncUcall, int, int, int, int, int, void *)
+ABSENT_UCALL(glutMultiMotionFuncUcall, int, int, int, void *)
+ABSENT_UCALL(glutMultiPassiveFuncUcall, int, int, int, void *)
+ABSENT_UCALL(glutAppStatusFuncUcall, int, void *)
+ABSENT_UCALL(glutOverlayDisplayFuncUcall, void *)
+ABSENT_UCALL(glutInitContextFuncUcall, void *)
+PGL_API void glutJoystickFuncUcall(void (*callback)(unsigned int, int, int, int, void *),
+                                   int pollInterval, void *user_data)
+{
+    (void)callback; (void)pollInterval; (void)user_data;
+}
 
 /* freeglut's joystick queries for a joystick that is not there. */
 PGL_API int glutJoystickGetNumAxes(int ident) { (void)ident; return 0; }

@@ -21,22 +21,37 @@
 #define PGL_GLUT_SCREEN_H 1024
 #define PGL_GLUT_FRAME_MS 20      /* the scripted clock's step per frame shown */
 
+/* A callback slot: the plain GLUT callback, or freeglut 3.4's "Ucall" form that also
+ * takes the program's user data (setting one form clears the other). */
+#define PGL_GLUT_SLOT(name, ...) \
+    void (*name)(__VA_ARGS__);    \
+    void (*name##_u)(__VA_ARGS__, void *); \
+    void *name##_data
+#define PGL_GLUT_SLOT0(name)    \
+    void (*name)(void);         \
+    void (*name##_u)(void *);   \
+    void *name##_data
+#define PGL_GLUT_HAS(s, name) ((s)->name || (s)->name##_u)
+#define PGL_GLUT_CALL(s, name, ...) \
+    ((s)->name##_u ? (s)->name##_u(__VA_ARGS__, (s)->name##_data) : (s)->name(__VA_ARGS__))
+#define PGL_GLUT_CALL0(s, name) ((s)->name##_u ? (s)->name##_u((s)->name##_data) : (s)->name())
+
 typedef struct pgl_glut_callbacks {
-    void (*display)(void);
-    void (*reshape)(int, int);
-    void (*keyboard)(unsigned char, int, int);
-    void (*keyboard_up)(unsigned char, int, int);
-    void (*special)(int, int, int);
-    void (*special_up)(int, int, int);
-    void (*mouse)(int, int, int, int);
-    void (*motion)(int, int);
-    void (*passive)(int, int);
-    void (*entry)(int);
-    void (*visibility)(int);
-    void (*window_status)(int);
-    void (*wheel)(int, int, int, int);
-    void (*position)(int, int);
-    void (*close)(void);
+    PGL_GLUT_SLOT0(display);
+    PGL_GLUT_SLOT(reshape, int, int);
+    PGL_GLUT_SLOT(keyboard, unsigned char, int, int);
+    PGL_GLUT_SLOT(keyboard_up, unsigned char, int, int);
+    PGL_GLUT_SLOT(special, int, int, int);
+    PGL_GLUT_SLOT(special_up, int, int, int);
+    PGL_GLUT_SLOT(mouse, int, int, int, int);
+    PGL_GLUT_SLOT(motion, int, int);
+    PGL_GLUT_SLOT(passive, int, int);
+    PGL_GLUT_SLOT(entry, int);
+    PGL_GLUT_SLOT(visibility, int);
+    PGL_GLUT_SLOT(window_status, int);
+    PGL_GLUT_SLOT(wheel, int, int, int, int);
+    PGL_GLUT_SLOT(position, int, int);
+    PGL_GLUT_SLOT0(close);
 } pgl_glut_callbacks;
 
 typedef struct pgl_glut_window {
@@ -67,8 +82,8 @@ typedef struct pgl_glut_item {
 
 typedef struct pgl_glut_menu {
     int id;                     /* 0: destroyed */
-    void (*callback)(int);
-    void (*destroy)(void);
+    PGL_GLUT_SLOT(callback, int);
+    PGL_GLUT_SLOT0(destroy);
     pgl_glut_item *items;
     int count, cap;
     void *data;
@@ -77,7 +92,7 @@ typedef struct pgl_glut_menu {
 typedef struct pgl_glut_timer {
     double due_ms;
     unsigned long order;        /* registration order, for equal due times */
-    void (*callback)(int);
+    PGL_GLUT_SLOT(callback, int);
     int value;
 } pgl_glut_timer;
 
@@ -94,9 +109,9 @@ typedef struct pgl_glut_state {
     pgl_glut_menu *menus;
     int nmenus, cap_menus;
     int current_menu;
-    void (*idle)(void);
+    PGL_GLUT_SLOT0(idle);
     void (*menu_state)(int);
-    void (*menu_status)(int, int, int);
+    PGL_GLUT_SLOT(menu_status, int, int, int);
     pgl_glut_timer *timers;
     int ntimers, cap_timers;
     unsigned long timer_order;

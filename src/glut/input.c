@@ -37,20 +37,20 @@ static void deliver_to(pgl_glut_window *w, const pgl_glut_event *ev)
     G->mods = ev->mods;
     switch (ev->kind) {
     case PGL_GLUT_EV_KEY:
-        if (cb->keyboard)
-            cb->keyboard((unsigned char)ev->code, G->mouse_x, G->mouse_y);
+        if (PGL_GLUT_HAS(cb, keyboard))
+            PGL_GLUT_CALL(cb, keyboard, (unsigned char)ev->code, G->mouse_x, G->mouse_y);
         break;
     case PGL_GLUT_EV_KEY_UP:
-        if (cb->keyboard_up)
-            cb->keyboard_up((unsigned char)ev->code, G->mouse_x, G->mouse_y);
+        if (PGL_GLUT_HAS(cb, keyboard_up))
+            PGL_GLUT_CALL(cb, keyboard_up, (unsigned char)ev->code, G->mouse_x, G->mouse_y);
         break;
     case PGL_GLUT_EV_SPECIAL:
-        if (cb->special)
-            cb->special(ev->code, G->mouse_x, G->mouse_y);
+        if (PGL_GLUT_HAS(cb, special))
+            PGL_GLUT_CALL(cb, special, ev->code, G->mouse_x, G->mouse_y);
         break;
     case PGL_GLUT_EV_SPECIAL_UP:
-        if (cb->special_up)
-            cb->special_up(ev->code, G->mouse_x, G->mouse_y);
+        if (PGL_GLUT_HAS(cb, special_up))
+            PGL_GLUT_CALL(cb, special_up, ev->code, G->mouse_x, G->mouse_y);
         break;
     case PGL_GLUT_EV_MOUSE:
         G->mouse_x = ev->x;
@@ -61,27 +61,27 @@ static void deliver_to(pgl_glut_window *w, const pgl_glut_event *ev)
             else
                 G->buttons_down &= ~(1u << ev->code);
         }
-        if (cb->mouse)
-            cb->mouse(ev->code, ev->state, ev->x, ev->y);
+        if (PGL_GLUT_HAS(cb, mouse))
+            PGL_GLUT_CALL(cb, mouse, ev->code, ev->state, ev->x, ev->y);
         break;
     case PGL_GLUT_EV_MOTION:
         G->mouse_x = ev->x;
         G->mouse_y = ev->y;
-        if (G->buttons_down && cb->motion)
-            cb->motion(ev->x, ev->y);
-        else if (!G->buttons_down && cb->passive)
-            cb->passive(ev->x, ev->y);
+        if (G->buttons_down && PGL_GLUT_HAS(cb, motion))
+            PGL_GLUT_CALL(cb, motion, ev->x, ev->y);
+        else if (!G->buttons_down && PGL_GLUT_HAS(cb, passive))
+            PGL_GLUT_CALL(cb, passive, ev->x, ev->y);
         break;
     case PGL_GLUT_EV_WHEEL:
         G->mouse_x = ev->x;
         G->mouse_y = ev->y;
-        if (cb->wheel) {
-            cb->wheel(0, ev->code, ev->x, ev->y);
-        } else if (cb->mouse) {
+        if (PGL_GLUT_HAS(cb, wheel)) {
+            PGL_GLUT_CALL(cb, wheel, 0, ev->code, ev->x, ev->y);
+        } else if (PGL_GLUT_HAS(cb, mouse)) {
             /* freeglut's fallback: the wheel as buttons 3 (away) and 4 (towards). */
             const int button = ev->code > 0 ? 3 : 4;
-            cb->mouse(button, GLUT_DOWN, ev->x, ev->y);
-            cb->mouse(button, GLUT_UP, ev->x, ev->y);
+            PGL_GLUT_CALL(cb, mouse, button, GLUT_DOWN, ev->x, ev->y);
+            PGL_GLUT_CALL(cb, mouse, button, GLUT_UP, ev->x, ev->y);
         }
         break;
     case PGL_GLUT_EV_RESHAPE:
@@ -96,8 +96,8 @@ static void deliver_to(pgl_glut_window *w, const pgl_glut_event *ev)
         break;
     }
     case PGL_GLUT_EV_ENTRY:
-        if (cb->entry)
-            cb->entry(ev->code);
+        if (PGL_GLUT_HAS(cb, entry))
+            PGL_GLUT_CALL(cb, entry, ev->code);
         break;
     case PGL_GLUT_EV_CLOSE:
         pgl_glut_destroy(w);

@@ -174,7 +174,7 @@ static void fire_timers(pgl_glut_state *G)
             return;
         pgl_glut_timer t = G->timers[i];
         G->timers[i] = G->timers[--G->ntimers];
-        t.callback(t.value);
+        PGL_GLUT_CALL(&t, callback, t.value);
     }
 }
 
@@ -197,17 +197,17 @@ static void show_windows(pgl_glut_state *G)
         w->need_reshape = 0;
         w->redisplay = 1;
         pgl_glut_bind(w);
-        if (w->cb.reshape)
-            w->cb.reshape(w->width, w->height);
+        if (PGL_GLUT_HAS(&w->cb, reshape))
+            PGL_GLUT_CALL(&w->cb, reshape, w->width, w->height);
         else
             glViewport(0, 0, w->width, w->height);
         w = pgl_glut_window_get(id);
         if (!first)
             continue;
-        if (w && w->cb.window_status)
-            w->cb.window_status(GLUT_FULLY_RETAINED);
-        else if (w && w->cb.visibility)
-            w->cb.visibility(GLUT_VISIBLE);
+        if (w && PGL_GLUT_HAS(&w->cb, window_status))
+            PGL_GLUT_CALL(&w->cb, window_status, GLUT_FULLY_RETAINED);
+        else if (w && PGL_GLUT_HAS(&w->cb, visibility))
+            PGL_GLUT_CALL(&w->cb, visibility, GLUT_VISIBLE);
     }
 }
 
@@ -218,11 +218,11 @@ static void display_windows(pgl_glut_state *G)
         if (!w->id || !w->redisplay || w->hidden || !w->shown)
             continue;
         w->redisplay = 0;
-        if (!w->cb.display)
+        if (!PGL_GLUT_HAS(&w->cb, display))
             pgl_glut_fatal("no display callback registered for window %d", w->id);
         pgl_glut_bind(w);
         G->input_window = top_level_of(w->id);
-        w->cb.display();
+        PGL_GLUT_CALL0(&w->cb, display);
         G->frames_shown++;
         if (G->scripted)
             G->now_ms += PGL_GLUT_FRAME_MS;
@@ -316,8 +316,8 @@ PGL_API void glutMainLoop(void)
             break;
         if (!any_window(G))
             break; /* the last window closed: nothing left to run callbacks for */
-        if (G->idle) {
-            G->idle();
+        if (PGL_GLUT_HAS(G, idle)) {
+            PGL_GLUT_CALL0(G, idle);
         } else if (!work_pending(G) && !wait_for_work(G, &release_until)) {
             break;
         }

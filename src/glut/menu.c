@@ -35,7 +35,7 @@ static char *copy_label(const char *label)
     return strcpy(copy, s);
 }
 
-PGL_API int glutCreateMenu(void (*callback)(int menu))
+static pgl_glut_menu *new_menu(void)
 {
     pgl_glut_state *G = pgl_glut();
     if (G->nmenus == G->cap_menus) {
@@ -48,9 +48,23 @@ PGL_API int glutCreateMenu(void (*callback)(int menu))
     }
     pgl_glut_menu *m = &G->menus[G->nmenus];
     memset(m, 0, sizeof *m);
-    m->callback = callback;
     m->id = ++G->nmenus;
     G->current_menu = m->id;
+    return m;
+}
+
+PGL_API int glutCreateMenu(void (*callback)(int menu))
+{
+    pgl_glut_menu *m = new_menu();
+    m->callback = callback;
+    return m->id;
+}
+
+PGL_API int glutCreateMenuUcall(void (*callback)(int menu, void *user_data), void *user_data)
+{
+    pgl_glut_menu *m = new_menu();
+    m->callback_u = callback;
+    m->callback_data = user_data;
     return m->id;
 }
 
@@ -71,10 +85,10 @@ PGL_API void glutDestroyMenu(int menu)
         pgl_glut_warn("glutDestroyMenu: no menu %d", menu);
         return;
     }
-    if (m->destroy) {
+    if (PGL_GLUT_HAS(m, destroy)) {
         const int was = G->current_menu;
         G->current_menu = menu;
-        m->destroy();
+        PGL_GLUT_CALL0(m, destroy);
         G->current_menu = was;
         m = menu_get(menu);
         if (!m)
@@ -230,14 +244,26 @@ PGL_API void glutSetMenuData(void *data)
 PGL_API void glutMenuDestroyFunc(void (*callback)(void))
 {
     pgl_glut_menu *m = current_menu("glutMenuDestroyFunc");
-    if (m)
+    if (m) {
         m->destroy = callback;
+        m->destroy_u = NULL;
+    }
+}
+
+PGL_API void glutMenuDestroyFuncUcall(void (*callback)(void *), void *user_data)
+{
+    pgl_glut_menu *m = current_menu("glutMenuDestroyFuncUcall");
+    if (m) {
+        m->destroy = NULL;
+        m->destroy_u = callback;
+        m->destroy_data = user_data;
+    }
 }
 
 static void menu_in_use(pgl_glut_state *G, int status, int x, int y)
 {
-    if (G->menu_status)
-        G->menu_status(status, x, y);
+    if (PGL_GLUT_HAS(G, menu_status))
+        PGL_GLUT_CALL(G, menu_status, status, x, y);
     else if (G->menu_state)
         G->menu_state(status);
 }
@@ -273,10 +299,10 @@ void pgl_glut_menu_choose(pgl_glut_window *w, const pgl_glut_event *ev)
     }
     menu_in_use(G, GLUT_MENU_IN_USE, ev->x, ev->y);
     m = menu_get(chosen_menu);
-    if (m && m->callback) {
+    if (m && PGL_GLUT_HAS(m, callback)) {
         const int was = G->current_menu;
         G->current_menu = chosen_menu;
-        m->callback(value);
+        PGL_GLUT_CALL(m, callback, value);
         if (menu_get(was))
             G->current_menu = was;
     }

@@ -27,18 +27,38 @@ pgl_glut_state *pgl_glut(void)
     return &glut_state;
 }
 
-/* glutInitWarningFunc / glutInitErrorFunc: the program's own reporters. */
-static void (*warning_hook)(const char *, va_list);
-static void (*error_hook)(const char *, va_list);
+/* glutInitWarningFunc / glutInitErrorFunc (and their Ucall forms): the program's own
+ * reporters. */
+static struct {
+    PGL_GLUT_SLOT(hook, const char *, va_list);
+} warning_slot, error_slot;
 
 PGL_API void glutInitWarningFunc(void (*callback)(const char *fmt, va_list ap))
 {
-    warning_hook = callback;
+    warning_slot.hook = callback;
+    warning_slot.hook_u = NULL;
 }
 
 PGL_API void glutInitErrorFunc(void (*callback)(const char *fmt, va_list ap))
 {
-    error_hook = callback;
+    error_slot.hook = callback;
+    error_slot.hook_u = NULL;
+}
+
+PGL_API void glutInitWarningFuncUcall(void (*callback)(const char *fmt, va_list ap, void *user_data),
+                                      void *user_data)
+{
+    warning_slot.hook = NULL;
+    warning_slot.hook_u = callback;
+    warning_slot.hook_data = user_data;
+}
+
+PGL_API void glutInitErrorFuncUcall(void (*callback)(const char *fmt, va_list ap, void *user_data),
+                                    void *user_data)
+{
+    error_slot.hook = NULL;
+    error_slot.hook_u = callback;
+    error_slot.hook_data = user_data;
 }
 
 /* Messages are said once, by rank 0, as every rank meets them alike. */
@@ -48,8 +68,8 @@ void pgl_glut_warn(const char *fmt, ...)
         return;
     va_list ap;
     va_start(ap, fmt);
-    if (warning_hook) {
-        warning_hook(fmt, ap);
+    if (PGL_GLUT_HAS(&warning_slot, hook)) {
+        PGL_GLUT_CALL(&warning_slot, hook, fmt, ap);
     } else {
         fputs("freeglut (pgl): ", stderr);
         vfprintf(stderr, fmt, ap);
@@ -64,8 +84,8 @@ void pgl_glut_fatal(const char *fmt, ...)
     if (pgl_comm_rank() == 0) {
         va_list ap;
         va_start(ap, fmt);
-        if (error_hook) {
-            error_hook(fmt, ap);
+        if (PGL_GLUT_HAS(&error_slot, hook)) {
+            PGL_GLUT_CALL(&error_slot, hook, fmt, ap);
         } else {
             fputs("freeglut (pgl): ", stderr);
             vfprintf(stderr, fmt, ap);
@@ -193,9 +213,9 @@ void pgl_glut_destroy(pgl_glut_window *w)
         if (G->windows[i].id && G->windows[i].parent == id)
             pgl_glut_destroy(&G->windows[i]);
     w = pgl_glut_window_get(id);
-    if (w && w->cb.close) {
+    if (w && PGL_GLUT_HAS(&w->cb, close)) {
         pgl_glut_bind(w);
-        w->cb.close();
+        PGL_GLUT_CALL0(&w->cb, close);
         w = pgl_glut_window_get(id);
     }
     if (!w) /* the close callback destroyed it */
@@ -284,8 +304,8 @@ PGL_API void glutPositionWindow(int x, int y)
     w->fullscreen = 0;
     w->x = x;
     w->y = y;
-    if (w->cb.position)
-        w->cb.position(x, y);
+    if (PGL_GLUT_HAS(&w->cb, position))
+        PGL_GLUT_CALL(&w->cb, position, x, y);
 }
 
 PGL_API void glutShowWindow(void)
@@ -302,10 +322,10 @@ PGL_API void glutHideWindow(void)
     pgl_glut_window *w = pgl_glut_current("glutHideWindow");
     if (w && !w->hidden) {
         w->hidden = 1;
-        if (w->cb.window_status)
-            w->cb.window_status(GLUT_HIDDEN);
-        else if (w->cb.visibility)
-            w->cb.visibility(GLUT_NOT_VISIBLE);
+        if (PGL_GLUT_HAS(&w->cb, window_status))
+            PGL_GLUT_CALL(&w->cb, window_status, GLUT_HIDDEN);
+        else if (PGL_GLUT_HAS(&w->cb, visibility))
+            PGL_GLUT_CALL(&w->cb, visibility, GLUT_NOT_VISIBLE);
     }
 }
 
