@@ -187,15 +187,21 @@ static void convert(FILE *out, const char *symbol, const char *file)
              encoding[(((code) >> 8) - min1) * per_row + ((code) & 255) - min2] >= nglyphs \
          ? -1 : (int)encoding[(((code) >> 8) - min1) * per_row + ((code) & 255) - min2])
     /* GLUT's codes are Latin-1, which Unicode fonts hold at the same codes, except
-     * three that freeglut's fonts took from the X fonts of their day: the apostrophe
-     * and the grave accent as the right and left quotation marks, and the hyphen as
-     * the minus sign (the glut.font_metrics test shows freeglut's widths for them). A
-     * code the font lacks is drawn as a space, as freeglut's fonts have it. */
+     * three that freeglut's proportional fonts took from the X fonts of their day: the
+     * apostrophe and the grave accent as the right and left quotation marks, and the
+     * hyphen as the minus sign (the glut.font_metrics test shows freeglut's widths for
+     * them; its fixed fonts keep the plain characters). A code the font lacks is drawn
+     * as a space, as freeglut's fonts have it. */
     int glyph_of[256];
     (void)default_char;
     const int fallback = GLYPH_OF(' ');
+    int fixed = 1;
+    for (int c = 33; c < 127 && fixed; c++) {
+        const int g = GLYPH_OF(c), first = GLYPH_OF('!');
+        fixed = g < 0 || first < 0 || m[g].width == m[first].width;
+    }
     for (int c = 0; c < 256; c++) {
-        int code = c == 0x27 ? 0x2019 : c == 0x60 ? 0x2018 : c == 0x2D ? 0x2212 : c;
+        int code = fixed ? c : c == 0x27 ? 0x2019 : c == 0x60 ? 0x2018 : c == 0x2D ? 0x2212 : c;
         int g = GLYPH_OF(code);
         if (g < 0 && code != c)
             g = GLYPH_OF(c);

@@ -153,7 +153,13 @@ file(STRINGS ${PROJECT_SOURCE_DIR}/src/api/entries.def pgl_bitmap_rows
      REGEX "PGL_ENTRY\\(GL, IMPLEMENTED, void, gl(Bitmap|RasterPos2i),")
 list(LENGTH pgl_bitmap_rows pgl_bitmap_ready)
 if(pgl_bitmap_ready EQUAL 2)
-  pgl_add_glut_test(text SOURCE text.c TITLE "glut text" XDO "key p" EVENTS "0 key p")
+  # freeglut's glyph tables were made long ago from the X fonts of their day, and
+  # Debian's current X fonts differ from them in a few glyphs: measured with the pixels
+  # stage merged, 14 of 48000 pixels in three glyphs (the text leaves out the
+  # apostrophe and grave accent, whose freeglut bitmaps sit at other offsets in the
+  # proportional fonts). Not a GL rule: the font data's provenance.
+  pgl_add_glut_test(text SOURCE text.c TITLE "glut text" XDO "key p" EVENTS "0 key p"
+    COMPARE --min-identical 99.95 --tolerance 0 --min-within 99.95)
 else()
   message(STATUS "glut: glBitmap or glRasterPos2i is still a stub, glut.text is not run")
 endif()

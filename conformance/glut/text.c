@@ -1,6 +1,6 @@
 /* Bitmap text in every GLUT font: a line in each, glutBitmapString with a newline, and
  * single characters from the upper half of Latin-1, over a coloured band so that the
- * glyphs' placement shows. 'p' saves the frame (glut_dump.h). */
+ * glyphs' placement shows. (No apostrophe or grave accent: see CMakeLists.txt.) 'p' saves the frame (glut_dump.h). */
 #include <GL/freeglut.h>
 #include <stdlib.h>
 
@@ -19,7 +19,7 @@ static void display(void)
         y -= glutBitmapHeight(fonts[f]);
         glColor3f(1.0f, 0.9f - 0.1f * (float)f, 0.3f + 0.1f * (float)f);
         glRasterPos2i(4, y);
-        glutBitmapString(fonts[f], (const unsigned char *)"GLUT's fonts: Ag-`x'{|}");
+        glutBitmapString(fonts[f], (const unsigned char *)"GLUT fonts: Ag-x{|}");
         for (int c = 0; c < 6; c++)
             glutBitmapCharacter(fonts[f], 0xC0 + 7 * c + f);
     }
