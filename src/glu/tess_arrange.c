@@ -1,0 +1,501 @@
+/* The tessellator's first stage: the polygon's contours made into a planar arrangement,
+ * segments that meet only at their end points (GLU 1.3 sections 5.3-5.4).
+ *
+ * Projection: onto the coordinate plane most nearly perpendicular to the normal (the
+ * given one, or one found from the vertices), s and t the two remaining axes in the
+ * order that keeps (s, t, normal) right-handed. With a found normal, t is negated if
+ * the contours' total signed area would be negative, so that counter-clockwise contours
+ * wind positively however the polygon faces; that is the SGI GLU's choice, and the
+ * axes are its axes, because COMBINE's weights are measured in this plane.
+ *
+ * Then, until nothing changes: vertices at the same (s, t) are merged, COMBINE called
+ * with the two data and weights 1/2, 1/2 (its data replaces theirs when it gives any);
+ * every pair of edges is tested, and an edge through another's end point, or an
+ * overlapping collinear edge, is split there; two edges crossing properly are both
+ * split at a new vertex made by COMBINE from the four end points, weighted by the
+ * new vertex's (L1) distance from each end along its edge, halved, as GLU 1.3 section
+ * 5.3 describes. When that new vertex gets no data, GLU_TESS_NEED_COMBINE_CALLBACK is
+ * reported and the polygon is not drawn.
+ *
+ * Workload: O(E^2) pair tests per pass with a bounding-box rejection first, a few passes;
+ * fine for the contours of tens to a few thousand vertices that programs tessellate. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "glu/tess.h"
+
+/* The working arrangement: vertices in no order, directed edges from the contours. */
+typedef struct arrangement {
+    pgl_tess_vertex *v;
+    int nv, cap_v;
+    int (*e)[2];
+    int ne, cap_e;
+    bool oom;
+} arrangement;
+
+static double orient2(const pgl_tess_vertex *a, const pgl_tess_vertex *b,
+                      const pgl_tess_vertex *c)
+{
+    return (b->s - a->s) * (c->t - a->t) - (b->t - a->t) * (c->s - a->s);
+}
+
+static int add_vertex(arrangement *ar, const pgl_tess_vertex *v)
+{
+    if (ar->nv == ar->cap_v) {
+        const int cap = ar->cap_v ? ar->cap_v * 2 : 64;
+        pgl_tess_vertex *grown = cap < (1 << 26) ? realloc(ar->v, (size_t)cap * sizeof *grown)
+                                                 : NULL;
+        if (!grown) {
+            ar->oom = true;
+            return -1;
+        }
+        ar->v = grown;
+        ar->cap_v = cap;
+    }
+    ar->v[ar->nv] = *v;
+    return ar->nv++;
+}
+
+static bool add_edge(arrangement *ar, int from, int to)
+{
+    if (ar->ne == ar->cap_e) {
+        const int cap = ar->cap_e ? ar->cap_e * 2 : 64;
+        int (*grown)[2] = cap < (1 << 26) ? realloc(ar->e, (size_t)cap * sizeof *grown) : NULL;
+        if (!grown) {
+            ar->oom = true;
+            return false;
+        }
+        ar->e = grown;
+        ar->cap_e = cap;
+    }
+    ar->e[ar->ne][0] = from;
+    ar->e[ar->ne][1] = to;
+    ar->ne++;
+    return true;
+}
+
+/* Calls COMBINE for the vertices src[] (-1 for none) with weights w[]; fills *out
+ * (position given by the caller) with the weighted coordinates and the resulting data.
+ * Data that must exist and does not is reported once; returns false then. */
+static bool combine(GLUtesselator *tess, const arrangement *ar, const int src[4],
+                    const float w[4], bool needed, pgl_tess_vertex *out)
+{
+    void *data[4] = { NULL, NULL, NULL, NULL };
+    GLdouble coords[3] = { 0, 0, 0 };
+
+    for (int i = 0; i < 4; i++) {
+        if (src[i] < 0)
+            continue;
+        data[i] = ar->v[src[i]].data;
+        for (int k = 0; k < 3; k++)
+            coords[k] += w[i] * ar->v[src[i]].coords[k];
+    }
+    memcpy(out->coords, coords, sizeof coords);
+    void *made = NULL;
+    GLfloat weights[4] = { w[0], w[1], w[2], w[3] };
+    if (tess->cb.combine_data)
+        tess->cb.combine_data(coords, data, weights, &made, tess->polygon_data);
+    else if (tess->cb.combine)
+        tess->cb.combine(coords, data, weights, &made);
+    if (made) {
+        out->data = made;
+        return true;
+    }
+    out->data = data[0];
+    if (!needed)
+        return true;
+    if (!tess->fatal) {
+        pgl_tess_report(tess, GLU_TESS_NEED_COMBINE_CALLBACK);
+        tess->fatal = true;
+    }
+    return false;
+}
+
+/* The normal to project along: the given one, or that of the largest triangle found
+ * from the first vertex, its farthest vertex and the vertex farthest off their line. */
+static void find_normal(const GLUtesselator *tess, double n[3], bool *computed)
+{
+    *computed = false;
+    if (tess->normal[0] != 0 || tess->normal[1] != 0 || tess->normal[2] != 0) {
+        memcpy(n, tess->normal, sizeof tess->normal);
+        return;
+    }
+    *computed = true;
+    n[0] = 0, n[1] = 0, n[2] = 1;
+    if (tess->input_count < 3)
+        return;
+    const double *p0 = tess->inputs[0].coords;
+    size_t far = 0;
+    double far_d = 0;
+    for (size_t i = 1; i < tess->input_count; i++) {
+        const double *p = tess->inputs[i].coords;
+        const double d = (p[0] - p0[0]) * (p[0] - p0[0]) + (p[1] - p0[1]) * (p[1] - p0[1]) +
+                         (p[2] - p0[2]) * (p[2] - p0[2]);
+        if (d > far_d)
+            far_d = d, far = i;
+    }
+    if (far_d == 0)
+        return;
+    const double *p1 = tess->inputs[far].coords;
+    const double u[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+    double best = 0, best_n[3] = { 0, 0, 1 };
+    for (size_t i = 1; i < tess->input_count; i++) {
+        const double *p = tess->inputs[i].coords;
+        const double v[3] = { p[0] - p0[0], p[1] - p0[1], p[2] - p0[2] };
+        const double c[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                              u[0] * v[1] - u[1] * v[0] };
+        const double m = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+        if (m > best)
+            best = m, memcpy(best_n, c, sizeof c);
+    }
+    memcpy(n, best_n, sizeof best_n);
+}
+
+static int dominant_axis(const double n[3])
+{
+    int i = 0;
+    if (fabs(n[1]) > fabs(n[0]))
+        i = 1;
+    if (fabs(n[2]) > fabs(n[i]))
+        i = 2;
+    return i;
+}
+
+static int cmp_st(const pgl_tess_vertex *a, const pgl_tess_vertex *b)
+{
+    if (a->s != b->s)
+        return a->s < b->s ? -1 : 1;
+    if (a->t != b->t)
+        return a->t < b->t ? -1 : 1;
+    return 0;
+}
+
+/* A vertex's position and index, sorted by position, then by index so that merges go
+ * in input order. */
+typedef struct sort_key {
+    double s, t;
+    int index;
+} sort_key;
+
+static int cmp_key(const void *x, const void *y)
+{
+    const sort_key *p = x, *q = y;
+    if (p->s != q->s)
+        return p->s < q->s ? -1 : 1;
+    if (p->t != q->t)
+        return p->t < q->t ? -1 : 1;
+    return (p->index > q->index) - (p->index < q->index);
+}
+
+static int *sorted_indices(const arrangement *ar)
+{
+    sort_key *keys = malloc((size_t)(ar->nv ? ar->nv : 1) * sizeof *keys);
+    int *order = malloc((size_t)(ar->nv ? ar->nv : 1) * sizeof *order);
+    if (!keys || !order) {
+        free(keys);
+        free(order);
+        return NULL;
+    }
+    for (int i = 0; i < ar->nv; i++)
+        keys[i] = (sort_key){ ar->v[i].s, ar->v[i].t, i };
+    qsort(keys, (size_t)ar->nv, sizeof *keys, cmp_key);
+    for (int i = 0; i < ar->nv; i++)
+        order[i] = keys[i].index;
+    free(keys);
+    return order;
+}
+
+/* Merges vertices at equal positions into the first of each run; edges follow, and
+ * edges left of zero length go. Returns whether anything merged. */
+static bool merge_coincident(GLUtesselator *tess, arrangement *ar)
+{
+    int *order = sorted_indices(ar);
+    int *into = malloc((size_t)(ar->nv ? ar->nv : 1) * sizeof *into);
+    bool merged = false;
+
+    if (!order || !into) {
+        free(order);
+        free(into);
+        ar->oom = true;
+        return false;
+    }
+    for (int i = 0; i < ar->nv; i++)
+        into[i] = i;
+    for (int k = 1; k < ar->nv; k++) {
+        const int keep = into[order[k - 1]], v = order[k];
+        if (cmp_st(&ar->v[keep], &ar->v[v]) != 0)
+            continue;
+        const int src[4] = { keep, v, -1, -1 };
+        const float w[4] = { 0.5f, 0.5f, 0.0f, 0.0f };
+        pgl_tess_vertex made = ar->v[keep];
+        combine(tess, ar, src, w, false, &made);
+        ar->v[keep] = made;
+        into[v] = keep;
+        merged = true;
+    }
+    if (merged) {
+        int kept = 0;
+        for (int i = 0; i < ar->ne; i++) {
+            const int from = into[ar->e[i][0]], to = into[ar->e[i][1]];
+            if (from == to)
+                continue;
+            ar->e[kept][0] = from;
+            ar->e[kept][1] = to;
+            kept++;
+        }
+        ar->ne = kept;
+    }
+    free(order);
+    free(into);
+    return merged;
+}
+
+/* Whether p, on the line through a and b, lies strictly between them. */
+static bool strictly_between(const pgl_tess_vertex *a, const pgl_tess_vertex *b,
+                             const pgl_tess_vertex *p)
+{
+    if (cmp_st(p, a) == 0 || cmp_st(p, b) == 0)
+        return false;
+    return p->s >= fmin(a->s, b->s) && p->s <= fmax(a->s, b->s) &&
+           p->t >= fmin(a->t, b->t) && p->t <= fmax(a->t, b->t);
+}
+
+/* Splits edge i at vertex x: i keeps its start, a new edge takes its end. */
+static bool split_edge(arrangement *ar, int i, int x)
+{
+    const int to = ar->e[i][1];
+    ar->e[i][1] = x;
+    return add_edge(ar, x, to);
+}
+
+static double l1(const pgl_tess_vertex *a, const pgl_tess_vertex *b)
+{
+    return fabs(a->s - b->s) + fabs(a->t - b->t);
+}
+
+/* Tests edges i and j; splits them where they meet other than at shared end points.
+ * Returns whether anything was split. */
+static bool intersect_pair(GLUtesselator *tess, arrangement *ar, int i, int j)
+{
+    const int ia = ar->e[i][0], ib = ar->e[i][1], ic = ar->e[j][0], id = ar->e[j][1];
+    const pgl_tess_vertex *a = &ar->v[ia], *b = &ar->v[ib], *c = &ar->v[ic], *d = &ar->v[id];
+
+    if (fmax(a->s, b->s) < fmin(c->s, d->s) || fmax(c->s, d->s) < fmin(a->s, b->s) ||
+        fmax(a->t, b->t) < fmin(c->t, d->t) || fmax(c->t, d->t) < fmin(a->t, b->t))
+        return false;
+    const double o1 = orient2(a, b, c), o2 = orient2(a, b, d);
+    const double o3 = orient2(c, d, a), o4 = orient2(c, d, b);
+
+    /* An end point on the other edge (collinear overlaps are such cases too). */
+    if (o1 == 0 && strictly_between(a, b, c))
+        return split_edge(ar, i, ic);
+    if (o2 == 0 && strictly_between(a, b, d))
+        return split_edge(ar, i, id);
+    if (o3 == 0 && strictly_between(c, d, a))
+        return split_edge(ar, j, ia);
+    if (o4 == 0 && strictly_between(c, d, b))
+        return split_edge(ar, j, ib);
+    if (!((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) || !((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+        return false;
+    if (ia == ic || ia == id || ib == ic || ib == id)
+        return false;
+
+    /* A proper crossing. */
+    double ta = o3 / (o3 - o4);
+    ta = ta < 0 ? 0 : ta > 1 ? 1 : ta;
+    pgl_tess_vertex x;
+    x.s = a->s + ta * (b->s - a->s);
+    x.t = a->t + ta * (b->t - a->t);
+    /* Rounded onto an end point: that end point is where they meet. */
+    const int ends[4] = { ia, ib, ic, id };
+    for (int k = 0; k < 4; k++) {
+        if (cmp_st(&x, &ar->v[ends[k]]) != 0)
+            continue;
+        if (k < 2)
+            return split_edge(ar, j, ends[k]);
+        return split_edge(ar, i, ends[k]);
+    }
+    const double dab = l1(a, &x) + l1(b, &x), dcd = l1(c, &x) + l1(d, &x);
+    const float w[4] = {
+        (float)(0.5 * l1(b, &x) / dab), (float)(0.5 * l1(a, &x) / dab),
+        (float)(0.5 * l1(d, &x) / dcd), (float)(0.5 * l1(c, &x) / dcd),
+    };
+    if (!combine(tess, ar, ends, w, true, &x))
+        return false;
+    const int ix = add_vertex(ar, &x);
+    if (ix < 0)
+        return false;
+    return split_edge(ar, i, ix) && split_edge(ar, j, ix);
+}
+
+/* One pass over all pairs. */
+static bool intersect_all(GLUtesselator *tess, arrangement *ar)
+{
+    bool changed = false;
+    for (int i = 0; i < ar->ne && !ar->oom && !tess->fatal; i++)
+        for (int j = i + 1; j < ar->ne && !ar->oom && !tess->fatal; j++)
+            if (intersect_pair(tess, ar, i, j))
+                changed = true;
+    return changed;
+}
+
+static bool project_inputs(GLUtesselator *tess, arrangement *ar, int **contour_first)
+{
+    double n[3];
+    bool computed;
+    find_normal(tess, n, &computed);
+    const int axis = dominant_axis(n);
+    const double sign = n[axis] > 0 ? 1.0 : -1.0;
+    const int sa = (axis + 1) % 3, ta = (axis + 2) % 3;
+
+    for (size_t i = 0; i < tess->input_count; i++) {
+        const pgl_tess_input *in = &tess->inputs[i];
+        pgl_tess_vertex v;
+        v.s = in->coords[sa];
+        v.t = sign * in->coords[ta];
+        memcpy(v.coords, in->coords, sizeof v.coords);
+        v.data = in->data;
+        if (add_vertex(ar, &v) < 0)
+            return false;
+    }
+    /* Contour c (numbered from 1) runs over inputs [first[c], first[c + 1]). */
+    int *first = malloc(((size_t)tess->contour_count + 2) * sizeof *first);
+    if (!first)
+        return false;
+    for (int c = 0; c <= tess->contour_count + 1; c++)
+        first[c] = -1;
+    for (size_t i = 0; i < tess->input_count; i++)
+        if (first[tess->inputs[i].contour] < 0)
+            first[tess->inputs[i].contour] = (int)i;
+    first[tess->contour_count + 1] = (int)tess->input_count;
+    for (int c = tess->contour_count; c >= 0; c--)
+        if (first[c] < 0)
+            first[c] = first[c + 1];    /* an empty contour */
+    *contour_first = first;
+
+    if (computed) {
+        double area = 0;
+        for (int c = 1; c <= tess->contour_count; c++) {
+            const int lo = first[c], hi = first[c + 1];
+            for (int k = lo; k < hi; k++) {
+                const pgl_tess_vertex *p = &ar->v[k], *q = &ar->v[k + 1 < hi ? k + 1 : lo];
+                area += p->s * q->t - q->s * p->t;
+            }
+        }
+        if (area < 0)
+            for (int k = 0; k < ar->nv; k++)
+                ar->v[k].t = -ar->v[k].t;
+    }
+    return true;
+}
+
+static bool make_edges(arrangement *ar, const GLUtesselator *tess, const int *first)
+{
+    for (int c = 1; c <= tess->contour_count; c++) {
+        const int lo = first[c], hi = first[c + 1];
+        for (int k = lo; k < hi; k++) {
+            const int next = k + 1 < hi ? k + 1 : lo;
+            const pgl_tess_vertex *p = &ar->v[k];
+            if (p->s != p->s || p->t != p->t || ar->v[next].s != ar->v[next].s ||
+                ar->v[next].t != ar->v[next].t)
+                continue;   /* NaN: no edge can be placed */
+            if (next != k && !add_edge(ar, k, next))
+                return false;
+        }
+    }
+    return true;
+}
+
+static int cmp_segment(const void *x, const void *y)
+{
+    const pgl_tess_segment *p = x, *q = y;
+    if (p->a != q->a)
+        return (p->a > q->a) - (p->a < q->a);
+    return (p->b > q->b) - (p->b < q->b);
+}
+
+/* Sorts the vertices into sweep order and sums the edges into weighted segments. */
+static bool build_mesh(arrangement *ar, pgl_tess_mesh *mesh)
+{
+    int *order = sorted_indices(ar);
+    int *rank = malloc((size_t)(ar->nv ? ar->nv : 1) * sizeof *rank);
+    mesh->vertices = malloc((size_t)(ar->nv ? ar->nv : 1) * sizeof *mesh->vertices);
+    mesh->segments = malloc((size_t)(ar->ne ? ar->ne : 1) * sizeof *mesh->segments);
+    if (!order || !rank || !mesh->vertices || !mesh->segments) {
+        free(order);
+        free(rank);
+        return false;
+    }
+    for (int k = 0; k < ar->nv; k++) {
+        rank[order[k]] = k;
+        mesh->vertices[k] = ar->v[order[k]];
+    }
+    mesh->vertex_count = ar->nv;
+    for (int i = 0; i < ar->ne; i++) {
+        const int from = rank[ar->e[i][0]], to = rank[ar->e[i][1]];
+        pgl_tess_segment *s = &mesh->segments[i];
+        s->a = from < to ? from : to;
+        s->b = from < to ? to : from;
+        s->weight = from < to ? 1 : -1;
+        s->boundary = false;
+        s->inside_above = false;
+    }
+    qsort(mesh->segments, (size_t)ar->ne, sizeof *mesh->segments, cmp_segment);
+    int kept = 0;
+    for (int i = 0; i < ar->ne;) {
+        pgl_tess_segment sum = mesh->segments[i];
+        int j = i + 1;
+        for (; j < ar->ne && cmp_segment(&mesh->segments[j], &sum) == 0; j++)
+            sum.weight += mesh->segments[j].weight;
+        if (sum.weight != 0)
+            mesh->segments[kept++] = sum;
+        i = j;
+    }
+    mesh->segment_count = kept;
+    free(order);
+    free(rank);
+    return true;
+}
+
+bool pgl_tess_arrange(GLUtesselator *tess, pgl_tess_mesh *mesh)
+{
+    arrangement ar;
+    int *first = NULL;
+    memset(&ar, 0, sizeof ar);
+
+    bool ok = project_inputs(tess, &ar, &first) && make_edges(&ar, tess, first);
+    /* A pass that splits nothing and merges nothing ends it; the bound only guards
+     * against rounding that keeps making new crossings. */
+    for (int pass = 0; ok && pass < 32; pass++) {
+        const bool merged = merge_coincident(tess, &ar);
+        const bool split = !ar.oom && !tess->fatal && intersect_all(tess, &ar);
+        if (ar.oom || tess->fatal || (!merged && !split))
+            break;
+    }
+    ok = ok && !ar.oom;
+    if (ok && !tess->fatal)
+        ok = build_mesh(&ar, mesh);
+    free(first);
+    free(ar.v);
+    free(ar.e);
+    if (!ok)
+        pgl_tess_mesh_free(mesh);
+    return ok;
+}
+
+void pgl_tess_mesh_free(pgl_tess_mesh *mesh)
+{
+    free(mesh->vertices);
+    free(mesh->segments);
+    free(mesh->triangles);
+    memset(mesh, 0, sizeof *mesh);
+}
+
+int pgl_tess_find_segment(const pgl_tess_mesh *mesh, int a, int b)
+{
+    const pgl_tess_segment key = { a < b ? a : b, a < b ? b : a, 0, false, false };
+    const pgl_tess_segment *hit = bsearch(&key, mesh->segments, (size_t)mesh->segment_count,
+                                          sizeof *mesh->segments, cmp_segment);
+    return hit ? (int)(hit - mesh->segments) : -1;
+}
