@@ -113,7 +113,9 @@ PGL_API void GLAPIENTRY gluTessProperty(GLUtesselator *tess, GLenum which, GLdou
         tess->tolerance = data;
         return;
     case GLU_TESS_WINDING_RULE: {
-        /* Only the exact enumerant values name a rule. */
+        /* A value that is no integer is refused; an integer that names no rule is
+         * ignored without an error, as the SGI GLU does (the GLU reference pages name
+         * no error for it). */
         const GLenum rule = data >= 0.0 && data <= (double)UINT32_MAX ? (GLenum)data : 0;
         if ((double)rule != data)
             break;
@@ -124,9 +126,8 @@ PGL_API void GLAPIENTRY gluTessProperty(GLUtesselator *tess, GLenum which, GLdou
             tess->winding_rule = rule;
             return;
         default:
-            break;
+            return;
         }
-        break;
     }
     case GLU_TESS_BOUNDARY_ONLY:
         tess->boundary_only = data != 0.0;

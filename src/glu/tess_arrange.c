@@ -29,6 +29,7 @@
 typedef struct arrangement {
     pgl_tess_vertex *v;
     int nv, cap_v;
+    bool *dead;         /* merged into another vertex */
     int (*e)[2];
     int ne, cap_e;
     bool oom;
@@ -46,14 +47,18 @@ static int add_vertex(arrangement *ar, const pgl_tess_vertex *v)
         const int cap = ar->cap_v ? ar->cap_v * 2 : 64;
         pgl_tess_vertex *grown = cap < (1 << 26) ? realloc(ar->v, (size_t)cap * sizeof *grown)
                                                  : NULL;
-        if (!grown) {
+        if (grown)
+            ar->v = grown;
+        bool *grown_dead = grown ? realloc(ar->dead, (size_t)cap * sizeof *grown_dead) : NULL;
+        if (!grown_dead) {
             ar->oom = true;
             return -1;
         }
-        ar->v = grown;
+        ar->dead = grown_dead;
         ar->cap_v = cap;
     }
     ar->v[ar->nv] = *v;
+    ar->dead[ar->nv] = false;
     return ar->nv++;
 }
 
@@ -112,8 +117,12 @@ static bool combine(GLUtesselator *tess, const arrangement *ar, const int src[4]
     return false;
 }
 
-/* The normal to project along: the given one, or that of the largest triangle found
- * from the first vertex, its farthest vertex and the vertex farthest off their line. */
+static int dominant_axis(const double n[3]);
+
+/* The normal to project along: the given one, or one found as the SGI GLU finds it,
+ * since a polygon whose contours' areas cancel (a bow tie) faces whichever way this
+ * choice says: the two vertices farthest apart along the axis of greatest extent (the
+ * first such, in input order), and the vertex making the largest triangle with them. */
 static void find_normal(const GLUtesselator *tess, double n[3], bool *computed)
 {
     *computed = false;
@@ -123,33 +132,44 @@ static void find_normal(const GLUtesselator *tess, double n[3], bool *computed)
     }
     *computed = true;
     n[0] = 0, n[1] = 0, n[2] = 1;
-    if (tess->input_count < 3)
+    if (tess->input_count == 0)
         return;
-    const double *p0 = tess->inputs[0].coords;
-    size_t far = 0;
-    double far_d = 0;
-    for (size_t i = 1; i < tess->input_count; i++) {
+    size_t lo[3] = { 0, 0, 0 }, hi[3] = { 0, 0, 0 };
+    for (size_t i = 1; i < tess->input_count; i++)
+        for (int k = 0; k < 3; k++) {
+            if (tess->inputs[i].coords[k] < tess->inputs[lo[k]].coords[k])
+                lo[k] = i;
+            if (tess->inputs[i].coords[k] > tess->inputs[hi[k]].coords[k])
+                hi[k] = i;
+        }
+    double extent[3];
+    for (int k = 0; k < 3; k++)
+        extent[k] = tess->inputs[hi[k]].coords[k] - tess->inputs[lo[k]].coords[k];
+    int axis = 0;
+    if (extent[1] > extent[0])
+        axis = 1;
+    if (extent[2] > extent[axis])
+        axis = 2;
+    if (!(extent[axis] > 0))
+        return;     /* all at one point */
+    const double *p1 = tess->inputs[lo[axis]].coords, *p2 = tess->inputs[hi[axis]].coords;
+    const double u[3] = { p1[0] - p2[0], p1[1] - p2[1], p1[2] - p2[2] };
+    double best = 0;
+    for (size_t i = 0; i < tess->input_count; i++) {
         const double *p = tess->inputs[i].coords;
-        const double d = (p[0] - p0[0]) * (p[0] - p0[0]) + (p[1] - p0[1]) * (p[1] - p0[1]) +
-                         (p[2] - p0[2]) * (p[2] - p0[2]);
-        if (d > far_d)
-            far_d = d, far = i;
-    }
-    if (far_d == 0)
-        return;
-    const double *p1 = tess->inputs[far].coords;
-    const double u[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
-    double best = 0, best_n[3] = { 0, 0, 1 };
-    for (size_t i = 1; i < tess->input_count; i++) {
-        const double *p = tess->inputs[i].coords;
-        const double v[3] = { p[0] - p0[0], p[1] - p0[1], p[2] - p0[2] };
+        const double v[3] = { p[0] - p2[0], p[1] - p2[1], p[2] - p2[2] };
         const double c[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
                               u[0] * v[1] - u[1] * v[0] };
         const double m = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
         if (m > best)
-            best = m, memcpy(best_n, c, sizeof c);
+            best = m, memcpy(n, c, sizeof c);
     }
-    memcpy(n, best_n, sizeof best_n);
+    if (best > 0)
+        return;
+    /* All on one line: any plane through it will do; Mesa's GLU takes the normal
+     * along the line's longest axis. */
+    n[0] = n[1] = n[2] = 0;
+    n[dominant_axis(u)] = 1;
 }
 
 static int dominant_axis(const double n[3])
@@ -188,7 +208,8 @@ static int cmp_key(const void *x, const void *y)
     return (p->index > q->index) - (p->index < q->index);
 }
 
-static int *sorted_indices(const arrangement *ar)
+/* The live vertices' indices in sweep order; *count of them. */
+static int *sorted_indices(const arrangement *ar, int *count)
 {
     sort_key *keys = malloc((size_t)(ar->nv ? ar->nv : 1) * sizeof *keys);
     int *order = malloc((size_t)(ar->nv ? ar->nv : 1) * sizeof *order);
@@ -197,11 +218,14 @@ static int *sorted_indices(const arrangement *ar)
         free(order);
         return NULL;
     }
+    int n = 0;
     for (int i = 0; i < ar->nv; i++)
-        keys[i] = (sort_key){ ar->v[i].s, ar->v[i].t, i };
-    qsort(keys, (size_t)ar->nv, sizeof *keys, cmp_key);
-    for (int i = 0; i < ar->nv; i++)
+        if (!ar->dead[i])
+            keys[n++] = (sort_key){ ar->v[i].s, ar->v[i].t, i };
+    qsort(keys, (size_t)n, sizeof *keys, cmp_key);
+    for (int i = 0; i < n; i++)
         order[i] = keys[i].index;
+    *count = n;
     free(keys);
     return order;
 }
@@ -210,7 +234,8 @@ static int *sorted_indices(const arrangement *ar)
  * edges left of zero length go. Returns whether anything merged. */
 static bool merge_coincident(GLUtesselator *tess, arrangement *ar)
 {
-    int *order = sorted_indices(ar);
+    int live;
+    int *order = sorted_indices(ar, &live);
     int *into = malloc((size_t)(ar->nv ? ar->nv : 1) * sizeof *into);
     bool merged = false;
 
@@ -222,7 +247,7 @@ static bool merge_coincident(GLUtesselator *tess, arrangement *ar)
     }
     for (int i = 0; i < ar->nv; i++)
         into[i] = i;
-    for (int k = 1; k < ar->nv; k++) {
+    for (int k = 1; k < live; k++) {
         const int keep = into[order[k - 1]], v = order[k];
         if (cmp_st(&ar->v[keep], &ar->v[v]) != 0)
             continue;
@@ -232,6 +257,7 @@ static bool merge_coincident(GLUtesselator *tess, arrangement *ar)
         combine(tess, ar, src, w, false, &made);
         ar->v[keep] = made;
         into[v] = keep;
+        ar->dead[v] = true;
         merged = true;
     }
     if (merged) {
@@ -274,9 +300,9 @@ static double l1(const pgl_tess_vertex *a, const pgl_tess_vertex *b)
     return fabs(a->s - b->s) + fabs(a->t - b->t);
 }
 
-/* Tests edges i and j; splits them where they meet other than at shared end points.
- * Returns whether anything was split. */
-static bool intersect_pair(GLUtesselator *tess, arrangement *ar, int i, int j)
+/* Tests edges i and j for an end point of one on the other (collinear overlaps are such
+ * cases too) and splits the other there. Returns whether anything was split. */
+static bool touch_pair(arrangement *ar, int i, int j)
 {
     const int ia = ar->e[i][0], ib = ar->e[i][1], ic = ar->e[j][0], id = ar->e[j][1];
     const pgl_tess_vertex *a = &ar->v[ia], *b = &ar->v[ib], *c = &ar->v[ic], *d = &ar->v[id];
@@ -284,60 +310,179 @@ static bool intersect_pair(GLUtesselator *tess, arrangement *ar, int i, int j)
     if (fmax(a->s, b->s) < fmin(c->s, d->s) || fmax(c->s, d->s) < fmin(a->s, b->s) ||
         fmax(a->t, b->t) < fmin(c->t, d->t) || fmax(c->t, d->t) < fmin(a->t, b->t))
         return false;
-    const double o1 = orient2(a, b, c), o2 = orient2(a, b, d);
-    const double o3 = orient2(c, d, a), o4 = orient2(c, d, b);
-
-    /* An end point on the other edge (collinear overlaps are such cases too). */
-    if (o1 == 0 && strictly_between(a, b, c))
+    if (orient2(a, b, c) == 0 && strictly_between(a, b, c))
         return split_edge(ar, i, ic);
-    if (o2 == 0 && strictly_between(a, b, d))
+    if (orient2(a, b, d) == 0 && strictly_between(a, b, d))
         return split_edge(ar, i, id);
-    if (o3 == 0 && strictly_between(c, d, a))
+    if (orient2(c, d, a) == 0 && strictly_between(c, d, a))
         return split_edge(ar, j, ia);
-    if (o4 == 0 && strictly_between(c, d, b))
+    if (orient2(c, d, b) == 0 && strictly_between(c, d, b))
         return split_edge(ar, j, ib);
-    if (!((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) || !((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
-        return false;
-    if (ia == ic || ia == id || ib == ic || ib == id)
-        return false;
-
-    /* A proper crossing. */
-    double ta = o3 / (o3 - o4);
-    ta = ta < 0 ? 0 : ta > 1 ? 1 : ta;
-    pgl_tess_vertex x;
-    x.s = a->s + ta * (b->s - a->s);
-    x.t = a->t + ta * (b->t - a->t);
-    /* Rounded onto an end point: that end point is where they meet. */
-    const int ends[4] = { ia, ib, ic, id };
-    for (int k = 0; k < 4; k++) {
-        if (cmp_st(&x, &ar->v[ends[k]]) != 0)
-            continue;
-        if (k < 2)
-            return split_edge(ar, j, ends[k]);
-        return split_edge(ar, i, ends[k]);
-    }
-    const double dab = l1(a, &x) + l1(b, &x), dcd = l1(c, &x) + l1(d, &x);
-    const float w[4] = {
-        (float)(0.5 * l1(b, &x) / dab), (float)(0.5 * l1(a, &x) / dab),
-        (float)(0.5 * l1(d, &x) / dcd), (float)(0.5 * l1(c, &x) / dcd),
-    };
-    if (!combine(tess, ar, ends, w, true, &x))
-        return false;
-    const int ix = add_vertex(ar, &x);
-    if (ix < 0)
-        return false;
-    return split_edge(ar, i, ix) && split_edge(ar, j, ix);
+    return false;
 }
 
-/* One pass over all pairs. */
+/* A proper crossing of edges i and j at (s, t). */
+typedef struct crossing {
+    double s, t;
+    int i, j;
+} crossing;
+
+static int cmp_crossing(const void *x, const void *y)
+{
+    const crossing *p = x, *q = y;
+    if (p->s != q->s)
+        return p->s < q->s ? -1 : 1;
+    if (p->t != q->t)
+        return p->t < q->t ? -1 : 1;
+    if (p->i != q->i)
+        return (p->i > q->i) - (p->i < q->i);
+    return (p->j > q->j) - (p->j < q->j);
+}
+
+/* Where edges i and j cross properly, if they do. */
+static bool crossing_of(const arrangement *ar, int i, int j, crossing *out)
+{
+    const int ia = ar->e[i][0], ib = ar->e[i][1], ic = ar->e[j][0], id = ar->e[j][1];
+    const pgl_tess_vertex *a = &ar->v[ia], *b = &ar->v[ib], *c = &ar->v[ic], *d = &ar->v[id];
+
+    if (ia == ic || ia == id || ib == ic || ib == id)
+        return false;
+    if (fmax(a->s, b->s) < fmin(c->s, d->s) || fmax(c->s, d->s) < fmin(a->s, b->s) ||
+        fmax(a->t, b->t) < fmin(c->t, d->t) || fmax(c->t, d->t) < fmin(a->t, b->t))
+        return false;
+    /* The point is computed from the two segments taken in a canonical order (each
+     * from its earlier end, the earlier segment first), so that the same two lines give
+     * the same bits however the edges run: edges along one line then cross a third
+     * at one vertex, not at two a rounding apart. */
+    if (cmp_st(a, b) > 0) {
+        const pgl_tess_vertex *swap = a;
+        a = b, b = swap;
+    }
+    if (cmp_st(c, d) > 0) {
+        const pgl_tess_vertex *swap = c;
+        c = d, d = swap;
+    }
+    if (cmp_st(c, a) < 0 || (cmp_st(c, a) == 0 && cmp_st(d, b) < 0)) {
+        const pgl_tess_vertex *sa = a, *sb = b;
+        a = c, b = d, c = sa, d = sb;
+    }
+    const double o1 = orient2(a, b, c), o2 = orient2(a, b, d);
+    const double o3 = orient2(c, d, a), o4 = orient2(c, d, b);
+    if (!((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) || !((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+        return false;
+    double ta = o3 / (o3 - o4);
+    ta = ta < 0 ? 0 : ta > 1 ? 1 : ta;
+    out->s = a->s + ta * (b->s - a->s);
+    out->t = a->t + ta * (b->t - a->t);
+    out->i = i;
+    out->j = j;
+    return true;
+}
+
+/* Splits piece p (an edge) at vertex x; returns the index of the part beyond x in sweep
+ * order, the part later crossings of the same edge lie on. */
+static int split_piece(arrangement *ar, int p, int x)
+{
+    const bool forward = cmp_st(&ar->v[ar->e[p][0]], &ar->v[ar->e[p][1]]) < 0;
+    if (!split_edge(ar, p, x))
+        return -1;
+    return forward ? ar->ne - 1 : p;
+}
+
+/* All proper crossings among the edges, split in sweep order of the crossing points, as
+ * a sweep meets them: so each COMBINE names the end points of the edge parts that are
+ * left when the sweep gets there (the crossing before it on the same edge, if any, and
+ * the edge's far end). Returns whether anything was split. */
+static bool cross_all(GLUtesselator *tess, arrangement *ar)
+{
+    crossing *list = NULL;
+    int n = 0, cap = 0;
+    const int ne = ar->ne;
+
+    for (int i = 0; i < ne; i++)
+        for (int j = i + 1; j < ne; j++) {
+            crossing c;
+            if (!crossing_of(ar, i, j, &c))
+                continue;
+            if (n == cap) {
+                cap = cap ? cap * 2 : 16;
+                crossing *grown = cap < (1 << 26) ? realloc(list, (size_t)cap * sizeof *grown)
+                                                  : NULL;
+                if (!grown) {
+                    free(list);
+                    ar->oom = true;
+                    return false;
+                }
+                list = grown;
+            }
+            list[n++] = c;
+        }
+    if (n == 0)
+        return false;
+    qsort(list, (size_t)n, sizeof *list, cmp_crossing);
+    int *part = malloc((size_t)ne * sizeof *part);
+    if (!part) {
+        free(list);
+        ar->oom = true;
+        return false;
+    }
+    for (int i = 0; i < ne; i++)
+        part[i] = i;
+    bool changed = false;
+    for (int k = 0; k < n && !ar->oom && !tess->fatal; k++) {
+        const int pi = part[list[k].i], pj = part[list[k].j];
+        if (pi < 0 || pj < 0)
+            continue;
+        pgl_tess_vertex x;
+        x.s = list[k].s;
+        x.t = list[k].t;
+        const int ends[4] = { ar->e[pi][0], ar->e[pi][1], ar->e[pj][0], ar->e[pj][1] };
+        int at_end = -1;
+        for (int q = 0; q < 4 && at_end < 0; q++)
+            if (cmp_st(&x, &ar->v[ends[q]]) == 0)
+                at_end = q;
+        if (at_end >= 0) {
+            /* Rounded onto an end point: the other edge passes through that vertex. */
+            const int other = at_end < 2 ? list[k].j : list[k].i;
+            const int piece = part[other];
+            if (ar->e[piece][0] != ends[at_end] && ar->e[piece][1] != ends[at_end]) {
+                part[other] = split_piece(ar, piece, ends[at_end]);
+                changed = true;
+            }
+            continue;
+        }
+        const pgl_tess_vertex *a = &ar->v[ends[0]], *b = &ar->v[ends[1]];
+        const pgl_tess_vertex *c = &ar->v[ends[2]], *d = &ar->v[ends[3]];
+        const double dab = l1(a, &x) + l1(b, &x), dcd = l1(c, &x) + l1(d, &x);
+        const float w[4] = {
+            (float)(0.5 * l1(b, &x) / dab), (float)(0.5 * l1(a, &x) / dab),
+            (float)(0.5 * l1(d, &x) / dcd), (float)(0.5 * l1(c, &x) / dcd),
+        };
+        if (!combine(tess, ar, ends, w, true, &x))
+            break;
+        const int ix = add_vertex(ar, &x);
+        if (ix < 0)
+            break;
+        part[list[k].i] = split_piece(ar, pi, ix);
+        part[list[k].j] = split_piece(ar, pj, ix);
+        changed = true;
+    }
+    free(part);
+    free(list);
+    return changed;
+}
+
+/* One pass: end points on edges first (no new vertices), then the crossings. */
 static bool intersect_all(GLUtesselator *tess, arrangement *ar)
 {
     bool changed = false;
-    for (int i = 0; i < ar->ne && !ar->oom && !tess->fatal; i++)
-        for (int j = i + 1; j < ar->ne && !ar->oom && !tess->fatal; j++)
-            if (intersect_pair(tess, ar, i, j))
+    for (int i = 0; i < ar->ne && !ar->oom; i++)
+        for (int j = i + 1; j < ar->ne && !ar->oom; j++)
+            if (touch_pair(ar, i, j))
                 changed = true;
-    return changed;
+    if (changed || ar->oom)
+        return changed;
+    return cross_all(tess, ar);
 }
 
 static bool project_inputs(GLUtesselator *tess, arrangement *ar, int **contour_first)
@@ -418,7 +563,8 @@ static int cmp_segment(const void *x, const void *y)
 /* Sorts the vertices into sweep order and sums the edges into weighted segments. */
 static bool build_mesh(arrangement *ar, pgl_tess_mesh *mesh)
 {
-    int *order = sorted_indices(ar);
+    int live;
+    int *order = sorted_indices(ar, &live);
     int *rank = malloc((size_t)(ar->nv ? ar->nv : 1) * sizeof *rank);
     mesh->vertices = malloc((size_t)(ar->nv ? ar->nv : 1) * sizeof *mesh->vertices);
     mesh->segments = malloc((size_t)(ar->ne ? ar->ne : 1) * sizeof *mesh->segments);
@@ -427,11 +573,11 @@ static bool build_mesh(arrangement *ar, pgl_tess_mesh *mesh)
         free(rank);
         return false;
     }
-    for (int k = 0; k < ar->nv; k++) {
+    for (int k = 0; k < live; k++) {
         rank[order[k]] = k;
         mesh->vertices[k] = ar->v[order[k]];
     }
-    mesh->vertex_count = ar->nv;
+    mesh->vertex_count = live;
     for (int i = 0; i < ar->ne; i++) {
         const int from = rank[ar->e[i][0]], to = rank[ar->e[i][1]];
         pgl_tess_segment *s = &mesh->segments[i];
@@ -478,6 +624,7 @@ bool pgl_tess_arrange(GLUtesselator *tess, pgl_tess_mesh *mesh)
         ok = build_mesh(&ar, mesh);
     free(first);
     free(ar.v);
+    free(ar.dead);
     free(ar.e);
     if (!ok)
         pgl_tess_mesh_free(mesh);
