@@ -139,3 +139,10 @@ pgl_add_scene(batches_rastops_lines SOURCE rastops.c ARGS lines COMPARE ${SMOOTH
               VARIANTS ${PGL_BATCH_VARIANTS})
 pgl_add_scene(batches_rastops_lines_clipped SOURCE rastops.c ARGS lines_clipped
               COMPARE ${SMOOTH_COLOURS} VARIANTS ${PGL_BATCH_VARIANTS})
+# The GLU tessellator (issue 16): concave, self-crossing, holed and overlapping polygons
+# under several winding rules, filled, as boundary loops, as edge-flagged outlines and
+# from a display list. Flat colours: the picture is the covered region, which must be the
+# same whatever triangles cover it (strict).
+foreach(variant fill boundary edges list)
+  pgl_add_scene(tess_${variant} SOURCE tess.c ARGS ${variant})
+endforeach()
