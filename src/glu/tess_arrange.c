@@ -501,8 +501,11 @@ static bool project_inputs(GLUtesselator *tess, arrangement *ar, int **contour_f
         v.t = sign * in->coords[ta];
         memcpy(v.coords, in->coords, sizeof v.coords);
         v.data = in->data;
-        if (add_vertex(ar, &v) < 0)
+        const int k = add_vertex(ar, &v);
+        if (k < 0)
             return false;
+        /* A NaN coordinate places the vertex nowhere: it takes no part. */
+        ar->dead[k] = v.s != v.s || v.t != v.t;
     }
     /* Contour c (numbered from 1) runs over inputs [first[c], first[c + 1]). */
     int *first = malloc(((size_t)tess->contour_count + 2) * sizeof *first);

@@ -199,7 +199,9 @@ static bool insert_entry(sweep *sw, int at, entry e)
         sw->entries = grown;
         sw->cap_e = cap;
     }
-    memmove(&sw->entries[at + 1], &sw->entries[at], (size_t)(sw->ne - at) * sizeof *sw->entries);
+    if (sw->ne > at)
+        memmove(&sw->entries[at + 1], &sw->entries[at],
+                (size_t)(sw->ne - at) * sizeof *sw->entries);
     sw->entries[at] = e;
     sw->ne++;
     return true;
@@ -263,7 +265,9 @@ static void sweep_vertex(sweep *sw, int p, int *segs, int r0, int m)
     } else {
         low = piece0;
     }
-    memmove(&sw->entries[j0 + 1], &sw->entries[j1], (size_t)(sw->ne - j1) * sizeof *sw->entries);
+    if (k > 0)
+        memmove(&sw->entries[j0 + 1], &sw->entries[j1],
+                (size_t)(sw->ne - j1) * sizeof *sw->entries);
     sw->ne -= k;
 
     if (m == 0) {

@@ -839,8 +839,76 @@ static void compare_random(void)
     }
 }
 
+/* Hostile input to PGL alone (Mesa's GLU crashes on some): NULL objects and pointers,
+ * NaN and infinite coordinates, a contour of thousands of crossing edges. Nothing may
+ * crash; what is drawn must be bounded and its pointers known. */
+static void hostile(void)
+{
+    record *r = &rec_pgl;
+    memset(r, 0, sizeof *r);
+    current = r;
+    pgl.delete_tess(NULL);
+    pgl.begin_polygon(NULL, NULL);
+    pgl.begin_contour(NULL);
+    pgl.vertex(NULL, NULL, NULL);
+    pgl.end_contour(NULL);
+    pgl.end_polygon(NULL);
+    pgl.callback(NULL, GLU_TESS_BEGIN, NULL);
+    pgl.property(NULL, GLU_TESS_WINDING_RULE, 0);
+    pgl.get_property(NULL, GLU_TESS_WINDING_RULE, NULL);
+    pgl.normal(NULL, 0, 0, 1);
+    pgl.begin_polygon10(NULL);
+    pgl.next_contour10(NULL, GLU_CW);
+    pgl.end_polygon10(NULL);
+
+    GLUtesselator *t = pgl.new_tess();
+    pgl.get_property(t, GLU_TESS_WINDING_RULE, NULL);
+    pgl.callback(t, GLU_TESS_BEGIN, (_GLUfuncptr)cb_begin);
+    pgl.callback(t, GLU_TESS_VERTEX, (_GLUfuncptr)cb_vertex);
+    pgl.callback(t, GLU_TESS_END, (_GLUfuncptr)cb_end);
+    pgl.callback(t, GLU_TESS_ERROR, (_GLUfuncptr)cb_error);
+    pgl.callback(t, GLU_TESS_COMBINE, (_GLUfuncptr)cb_combine);
+    const double nan = strtod("nan", NULL), inf = strtod("inf", NULL);
+    double odd[][3] = { { 0, 0, 0 }, { nan, 1, 0 }, { 4, 0, 0 }, { inf, 2, 0 },
+                        { 4, 4, 0 }, { -inf, nan, 0 }, { 0, 4, 0 } };
+    pgl.begin_polygon(t, NULL);
+    pgl.begin_contour(t);
+    for (size_t i = 0; i < sizeof odd / sizeof odd[0]; i++) {
+        r->inputs[i].id = (int)i;
+        pgl.vertex(t, odd[i], &r->inputs[i]);
+    }
+    r->ninputs = (int)(sizeof odd / sizeof odd[0]);
+    pgl.vertex(t, NULL, NULL);
+    pgl.end_contour(t);
+    pgl.end_polygon(t);
+    for (int i = 0; i < r->nverts; i++)
+        CHECK(known_pointer(r, r->verts[i]), "hostile: vertex %d is no known data", i);
+    CHECK(!r->in_prim, "hostile: BEGIN without END");
+
+    /* A zig-zag of 2000 edges crossing each other: the pool of COMBINE results runs
+     * out, which the callback answers with NULL, and then nothing is drawn. */
+    static double zig[2000][3];
+    memset(r, 0, sizeof *r);
+    current = r;
+    pgl.begin_polygon(t, NULL);
+    pgl.begin_contour(t);
+    for (int i = 0; i < 2000; i++) {
+        zig[i][0] = i % 2 ? 100 : 0;
+        zig[i][1] = i * 0.37;
+        zig[i][2] = 0;
+        pgl.vertex(t, zig[i], &r->inputs[i % MAX_INPUT]);
+    }
+    pgl.end_contour(t);
+    pgl.end_polygon(t);
+    CHECK(r->nerrors == 1 && r->errors[0] == GLU_TESS_NEED_COMBINE_CALLBACK,
+          "hostile: %d errors, the first %u", r->nerrors, r->nerrors ? r->errors[0] : 0);
+    CHECK(r->nprims == 0, "hostile: %d primitives drawn without COMBINE data", r->nprims);
+    pgl.delete_tess(t);
+}
+
 int main(void)
 {
+    hostile();
     compare_shapes();
     compare_special();
     compare_scripts();
