@@ -428,6 +428,7 @@ static bool cross_all(GLUtesselator *tess, arrangement *ar)
     }
     for (int i = 0; i < ne; i++)
         part[i] = i;
+    const int first_new = ar->nv;
     bool changed = false;
     for (int k = 0; k < n && !ar->oom && !tess->fatal; k++) {
         const int pi = part[list[k].i], pj = part[list[k].j];
@@ -437,16 +438,26 @@ static bool cross_all(GLUtesselator *tess, arrangement *ar)
         x.s = list[k].s;
         x.t = list[k].t;
         const int ends[4] = { ar->e[pi][0], ar->e[pi][1], ar->e[pj][0], ar->e[pj][1] };
-        int at_end = -1;
-        for (int q = 0; q < 4 && at_end < 0; q++)
-            if (cmp_st(&x, &ar->v[ends[q]]) == 0)
-                at_end = q;
-        if (at_end >= 0) {
-            /* Rounded onto an end point: the other edge passes through that vertex. */
-            const int other = at_end < 2 ? list[k].j : list[k].i;
-            const int piece = part[other];
-            if (ar->e[piece][0] != ends[at_end] && ar->e[piece][1] != ends[at_end]) {
-                part[other] = split_piece(ar, piece, ends[at_end]);
+        /* Rounded onto an end point, or (three or more lines through one point) onto
+         * a crossing already made, within rounding: both edges pass through that
+         * vertex. Two vertices a rounding apart would make edges cross again and
+         * again at ever smaller scales. */
+        const double snap = 1e-12 * (1 + fabs(x.s) + fabs(x.t));
+        int at = -1;
+        for (int q = 0; q < 4 && at < 0; q++)
+            if (l1(&x, &ar->v[ends[q]]) <= snap)
+                at = ends[q];
+        for (int q = first_new; q < ar->nv && at < 0; q++)
+            if (!ar->dead[q] && l1(&x, &ar->v[q]) <= snap)
+                at = q;
+        if (at >= 0) {
+            if (ar->e[pi][0] != at && ar->e[pi][1] != at) {
+                part[list[k].i] = split_piece(ar, pi, at);
+                changed = true;
+            }
+            const int pj2 = part[list[k].j];
+            if (pj2 >= 0 && ar->e[pj2][0] != at && ar->e[pj2][1] != at) {
+                part[list[k].j] = split_piece(ar, pj2, at);
                 changed = true;
             }
             continue;
