@@ -206,6 +206,13 @@ PGL_API const GLubyte *GLAPIENTRY gluErrorString(GLenum error)
     case GLU_OUT_OF_MEMORY: s = "out of memory"; break;
     case GLU_INCOMPATIBLE_GL_VERSION: s = "incompatible gl version"; break;
     case GLU_INVALID_OPERATION: s = "invalid operation"; break;
+    /* The tessellator's (src/glu/tess.c) */
+    case 100151: s = "gluTessBeginPolygon() must precede a gluTessEndPolygon()"; break;
+    case 100152: s = "gluTessBeginContour() must precede a gluTessEndContour()"; break;
+    case 100153: s = "gluTessEndPolygon() must follow a gluTessBeginPolygon()"; break;
+    case 100154: s = "gluTessEndContour() must follow a gluTessBeginContour()"; break;
+    case 100155: s = "a coordinate is too large"; break;
+    case 100156: s = "need combine callback"; break;
     default: s = NULL; break;
     }
     return (const GLubyte *)s;

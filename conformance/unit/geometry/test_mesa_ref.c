@@ -196,6 +196,14 @@ static void test_error_strings(void)
               "gluErrorString(0x%x): \"%s\" vs system \"%s\"", codes[i], o ? o : "(null)",
               s ? s : "(null)");
     }
+    /* The tessellator's errors, GLU_TESS_ERROR1..8, and their neighbours. */
+    for (GLenum code = 100150; code <= 100159; code++) {
+        const char *s = (const char *)gluErrorString(code);
+        const char *o = (const char *)pgltest_gluErrorString(code);
+        CHECK((s == NULL) == (o == NULL) && (!s || strcmp(s, o) == 0),
+              "gluErrorString(%u): \"%s\" vs system \"%s\"", code, o ? o : "(null)",
+              s ? s : "(null)");
+    }
 }
 
 int main(void)
