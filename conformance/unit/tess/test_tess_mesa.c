@@ -418,6 +418,36 @@ static bool convex_contour(const tess_case *tc, const record *r)
     return fabs(fabs(total) - 2 * 3.14159265358979323846) < 1e-6;
 }
 
+/* The winding number of the contours about (x, y) in the analysis plane, counted
+ * directly: edges crossing the ray to the right, upwards +1, downwards -1. */
+static int winding_at(const tess_case *tc, const record *r, double x, double y)
+{
+    int w = 0;
+    for (int c = 0, k0 = 0; c < tc->ncontours; k0 += tc->lengths[c], c++)
+        for (int i = 0; i < tc->lengths[c]; i++) {
+            double ax, ay, bx, by;
+            uv(tc, &r->inputs[k0 + i], &ax, &ay);
+            uv(tc, &r->inputs[k0 + (i + 1) % tc->lengths[c]], &bx, &by);
+            if ((ay <= y) == (by <= y))
+                continue;
+            const double cx = ax + (y - ay) * (bx - ax) / (by - ay);
+            if (cx > x)
+                w += by > ay ? 1 : -1;
+        }
+    return w;
+}
+
+static bool rule_inside(GLenum rule, int w)
+{
+    switch (rule) {
+    case GLU_TESS_WINDING_NONZERO: return w != 0;
+    case GLU_TESS_WINDING_POSITIVE: return w > 0;
+    case GLU_TESS_WINDING_NEGATIVE: return w < 0;
+    case GLU_TESS_WINDING_ABS_GEQ_TWO: return w >= 2 || w <= -2;
+    default: return (w & 1) != 0;
+    }
+}
+
 static record rec_mesa, rec_pgl;
 static int mesa_fan_shortcuts, orientation_free;
 static tri tri_mesa[MAX_V], tri_pgl[MAX_V];
@@ -448,6 +478,49 @@ static void compare_run(const tess_case *tc, const char *name)
     CHECK(!p->bad_polygon_data, "%s: PGL passed other polygon data", name);
     for (int i = 0; i < p->nverts; i++)
         CHECK(known_pointer(p, p->verts[i]), "%s: PGL vertex %d is no known data", name, i);
+    /* PGL against the winding rule itself, on a grid of samples: the winding numbers
+     * counted from the contours, their sign as PGL's plane faces (the normal given, or
+     * the contours' total area made positive). With cancelling areas the sign is
+     * GLU's arbitrary choice, and POSITIVE and NEGATIVE are left to the Mesa check. */
+    double area_uv = 0;
+    for (int c = 0, k0 = 0; c < tc->ncontours; k0 += tc->lengths[c], c++)
+        for (int i = 0; i < tc->lengths[c]; i++) {
+            double ax, ay, bx, by;
+            uv(tc, &p->inputs[k0 + i], &ax, &ay);
+            uv(tc, &p->inputs[k0 + (i + 1) % tc->lengths[c]], &bx, &by);
+            area_uv += 0.5 * (ax * by - bx * ay);
+        }
+    const bool given = tc->normal[0] != 0 || tc->normal[1] != 0 || tc->normal[2] != 0;
+    const int facing = given ? (tc->normal[tc->plane] > 0 ? 1 : -1) : (area_uv < 0 ? -1 : 1);
+    const bool sign_free = tc->rule == GLU_TESS_WINDING_ODD ||
+                           tc->rule == GLU_TESS_WINDING_NONZERO ||
+                           tc->rule == GLU_TESS_WINDING_ABS_GEQ_TWO || tc->rule == 0;
+    if (!tc->boundary_only && !tc->no_combine && (given || sign_free || fabs(area_uv) > 1e-9)) {
+        static tri own[MAX_V];
+        const int n = triangles(tc, p, own, MAX_V);
+        double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+        for (int i = 0; i < p->ninputs; i++) {
+            double u, w;
+            uv(tc, &p->inputs[i], &u, &w);
+            lo[0] = fmin(lo[0], u), hi[0] = fmax(hi[0], u);
+            lo[1] = fmin(lo[1], w), hi[1] = fmax(hi[1], w);
+        }
+        int wrong = 0;
+        const int N = 53;
+        for (int iy = 0; iy < N; iy++)
+            for (int ix = 0; ix < N; ix++) {
+                const double x = lo[0] + (hi[0] - lo[0]) * (ix + 0.5371) / N;
+                const double y = lo[1] + (hi[1] - lo[1]) * (iy + 0.4417) / N;
+                bool in = false;
+                for (int i = 0; i < n && !in; i++)
+                    in = covers(&own[i], x, y);
+                const bool want = rule_inside(tc->rule, facing * winding_at(tc, p, x, y));
+                if (in != want && getenv("TESS_DEBUG"))
+                    fprintf(stderr, "  %s: (%g, %g) pgl %d rule %d\n", name, x, y, in, want);
+                wrong += in != want;
+            }
+        CHECK(wrong == 0, "%s: %d of %d samples against the winding rule", name, wrong, N * N);
+    }
     CHECK(m->ncalls == p->ncalls || tc->combine_positions_only || m->ncalls == 0, "%s: %d COMBINE calls from Mesa, %d from PGL", name,
           m->ncalls, p->ncalls);
     bool used[MAX_CALLS] = { false };
