@@ -17,8 +17,10 @@
  * 5.3 describes. When that new vertex gets no data, GLU_TESS_NEED_COMBINE_CALLBACK is
  * reported and the polygon is not drawn.
  *
- * Workload: O(E^2) pair tests per pass with a bounding-box rejection first, a few passes;
- * fine for the contours of tens to a few thousand vertices that programs tessellate. */
+ * Workload: the pair tests of each pass meet only edges whose s ranges overlap (sorted by
+ * their left ends), so a pass costs about E log E plus the pairs that overlap in s: a
+ * 20000-vertex outline takes milliseconds; a dense star, whose every edge spans the
+ * polygon, stays quadratic. Passes: usually two or three. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -277,16 +279,6 @@ static bool merge_coincident(GLUtesselator *tess, arrangement *ar)
     return merged;
 }
 
-/* Whether p, on the line through a and b, lies strictly between them. */
-static bool strictly_between(const pgl_tess_vertex *a, const pgl_tess_vertex *b,
-                             const pgl_tess_vertex *p)
-{
-    if (cmp_st(p, a) == 0 || cmp_st(p, b) == 0)
-        return false;
-    return p->s >= fmin(a->s, b->s) && p->s <= fmax(a->s, b->s) &&
-           p->t >= fmin(a->t, b->t) && p->t <= fmax(a->t, b->t);
-}
-
 /* Splits edge i at vertex x: i keeps its start, a new edge takes its end. */
 static bool split_edge(arrangement *ar, int i, int x)
 {
@@ -300,25 +292,87 @@ static double l1(const pgl_tess_vertex *a, const pgl_tess_vertex *b)
     return fabs(a->s - b->s) + fabs(a->t - b->t);
 }
 
+/* Whether p lies on edge a-b between its ends: exactly, or within rounding (1e-12 of
+ * p's coordinates' size). Crossing vertices are rounded, so an edge that
+ * passes through one in exact arithmetic passes it at a rounding's distance; taking
+ * that as a touch keeps rounding from making ever smaller crossings around it. The
+ * distance is relative to p's own coordinates, so a huge edge does not swallow small
+ * features near it. */
+static bool on_edge(const pgl_tess_vertex *a, const pgl_tess_vertex *b,
+                    const pgl_tess_vertex *p)
+{
+    if (cmp_st(p, a) == 0 || cmp_st(p, b) == 0)
+        return false;
+    const double ds = b->s - a->s, dt = b->t - a->t;
+    const double len2 = ds * ds + dt * dt;
+    if (!(len2 > 0))
+        return false;
+    const double along = ((p->s - a->s) * ds + (p->t - a->t) * dt) / len2;
+    if (!(along > 0 && along < 1))
+        return false;
+    const double o = orient2(a, b, p);
+    if (o == 0)
+        return true;
+    /* Measured at p: a rounded crossing is off by about its own size times 2^-52. */
+    const double size = 1 + fmax(fabs(p->s), fabs(p->t));
+    return fabs(o) <= 1e-12 * size * sqrt(len2);
+}
+
 /* Tests edges i and j for an end point of one on the other (collinear overlaps are such
  * cases too) and splits the other there. Returns whether anything was split. */
 static bool touch_pair(arrangement *ar, int i, int j)
 {
     const int ia = ar->e[i][0], ib = ar->e[i][1], ic = ar->e[j][0], id = ar->e[j][1];
     const pgl_tess_vertex *a = &ar->v[ia], *b = &ar->v[ib], *c = &ar->v[ic], *d = &ar->v[id];
+    const double slack = 1e-12 * (1 + fmax(fmax(fabs(a->s), fabs(a->t)),
+                                           fmax(fabs(b->s), fabs(b->t))));
 
-    if (fmax(a->s, b->s) < fmin(c->s, d->s) || fmax(c->s, d->s) < fmin(a->s, b->s) ||
-        fmax(a->t, b->t) < fmin(c->t, d->t) || fmax(c->t, d->t) < fmin(a->t, b->t))
+    if (fmax(a->s, b->s) + slack < fmin(c->s, d->s) ||
+        fmax(c->s, d->s) + slack < fmin(a->s, b->s) ||
+        fmax(a->t, b->t) + slack < fmin(c->t, d->t) ||
+        fmax(c->t, d->t) + slack < fmin(a->t, b->t))
         return false;
-    if (orient2(a, b, c) == 0 && strictly_between(a, b, c))
+    if (ic != ia && ic != ib && on_edge(a, b, c))
         return split_edge(ar, i, ic);
-    if (orient2(a, b, d) == 0 && strictly_between(a, b, d))
+    if (id != ia && id != ib && on_edge(a, b, d))
         return split_edge(ar, i, id);
-    if (orient2(c, d, a) == 0 && strictly_between(c, d, a))
+    if (ia != ic && ia != id && on_edge(c, d, a))
         return split_edge(ar, j, ia);
-    if (orient2(c, d, b) == 0 && strictly_between(c, d, b))
+    if (ib != ic && ib != id && on_edge(c, d, b))
         return split_edge(ar, j, ib);
     return false;
+}
+
+/* The first ne edges in order of their smallest s, with each one's s range (widened by
+ * the rounding slack), so that the pair tests only meet edges whose ranges overlap: a
+ * sweep-and-prune that makes them about linear for the polygons programs draw. */
+typedef struct edge_span {
+    double lo, hi;
+    int edge;
+} edge_span;
+
+static int cmp_span(const void *x, const void *y)
+{
+    const edge_span *p = x, *q = y;
+    if (p->lo != q->lo)
+        return p->lo < q->lo ? -1 : 1;
+    return (p->edge > q->edge) - (p->edge < q->edge);
+}
+
+static edge_span *spans_by_left(const arrangement *ar, int ne)
+{
+    edge_span *sp = malloc((size_t)(ne ? ne : 1) * sizeof *sp);
+    if (!sp)
+        return NULL;
+    for (int i = 0; i < ne; i++) {
+        const double s0 = ar->v[ar->e[i][0]].s, s1 = ar->v[ar->e[i][1]].s;
+        const double slack = 1e-12 * (1 + fmax(fabs(s0), fabs(s1)));
+        sp[i].lo = fmin(s0, s1) - slack;
+        sp[i].hi = fmax(s0, s1) + slack;
+        sp[i].edge = i;
+    }
+    qsort(sp, (size_t)ne, sizeof *sp, cmp_span);
+    return sp;
 }
 
 /* A proper crossing of edges i and j at (s, t). */
@@ -379,28 +433,58 @@ static bool crossing_of(const arrangement *ar, int i, int j, crossing *out)
     return true;
 }
 
-/* Splits piece p (an edge) at vertex x; returns the index of the part beyond x in sweep
- * order, the part later crossings of the same edge lie on. */
-static int split_piece(arrangement *ar, int p, int x)
+/* A point on an original edge: its parameter from the edge's start, and its vertex. */
+typedef struct edge_point {
+    double along;
+    int v;
+} edge_point;
+
+/* The parameter of x along edge i, from its start. */
+static double along_edge(const arrangement *ar, int i, const pgl_tess_vertex *x)
 {
-    const bool forward = cmp_st(&ar->v[ar->e[p][0]], &ar->v[ar->e[p][1]]) < 0;
-    if (!split_edge(ar, p, x))
-        return -1;
-    return forward ? ar->ne - 1 : p;
+    const pgl_tess_vertex *a = &ar->v[ar->e[i][0]], *b = &ar->v[ar->e[i][1]];
+    const double ds = b->s - a->s, dt = b->t - a->t;
+    return ((x->s - a->s) * ds + (x->t - a->t) * dt) / (ds * ds + dt * dt);
 }
 
-/* All proper crossings among the edges, split in sweep order of the crossing points, as
- * a sweep meets them: so each COMBINE names the end points of the edge parts that are
- * left when the sweep gets there (the crossing before it on the same edge, if any, and
- * the edge's far end). Returns whether anything was split. */
+/* Where `along` goes among an edge's n points sorted by parameter (never before the
+ * start or after the end). */
+static int point_slot(const edge_point *pts, int n, double along)
+{
+    int k = 1;
+    while (k < n - 1 && pts[k].along < along)
+        k++;
+    return k;
+}
+
+static void point_insert(edge_point *pts, int *n, int at, double along, int v)
+{
+    memmove(&pts[at + 1], &pts[at], (size_t)(*n - at) * sizeof *pts);
+    pts[at].along = along;
+    pts[at].v = v;
+    (*n)++;
+}
+
+/* All proper crossings among the edges, made in the sweep order of the crossing
+ * points, as a sweep meets them: each COMBINE names the end points of the edge parts
+ * left at that moment (the nearest crossings already made on each side along the edge,
+ * or the edge's ends). The parts are found by parameter along the edge, not by sweep
+ * order, which rounding can swap for nearly vertical edges. Then every edge is replaced
+ * by the chain of its parts. Returns whether anything was split. */
 static bool cross_all(GLUtesselator *tess, arrangement *ar)
 {
     crossing *list = NULL;
     int n = 0, cap = 0;
     const int ne = ar->ne;
-
-    for (int i = 0; i < ne; i++)
-        for (int j = i + 1; j < ne; j++) {
+    edge_span *sp = spans_by_left(ar, ne);
+    if (!sp) {
+        ar->oom = true;
+        return false;
+    }
+    for (int x = 0; x < ne; x++)
+        for (int y = x + 1; y < ne && sp[y].lo <= sp[x].hi; y++) {
+            const int i = sp[x].edge < sp[y].edge ? sp[x].edge : sp[y].edge;
+            const int j = sp[x].edge < sp[y].edge ? sp[y].edge : sp[x].edge;
             crossing c;
             if (!crossing_of(ar, i, j, &c))
                 continue;
@@ -410,6 +494,7 @@ static bool cross_all(GLUtesselator *tess, arrangement *ar)
                                                   : NULL;
                 if (!grown) {
                     free(list);
+                    free(sp);
                     ar->oom = true;
                     return false;
                 }
@@ -417,68 +502,88 @@ static bool cross_all(GLUtesselator *tess, arrangement *ar)
             }
             list[n++] = c;
         }
+    free(sp);
     if (n == 0)
         return false;
     qsort(list, (size_t)n, sizeof *list, cmp_crossing);
-    int *part = malloc((size_t)ne * sizeof *part);
-    if (!part) {
+
+    /* Each edge's points: its two ends and room for each of its crossings. */
+    int *first = calloc((size_t)ne + 1, sizeof *first);
+    int *count = calloc((size_t)ne + 1, sizeof *count);
+    edge_point *pts = first && count ? malloc(((size_t)2 * ne + 2 * (size_t)n) * sizeof *pts)
+                                     : NULL;
+    if (!pts) {
+        free(first);
+        free(count);
         free(list);
         ar->oom = true;
         return false;
     }
-    for (int i = 0; i < ne; i++)
-        part[i] = i;
-    const int first_new = ar->nv;
+    for (int k = 0; k < n; k++) {
+        first[list[k].i + 1]++;
+        first[list[k].j + 1]++;
+    }
+    for (int i = 0; i < ne; i++) {
+        first[i + 1] += first[i] + 2;
+        edge_point *ep = &pts[first[i]];
+        ep[0] = (edge_point){ 0.0, ar->e[i][0] };
+        ep[1] = (edge_point){ 1.0, ar->e[i][1] };
+        count[i] = 2;
+    }
     bool changed = false;
     for (int k = 0; k < n && !ar->oom && !tess->fatal; k++) {
-        const int pi = part[list[k].i], pj = part[list[k].j];
-        if (pi < 0 || pj < 0)
-            continue;
+        const int edges[2] = { list[k].i, list[k].j };
         pgl_tess_vertex x;
         x.s = list[k].s;
         x.t = list[k].t;
-        const int ends[4] = { ar->e[pi][0], ar->e[pi][1], ar->e[pj][0], ar->e[pj][1] };
-        /* Rounded onto an end point, or (three or more lines through one point) onto
-         * a crossing already made, within rounding: both edges pass through that
-         * vertex. Two vertices a rounding apart would make edges cross again and
-         * again at ever smaller scales. */
+        double along[2];
+        int slot[2], ends[4];
+        for (int q = 0; q < 2; q++) {
+            const edge_point *ep = &pts[first[edges[q]]];
+            along[q] = along_edge(ar, edges[q], &x);
+            slot[q] = point_slot(ep, count[edges[q]], along[q]);
+            ends[2 * q] = ep[slot[q] - 1].v;
+            ends[2 * q + 1] = ep[slot[q]].v;
+        }
+        /* Rounded onto a neighbouring point (an end, or a crossing already made where
+         * three or more lines meet), within rounding: both edges pass through it. */
         const double snap = 1e-12 * (1 + fabs(x.s) + fabs(x.t));
         int at = -1;
         for (int q = 0; q < 4 && at < 0; q++)
             if (l1(&x, &ar->v[ends[q]]) <= snap)
                 at = ends[q];
-        for (int q = first_new; q < ar->nv && at < 0; q++)
-            if (!ar->dead[q] && l1(&x, &ar->v[q]) <= snap)
-                at = q;
-        if (at >= 0) {
-            if (ar->e[pi][0] != at && ar->e[pi][1] != at) {
-                part[list[k].i] = split_piece(ar, pi, at);
-                changed = true;
-            }
-            const int pj2 = part[list[k].j];
-            if (pj2 >= 0 && ar->e[pj2][0] != at && ar->e[pj2][1] != at) {
-                part[list[k].j] = split_piece(ar, pj2, at);
-                changed = true;
-            }
-            continue;
+        if (at < 0) {
+            const pgl_tess_vertex *a = &ar->v[ends[0]], *b = &ar->v[ends[1]];
+            const pgl_tess_vertex *c = &ar->v[ends[2]], *d = &ar->v[ends[3]];
+            const double dab = l1(a, &x) + l1(b, &x), dcd = l1(c, &x) + l1(d, &x);
+            const float w[4] = {
+                (float)(0.5 * l1(b, &x) / dab), (float)(0.5 * l1(a, &x) / dab),
+                (float)(0.5 * l1(d, &x) / dcd), (float)(0.5 * l1(c, &x) / dcd),
+            };
+            if (!combine(tess, ar, ends, w, true, &x))
+                break;
+            at = add_vertex(ar, &x);
+            if (at < 0)
+                break;
         }
-        const pgl_tess_vertex *a = &ar->v[ends[0]], *b = &ar->v[ends[1]];
-        const pgl_tess_vertex *c = &ar->v[ends[2]], *d = &ar->v[ends[3]];
-        const double dab = l1(a, &x) + l1(b, &x), dcd = l1(c, &x) + l1(d, &x);
-        const float w[4] = {
-            (float)(0.5 * l1(b, &x) / dab), (float)(0.5 * l1(a, &x) / dab),
-            (float)(0.5 * l1(d, &x) / dcd), (float)(0.5 * l1(c, &x) / dcd),
-        };
-        if (!combine(tess, ar, ends, w, true, &x))
-            break;
-        const int ix = add_vertex(ar, &x);
-        if (ix < 0)
-            break;
-        part[list[k].i] = split_piece(ar, pi, ix);
-        part[list[k].j] = split_piece(ar, pj, ix);
-        changed = true;
+        for (int q = 0; q < 2; q++) {
+            edge_point *ep = &pts[first[edges[q]]];
+            if (ep[slot[q] - 1].v == at || ep[slot[q]].v == at)
+                continue;
+            point_insert(ep, &count[edges[q]], slot[q], along[q], at);
+            changed = true;
+        }
     }
-    free(part);
+    /* Each edge becomes the chain of its points, in its own direction. */
+    for (int i = 0; i < ne && !ar->oom; i++) {
+        const edge_point *ep = &pts[first[i]];
+        ar->e[i][1] = ep[1].v;
+        for (int k = 1; k + 1 < count[i] && !ar->oom; k++)
+            add_edge(ar, ep[k].v, ep[k + 1].v);
+    }
+    free(first);
+    free(count);
+    free(pts);
     free(list);
     return changed;
 }
@@ -487,10 +592,19 @@ static bool cross_all(GLUtesselator *tess, arrangement *ar)
 static bool intersect_all(GLUtesselator *tess, arrangement *ar)
 {
     bool changed = false;
-    for (int i = 0; i < ar->ne && !ar->oom; i++)
-        for (int j = i + 1; j < ar->ne && !ar->oom; j++)
-            if (touch_pair(ar, i, j))
+    /* Edges split here keep their place (a split only shortens them) and the parts
+     * split off wait for the next pass. */
+    const int ne = ar->ne;
+    edge_span *sp = spans_by_left(ar, ne);
+    if (!sp) {
+        ar->oom = true;
+        return false;
+    }
+    for (int x = 0; x < ne && !ar->oom; x++)
+        for (int y = x + 1; y < ne && sp[y].lo <= sp[x].hi && !ar->oom; y++)
+            if (touch_pair(ar, sp[x].edge, sp[y].edge))
                 changed = true;
+    free(sp);
     if (changed || ar->oom)
         return changed;
     return cross_all(tess, ar);

@@ -74,7 +74,7 @@ typedef struct vrec {
     int id;
 } vrec;
 
-enum { MAX_V = 4096, MAX_PRIMS = 512, MAX_CALLS = 256, MAX_ERRORS = 32, MAX_INPUT = 256 };
+enum { MAX_V = 16384, MAX_PRIMS = 2048, MAX_CALLS = 4096, MAX_ERRORS = 32, MAX_INPUT = 256 };
 
 typedef struct combine_call {
     double coords[3];
@@ -319,11 +319,15 @@ static bool known_pointer(const record *r, const vrec *v)
            (v >= r->pool && v < r->pool + r->ncalls);
 }
 
+/* COMBINE's coordinates are weighted with GLfloat weights, so they carry float
+ * rounding: 1e-6 of the polygon's size. */
+static double coord_tolerance = 1e-6;
+
 static bool call_matches(const combine_call *a, const combine_call *b, bool positions_only)
 {
     if (positions_only) {
         for (int k = 0; k < 3; k++)
-            if (fabs(a->coords[k] - b->coords[k]) > 1e-6 * (1 + fabs(a->coords[k])))
+            if (fabs(a->coords[k] - b->coords[k]) > coord_tolerance)
                 return false;
         return true;
     }
@@ -346,7 +350,7 @@ static bool call_matches(const combine_call *a, const combine_call *b, bool posi
                 return false;
         }
     for (int k = 0; k < 3; k++)
-        if (fabs(a->coords[k] - b->coords[k]) > 1e-6 * (1 + fabs(a->coords[k])))
+        if (fabs(a->coords[k] - b->coords[k]) > coord_tolerance)
             return false;
     return true;
 }
@@ -521,6 +525,11 @@ static void compare_run(const tess_case *tc, const char *name)
             }
         CHECK(wrong == 0, "%s: %d of %d samples against the winding rule", name, wrong, N * N);
     }
+    double size = 0;
+    for (int i = 0; i < m->ninputs; i++)
+        for (int k = 0; k < 3; k++)
+            size = fmax(size, fabs(m->inputs[i].xyz[k]));
+    coord_tolerance = 1e-6 * (1 + size);
     CHECK(m->ncalls == p->ncalls || tc->combine_positions_only || m->ncalls == 0, "%s: %d COMBINE calls from Mesa, %d from PGL", name,
           m->ncalls, p->ncalls);
     bool used[MAX_CALLS] = { false };
@@ -778,6 +787,23 @@ static void compare_special(void)
     tess_case dup = { "duplicate/no combine", 1, len6, duplicate, GLU_TESS_WINDING_ODD, false,
                       false, true, false, false, false, { 0, 0, 0 }, 2 };
     compare_case(&dup);
+    /* A dense star, {61/29}: 1708 crossings, three or more lines nearly through many
+     * points; the same COMBINE positions as Mesa's, the same region. */
+    static double dense[61][3];
+    static const int len61[] = { 61 };
+    for (int i = 0; i < 61; i++) {
+        const double a = 2 * 3.14159265358979323846 * i * 29 / 61;
+        dense[i][0] = 10 * cos(a);
+        dense[i][1] = 10 * sin(a);
+        dense[i][2] = 0;
+    }
+    for (size_t r = 0; r < sizeof rules / sizeof rules[0]; r++) {
+        tess_case tc = { "dense star", 1, len61, (const double (*)[3])dense, rules[r], false,
+                         false, false, false, false, true, { 0, 0, 0 }, 2 };
+        compare_case(&tc);
+        tc.boundary_only = true;
+        compare_case(&tc);
+    }
     /* The GLU 1.0 forms. */
     tess_case old = { "glu10/holes", 3, len444, holes, GLU_TESS_WINDING_ODD, false, false,
                       false, true, true, false, { 0, 0, 0 }, 2 };
@@ -961,14 +987,14 @@ static void hostile(void)
         CHECK(known_pointer(r, r->verts[i]), "hostile: vertex %d is no known data", i);
     CHECK(!r->in_prim, "hostile: BEGIN without END");
 
-    /* A zig-zag of 2000 edges crossing each other: the pool of COMBINE results runs
+    /* A zig-zag of 6000 edges, all crossed by the closing one: the pool of COMBINE results runs
      * out, which the callback answers with NULL, and then nothing is drawn. */
-    static double zig[2000][3];
+    static double zig[6000][3];
     memset(r, 0, sizeof *r);
     current = r;
     pgl.begin_polygon(t, NULL);
     pgl.begin_contour(t);
-    for (int i = 0; i < 2000; i++) {
+    for (int i = 0; i < 6000; i++) {
         zig[i][0] = i % 2 ? 100 : 0;
         zig[i][1] = i * 0.37;
         zig[i][2] = 0;
