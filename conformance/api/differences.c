@@ -2,6 +2,7 @@
  * differs from Mesa on purpose, until the feature behind each exists (then the row and
  * its check here go, and the case joins the probes against Mesa). */
 #include <GL/gl.h>
+#include <GL/glu.h>
 #include <GL/osmesa.h>
 #include <stdio.h>
 #include <string.h>
@@ -429,6 +430,80 @@ static void stipple_textured(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* The GLU tessellator on a single contour that crosses itself, (3,2) (0,0) (3,1) (3,3)
+ * (1,0), which Mesa's GLU takes for convex and draws as one fan of those five vertices:
+ * PGL makes the three crossings by COMBINE and covers what the ODD winding rule says,
+ * checked on a grid of samples against winding numbers counted from the contour. */
+static GLdouble tess_pool[16][3];
+static int tess_pooled, tess_triangle_vertices;
+static GLdouble tess_tri[3 * 64][2];
+
+static void GLAPIENTRY tess_combine(GLdouble c[3], void *d[4], GLfloat w[4], void **out)
+{
+    (void)d;
+    (void)w;
+    *out = NULL;
+    if (tess_pooled < 16) {
+        memcpy(tess_pool[tess_pooled], c, sizeof tess_pool[0]);
+        *out = tess_pool[tess_pooled++];
+    }
+}
+
+static void GLAPIENTRY tess_vertex(void *data)
+{
+    const GLdouble *v = data;
+    if (tess_triangle_vertices < 3 * 64) {
+        tess_tri[tess_triangle_vertices][0] = v[0];
+        tess_tri[tess_triangle_vertices][1] = v[1];
+    }
+    tess_triangle_vertices++;
+}
+
+static void tess_fan_shortcut(void)
+{
+    static GLdouble contour[5][3] = { { 3, 2, 0 }, { 0, 0, 0 }, { 3, 1, 0 }, { 3, 3, 0 },
+                                      { 1, 0, 0 } };
+    GLUtesselator *t = gluNewTess();
+    check(t != NULL, "gluNewTess");
+    if (!t)
+        return;
+    gluTessCallback(t, GLU_TESS_VERTEX, (_GLUfuncptr)tess_vertex);
+    gluTessCallback(t, GLU_TESS_COMBINE, (_GLUfuncptr)tess_combine);
+    gluTessBeginPolygon(t, NULL);
+    gluTessBeginContour(t);
+    for (int i = 0; i < 5; i++)
+        gluTessVertex(t, contour[i], contour[i]);
+    gluTessEndContour(t);
+    gluTessEndPolygon(t);
+    gluDeleteTess(t);
+    check(tess_pooled == 3, "the self-crossing contour's three crossings made by COMBINE");
+    check(tess_triangle_vertices % 3 == 0 && tess_triangle_vertices <= 3 * 64,
+          "whole triangles");
+    int wrong = 0;
+    for (int iy = 0; iy < 97; iy++)
+        for (int ix = 0; ix < 97; ix++) {
+            const double x = 3.0 * (ix + 0.5371) / 97, y = 3.0 * (iy + 0.4417) / 97;
+            int winding = 0;
+            for (int i = 0; i < 5; i++) {
+                const double *a = contour[i], *b = contour[(i + 1) % 5];
+                if ((a[1] <= y) != (b[1] <= y) &&
+                    a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1]) > x)
+                    winding += b[1] > a[1] ? 1 : -1;
+            }
+            int covered = 0;
+            for (int k = 0; k + 2 < tess_triangle_vertices && k + 2 < 3 * 64; k += 3) {
+                double e[3];
+                for (int q = 0; q < 3; q++) {
+                    const double *p = tess_tri[k + q], *r = tess_tri[k + (q + 1) % 3];
+                    e[q] = (r[0] - p[0]) * (y - p[1]) - (r[1] - p[1]) * (x - p[0]);
+                }
+                covered += (e[0] > 0 && e[1] > 0 && e[2] > 0) || (e[0] < 0 && e[1] < 0 && e[2] < 0);
+            }
+            wrong += covered != (winding & 1);
+        }
+    check(wrong == 0, "the tessellated contour covers its ODD region, each point once");
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -484,6 +559,7 @@ int main(void)
     offset_other_mode();
     stipple_clipped_polygon();
     stipple_textured();
+    tess_fan_shortcut();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");
