@@ -146,3 +146,5 @@ pgl_add_scene(batches_rastops_lines_clipped SOURCE rastops.c ARGS lines_clipped
 foreach(variant fill boundary edges list)
   pgl_add_scene(tess_${variant} SOURCE tess.c ARGS ${variant})
 endforeach()
+# One GL_TRIANGLES primitive per polygon, cut into small batches between the ranks.
+pgl_add_scene(batches_tess_edges SOURCE tess.c ARGS edges VARIANTS ${PGL_BATCH_VARIANTS})
