@@ -8,8 +8,8 @@
  * begin is supplied (gluTessBeginPolygon with NULL data), a missing gluTessEndContour is
  * supplied, and a missing gluTessEndPolygon discards the unfinished polygon undrawn.
  * Each vertex's coordinates are copied when given; its data pointer is passed back as
- * given. Workload: contours of tens to thousands of vertices, once per polygon; the
- * stages are quadratic in the edge count (see tess_arrange.c). */
+ * given. Workload: contours of tens to tens of thousands of vertices, once per polygon
+ * (what the stages cost: tess_arrange.c, tess_sweep.c). */
 #include <GL/glu.h>
 
 #include <stdint.h>
