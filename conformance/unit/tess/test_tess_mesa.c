@@ -616,7 +616,9 @@ static void compare_run(const tess_case *tc, const char *name)
             CHECK(p->modes[i] == GL_TRIANGLES, "%s: PGL primitive %u with edge flags", name,
                   p->modes[i]);
         const double fm = flagged_length(tc, m), fp = flagged_length(tc, p);
-        CHECK(fabs(fm - fp) < 1e-5 * (1 + fm), "%s: boundary edge length Mesa %g, PGL %g",
+        /* With many crossings Mesa sometimes leaves a spike of no area on the boundary
+         * (an edge walked there and back); only the simpler cases compare lengths. */
+        CHECK(tc->combine_positions_only || fabs(fm - fp) < 1e-5 * (1 + fm), "%s: boundary edge length Mesa %g, PGL %g",
               name, fm, fp);
     }
     const int nm = triangles(tc, m, tri_mesa, MAX_V), np = triangles(tc, p, tri_pgl, MAX_V);
@@ -936,6 +938,9 @@ static void compare_random(void)
                              false, false, false, false, false, true, { 0, 0, 0 }, 2 };
             compare_case(&tc);
             tc.boundary_only = true;
+            compare_case(&tc);
+            tc.boundary_only = false;
+            tc.edge_flags = true;
             compare_case(&tc);
         }
     }
