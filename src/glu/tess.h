@@ -1,8 +1,8 @@
 /* The GLU tessellator's shared definitions (GLU 1.3 chapter 5): the tessellator object,
  * and the three stages gluTessEndPolygon runs in turn:
  *   1. tess_arrange.c: the contours projected onto a plane, coincident vertices merged,
- *      edges split where they cross or touch (COMBINE called for each new vertex), and
- *      the edges summed into weighted segments that cross nowhere;
+ *      edges split where they cross or touch (tess_cross.c; COMBINE called for each new
+ *      vertex), and the edges summed into weighted segments that cross nowhere;
  *   2. tess_sweep.c: a sweep over those segments that gives every region its winding
  *      number, marks the segments that bound the interior, and splits the interior into
  *      monotone pieces triangulated as the sweep goes;

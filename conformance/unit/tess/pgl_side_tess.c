@@ -18,5 +18,6 @@
 #define gluEndPolygon pgltest_gluEndPolygon
 #include "glu/tess.c"
 #include "glu/tess_arrange.c"
+#include "glu/tess_cross.c"
 #include "glu/tess_sweep.c"
 #include "glu/tess_emit.c"
