@@ -203,3 +203,12 @@ endforeach()
 # the one-pixel spans at their owners.
 pgl_add_scene(exchange_settings_smooth_lines SOURCE smooth.c ARGS lines COMPARE ${SMOOTH_COLOURS}
               VARIANTS ${PGL_EXCHANGE_VARIANTS})
+# The GLU tessellator (issue 16): concave, self-crossing, holed and overlapping polygons
+# under several winding rules, filled, as boundary loops, as edge-flagged outlines and
+# from a display list. Flat colours: the picture is the covered region, which must be the
+# same whatever triangles cover it (strict).
+foreach(variant fill boundary edges list)
+  pgl_add_scene(tess_${variant} SOURCE tess.c ARGS ${variant})
+endforeach()
+# One GL_TRIANGLES primitive per polygon, cut into small batches between the ranks.
+pgl_add_scene(batches_tess_edges SOURCE tess.c ARGS edges VARIANTS ${PGL_BATCH_VARIANTS})
