@@ -62,3 +62,5 @@ pgl_add_probe(stencil RANKS 3)
 # Polygon offset and the stipples (issue 15), also at 3 ranks.
 pgl_add_probe(rastops_errors RANKS 3)
 pgl_add_probe(rastops_depth)
+# The raster position and pixel transfer state (issue 16), also at 3 ranks.
+pgl_add_probe(raster_pixels RANKS 3)

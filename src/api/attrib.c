@@ -62,6 +62,9 @@ static const attrib_group groups[] = {
     GROUP(GL_STENCIL_BUFFER_BIT, stencil),
     /* The polygon stipple (api/rastops.c). */
     GROUP(GL_POLYGON_STIPPLE_BIT, polygon_stipple),
+    /* The raster position; zoom, transfer and maps (api/raster_pos.c, pixel_transfer.c). */
+    GROUP(GL_CURRENT_BIT, raster),
+    GROUP(GL_PIXEL_MODE_BIT, pixel),
 };
 #undef GROUP
 

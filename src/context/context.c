@@ -93,6 +93,7 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
     s->stencil.fail = s->stencil.zfail = s->stencil.zpass = GL_KEEP;
     for (int r = 0; r < 32; r++)
         s->polygon_stipple.rows[r] = 0xFFFFFFFFu;
+    pgl_pixel_state_init(s);
 }
 
 static void stack_init(pgl_matrix_stack *stack, float (*store)[16], int max_depth)

@@ -194,6 +194,41 @@ typedef struct pgl_stencil_state {
     GLint clear;                /* glClearStencil, as given (masked when used) */
 } pgl_stencil_state;
 
+/* The current raster position (GL 1.1 section 2.12), part of GL_CURRENT_BIT:
+ * computed when glRasterPos is called (geometry/raster_pos.h), so that glGet answers
+ * at once. window: x, y, z in window coordinates (z through glDepthRange) and the
+ * fourth value as glGet reports it (see raster_pos.h); color, tex: the associated data
+ * of the raster position; distance: from the eye to the position. */
+typedef struct pgl_raster_state {
+    float window[4];
+    float color[4];
+    float tex[4];
+    float distance;
+    float index;
+    GLboolean valid;
+} pgl_raster_state;
+
+/* GL_PIXEL_MODE_BIT's pixel rectangle state (api/pixel_transfer.c): glPixelZoom and
+ * glPixelTransfer (GL 1.1 table 6.17); then the ten glPixelMap tables. Map k is
+ * GL_PIXEL_MAP_I_TO_I + k; its values are kept as the floats glPixelMapfv would give
+ * (integer forms converted as section 3.6.3 says), size[k] of them. */
+#define PGL_MAX_PIXEL_MAP 256
+#define PGL_PIXEL_MAPS 10
+typedef struct pgl_pixel_state {
+    float zoom_x, zoom_y;
+    GLboolean map_color, map_stencil;
+    GLint index_shift, index_offset;
+    float scale[4], bias[4];    /* red, green, blue, alpha */
+    float depth_scale, depth_bias;
+} pgl_pixel_state;
+
+/* The pixel maps belong to no attribute group (GL 1.1 table 6.18; Mesa's glPopAttrib
+ * leaves them too, probe.raster_pixels). */
+typedef struct pgl_pixel_maps_state {
+    GLint size[PGL_PIXEL_MAPS];
+    float map[PGL_PIXEL_MAPS][PGL_MAX_PIXEL_MAP];
+} pgl_pixel_maps_state;
+
 /* All user-visible server state that a snapshot captures. */
 typedef struct pgl_gl_state {
     pgl_current_state current;
@@ -215,11 +250,17 @@ typedef struct pgl_gl_state {
     GLenum read_buffer;
     pgl_stencil_state stencil;
     pgl_polygon_stipple_state polygon_stipple;
+    /* Raster position and pixel rectangles (api/raster_pos.c, api/pixel_transfer.c). */
+    pgl_raster_state raster;
+    pgl_pixel_state pixel;
+    pgl_pixel_maps_state pixel_maps;
 } pgl_gl_state;
 
 void pgl_state_init(pgl_gl_state *state, int width, int height);
 /* Initial lighting and fog state (context/lighting_state.c), called by pgl_state_init. */
 void pgl_lighting_state_init(pgl_lighting_state *lighting);
 void pgl_fog_state_init(pgl_fog_state *fog);
+/* Initial raster position and pixel rectangle state (api/pixel_transfer.c). */
+void pgl_pixel_state_init(pgl_gl_state *state);
 
 #endif

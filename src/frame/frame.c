@@ -37,6 +37,7 @@
 #include "geometry/geometry.h"
 #include "output/output.h"
 #include "pgl_visibility.h"
+#include "pixels/pixel_rect.h"
 #include "record/share.h"
 #include "record/vsource.h"
 #include "stream/stream.h"
@@ -221,6 +222,12 @@ static void replay_local(pgl_context *ctx, int wide, PGLframestats *st)
             st->primitives += units;
             break;
         }
+        case PGL_CMD_PIXELS:
+            /* A bitmap or pixel rectangle (record/pixel_rect.h). */
+            if (state)
+                pgl_pixel_rect_draw(&setup, &sink.frag, (const pgl_cmd_pixels *)cmd, 0, 0,
+                                    apply_local, &sink);
+            break;
         case PGL_CMD_CLEAR:
             if (state) {
                 pgl_frag_clear c;
@@ -321,6 +328,23 @@ static int replay_parallel(pgl_context *ctx, pgl_frame_data *fd, const pgl_confi
             pgl_geometry_setup_init(&setup, state, band->width, band->height);
             setup.tex_visible = visible_parallel;
             setup.tex_visible_user = &owner;
+            continue;
+        }
+        if (cmd->kind == PGL_CMD_PIXELS) {
+            /* A bitmap or pixel rectangle is one batch (record/pixel_rect.h). */
+            const pgl_cmd_pixels *px = (const pgl_cmd_pixels *)cmd;
+            uint32_t order;
+            if (replicated) {
+                order = (uint32_t)(px->batch + 1);
+            } else {
+                order = (uint32_t)(batches * (uint64_t)p + (uint64_t)rank + 1);
+                batches++;
+            }
+            pgl_exchange_progress(x, segment, order);
+            if (state && segment < fd->segments.count &&
+                (!replicated || pgl_share_mine(&share, px->batch)))
+                pgl_pixel_rect_draw(&setup, &fd->segments.items[segment].coop.frag, px,
+                                    segment, order, pgl_exchange_send, x);
             continue;
         }
         if (cmd->kind != PGL_CMD_PRIMITIVE || !state)

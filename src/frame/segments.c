@@ -128,7 +128,8 @@ int pgl_segments_build(pgl_segment_table *t, const pgl_stream *stream, const pgl
     t->count = 0;
     t->drew = 0;
     for (const pgl_cmd *cmd = stream->head; cmd && !t->drew; cmd = cmd->next)
-        t->drew = cmd->kind == PGL_CMD_PRIMITIVE || cmd->kind == PGL_CMD_CLEAR;
+        t->drew = cmd->kind == PGL_CMD_PRIMITIVE || cmd->kind == PGL_CMD_CLEAR ||
+                  cmd->kind == PGL_CMD_PIXELS;
     pgl_segment_cursor cur = {0};
     const pgl_draw_state *state = NULL;
     pgl_segment seg;

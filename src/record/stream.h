@@ -69,6 +69,7 @@ typedef enum pgl_cmd_kind {
     PGL_CMD_STATE,      /* later commands are drawn with this state */
     PGL_CMD_PRIMITIVE,  /* one glBegin/glEnd (or glRect) */
     PGL_CMD_CLEAR,      /* glClear, with the state current at the call */
+    PGL_CMD_PIXELS,     /* glBitmap, glDrawPixels, glCopyPixels (record/pixel_rect.h) */
 } pgl_cmd_kind;
 
 typedef struct pgl_cmd {
