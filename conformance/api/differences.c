@@ -429,6 +429,59 @@ static void stipple_textured(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* Bitmaps (issue 16): a zero-size glBitmap compiled into a list moves the raster
+ * position (Mesa 22: GL_OUT_OF_MEMORY, no move); a bitmap is drawn with the fragment
+ * state of its call and fogged with the raster distance (Mesa 22 keeps glyphs in a
+ * cache drawn later with the state of then, and does not fog them). */
+static void bitmaps(void)
+{
+    unsigned char buffer[16 * 16 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 16, 16), "a bitmap context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0, 16, 0, 16, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glRasterPos2i(2, 3);
+    glNewList(1, GL_COMPILE);
+    glBitmap(0, 0, 0.0f, 0.0f, 4.0f, 5.0f, NULL);
+    glEndList();
+    glCallList(1);
+    GLfloat pos[4] = {0};
+    glGetFloatv(GL_CURRENT_RASTER_POSITION, pos);
+    check(glGetError() == GL_NO_ERROR && pos[0] == 6.0f && pos[1] == 8.0f,
+          "a compiled zero-size glBitmap moves the raster position, without an error");
+
+    static const GLubyte ones[4 * 4] = {0xff, 0, 0, 0, 0xff, 0, 0, 0,
+                                         0xff, 0, 0, 0, 0xff, 0, 0, 0};
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClearDepth(0.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glColor3f(1.0f, 1.0f, 1.0f);
+    glRasterPos2i(4, 4);
+    glBitmap(8, 4, 0.0f, 0.0f, 0.0f, 0.0f, ones); /* fails the depth test of its call */
+    glDisable(GL_DEPTH_TEST);
+    glFinish();
+    check(buffer[(4 * 16 + 5) * 4] == 0, "a bitmap is depth-tested with the state of its call");
+
+    const GLfloat grey[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 0.0f);
+    glFogf(GL_FOG_END, 1.0f);
+    glFogfv(GL_FOG_COLOR, grey);
+    glColor3f(1.0f, 0.0f, 0.0f);
+    glRasterPos2i(4, 10); /* the raster distance is above 10: all fog */
+    glBitmap(8, 4, 0.0f, 0.0f, 0.0f, 0.0f, ones);
+    glDisable(GL_FOG);
+    glFinish();
+    const unsigned char *p = &buffer[(11 * 16 + 5) * 4];
+    check(p[0] == 128 && p[1] == 128 && p[2] == 128, "a bitmap is fogged by the raster distance");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -484,6 +537,7 @@ int main(void)
     offset_other_mode();
     stipple_clipped_polygon();
     stipple_textured();
+    bitmaps();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

@@ -139,3 +139,11 @@ pgl_add_scene(batches_rastops_lines SOURCE rastops.c ARGS lines COMPARE ${SMOOTH
               VARIANTS ${PGL_BATCH_VARIANTS})
 pgl_add_scene(batches_rastops_lines_clipped SOURCE rastops.c ARGS lines_clipped
               COMPARE ${SMOOTH_COLOURS} VARIANTS ${PGL_BATCH_VARIANTS})
+# Bitmaps and the raster position (issue 16): text over a lit scene, every unpack
+# setting, the fragment operations. Flat raster colours: strict; the lit label's colour
+# is computed in floating point (section 2.13, as the lighting scenes), so it may differ
+# by a little. Batches of 1 cut the glyphs between the ranks.
+pgl_add_scene(bitmaps_text SOURCE bitmaps.c ARGS text COMPARE ${SMOOTH_COLOURS}
+              VARIANTS default PGL_BATCH=1)
+pgl_add_scene(bitmaps_unpack SOURCE bitmaps.c ARGS unpack)
+pgl_add_scene(bitmaps_ops SOURCE bitmaps.c ARGS ops)

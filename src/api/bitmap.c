@@ -7,7 +7,8 @@
  * NULL bitmap of any size draws nothing). A negative width or height is
  * GL_INVALID_VALUE, and glBitmap between glBegin and glEnd GL_INVALID_OPERATION.
  *
- * Recording: the lower left corner is (floor(xr - xorig), floor(yr - yorig)); the part
+ * Recording: the lower left corner is (floor(xr - xorig), floor(yr - yorig)) (see
+ * pgl_apply_bitmap for the rounding); the part
  * of the bitmap that lands in the framebuffer is repacked, one bit a pixel, most
  * significant bit first, rows of ceil(w / 8) bytes, into the command's own copy
  * (record/pixel_rect.h), so the stream holds at most one bit per framebuffer pixel
@@ -102,8 +103,11 @@ void pgl_apply_bitmap(pgl_context *ctx, const pgl_list_arg *a)
     if (!r->valid)
         return;
     if (a[B_WIDTH].i > 0 && a[B_HEIGHT].i > 0 && a[B_BITS].p) {
-        const double x = floor((double)r->window[0] - (double)a[B_XORIG].f);
-        const double y = floor((double)r->window[1] - (double)a[B_YORIG].f);
+        /* floor(xr - xorig), the raster position taken 1e-4 up first as Mesa does: a
+         * position meant to be an integer often comes out of the viewport mapping a few
+         * ulps below it (measured: scene.bitmaps_text). */
+        const double x = floor((double)(r->window[0] + 1e-4f - a[B_XORIG].f));
+        const double y = floor((double)(r->window[1] + 1e-4f - a[B_YORIG].f));
         /* Far outside the framebuffer (or not finite): nothing to draw. */
         if (x > -4.0e9 && x < 4.0e9 && y > -4.0e9 && y < 4.0e9)
             record_bitmap(ctx, a, (int64_t)x, (int64_t)y);
