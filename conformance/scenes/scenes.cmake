@@ -147,3 +147,14 @@ pgl_add_scene(bitmaps_text SOURCE bitmaps.c ARGS text COMPARE ${SMOOTH_COLOURS}
               VARIANTS default PGL_BATCH=1)
 pgl_add_scene(bitmaps_unpack SOURCE bitmaps.c ARGS unpack)
 pgl_add_scene(bitmaps_ops SOURCE bitmaps.c ARGS ops)
+# glDrawPixels (issue 16): every format and type, zoom, transfer and maps, depth and
+# stencil images, deferred changes, the fragment operations. Strict, but for the pixel
+# transfer: scale, bias and the map lookups are floating-point arithmetic whose
+# rounding GL 1.1 leaves open (sections 2.1.1, 3.6.3), so those channels may differ by
+# a little (SMOOTH_COLOURS, as for smooth shading).
+foreach(v formats zoom depth ops)
+  pgl_add_scene(draw_pixels_${v} SOURCE draw_pixels.c ARGS ${v})
+endforeach()
+foreach(v transfer changed)
+  pgl_add_scene(draw_pixels_${v} SOURCE draw_pixels.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
+endforeach()

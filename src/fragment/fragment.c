@@ -176,9 +176,14 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
     const int alpha_test = state->alpha_test;
     const int color_ops = pgl_frag_color_ops_on(state);
     uint8_t *stencil = state->stencil_test ? cut->stencil : NULL;
-    for (int64_t i = begin; i < end; i++) {
+    /* A depth span (raster/span.h): per-pixel depths, one colour, 11 pixels at most. */
+    const int depths = (span->flags & PGL_SPAN_DEPTHS) != 0;
+    const int64_t last = depths ? first + PGL_SPAN_MAX_DEPTHS : end;
+    const int64_t stop = end < last ? end : last;
+    for (int64_t i = begin; i < stop; i++) {
         int32_t x = span->x + (int32_t)i;
-        if (alpha_test && !pgl_frag_alpha_passes(state, span->px[i - first][3]))
+        const uint8_t *px = depths ? span->zc : span->px[i - first];
+        if (alpha_test && !pgl_frag_alpha_passes(state, px[3]))
             continue;
         /* Stencil test and operations (section 4.1.4), as in apply_general. */
         if (stencil && !pgl_stencil_passes(state, stencil[x])) {
@@ -186,7 +191,7 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
             continue;
         }
         if (test) {
-            float z = span->z + (float)i * span->dz;
+            float z = depths ? span->zs[i - first] : span->z + (float)i * span->dz;
             uint32_t zf = depth_fixed(z, band->depth_max);
             if (!depth_passes(state->depth_func, zf, depth[x])) {
                 if (stencil)
@@ -200,12 +205,31 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
             stencil[x] = pgl_stencil_update(state, PGL_STENCIL_ZPASS, stencil[x]);
         uint8_t *dst = color + (size_t)x * 4;
         if (color_ops) {
-            pgl_frag_combine(state, band, span->px[i - first], dst);
+            pgl_frag_combine(state, band, px, dst);
             continue;
         }
         for (int ch = 0; ch < 4; ch++)
             if (state->color_write[ch])
-                dst[ch] = span->px[i - first][ch];
+                dst[ch] = px[ch];
+    }
+}
+
+/* A stencil span (raster/span.h): values written through the stencil write mask, as
+ * glDrawPixels(GL_STENCIL_INDEX) writes them; cut like a pixel span. */
+static void apply_stencils(const pgl_frag_state *state, const pgl_span *span,
+                           const span_cut *cut, uint8_t write_mask)
+{
+    uint8_t *stencil = cut->stencil;
+    if (!stencil)
+        return;
+    (void)state;
+    const int64_t first = PGL_SPAN_PIXELS_FIRST(span->flags);
+    const int64_t begin = cut->first > first ? cut->first : first;
+    const int64_t end = cut->end < first + PGL_SPAN_MAX_PIXELS ? cut->end
+                                                                : first + PGL_SPAN_MAX_PIXELS;
+    for (int64_t i = begin; i < end; i++) {
+        const int32_t x = span->x + (int32_t)i;
+        stencil[x] = (uint8_t)((stencil[x] & ~write_mask) | (span->sv[i - first] & write_mask));
     }
 }
 
@@ -698,7 +722,11 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     span_cut cut;
     if (!cut_span(band, span, &cut))
         return;
-    if (span->flags & PGL_SPAN_PIXELS) {
+    if (span->flags & PGL_SPAN_STENCILS) {
+        apply_stencils(state, span, &cut, state->stencil_draw_mask);
+        return;
+    }
+    if (span->flags & (PGL_SPAN_PIXELS | PGL_SPAN_DEPTHS)) {
         apply_pixels(band, state, span, &cut);
         return;
     }
@@ -799,7 +827,9 @@ void pgl_frag_apply_span_general(const pgl_band *band, const pgl_frag_state *sta
     span_cut cut;
     if (!cut_span(band, span, &cut))
         return;
-    if (span->flags & PGL_SPAN_PIXELS)
+    if (span->flags & PGL_SPAN_STENCILS)
+        apply_stencils(state, span, &cut, state->stencil_draw_mask);
+    else if (span->flags & (PGL_SPAN_PIXELS | PGL_SPAN_DEPTHS))
         apply_pixels(band, state, span, &cut);
     else
         apply_general(band, state, span, &cut);

@@ -57,6 +57,9 @@ typedef struct pgl_frag_state {
     uint8_t stencil_ref;        /* clamped to [0, 255] */
     uint8_t stencil_value_mask, stencil_write_mask; /* their low 8 bits */
     uint8_t stencil_op[3];      /* PGL_STENCIL_* for fail, zfail, zpass */
+    /* glStencilMask's low 8 bits whether the test is on or not: what stencil spans
+     * (glDrawPixels of stencil indices) write through. */
+    uint8_t stencil_draw_mask;
 } pgl_frag_state;
 
 typedef struct pgl_frag_clear {

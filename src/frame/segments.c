@@ -28,6 +28,7 @@ void pgl_coop_from_state(const pgl_draw_state *s, const pgl_band *band, pgl_coop
     pgl_frag_stencil_setup(&c->frag, s->stencil.test, band->stencil != NULL, s->stencil.func,
                            s->stencil.ref, s->stencil.value_mask, s->stencil.write_mask,
                            s->stencil.fail, s->stencil.zfail, s->stencil.zpass);
+    c->frag.stencil_draw_mask = (uint8_t)(s->stencil.write_mask & 0xFFu);
     c->viewport[0] = s->viewport.x;
     c->viewport[1] = s->viewport.y;
     c->viewport[2] = s->viewport.width;

@@ -1,14 +1,18 @@
 /* Rasterization of pixel rectangles and bitmaps (see pixel_rect.h).
  *
  * Coverage: image pixel (i, j) makes the fragments of the window pixels whose centres
- * lie in its zoomed rectangle [x + zx i, x + zx (i + 1)) (and likewise in y; with a
- * negative zoom the rectangle runs the other way), so the source column of window
- * column c is floor((c + 0.5 - x) / zx), when that is in [0, width). Only columns and
+ * lie in its zoomed rectangle from x + zx i to x + zx (i + 1) (and likewise in y; with
+ * a negative zoom the rectangle runs the other way), so the source column of window
+ * column c is floor((c + 0.5 - x) / zx), when that is in [0, width). A centre on the
+ * boundary of two source pixels goes to the one whose rectangle starts there (GL 1.1
+ * leaves the boundary open; Mesa's choice there follows from its float rounding and is
+ * not one rule: the scenes keep centres off the boundaries). Only columns and
  * rows of the clip rectangle are visited: the work is bounded by the framebuffer
  * whatever the image's size and zoom.
  *
  * Colour: the fragments of a bitmap and a depth image have the raster colour; those of
- * a colour image their own. Where the draw state textures, each is textured with the
+ * a colour image their own; a stencil image's are no fragments: its values are written
+ * to the stencil buffer through the write mask alone (GL 1.1 section 4.3.1). Where the draw state textures, each is textured with the
  * raster texture coordinates (one texel lookup per rectangle: the coordinates do not
  * vary, and magnification applies as they have no derivatives). Fog: a bitmap's flat
  * spans and a depth image's spans carry the raster distance as their fog coordinate
@@ -39,11 +43,12 @@ static void window_range(float o, float z, int32_t n, int32_t clip0, int32_t cli
         *hi = *lo;
 }
 
-/* The source index of window column (or row) c, or -1 outside the image. */
-static int32_t source_index(int32_t c, float o, float z, int32_t n)
+/* The source index of window column (or row, when row) c, or -1 outside the image. */
+static int32_t source_index(int32_t c, float o, float z, int32_t n, int row)
 {
     if (z == 0.0f)
         return -1;
+    (void)row;
     const double s = floor(((double)c + 0.5 - (double)o) / (double)z);
     return s >= 0.0 && s < (double)n ? (int32_t)s : -1;
 }
@@ -124,9 +129,11 @@ static void draw_bitmap(const pgl_geometry_setup *g, const pgl_cmd_pixels *cmd,
     }
 }
 
-static void draw_color(const pgl_geometry_setup *g, const pgl_frag_state *frag,
-                       const pgl_cmd_pixels *cmd, uint32_t segment, uint32_t order,
-                       pgl_span_sink sink, void *user)
+/* A colour, depth or stencil image: each window row that takes a source row is cut into
+ * pieces of at most 12 pixels, each one span (first 0) of its kind. */
+static void draw_image(const pgl_geometry_setup *g, const pgl_frag_state *frag,
+                       const pgl_cmd_pixels *cmd, const float raster_color[4],
+                       uint32_t segment, uint32_t order, pgl_span_sink sink, void *user)
 {
     const pgl_raster_params *r = &g->raster;
     const pgl_draw_state *s = g->state;
@@ -136,42 +143,68 @@ static void draw_color(const pgl_geometry_setup *g, const pgl_frag_state *frag,
     int32_t c0, c1, r0, r1;
     window_range(cmd->x, cmd->zoom_x, cmd->width, r->clip_x0, r->clip_x1, &c0, &c1);
     window_range(cmd->y, cmd->zoom_y, cmd->height, r->clip_y0, r->clip_y1, &r0, &r1);
-    const uint8_t *image = cmd->data;
     pgl_span sp;
     memset(&sp, 0, sizeof sp);
     sp.segment = segment;
     sp.order = order;
     sp.z = cmd->z;
-    sp.flags = PGL_SPAN_PIXELS_FLAGS(0);
+    uint8_t depth_color[4];
+    switch (cmd->kind) {
+    case PGL_PIXELS_DEPTH: {
+        /* The raster colour, already textured; fogged here as pixel spans are. */
+        sp.flags = PGL_SPAN_DEPTHS;
+        float rgba[4];
+        memcpy(rgba, raster_color, sizeof rgba);
+        if (fog)
+            pgl_frag_fog(frag, cmd->distance, rgba);
+        for (int ch = 0; ch < 4; ch++)
+            depth_color[ch] = pgl_frag_ubyte(rgba[ch]);
+        break;
+    }
+    case PGL_PIXELS_STENCIL: sp.flags = PGL_SPAN_STENCILS; break;
+    default: sp.flags = PGL_SPAN_PIXELS_FLAGS(0); break;
+    }
+    const int32_t piece = cmd->kind == PGL_PIXELS_DEPTH ? PGL_SPAN_MAX_DEPTHS : PGL_SPAN_MAX_PIXELS;
     for (int32_t y = r0; y < r1; y++) {
-        const int32_t j = source_index(y, cmd->y, cmd->zoom_y, cmd->height);
+        const int32_t j = source_index(y, cmd->y, cmd->zoom_y, cmd->height, 1);
         if (j < 0)
             continue;
-        const uint8_t *row = image + (size_t)j * (size_t)cmd->width * 4;
+        const size_t row = (size_t)j * (size_t)cmd->width;
         sp.y = y;
         sp.n = 0;
         for (int32_t x = c0; x <= c1; x++) {
-            const int32_t i = x < c1 ? source_index(x, cmd->x, cmd->zoom_x, cmd->width) : -1;
+            const int32_t i = x < c1 ? source_index(x, cmd->x, cmd->zoom_x, cmd->width, 0) : -1;
             if (i >= 0) {
-                if (sp.n == 0)
+                if (sp.n == 0) {
                     sp.x = x;
-                uint8_t *px = sp.px[sp.n];
-                if (!tex && !fog) {
-                    memcpy(px, row + (size_t)i * 4, 4);
+                    if (cmd->kind == PGL_PIXELS_DEPTH)
+                        memcpy(sp.zc, depth_color, sizeof sp.zc);
+                }
+                const size_t at = row + (size_t)i;
+                if (cmd->kind == PGL_PIXELS_DEPTH) {
+                    sp.zs[sp.n] = ((const float *)cmd->data)[at];
+                } else if (cmd->kind == PGL_PIXELS_STENCIL) {
+                    sp.sv[sp.n] = ((const uint8_t *)cmd->data)[at];
                 } else {
-                    float rgba[4];
-                    for (int ch = 0; ch < 4; ch++)
-                        rgba[ch] = (float)row[(size_t)i * 4 + (size_t)ch] / 255.0f;
-                    if (tex)
-                        textured(s, texel, rgba);
-                    if (fog)
-                        pgl_frag_fog(frag, cmd->distance, rgba);
-                    for (int ch = 0; ch < 4; ch++)
-                        px[ch] = pgl_frag_ubyte(rgba[ch]);
+                    const uint8_t *src = (const uint8_t *)cmd->data + at * 4;
+                    uint8_t *px = sp.px[sp.n];
+                    if (!tex && !fog) {
+                        memcpy(px, src, 4);
+                    } else {
+                        float rgba[4];
+                        for (int ch = 0; ch < 4; ch++)
+                            rgba[ch] = (float)src[ch] / 255.0f;
+                        if (tex)
+                            textured(s, texel, rgba);
+                        if (fog)
+                            pgl_frag_fog(frag, cmd->distance, rgba);
+                        for (int ch = 0; ch < 4; ch++)
+                            px[ch] = pgl_frag_ubyte(rgba[ch]);
+                    }
                 }
                 sp.n++;
             }
-            if (sp.n > 0 && (i < 0 || sp.n == PGL_SPAN_MAX_PIXELS)) {
+            if (sp.n > 0 && (i < 0 || sp.n == piece)) {
                 sink(user, &sp);
                 sp.n = 0;
             }
@@ -194,10 +227,8 @@ void pgl_pixel_rect_draw(const pgl_geometry_setup *setup, const pgl_frag_state *
     case PGL_PIXELS_BITMAP:
         draw_bitmap(setup, cmd, color, segment, order, sink, user);
         break;
-    case PGL_PIXELS_COLOR:
-        draw_color(setup, frag, cmd, segment, order, sink, user);
-        break;
     default:
+        draw_image(setup, frag, cmd, color, segment, order, sink, user);
         break;
     }
 }

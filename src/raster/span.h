@@ -36,9 +36,18 @@ enum {
     PGL_SPAN_FLAT = 1u << 1,
     PGL_SPAN_FOG = 1u << 2,     /* f, df carry the fog coordinate (see below) */
     PGL_SPAN_PIXELS = 1u << 3,  /* px[] carries the pixels' colours (see above) */
+    /* glDrawPixels of depth or stencil values (pixels/pixel_rect.c), pieces as pixel
+     * spans (PGL_SPAN_PIXELS_FIRST gives first): with PGL_SPAN_DEPTHS, pixel i of
+     * [first, first + 11) has depth zs[i - first] and the finished colour zc (the
+     * raster colour's, the same for all);
+     * with PGL_SPAN_STENCILS, pixel i writes stencil value sv[i - first] (GL 1.1
+     * section 4.3.1: through the stencil write mask, no other fragment operation). */
+    PGL_SPAN_DEPTHS = 1u << 4,
+    PGL_SPAN_STENCILS = 1u << 5,
 };
 
 #define PGL_SPAN_MAX_PIXELS 12
+#define PGL_SPAN_MAX_DEPTHS 11 /* a depth span's pixels: 11 depths and a colour */
 #define PGL_SPAN_PIXELS_FIRST(flags) ((uint32_t)(flags) >> 16)
 #define PGL_SPAN_PIXELS_FLAGS(first) (PGL_SPAN_PIXELS | ((uint32_t)(first) << 16))
 
@@ -60,6 +69,11 @@ typedef struct pgl_span {
                                  * for it) */
         };
         uint8_t px[PGL_SPAN_MAX_PIXELS][4]; /* under PGL_SPAN_PIXELS */
+        struct {
+            float zs[PGL_SPAN_MAX_DEPTHS];  /* under PGL_SPAN_DEPTHS */
+            uint8_t zc[4];
+        };
+        uint8_t sv[PGL_SPAN_MAX_PIXELS];    /* under PGL_SPAN_STENCILS */
     };
 } pgl_span;
 

@@ -16,7 +16,7 @@
  * rows' owners as spans: a run of set bits of a bitmap row is one flat span (its colour
  * the raster colour, textured once where texturing is on, fogged at the owner like any
  * span); a colour image's rows are pixel spans of 12 finished pixels; a depth image's
- * are depth spans (raster/span.h). Only the part inside the framebuffer and the
+ * are depth spans, a stencil image's stencil spans (raster/span.h), 12 values each. Only the part inside the framebuffer and the
  * scissor rectangle is cut into spans, so a huge zoomed rectangle costs what it covers. */
 #ifndef PGL_RECORD_PIXEL_RECT_H
 #define PGL_RECORD_PIXEL_RECT_H
@@ -30,6 +30,7 @@ typedef enum pgl_pixels_kind {
     PGL_PIXELS_BITMAP,  /* data: client bits, read by unpack (GL_COLOR_INDEX, GL_BITMAP) */
     PGL_PIXELS_COLOR,   /* data: width * height RGBA8, row 0 the bottom */
     PGL_PIXELS_DEPTH,   /* data: width * height floats in [0, 1], row 0 the bottom */
+    PGL_PIXELS_STENCIL, /* data: width * height 8-bit stencil values, row 0 the bottom */
 } pgl_pixels_kind;
 
 typedef struct pgl_cmd_pixels {

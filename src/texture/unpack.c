@@ -326,3 +326,73 @@ void pgl_tex_unpack(const pgl_pixel_store *unpack, GLsizei w, GLsizei h, GLenum 
     pgl_tex_unpack_mapped(unpack, w, h, format, type, pixels, fmt, &pgl_tex_initial_index_maps,
                           dst);
 }
+
+/* glDrawPixels' unpacking (see unpack.h): the groups read as above, without the
+ * texture's storage; the formats a texture cannot take (GL_STENCIL_INDEX,
+ * GL_DEPTH_COMPONENT) are one element a group. */
+static int draw_components(GLenum format)
+{
+    return format == GL_STENCIL_INDEX || format == GL_DEPTH_COMPONENT ? 1
+                                                                      : format_components(format);
+}
+
+static size_t draw_stride(const pgl_pixel_store *unpack, GLsizei w, GLenum format, GLenum type)
+{
+    if (type == GL_BITMAP)
+        return row_stride(unpack, w, format, type);
+    return pgl_pack_row_stride(unpack, w, draw_components(format), pgl_pack_type_size(type));
+}
+
+size_t pgl_tex_unpack_draw_bytes(const pgl_pixel_store *unpack, GLsizei w, GLsizei h,
+                                 GLenum format, GLenum type)
+{
+    if (w <= 0 || h <= 0)
+        return 0;
+    const size_t stride = draw_stride(unpack, w, format, type);
+    const size_t last_row = ((size_t)unpack->skip_rows + (size_t)h - 1) * stride;
+    if (type == GL_BITMAP)
+        return last_row + ((size_t)unpack->skip_pixels + (size_t)w + 7) / 8;
+    const size_t group = (size_t)draw_components(format) * (size_t)pgl_pack_type_size(type);
+    return last_row + ((size_t)unpack->skip_pixels + (size_t)w) * group;
+}
+
+static void draw_layout(const pgl_pixel_store *unpack, GLsizei w, GLenum format, GLenum type,
+                        unpack_layout *l)
+{
+    l->store = unpack;
+    l->format = format;
+    l->type = type;
+    l->components = draw_components(format);
+    l->size = type == GL_BITMAP ? 0 : pgl_pack_type_size(type);
+    l->swap = unpack->swap_bytes != GL_FALSE;
+    l->stride = draw_stride(unpack, w, format, type);
+    l->group = (size_t)l->components * (size_t)l->size;
+}
+
+void pgl_tex_unpack_draw_color(const pgl_pixel_store *unpack, GLsizei w, GLenum format,
+                               GLenum type, const void *pixels, GLsizei j, float (*out)[4])
+{
+    unpack_layout l;
+    draw_layout(unpack, w, format == GL_DEPTH_COMPONENT ? GL_RED : format, type, &l);
+    l.stride = draw_stride(unpack, w, format, type);
+    for (GLsizei i = 0; i < w; i++)
+        fetch_group(&l, pixels, i, j, &pgl_tex_initial_index_maps, out[i]);
+}
+
+void pgl_tex_unpack_draw_index(const pgl_pixel_store *unpack, GLsizei w, GLenum format,
+                               GLenum type, const void *pixels, GLsizei j, uint32_t *out)
+{
+    unpack_layout l;
+    draw_layout(unpack, w, format, type, &l);
+    const unsigned char *row = (const unsigned char *)pixels +
+                               ((size_t)unpack->skip_rows + (size_t)j) * l.stride;
+    for (GLsizei i = 0; i < w; i++) {
+        const size_t column = (size_t)unpack->skip_pixels + (size_t)i;
+        if (type == GL_BITMAP) {
+            const unsigned bit = (unsigned)(column % 8);
+            out[i] = (row[column / 8] >> (unpack->lsb_first ? bit : 7u - bit)) & 1u;
+        } else {
+            out[i] = element_index(element_bits(row + column * l.group, l.size, l.swap), type);
+        }
+    }
+}

@@ -53,4 +53,18 @@ void pgl_tex_unpack_mapped(const pgl_pixel_store *unpack, GLsizei w, GLsizei h, 
                            GLenum type, const void *pixels, const pgl_tex_format *fmt,
                            const pgl_tex_index_maps *maps, uint8_t *dst);
 
+/* glDrawPixels' unpacking (GL 1.1 section 3.6.3), before the pixel transfer, for the
+ * formats of table 3.5 and GL_STENCIL_INDEX, GL_DEPTH_COMPONENT (one element a group).
+ * pgl_tex_unpack_draw_bytes: as pgl_tex_unpack_bytes, for these formats too.
+ * pgl_tex_unpack_draw_color: row j of a w-wide image as RGBA floats, converted and
+ * completed as above but not clamped (a colour format; GL_DEPTH_COMPONENT gives its
+ * value in out[i][0]). pgl_tex_unpack_draw_index: row j's colour or stencil indices, as
+ * above, unmasked (GL_COLOR_INDEX, GL_STENCIL_INDEX, either with GL_BITMAP). */
+size_t pgl_tex_unpack_draw_bytes(const pgl_pixel_store *unpack, GLsizei w, GLsizei h,
+                                 GLenum format, GLenum type);
+void pgl_tex_unpack_draw_color(const pgl_pixel_store *unpack, GLsizei w, GLenum format,
+                               GLenum type, const void *pixels, GLsizei j, float (*out)[4]);
+void pgl_tex_unpack_draw_index(const pgl_pixel_store *unpack, GLsizei w, GLenum format,
+                               GLenum type, const void *pixels, GLsizei j, uint32_t *out);
+
 #endif
