@@ -482,6 +482,73 @@ static void bitmaps(void)
     OSMesaDestroyContext(ctx);
 }
 
+/* glDrawPixels' transfer where Mesa 22 differs (issue 16): index shift and offset on
+ * colour and stencil indices, GL_BITMAP indices, the blue and alpha maps, S_TO_S. */
+static void draw_pixels_transfer(void)
+{
+    unsigned char buffer[8 * 8 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 8, 8), "a pixels context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0, 8, 0, 8, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    GLfloat ramp[8];
+    for (int i = 0; i < 8; i++)
+        ramp[i] = (float)i / 7.0f;
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 8, ramp);
+    const GLubyte one = 1;
+    glPixelTransferi(GL_INDEX_SHIFT, 1);
+    glPixelTransferi(GL_INDEX_OFFSET, 1);
+    glRasterPos2i(0, 0);
+    glDrawPixels(1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, &one);
+    const GLubyte bit = 0x80;
+    glRasterPos2i(1, 0);
+    glDrawPixels(1, 1, GL_COLOR_INDEX, GL_BITMAP, &bit);
+    glPixelTransferi(GL_INDEX_SHIFT, 0);
+    glPixelTransferi(GL_INDEX_OFFSET, 0);
+    const GLfloat full[2] = {1.0f, 1.0f};
+    glPixelMapfv(GL_PIXEL_MAP_B_TO_B, 2, full);
+    glPixelMapfv(GL_PIXEL_MAP_A_TO_A, 2, full);
+    glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+    const GLubyte dark[4] = {0, 0, 0, 0};
+    glRasterPos2i(2, 0);
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, dark);
+    glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+    glPixelTransferi(GL_INDEX_SHIFT, 2);
+    glRasterPos2i(0, 1);
+    glDrawPixels(1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &one);
+    glPixelTransferi(GL_INDEX_SHIFT, 0);
+    glRasterPos2i(1, 1);
+    glDrawPixels(1, 1, GL_STENCIL_INDEX, GL_BITMAP, &bit);
+    const GLfloat s_to_s[2] = {9.0f, 200.0f};
+    glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 2, s_to_s);
+    glPixelTransferi(GL_MAP_STENCIL, GL_TRUE);
+    glRasterPos2i(2, 1);
+    glDrawPixels(1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &one);
+    glPixelTransferi(GL_MAP_STENCIL, GL_FALSE);
+    /* A fractional raster position is not rounded: 3.6 with zoom 1 covers centre 4.5. */
+    const GLubyte white[4] = {255, 255, 255, 255};
+    glRasterPos2f(3.6f, 3.0f);
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, white);
+    glFinish();
+    check(glGetError() == GL_NO_ERROR, "the transfer draws give no error");
+    check(buffer[0] == 109, "a colour index is shifted and offset (1 -> 3) before I_TO_R");
+    check(buffer[4] == 109,
+          "a GL_BITMAP colour index is 1, shifted and offset likewise");
+    check(buffer[8 + 2] == 255 && buffer[8 + 3] == 255, "B_TO_B and A_TO_A map blue and alpha");
+    check(buffer[(3 * 8 + 4) * 4] == 255 && buffer[(3 * 8 + 3) * 4] == 0,
+          "a fractional raster position is not rounded");
+    GLubyte st[3] = {0, 0, 0};
+    glReadPixels(0, 1, 3, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, st);
+    check(st[0] == 4, "a stencil index is shifted (1 << 2)");
+    check(st[1] == 1, "GL_STENCIL_INDEX with GL_BITMAP draws the bits");
+    check(st[2] == 200, "S_TO_S maps stencil index 1 to its entry");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -538,6 +605,7 @@ int main(void)
     stipple_clipped_polygon();
     stipple_textured();
     bitmaps();
+    draw_pixels_transfer();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");
