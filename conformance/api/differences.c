@@ -546,6 +546,14 @@ static void draw_pixels_transfer(void)
     check(st[0] == 4, "a stencil index is shifted (1 << 2)");
     check(st[1] == 1, "GL_STENCIL_INDEX with GL_BITMAP draws the bits");
     check(st[2] == 200, "S_TO_S maps stencil index 1 to its entry");
+    /* glCopyPixels(GL_STENCIL) applies the index offset too. */
+    glPixelTransferi(GL_INDEX_OFFSET, 5);
+    glRasterPos2i(4, 1);
+    glCopyPixels(0, 1, 1, 1, GL_STENCIL);
+    glPixelTransferi(GL_INDEX_OFFSET, 0);
+    GLubyte copied = 0;
+    glReadPixels(4, 1, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &copied);
+    check(glGetError() == GL_NO_ERROR && copied == 9, "glCopyPixels(GL_STENCIL) offsets the index (4 + 5)");
     OSMesaDestroyContext(ctx);
 }
 

@@ -158,3 +158,9 @@ endforeach()
 foreach(v transfer changed)
   pgl_add_scene(draw_pixels_${v} SOURCE draw_pixels.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
 endforeach()
+# glCopyPixels (issue 16): colour (zoom, overlap, edges, transfer, lists), depth,
+# stencil. The copied triangle has smooth colours and the transfer is floating-point
+# arithmetic (SMOOTH_COLOURS, as shading_smooth and draw_pixels_transfer).
+pgl_add_scene(copy_pixels_color SOURCE copy_pixels.c ARGS color COMPARE ${SMOOTH_COLOURS})
+pgl_add_scene(copy_pixels_depth SOURCE copy_pixels.c ARGS depth COMPARE ${SMOOTH_COLOURS})
+pgl_add_scene(copy_pixels_stencil SOURCE copy_pixels.c ARGS stencil)

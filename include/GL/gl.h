@@ -829,6 +829,7 @@ GLAPI void GLAPIENTRY glGetPolygonStipple(GLubyte *mask);
 
 /* 3.6.3 Pixel rectangles, 3.7 bitmaps. */
 GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid *pixels);
+GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type);
 GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap);
 /* 3.6 Pixel rectangles: zoom, transfer modes and maps (3.6.3, 4.3.1), their queries. */
 GLAPI void GLAPIENTRY glPixelZoom(GLfloat xfactor, GLfloat yfactor);

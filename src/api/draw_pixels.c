@@ -27,6 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "api/draw_pixels.h"
 #include "api/pixel_pack.h"
 #include "api/state_ops.h"
 #include "context/context.h"
@@ -263,4 +264,17 @@ PGL_API void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum t
             return;
     }
     pgl_state_execute(ctx, PGL_LOP_DRAW_PIXELS, a, error, why);
+}
+
+void pgl_draw_pixels_image(pgl_context *ctx, GLsizei width, GLsizei height, GLenum format,
+                           GLenum type, const void *pixels)
+{
+    pgl_list_arg a[D_ARGS] = {{0}};
+    a[D_WIDTH].i = width;
+    a[D_HEIGHT].i = height;
+    a[D_FORMAT].u = format;
+    a[D_TYPE].u = type;
+    a[D_PIXELS].p = pixels;
+    a[D_UNPACK + 5].i = 1; /* tightly packed rows */
+    pgl_apply_draw_pixels(ctx, a);
 }

@@ -56,4 +56,10 @@ struct osmesa_context;
  * recorded, nothing appended). */
 int pgl_record_pixels(struct osmesa_context *ctx, pgl_cmd_pixels *cmd);
 
+/* Whether this rank records what a collective call (glCopyPixels, made on every rank)
+ * draws: every rank with replicated streams (the batch's rank draws it), rank 0 alone
+ * with partitioned streams (each rank draws all it records, and the image must be drawn
+ * once; rank 0 receives the depth and stencil values read). */
+int pgl_record_collective_drawer(struct osmesa_context *ctx);
+
 #endif
