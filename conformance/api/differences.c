@@ -546,6 +546,8 @@ static void draw_pixels_transfer(void)
     check(st[0] == 4, "a stencil index is shifted (1 << 2)");
     check(st[1] == 1, "GL_STENCIL_INDEX with GL_BITMAP draws the bits");
     check(st[2] == 200, "S_TO_S maps stencil index 1 to its entry");
+    glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    check(glGetError() == GL_NO_ERROR, "glDrawPixels of a NULL image is no error");
     /* glCopyPixels(GL_STENCIL) applies the index offset too. */
     glPixelTransferi(GL_INDEX_OFFSET, 5);
     glRasterPos2i(4, 1);

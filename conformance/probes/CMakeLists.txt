@@ -64,3 +64,4 @@ pgl_add_probe(rastops_errors RANKS 3)
 pgl_add_probe(rastops_depth)
 # The raster position and pixel transfer state (issue 16), also at 3 ranks.
 pgl_add_probe(raster_pixels RANKS 3)
+pgl_add_probe(pixels_errors RANKS 3)

@@ -1,0 +1,94 @@
+/* Probe: the errors of glDrawPixels and glCopyPixels (GL 1.1 sections 3.6.3, 4.3.1,
+ * 4.3.3): negative sizes, formats and types that are not GL 1.1's, GL_BITMAP with a
+ * colour format, depth and stencil without those buffers, between glBegin and glEnd,
+ * compiled into display lists (errors at execution); an invalid raster position and a
+ * NULL image (no error); and what a glDrawPixels leaves in the framebuffer, read back. */
+#include <stdio.h>
+#include <string.h>
+
+#include "probe.h"
+
+int main(void)
+{
+    OSMesaContext ctx = probe_context(16, 8);
+    static GLubyte pixels[16 * 8 * 4];
+    for (size_t i = 0; i < sizeof pixels; i++)
+        pixels[i] = (GLubyte)(i * 13);
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0, 16, 0, 8, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glRasterPos2i(0, 0);
+    glDrawPixels(-1, 2, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    probe_error("glDrawPixels(-1, 2)");
+    glDrawPixels(2, -1, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    probe_error("glDrawPixels(2, -1)");
+    glDrawPixels(2, 2, BAD_ENUM, GL_UNSIGNED_BYTE, pixels);
+    probe_error("glDrawPixels(format BAD_ENUM)");
+    glDrawPixels(2, 2, GL_RGBA, BAD_ENUM, pixels);
+    probe_error("glDrawPixels(type BAD_ENUM)");
+    glDrawPixels(2, 2, GL_RGBA, GL_BITMAP, pixels);
+    probe_error("glDrawPixels(GL_RGBA, GL_BITMAP)");
+    glDrawPixels(2, 2, GL_LUMINANCE, GL_BITMAP, pixels);
+    probe_error("glDrawPixels(GL_LUMINANCE, GL_BITMAP)");
+    glDrawPixels(2, 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, pixels);
+    probe_error("glDrawPixels(GL_STENCIL_INDEX) without a stencil buffer");
+    glDrawPixels(2, 2, GL_DEPTH_COMPONENT, GL_FLOAT, pixels);
+    probe_error("glDrawPixels(GL_DEPTH_COMPONENT) with a depth buffer");
+    glDrawPixels(0, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    probe_error("glDrawPixels(0, 0, NULL)");
+    /* (glDrawPixels(2, 2, ..., NULL): Mesa 22 answers GL_OUT_OF_MEMORY, PGL draws
+     * nothing: docs/differences.md.) */
+    glBegin(GL_POINTS);
+    glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    glEnd();
+    probe_error("glDrawPixels between glBegin and glEnd");
+    glCopyPixels(0, 0, -1, 2, GL_COLOR);
+    probe_error("glCopyPixels(-1, 2)");
+    glCopyPixels(0, 0, 2, 2, BAD_ENUM);
+    probe_error("glCopyPixels(type BAD_ENUM)");
+    glCopyPixels(0, 0, 2, 2, GL_RGBA);
+    probe_error("glCopyPixels(GL_RGBA)");
+    glCopyPixels(0, 0, 2, 2, GL_STENCIL);
+    probe_error("glCopyPixels(GL_STENCIL) without a stencil buffer");
+    glCopyPixels(0, 0, 2, 2, GL_DEPTH);
+    probe_error("glCopyPixels(GL_DEPTH) with a depth buffer");
+    glBegin(GL_POINTS);
+    glCopyPixels(0, 0, 2, 2, GL_COLOR);
+    glEnd();
+    probe_error("glCopyPixels between glBegin and glEnd");
+
+    BAD_CALL(1, "glDrawPixels(format BAD_ENUM)", glDrawPixels(2, 2, BAD_ENUM, GL_UNSIGNED_BYTE, pixels));
+    BAD_CALL(2, "glDrawPixels(-1, 2)", glDrawPixels(-1, 2, GL_RGBA, GL_UNSIGNED_BYTE, pixels));
+    BAD_CALL(3, "glDrawPixels(GL_STENCIL_INDEX)",
+             glDrawPixels(2, 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, pixels));
+    BAD_CALL(4, "glCopyPixels(type BAD_ENUM)", glCopyPixels(0, 0, 2, 2, BAD_ENUM));
+    BAD_CALL(5, "glCopyPixels(GL_STENCIL)", glCopyPixels(0, 0, 2, 2, GL_STENCIL));
+    BAD_CALL(6, "glBitmap(-1, 2)", glBitmap(-1, 2, 0.0f, 0.0f, 0.0f, 0.0f, pixels));
+
+    /* What is drawn, read back: an image, a zoomed one, a copy, at an invalid
+     * position nothing. */
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glRasterPos2i(1, 1);
+    glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    glPixelZoom(2.0f, 1.0f);
+    glRasterPos2i(6, 1);
+    glDrawPixels(3, 2, GL_RGB, GL_UNSIGNED_BYTE, pixels);
+    glPixelZoom(1.0f, 1.0f);
+    glRasterPos2i(1, 5);
+    glCopyPixels(1, 1, 3, 2, GL_COLOR);
+    glRasterPos2i(40, 5);
+    glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    probe_error("the draws");
+    GLubyte back[16 * 8 * 4];
+    memset(back, 0xEE, sizeof back);
+    glReadPixels(0, 0, 16, 8, GL_RGBA, GL_UNSIGNED_BYTE, back);
+    for (int y = 7; y >= 0; y--) {
+        for (int x = 0; x < 16; x++)
+            printf(" %02x%02x%02x%02x", back[(y * 16 + x) * 4], back[(y * 16 + x) * 4 + 1],
+                   back[(y * 16 + x) * 4 + 2], back[(y * 16 + x) * 4 + 3]);
+        printf("\n");
+    }
+    probe_done(ctx);
+    return 0;
+}
