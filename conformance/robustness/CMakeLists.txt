@@ -30,3 +30,10 @@ foreach(how double segv abort)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_ends.cmake)
   set_tests_properties(robust.crash_ends_${how} PROPERTIES LABELS robustness TIMEOUT 120)
 endforeach()
+
+# Hostile pixel rectangles and bitmaps (issue 16): a billion-pixel glDrawPixels, hostile
+# zooms, positions and glCopyPixels rectangles.
+add_executable(robust_hostile_pixels hostile_pixels.c)
+target_link_libraries(robust_hostile_pixels PRIVATE pgl m)
+add_test(NAME robust.hostile_pixels COMMAND robust_hostile_pixels)
+set_tests_properties(robust.hostile_pixels PROPERTIES LABELS robustness TIMEOUT 300)

@@ -12,8 +12,10 @@
  * with glPixelZoom's factors into spans (pixels/pixel_rect.c).
  *
  * Only the part of the image that can land in the framebuffer is read and kept (the
- * source rows and columns some window pixel centre takes under the zoom), so a huge
- * image costs what it covers, or GL_OUT_OF_MEMORY when even that cannot be had.
+ * source rows and columns some window pixel centre takes under the zoom; below a zoom
+ * of 1 just the one source pixel each window pixel takes, the image resampled to the
+ * window's pixels), so a huge image costs at most a framebuffer's pixels (and one
+ * client row at a time), or GL_OUT_OF_MEMORY when even that cannot be had.
  *
  * Errors: a negative size is GL_INVALID_VALUE; a format or type not of GL 1.1's lists,
  * or GL_BITMAP with a format other than GL_COLOR_INDEX or GL_STENCIL_INDEX,
@@ -120,38 +122,51 @@ static float by_value(const pgl_pixel_maps_state *m, int k, float c)
 
 enum { MAP_S_TO_S = 1, MAP_I_TO_R = 2, MAP_R_TO_R = 6 };
 
-/* Converts the visible part (w x h from unpack) into the command's data. */
+/* Which source pixels the command keeps along one axis: count of them, source index
+ * first + k for k < count (contiguous), or map[k] when map is not NULL (a zoom below 1:
+ * one source pixel per window pixel, the window's own order). */
+typedef struct axis_pick {
+    int64_t first, count;
+    int32_t *map;
+} axis_pick;
+
+/* Converts the kept source pixels (rows by rows, columns by cols) into out, w = the
+ * columns kept; unpack reads source column cols->first as its column 0. */
 static int convert(pgl_context *ctx, GLenum format, GLenum type, const pgl_pixel_store *unpack,
-                   const void *pixels, int32_t w, int32_t h, pgl_cmd_pixels *cmd, void *out)
+                   const void *pixels, const axis_pick *cols, int64_t fetch, const axis_pick *rows,
+                   pgl_cmd_pixels *cmd, void *out)
 {
     const pgl_pixel_state *t = &ctx->gl.pixel;
     const pgl_pixel_maps_state *m = &ctx->gl.pixel_maps;
     const int index = format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX;
-    void *row = malloc((size_t)w * (index ? sizeof(uint32_t) : sizeof(float[4])));
+    const int32_t w = (int32_t)cols->count, fw = (int32_t)fetch;
+    void *row = malloc((size_t)fw * (index ? sizeof(uint32_t) : sizeof(float[4])));
     if (!row)
         return -1;
-    for (int32_t j = 0; j < h; j++) {
-        const size_t at = (size_t)j * (size_t)w;
+    for (int64_t v = 0; v < rows->count; v++) {
+        const GLsizei j = (GLsizei)(rows->map ? rows->map[v] : rows->first + v);
+        const size_t at = (size_t)v * (size_t)w;
         if (index)
-            pgl_tex_unpack_draw_index(unpack, w, format, type, pixels, j, row);
+            pgl_tex_unpack_draw_index(unpack, fw, format, type, pixels, j, row);
         else
-            pgl_tex_unpack_draw_color(unpack, w, format, type, pixels, j, row);
-        for (int32_t i = 0; i < w; i++) {
+            pgl_tex_unpack_draw_color(unpack, fw, format, type, pixels, j, row);
+        for (int32_t u = 0; u < w; u++) {
+            const int32_t i = cols->map ? cols->map[u] - (int32_t)cols->first : u;
             if (format == GL_STENCIL_INDEX) {
-                int64_t v = shifted((int32_t)((uint32_t *)row)[i], t->index_shift, t->index_offset);
+                int64_t val = shifted((int32_t)((uint32_t *)row)[i], t->index_shift, t->index_offset);
                 if (t->map_stencil)
-                    v = (int64_t)by_index(m, MAP_S_TO_S, v);
-                ((uint8_t *)out)[at + (size_t)i] = (uint8_t)((uint64_t)v & 0xFFu);
+                    val = (int64_t)by_index(m, MAP_S_TO_S, val);
+                ((uint8_t *)out)[at + (size_t)u] = (uint8_t)((uint64_t)val & 0xFFu);
             } else if (format == GL_DEPTH_COMPONENT) {
                 const float d = ((float (*)[4])row)[i][0] * t->depth_scale + t->depth_bias;
-                ((float *)out)[at + (size_t)i] = d > 0.0f ? (d < 1.0f ? d : 1.0f) : 0.0f;
+                ((float *)out)[at + (size_t)u] = d > 0.0f ? (d < 1.0f ? d : 1.0f) : 0.0f;
             } else {
                 float c[4];
                 if (format == GL_COLOR_INDEX) {
-                    const int64_t v = shifted((int32_t)((uint32_t *)row)[i], t->index_shift,
-                                              t->index_offset);
+                    const int64_t val = shifted((int32_t)((uint32_t *)row)[i], t->index_shift,
+                                                t->index_offset);
                     for (int k = 0; k < 4; k++)
-                        c[k] = by_index(m, MAP_I_TO_R + k, v);
+                        c[k] = by_index(m, MAP_I_TO_R + k, val);
                 } else {
                     memcpy(c, ((float (*)[4])row)[i], sizeof c);
                     for (int k = 0; k < 4; k++)
@@ -160,7 +175,7 @@ static int convert(pgl_context *ctx, GLenum format, GLenum type, const pgl_pixel
                         for (int k = 0; k < 4; k++)
                             c[k] = by_value(m, MAP_R_TO_R + k, c[k]);
                 }
-                uint8_t *px = (uint8_t *)out + (at + (size_t)i) * 4;
+                uint8_t *px = (uint8_t *)out + (at + (size_t)u) * 4;
                 for (int k = 0; k < 4; k++)
                     px[k] = pgl_frag_ubyte(c[k]);
             }
@@ -170,6 +185,42 @@ static int convert(pgl_context *ctx, GLenum format, GLenum type, const pgl_pixel
     cmd->kind = format == GL_STENCIL_INDEX     ? PGL_PIXELS_STENCIL
                 : format == GL_DEPTH_COMPONENT ? PGL_PIXELS_DEPTH
                                                : PGL_PIXELS_COLOR;
+    return 0;
+}
+
+/* The source pixels kept along an axis of n pixels at origin o, zoom z, over window
+ * pixels [0, size): *start is the window pixel the first kept one starts at when the
+ * zoom is below 1 (the image is then resampled to the window's pixels and drawn at zoom
+ * 1 there), and the map is allocated (freed by the caller). count 0: none, or -1 without
+ * memory. */
+static int pick_axis(double o, double z, int64_t n, int64_t size, int row, axis_pick *p,
+                     int64_t *start)
+{
+    p->first = 0;
+    p->count = 0;
+    p->map = NULL;
+    if (!isfinite(z) || z == 0.0 || !isfinite(o))
+        return 0;
+    int64_t lo, hi;
+    visible(o, z, n, size, row, &lo, &hi);
+    if (lo > hi)
+        return 0;
+    p->first = lo;
+    if (fabs(z) >= 1.0) {
+        p->count = hi - lo + 1;
+        return 0;
+    }
+    p->map = malloc((size_t)size * sizeof *p->map);
+    if (!p->map)
+        return -1;
+    for (int64_t c = 0; c < size; c++) {
+        const double s = floor(((double)c + 0.5 - o) / z);
+        if (!(s >= 0.0 && s < (double)n))
+            continue;
+        if (p->count == 0)
+            *start = c;
+        p->map[p->count++] = (int32_t)s;
+    }
     return 0;
 }
 
@@ -189,32 +240,51 @@ void pgl_apply_draw_pixels(pgl_context *ctx, const pgl_list_arg *a)
     if (!r->valid || width == 0 || height == 0 || !a[D_PIXELS].p)
         return;
     const float zx = ctx->gl.pixel.zoom_x, zy = ctx->gl.pixel.zoom_y;
-    int64_t i0, i1, j0, j1;
-    visible(r->window[0], zx, width, ctx->width, 0, &i0, &i1);
-    visible(r->window[1], zy, height, ctx->height, 1, &j0, &j1);
-    if (i0 > i1 || j0 > j1)
-        return;
-    const int32_t w = (int32_t)(i1 - i0 + 1), h = (int32_t)(j1 - j0 + 1);
-    /* The visible part, read as an image of its own from the same client rows. */
-    pgl_pixel_store unpack = unpack_of(&a[D_UNPACK]);
-    if (unpack.row_length <= 0)
-        unpack.row_length = (GLint)width;
-    unpack.skip_pixels += (GLint)i0;
-    unpack.skip_rows += (GLint)j0;
-    const size_t per_pixel = format == GL_STENCIL_INDEX ? 1 : 4; /* RGBA8 or a float */
-    const size_t bytes = (size_t)w * (size_t)h * per_pixel;
-    pgl_cmd_pixels *cmd = pgl_stream_alloc(&ctx->stream, sizeof *cmd + bytes);
-    if (!cmd || convert(ctx, format, type, &unpack, a[D_PIXELS].p, w, h, cmd, cmd + 1) != 0) {
+    axis_pick cols, rows;
+    int64_t cx = 0, cy = 0;
+    const int short_x = pick_axis(r->window[0], zx, width, ctx->width, 0, &cols, &cx) != 0;
+    const int short_y = pick_axis(r->window[1], zy, height, ctx->height, 1, &rows, &cy) != 0;
+    pgl_cmd_pixels *cmd = NULL;
+    int failed = short_x || short_y;
+    if (!failed && cols.count > 0 && rows.count > 0) {
+        /* The source columns read: from the least kept to the greatest (a negative zoom
+         * keeps them greatest first). */
+        int64_t fetched = cols.count;
+        if (cols.map) {
+            const int64_t a0 = cols.map[0], a1 = cols.map[cols.count - 1];
+            cols.first = a0 < a1 ? a0 : a1;
+            fetched = (a0 < a1 ? a1 - a0 : a0 - a1) + 1;
+        }
+        pgl_pixel_store unpack = unpack_of(&a[D_UNPACK]);
+        if (unpack.row_length <= 0)
+            unpack.row_length = (GLint)width;
+        unpack.skip_pixels += (GLint)cols.first;
+        const size_t per_pixel = format == GL_STENCIL_INDEX ? 1 : 4; /* RGBA8 or a float */
+        const size_t bytes = (size_t)cols.count * (size_t)rows.count * per_pixel;
+        cmd = pgl_stream_alloc(&ctx->stream, sizeof *cmd + bytes);
+        failed = !cmd || convert(ctx, format, type, &unpack, a[D_PIXELS].p, &cols, fetched,
+                                 &rows, cmd, cmd + 1) != 0;
+    }
+    if (failed) {
+        free(cols.map);
+        free(rows.map);
         ctx->stream.out_of_memory = 1;
         pgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to record the image into the frame");
         return;
     }
-    cmd->width = w;
-    cmd->height = h;
-    cmd->x = (float)((double)r->window[0] + (double)zx * (double)i0);
-    cmd->y = (float)((double)r->window[1] + (double)zy * (double)j0);
-    cmd->zoom_x = zx;
-    cmd->zoom_y = zy;
+    if (!cmd) {
+        free(cols.map);
+        free(rows.map);
+        return;
+    }
+    cmd->width = (int32_t)cols.count;
+    cmd->height = (int32_t)rows.count;
+    cmd->x = cols.map ? (float)cx : (float)((double)r->window[0] + (double)zx * (double)cols.first);
+    cmd->y = rows.map ? (float)cy : (float)((double)r->window[1] + (double)zy * (double)rows.first);
+    cmd->zoom_x = cols.map ? 1.0f : zx;
+    cmd->zoom_y = rows.map ? 1.0f : zy;
+    free(cols.map);
+    free(rows.map);
     cmd->z = r->window[2];
     memcpy(cmd->color, r->color, sizeof cmd->color);
     memcpy(cmd->tex, r->tex, sizeof cmd->tex);
