@@ -199,3 +199,8 @@ pgl_parallel_program(stencil_order)
 pgl_parallel_compare(stencil_order stencil_order order
   3 3,PGL_MESSAGE_SPANS=1 3,PGL_ROWS=strips,PGL_MESSAGE_SPANS=2 3,PGL_TRANSPORT=messages)
 pgl_parallel_compare(stencil_order_2 stencil_order order 2 2,PGL_TRANSPORT=messages)
+# Partitioned streams with bitmaps, pixel rectangles and glCopyPixels (issue 16): the
+# one-rank run draws everything; the others split it, and must give the same bytes.
+pgl_parallel_program(pixels_partitioned)
+pgl_parallel_compare(pixels_partitioned pixels_partitioned split
+  1 2 3 4 3,PGL_MESSAGE_SPANS=1 2,PGL_ROWS=strips 3,PGL_TRANSPORT=messages)
