@@ -287,6 +287,8 @@ int main(int argc, char **argv)
     }
     glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    /* The glyphs' rows are one byte each, as text code packs them. */
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     if (!strcmp(v, "text")) {
         variant_text();
     } else if (!strcmp(v, "unpack")) {
