@@ -548,6 +548,12 @@ static void draw_pixels_transfer(void)
     check(st[2] == 200, "S_TO_S maps stencil index 1 to its entry");
     glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
     check(glGetError() == GL_NO_ERROR, "glDrawPixels of a NULL image is no error");
+    /* glReadPixels as GL_FLOAT through a scale clamps to [0, 1] (4.3.2). */
+    glPixelTransferf(GL_RED_SCALE, 4.0f);
+    GLfloat red = 0.0f;
+    glReadPixels(0, 0, 1, 1, GL_RED, GL_FLOAT, &red);
+    glPixelTransferf(GL_RED_SCALE, 1.0f);
+    check(glGetError() == GL_NO_ERROR && red == 1.0f, "a scaled GL_FLOAT read clamps to 1");
     /* glCopyPixels(GL_STENCIL) applies the index offset too. */
     glPixelTransferi(GL_INDEX_OFFSET, 5);
     glRasterPos2i(4, 1);

@@ -2,7 +2,8 @@
  * 4.3.3): negative sizes, formats and types that are not GL 1.1's, GL_BITMAP with a
  * colour format, depth and stencil without those buffers, between glBegin and glEnd,
  * compiled into display lists (errors at execution); an invalid raster position and a
- * NULL image (no error); and what a glDrawPixels leaves in the framebuffer, read back. */
+ * NULL image (no error); what a glDrawPixels leaves in the framebuffer, read back; and
+ * glReadPixels through the pixel transfer (scale, bias, GL_MAP_COLOR, depth). */
 #include <stdio.h>
 #include <string.h>
 
@@ -89,6 +90,60 @@ int main(void)
                    back[(y * 16 + x) * 4 + 2], back[(y * 16 + x) * 4 + 3]);
         printf("\n");
     }
+    /* glReadPixels through the pixel transfer: scale and bias, GL_MAP_COLOR, depth
+     * scale and bias, in several types. */
+    glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+    glClearDepth(0.5);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glPixelTransferf(GL_RED_SCALE, 0.5f);
+    glPixelTransferf(GL_GREEN_BIAS, 0.25f);
+    /* (Values above 1 read as GL_FLOAT: Mesa 22 does not clamp them, docs/differences.md;
+     * below 0 both clamp.) */
+    glPixelTransferf(GL_BLUE_SCALE, 1.5f);
+    glPixelTransferf(GL_ALPHA_BIAS, -0.5f);
+    static const GLenum types[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
+                                   GL_FLOAT};
+    static const GLenum formats[] = {GL_RGBA, GL_LUMINANCE, GL_GREEN};
+    for (size_t f = 0; f < 3; f++)
+        for (size_t t = 0; t < 5; t++) {
+            unsigned char out[64];
+            memset(out, 0, sizeof out);
+            glReadPixels(2, 2, 1, 1, formats[f], types[t], out);
+            printf("read 0x%04x as 0x%04x with scale and bias:", (unsigned)formats[f],
+                   (unsigned)types[t]);
+            if (types[t] == GL_FLOAT) {
+                for (int k = 0; k < (formats[f] == GL_RGBA ? 4 : 1); k++) {
+                    float v;
+                    memcpy(&v, out + 4 * k, 4);
+                    printf(" %.4f", (double)v);
+                }
+            } else {
+                for (int k = 0; k < (formats[f] == GL_RGBA ? 8 : 2); k++)
+                    printf(" %02x", out[k]);
+            }
+            printf("\n");
+        }
+    glPixelTransferf(GL_RED_SCALE, 1.0f);
+    glPixelTransferf(GL_GREEN_BIAS, 0.0f);
+    glPixelTransferf(GL_BLUE_SCALE, 1.0f);
+    glPixelTransferf(GL_ALPHA_BIAS, 0.0f);
+    GLfloat map[256];
+    for (int i = 0; i < 256; i++)
+        map[i] = 1.0f - (float)i / 255.0f;
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 256, map);
+    glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+    GLubyte mapped[4] = {0, 0, 0, 0};
+    glReadPixels(2, 2, 1, 1, GL_RED, GL_UNSIGNED_BYTE, mapped);
+    printf("read GL_RED through R_TO_R: %02x\n", mapped[0]);
+    glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+    glPixelTransferf(GL_DEPTH_SCALE, 0.5f);
+    glPixelTransferf(GL_DEPTH_BIAS, 0.125f);
+    GLfloat dz = 0.0f;
+    GLushort dus = 0;
+    glReadPixels(2, 2, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &dz);
+    glReadPixels(2, 2, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, &dus);
+    printf("read depth with scale and bias: %.4f %u\n", (double)dz, (unsigned)dus);
+    probe_error("the reads");
     probe_done(ctx);
     return 0;
 }

@@ -10,7 +10,9 @@
  *     integer types, in float for GL_FLOAT as Mesa sums it (Mesa's own GL_INT and
  *     GL_UNSIGNED_INT luminance overflows at 1.0; PGL gives the exact values instead);
  *   - depth goes through a float first, then Mesa's conversion macros, except
- *     GL_UNSIGNED_INT which replicates the stored bits (unless bytes are swapped).
+ *     GL_UNSIGNED_INT which replicates the stored bits (unless bytes are swapped);
+ *   - under a pixel transfer that changes values (scale, bias, GL_MAP_COLOR; depth scale
+ *     and bias) everything goes through floats, rounded to nearest into the type.
  * Client memory may be unaligned (GL_PACK_ALIGNMENT 1 with shorts), so every value is
  * stored with memcpy.
  *
@@ -131,11 +133,83 @@ static void store_depth(unsigned char *dst, GLenum type, uint32_t z, uint32_t de
     }
 }
 
+const pgl_pixel_state *pgl_pack_transfer(const pgl_pixel_state *t, GLenum format)
+{
+    if (format == GL_DEPTH_COMPONENT)
+        return t->depth_scale != 1.0f || t->depth_bias != 0.0f ? t : NULL;
+    if (t->map_color)
+        return t;
+    for (int k = 0; k < 4; k++)
+        if (t->scale[k] != 1.0f || t->bias[k] != 0.0f)
+            return t;
+    return NULL;
+}
+
+static float clamp01(float f)
+{
+    return f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f;
+}
+
+/* A colour component in [0, 1] as type, rounded to nearest (Mesa's float packing). */
+static void store_color_float(unsigned char *dst, GLenum type, float f, int swap)
+{
+    switch (type) {
+    case GL_UNSIGNED_BYTE: { GLubyte v = (GLubyte)lrintf(f * 255.0f); store(dst, &v, 1, swap); break; }
+    case GL_BYTE: { GLbyte v = (GLbyte)lrintf(f * 127.0f); store(dst, &v, 1, swap); break; }
+    case GL_UNSIGNED_SHORT: { GLushort v = (GLushort)lrintf(f * 65535.0f); store(dst, &v, 2, swap); break; }
+    case GL_SHORT: { GLshort v = (GLshort)lrintf(f * 32767.0f); store(dst, &v, 2, swap); break; }
+    case GL_UNSIGNED_INT: { GLuint v = (GLuint)llrint((double)f * 4294967295.0); store(dst, &v, 4, swap); break; }
+    case GL_INT: { GLint v = (GLint)llrint((double)f * 2147483647.0); store(dst, &v, 4, swap); break; }
+    default: store(dst, &f, 4, swap); break;
+    }
+}
+
+/* One colour pixel through the pixel transfer (section 4.3.2): scale and bias, the
+ * RGBA-to-RGBA maps under GL_MAP_COLOR, clamping, then format's components as type. */
+static void pack_transferred(unsigned char *dst, const unsigned rgba[4], const pgl_pixel_state *t,
+                             const pgl_pixel_maps_state *m, GLenum format, GLenum type, int size,
+                             int swap)
+{
+    float c[4];
+    for (int k = 0; k < 4; k++) {
+        c[k] = (float)rgba[k] * (1.0f / 255.0f) * t->scale[k] + t->bias[k];
+        if (t->map_color && m) {
+            const int map = (int)(GL_PIXEL_MAP_R_TO_R - GL_PIXEL_MAP_I_TO_I) + k;
+            c[k] = m->map[map][lrintf(clamp01(c[k]) * (float)(m->size[map] - 1))];
+        }
+        c[k] = clamp01(c[k]);
+    }
+    float v[4];
+    int n = 0;
+    switch (format) {
+    case GL_RED: v[n++] = c[0]; break;
+    case GL_GREEN: v[n++] = c[1]; break;
+    case GL_BLUE: v[n++] = c[2]; break;
+    case GL_ALPHA: v[n++] = c[3]; break;
+    case GL_RGB: v[n++] = c[0]; v[n++] = c[1]; v[n++] = c[2]; break;
+    case GL_RGBA: v[n++] = c[0]; v[n++] = c[1]; v[n++] = c[2]; v[n++] = c[3]; break;
+    case GL_LUMINANCE: case GL_LUMINANCE_ALPHA:
+        v[n++] = clamp01(c[0] + c[1] + c[2]);
+        if (format == GL_LUMINANCE_ALPHA)
+            v[n++] = c[3];
+        break;
+    default: return;
+    }
+    for (int k = 0; k < n; k++)
+        store_color_float(dst + k * size, type, v[k], swap);
+}
+
 /* Writes one colour pixel (at px, its channels at off[0..3]) in format as type. */
 static void pack_color_pixel(unsigned char *dst, const uint8_t *px, const uint8_t off[4],
-                             int has_alpha, GLenum format, GLenum type, int size, int swap)
+                             int has_alpha, GLenum format, GLenum type, int size, int swap,
+                             const pgl_pack_source *src)
 {
     unsigned r = px[off[0]], g = px[off[1]], b = px[off[2]], a = has_alpha ? px[off[3]] : 255u;
+    if (src->transfer) {
+        const unsigned rgba[4] = {r, g, b, a};
+        pack_transferred(dst, rgba, src->transfer, src->maps, format, type, size, swap);
+        return;
+    }
     unsigned c[4];
     int n = 0;
     switch (format) {
@@ -209,12 +283,17 @@ void pgl_pack_pixels(const pgl_pack_source *src, GLint x, GLint y, GLsizei width
         const uint8_t *crow_px = depth ? NULL : src->color + stored * crow;
         unsigned char *out = base + (size_t)j * stride + (size_t)i0 * group;
         for (int64_t i = i0; i < i1; i++, out += group) {
-            if (depth)
+            if (depth && src->transfer) {
+                const pgl_pixel_state *t = src->transfer;
+                const float f = depth_to_float(src->depth[row + (size_t)(x + i)], src->depth_max);
+                store_color_float(out, type, clamp01(f * t->depth_scale + t->depth_bias), swap);
+            } else if (depth) {
                 store_depth(out, type, src->depth[row + (size_t)(x + i)], src->depth_max,
                             swap);
+            }
             else
                 pack_color_pixel(out, crow_px + cbytes * (size_t)(x + i), off,
-                                 src->color_has_alpha, format, type, size, swap);
+                                 src->color_has_alpha, format, type, size, swap, src);
         }
     }
 }

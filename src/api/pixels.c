@@ -110,6 +110,7 @@ static void pack_depth_row(void *user, int32_t wy, const uint32_t *values)
         .height = 1,
         .depth = values,
         .depth_max = r->ctx->band.depth_max,
+        .transfer = pgl_pack_transfer(&r->ctx->gl.pixel, GL_DEPTH_COMPONENT),
     };
     /* Region row j is source row (y - wy) + j: row 0 only for j = wy - y. */
     pgl_pack_pixels(&src, r->x, (GLint)((int64_t)r->y - wy), r->width, r->height,
@@ -225,6 +226,8 @@ PGL_API void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenu
         .color = ctx->buffer,
         .color_has_alpha = !(ctx->format == OSMESA_RGB || ctx->format == OSMESA_BGR),
         .color_top_first = !ctx->y_up,
+        .transfer = pgl_pack_transfer(&ctx->gl.pixel, format),
+        .maps = &ctx->gl.pixel_maps,
     };
     static const struct { GLenum format; int bytes; uint8_t offset[4]; } layouts[] = {
         {OSMESA_RGBA, 4, {0, 1, 2, 3}}, {OSMESA_BGRA, 4, {2, 1, 0, 3}},
