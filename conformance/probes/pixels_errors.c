@@ -145,5 +145,36 @@ int main(void)
     printf("read depth with scale and bias: %.4f %u\n", (double)dz, (unsigned)dus);
     probe_error("the reads");
     probe_done(ctx);
+
+    /* Stencil indices read through the index arithmetic and S_TO_S. */
+    static unsigned char sbuf[8 * 8 * 4];
+    OSMesaContext sctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
+    if (!sctx || !OSMesaMakeCurrent(sctx, sbuf, GL_UNSIGNED_BYTE, 8, 8))
+        return 1;
+    glClearStencil(0x35);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glPixelTransferi(GL_INDEX_OFFSET, 3);
+    glPixelTransferi(GL_INDEX_SHIFT, 1);
+    GLubyte sub = 0;
+    GLushort sus = 0;
+    GLfloat sf = 0.0f;
+    glReadPixels(1, 1, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &sub);
+    glReadPixels(1, 1, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_SHORT, &sus);
+    glReadPixels(1, 1, 1, 1, GL_STENCIL_INDEX, GL_FLOAT, &sf);
+    printf("stencil 0x35 read with shift 1, offset 3: %u %u %.1f\n", (unsigned)sub,
+           (unsigned)sus, (double)sf);
+    glPixelTransferi(GL_INDEX_SHIFT, -2);
+    glReadPixels(1, 1, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &sub);
+    printf("with shift -2, offset 3: %u\n", (unsigned)sub);
+    glPixelTransferi(GL_INDEX_SHIFT, 0);
+    glPixelTransferi(GL_INDEX_OFFSET, 0);
+    const GLfloat sts[4] = {7.0f, 20.0f, 33.0f, 46.0f};
+    glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 4, sts);
+    glPixelTransferi(GL_MAP_STENCIL, GL_TRUE);
+    glReadPixels(1, 1, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &sub);
+    printf("through S_TO_S (0x35 & 3 = 1): %u\n", (unsigned)sub);
+    glPixelTransferi(GL_MAP_STENCIL, GL_FALSE);
+    probe_error("the stencil reads");
+    OSMesaDestroyContext(sctx);
     return 0;
 }

@@ -137,6 +137,8 @@ const pgl_pixel_state *pgl_pack_transfer(const pgl_pixel_state *t, GLenum format
 {
     if (format == GL_DEPTH_COMPONENT)
         return t->depth_scale != 1.0f || t->depth_bias != 0.0f ? t : NULL;
+    if (format == GL_STENCIL_INDEX)
+        return t->index_shift != 0 || t->index_offset != 0 || t->map_stencil ? t : NULL;
     if (t->map_color)
         return t;
     for (int k = 0; k < 4; k++)

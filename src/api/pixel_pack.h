@@ -35,14 +35,15 @@ typedef struct pgl_pack_source {
     size_t color_row_bytes;
     int color_top_first;
     const uint8_t *stencil;     /* width * height stencil values, or NULL */
-    /* The pixel transfer of colours and depths (GL 1.1 section 4.3.2: scale and bias,
-     * GL_MAP_COLOR's maps), NULL when it changes nothing (pgl_pack_transfer). */
+    /* The pixel transfer (GL 1.1 section 4.3.2: scale and bias, GL_MAP_COLOR's maps; the
+     * index arithmetic and GL_MAP_STENCIL for stencil), NULL when it changes nothing
+     * (pgl_pack_transfer). */
     const pgl_pixel_state *transfer;
     const pgl_pixel_maps_state *maps;
 } pgl_pack_source;
 
 /* transfer when it changes the values of format (colour scale, bias or GL_MAP_COLOR;
- * depth scale or bias), else NULL. */
+ * depth scale or bias; index shift, offset or GL_MAP_STENCIL), else NULL. */
 const pgl_pixel_state *pgl_pack_transfer(const pgl_pixel_state *transfer, GLenum format);
 
 /* Components per pixel of a colour or depth format (GL_RED ... GL_LUMINANCE_ALPHA,

@@ -1,8 +1,8 @@
 /* Packing stencil indices into client memory (GL 1.1 section 4.3.2, see pixel_pack.h).
  *
- * A stencil value is an index: with no index shift or offset and no GL_MAP_STENCIL
- * (PGL has no pixel transfer state, so these are GL's initial values), the final
- * conversion masks it to the type's largest index (table 4.8: 2^8 - 1 for
+ * A stencil value is an index: shifted and offset by GL_INDEX_SHIFT and GL_INDEX_OFFSET
+ * and looked up in S_TO_S under GL_MAP_STENCIL (src->transfer, when any of them is
+ * set), then the final conversion masks it to the type's largest index (table 4.8: 2^8 - 1 for
  * GL_UNSIGNED_BYTE, 2^7 - 1 for GL_BYTE, ...; 8-bit values are changed only by GL_BYTE)
  * or, for GL_FLOAT, converts it to a float. GL_BITMAP takes each index's low bit, packed
  * eight to a byte from the most significant bit (least significant with
@@ -32,6 +32,26 @@ static void store_index(unsigned char *dst, GLenum type, unsigned s, int swap)
     case GL_INT: { GLint v = (GLint)s; store_swapped(dst, &v, 4, swap); break; }
     default: { GLfloat v = (GLfloat)s; store_swapped(dst, &v, 4, swap); break; }
     }
+}
+
+/* A stencil value through the index arithmetic and S_TO_S (section 3.6.3), as the
+ * final conversion takes it (masked by the caller's type). */
+static unsigned transferred(const pgl_pack_source *src, uint8_t stencil)
+{
+    const pgl_pixel_state *t = src->transfer;
+    if (!t)
+        return stencil;
+    int64_t v = stencil;
+    if (t->index_shift > 0)
+        v = t->index_shift < 32 ? v * ((int64_t)1 << t->index_shift) : 0;
+    else if (t->index_shift < 0)
+        v = t->index_shift > -63 ? v >> -t->index_shift : 0;
+    v += t->index_offset;
+    if (t->map_stencil && src->maps) {
+        const int k = (int)(GL_PIXEL_MAP_S_TO_S - GL_PIXEL_MAP_I_TO_I);
+        v = (int64_t)src->maps->map[k][(uint64_t)v & (uint64_t)(src->maps->size[k] - 1)];
+    }
+    return (unsigned)(uint64_t)v;
 }
 
 /* Bytes from one GL_BITMAP row to the next (section 3.6.3: a ceil(l / 8a)). */
@@ -67,14 +87,15 @@ void pgl_pack_stencil(const pgl_pack_source *src, GLint x, GLint y, GLsizei widt
         unsigned char *out = base + (size_t)j * stride;
         for (int64_t i = i0; i < i1; i++) {
             if (bitmap) {
+                const unsigned value = transferred(src, row[x + i]);
                 const size_t bit = (size_t)pack->skip_pixels + (size_t)i;
                 const unsigned in_byte = (unsigned)(bit % 8);
                 const unsigned shift = pack->lsb_first ? in_byte : 7u - in_byte;
                 unsigned char *b = out + bit / 8;
-                *b = (unsigned char)((*b & ~(1u << shift)) | ((row[x + i] & 1u) << shift));
+                *b = (unsigned char)((*b & ~(1u << shift)) | ((value & 1u) << shift));
             } else {
                 store_index(out + ((size_t)pack->skip_pixels + (size_t)i) * (size_t)size, type,
-                            row[x + i], swap);
+                            transferred(src, row[x + i]), swap);
             }
         }
     }

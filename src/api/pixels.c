@@ -127,6 +127,8 @@ static void pack_stencil_row(void *user, int32_t wy, const uint8_t *values)
         .width = r->ctx->band.width,
         .height = 1,
         .stencil = values,
+        .transfer = pgl_pack_transfer(&r->ctx->gl.pixel, GL_STENCIL_INDEX),
+        .maps = &r->ctx->gl.pixel_maps,
     };
     pgl_pack_stencil(&src, r->x, (GLint)((int64_t)r->y - wy), r->width, r->height, r->type,
                      &r->ctx->pack, r->pixels);
