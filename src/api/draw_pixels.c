@@ -79,15 +79,13 @@ GLenum pgl_check_draw_pixels(const pgl_list_arg *a, const char **why)
 
 /* The source indices [*lo, *hi] that window pixels [0, size) take from an image of n
  * pixels at o with zoom z (pixels/pixel_rect.c's rule); *lo > *hi when none. */
-static void visible(double o, double z, int64_t n, int64_t size, int row, int64_t *lo,
-                    int64_t *hi)
+static void visible(double o, double z, int64_t n, int64_t size, int64_t *lo, int64_t *hi)
 {
     *lo = 1;
     *hi = 0;
     if (z == 0.0 || n <= 0 || size <= 0)
         return;
     const double ta = (0.5 - o) / z, tb = ((double)size - 0.5 - o) / z;
-    (void)row;
     const double a = floor(ta), b = floor(tb);
     double first = fmax(fmin(a, b), 0.0), last = fmin(fmax(a, b), (double)(n - 1));
     if (!(first <= last))
@@ -193,7 +191,7 @@ static int convert(pgl_context *ctx, GLenum format, GLenum type, const pgl_pixel
  * zoom is below 1 (the image is then resampled to the window's pixels and drawn at zoom
  * 1 there), and the map is allocated (freed by the caller). count 0: none, or -1 without
  * memory. */
-static int pick_axis(double o, double z, int64_t n, int64_t size, int row, axis_pick *p,
+static int pick_axis(double o, double z, int64_t n, int64_t size, axis_pick *p,
                      int64_t *start)
 {
     p->first = 0;
@@ -202,7 +200,7 @@ static int pick_axis(double o, double z, int64_t n, int64_t size, int row, axis_
     if (!isfinite(z) || z == 0.0 || !isfinite(o))
         return 0;
     int64_t lo, hi;
-    visible(o, z, n, size, row, &lo, &hi);
+    visible(o, z, n, size, &lo, &hi);
     if (lo > hi)
         return 0;
     p->first = lo;
@@ -242,8 +240,8 @@ void pgl_apply_draw_pixels(pgl_context *ctx, const pgl_list_arg *a)
     const float zx = ctx->gl.pixel.zoom_x, zy = ctx->gl.pixel.zoom_y;
     axis_pick cols, rows;
     int64_t cx = 0, cy = 0;
-    const int short_x = pick_axis(r->window[0], zx, width, ctx->width, 0, &cols, &cx) != 0;
-    const int short_y = pick_axis(r->window[1], zy, height, ctx->height, 1, &rows, &cy) != 0;
+    const int short_x = pick_axis(r->window[0], zx, width, ctx->width, &cols, &cx) != 0;
+    const int short_y = pick_axis(r->window[1], zy, height, ctx->height, &rows, &cy) != 0;
     pgl_cmd_pixels *cmd = NULL;
     int failed = short_x || short_y;
     if (!failed && cols.count > 0 && rows.count > 0) {

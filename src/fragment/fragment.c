@@ -216,13 +216,11 @@ static void apply_pixels(const pgl_band *band, const pgl_frag_state *state,
 
 /* A stencil span (raster/span.h): values written through the stencil write mask, as
  * glDrawPixels(GL_STENCIL_INDEX) writes them; cut like a pixel span. */
-static void apply_stencils(const pgl_frag_state *state, const pgl_span *span,
-                           const span_cut *cut, uint8_t write_mask)
+static void apply_stencils(const pgl_span *span, const span_cut *cut, uint8_t write_mask)
 {
     uint8_t *stencil = cut->stencil;
     if (!stencil)
         return;
-    (void)state;
     const int64_t first = PGL_SPAN_PIXELS_FIRST(span->flags);
     const int64_t begin = cut->first > first ? cut->first : first;
     const int64_t end = cut->end < first + PGL_SPAN_MAX_PIXELS ? cut->end
@@ -723,7 +721,7 @@ void pgl_frag_apply_span(const pgl_band *band, const pgl_frag_state *state, cons
     if (!cut_span(band, span, &cut))
         return;
     if (span->flags & PGL_SPAN_STENCILS) {
-        apply_stencils(state, span, &cut, state->stencil_draw_mask);
+        apply_stencils(span, &cut, state->stencil_draw_mask);
         return;
     }
     if (span->flags & (PGL_SPAN_PIXELS | PGL_SPAN_DEPTHS)) {
@@ -828,7 +826,7 @@ void pgl_frag_apply_span_general(const pgl_band *band, const pgl_frag_state *sta
     if (!cut_span(band, span, &cut))
         return;
     if (span->flags & PGL_SPAN_STENCILS)
-        apply_stencils(state, span, &cut, state->stencil_draw_mask);
+        apply_stencils(span, &cut, state->stencil_draw_mask);
     else if (span->flags & (PGL_SPAN_PIXELS | PGL_SPAN_DEPTHS))
         apply_pixels(band, state, span, &cut);
     else

@@ -43,12 +43,11 @@ static void window_range(float o, float z, int32_t n, int32_t clip0, int32_t cli
         *hi = *lo;
 }
 
-/* The source index of window column (or row, when row) c, or -1 outside the image. */
-static int32_t source_index(int32_t c, float o, float z, int32_t n, int row)
+/* The source index of window column (or row) c, or -1 outside the image. */
+static int32_t source_index(int32_t c, float o, float z, int32_t n)
 {
     if (z == 0.0f)
         return -1;
-    (void)row;
     const double s = floor(((double)c + 0.5 - (double)o) / (double)z);
     return s >= 0.0 && s < (double)n ? (int32_t)s : -1;
 }
@@ -166,14 +165,14 @@ static void draw_image(const pgl_geometry_setup *g, const pgl_frag_state *frag,
     }
     const int32_t piece = cmd->kind == PGL_PIXELS_DEPTH ? PGL_SPAN_MAX_DEPTHS : PGL_SPAN_MAX_PIXELS;
     for (int32_t y = r0; y < r1; y++) {
-        const int32_t j = source_index(y, cmd->y, cmd->zoom_y, cmd->height, 1);
+        const int32_t j = source_index(y, cmd->y, cmd->zoom_y, cmd->height);
         if (j < 0)
             continue;
         const size_t row = (size_t)j * (size_t)cmd->width;
         sp.y = y;
         sp.n = 0;
         for (int32_t x = c0; x <= c1; x++) {
-            const int32_t i = x < c1 ? source_index(x, cmd->x, cmd->zoom_x, cmd->width, 0) : -1;
+            const int32_t i = x < c1 ? source_index(x, cmd->x, cmd->zoom_x, cmd->width) : -1;
             if (i >= 0) {
                 if (sp.n == 0) {
                     sp.x = x;
