@@ -175,6 +175,22 @@ int main(void)
     printf("through S_TO_S (0x35 & 3 = 1): %u\n", (unsigned)sub);
     glPixelTransferi(GL_MAP_STENCIL, GL_FALSE);
     probe_error("the stencil reads");
+    /* A colour-index texture image through the current I_TO_R ... I_TO_A maps. */
+    GLfloat ir[4] = {0.0f, 0.25f, 0.5f, 1.0f}, ig[2] = {1.0f, 0.5f}, ia[1] = {0.75f};
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 4, ir);
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_G, 2, ig);
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_A, 1, ia);
+    const GLubyte indices[4] = {0, 1, 2, 7};
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, indices);
+    GLubyte texels[16];
+    memset(texels, 0xEE, sizeof texels);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    printf("colour-index texture through the maps:");
+    for (int k = 0; k < 16; k++)
+        printf(" %02x", texels[k]);
+    printf("\n");
+    probe_error("the colour-index texture");
     OSMesaDestroyContext(sctx);
     return 0;
 }

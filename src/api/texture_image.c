@@ -46,6 +46,20 @@ static void put_unpack(pgl_list_arg *a, const pgl_pixel_store *u)
     a[5].i = u->alignment;
 }
 
+/* Colour indices become RGBA through the current I_TO_R ... I_TO_A maps (glPixelMap,
+ * GL 1.1 section 3.6.3, which 3.8.1 applies to texture images). */
+static pgl_tex_index_maps current_index_maps(const pgl_context *ctx)
+{
+    pgl_tex_index_maps m;
+    const pgl_pixel_maps_state *p = &ctx->gl.pixel_maps;
+    for (int k = 0; k < 4; k++) {
+        const int map = (int)(GL_PIXEL_MAP_I_TO_R - GL_PIXEL_MAP_I_TO_I) + k;
+        m.size[k] = p->size[map];
+        m.map[k] = p->map[map];
+    }
+    return m;
+}
+
 static pgl_pixel_store get_unpack(const pgl_list_arg *a)
 {
     return (pgl_pixel_store){
@@ -144,8 +158,9 @@ void pgl_apply_tex_image(pgl_context *ctx, const pgl_list_arg *a)
         /* nothing to fill */
     } else if (a[A_PIXELS].p) {
         const pgl_pixel_store unpack = get_unpack(&a[A_UNPACK]);
-        pgl_tex_unpack(&unpack, width, height, a[A_FORMAT].u, a[A_TYPE].u, a[A_PIXELS].p, &fmt,
-                       texels->data);
+        const pgl_tex_index_maps maps = current_index_maps(ctx);
+        pgl_tex_unpack_mapped(&unpack, width, height, a[A_FORMAT].u, a[A_TYPE].u,
+                              a[A_PIXELS].p, &fmt, &maps, texels->data);
     } else {
         memset(texels->data, 0, bytes);
     }
@@ -203,7 +218,9 @@ void pgl_apply_tex_sub_image(pgl_context *ctx, const pgl_list_arg *a)
     }
     const pgl_tex_image *dst = &levels->level[level];
     const pgl_pixel_store unpack = get_unpack(&a[S_UNPACK]);
-    pgl_tex_unpack(&unpack, w, h, a[S_FORMAT].u, a[S_TYPE].u, a[S_PIXELS].p, &dst->format, sub);
+    const pgl_tex_index_maps maps = current_index_maps(ctx);
+    pgl_tex_unpack_mapped(&unpack, w, h, a[S_FORMAT].u, a[S_TYPE].u, a[S_PIXELS].p, &dst->format,
+                          &maps, sub);
     const GLint row0 = dims == 2 ? y + b : 0;
     for (GLint r = 0; r < h; r++)
         memcpy(texels->data + (((size_t)(row0 + r) * (size_t)dst->width) + (size_t)(x + b)) * 4,
