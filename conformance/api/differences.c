@@ -940,6 +940,142 @@ static void tess_fan_shortcut(void)
     check(wrong == 0, "the tessellated contour covers its ODD region, each point once");
 }
 
+/* Bitmaps (issue 16): a zero-size glBitmap compiled into a list moves the raster
+ * position (Mesa 22: GL_OUT_OF_MEMORY, no move); a bitmap is drawn with the fragment
+ * state of its call and fogged with the raster distance (Mesa 22 keeps glyphs in a
+ * cache drawn later with the state of then, and does not fog them). */
+static void bitmaps(void)
+{
+    unsigned char buffer[16 * 16 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 16, 16), "a bitmap context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0, 16, 0, 16, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glRasterPos2i(2, 3);
+    glNewList(1, GL_COMPILE);
+    glBitmap(0, 0, 0.0f, 0.0f, 4.0f, 5.0f, NULL);
+    glEndList();
+    glCallList(1);
+    GLfloat pos[4] = {0};
+    glGetFloatv(GL_CURRENT_RASTER_POSITION, pos);
+    check(glGetError() == GL_NO_ERROR && pos[0] == 6.0f && pos[1] == 8.0f,
+          "a compiled zero-size glBitmap moves the raster position, without an error");
+
+    static const GLubyte ones[4 * 4] = {0xff, 0, 0, 0, 0xff, 0, 0, 0,
+                                         0xff, 0, 0, 0, 0xff, 0, 0, 0};
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClearDepth(0.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glColor3f(1.0f, 1.0f, 1.0f);
+    glRasterPos2i(4, 4);
+    glBitmap(8, 4, 0.0f, 0.0f, 0.0f, 0.0f, ones); /* fails the depth test of its call */
+    glDisable(GL_DEPTH_TEST);
+    glFinish();
+    check(buffer[(4 * 16 + 5) * 4] == 0, "a bitmap is depth-tested with the state of its call");
+
+    const GLfloat grey[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 0.0f);
+    glFogf(GL_FOG_END, 1.0f);
+    glFogfv(GL_FOG_COLOR, grey);
+    glColor3f(1.0f, 0.0f, 0.0f);
+    glRasterPos2i(4, 10); /* the raster distance is above 10: all fog */
+    glBitmap(8, 4, 0.0f, 0.0f, 0.0f, 0.0f, ones);
+    glDisable(GL_FOG);
+    glFinish();
+    const unsigned char *p = &buffer[(11 * 16 + 5) * 4];
+    check(p[0] == 128 && p[1] == 128 && p[2] == 128, "a bitmap is fogged by the raster distance");
+    OSMesaDestroyContext(ctx);
+}
+
+/* glDrawPixels' transfer where Mesa 22 differs (issue 16): index shift and offset on
+ * colour and stencil indices, GL_BITMAP indices, the blue and alpha maps, S_TO_S. */
+static void draw_pixels_transfer(void)
+{
+    unsigned char buffer[8 * 8 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
+    check(ctx && OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 8, 8), "a pixels context");
+    if (!ctx)
+        return;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0, 8, 0, 8, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    GLfloat ramp[8];
+    for (int i = 0; i < 8; i++)
+        ramp[i] = (float)i / 7.0f;
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 8, ramp);
+    const GLubyte one = 1;
+    glPixelTransferi(GL_INDEX_SHIFT, 1);
+    glPixelTransferi(GL_INDEX_OFFSET, 1);
+    glRasterPos2i(0, 0);
+    glDrawPixels(1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, &one);
+    const GLubyte bit = 0x80;
+    glRasterPos2i(1, 0);
+    glDrawPixels(1, 1, GL_COLOR_INDEX, GL_BITMAP, &bit);
+    glPixelTransferi(GL_INDEX_SHIFT, 0);
+    glPixelTransferi(GL_INDEX_OFFSET, 0);
+    const GLfloat full[2] = {1.0f, 1.0f};
+    glPixelMapfv(GL_PIXEL_MAP_B_TO_B, 2, full);
+    glPixelMapfv(GL_PIXEL_MAP_A_TO_A, 2, full);
+    glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+    const GLubyte dark[4] = {0, 0, 0, 0};
+    glRasterPos2i(2, 0);
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, dark);
+    glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+    glPixelTransferi(GL_INDEX_SHIFT, 2);
+    glRasterPos2i(0, 1);
+    glDrawPixels(1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &one);
+    glPixelTransferi(GL_INDEX_SHIFT, 0);
+    glRasterPos2i(1, 1);
+    glDrawPixels(1, 1, GL_STENCIL_INDEX, GL_BITMAP, &bit);
+    const GLfloat s_to_s[2] = {9.0f, 200.0f};
+    glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 2, s_to_s);
+    glPixelTransferi(GL_MAP_STENCIL, GL_TRUE);
+    glRasterPos2i(2, 1);
+    glDrawPixels(1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &one);
+    glPixelTransferi(GL_MAP_STENCIL, GL_FALSE);
+    /* A fractional raster position is not rounded: 3.6 with zoom 1 covers centre 4.5. */
+    const GLubyte white[4] = {255, 255, 255, 255};
+    glRasterPos2f(3.6f, 3.0f);
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, white);
+    glFinish();
+    check(glGetError() == GL_NO_ERROR, "the transfer draws give no error");
+    check(buffer[0] == 109, "a colour index is shifted and offset (1 -> 3) before I_TO_R");
+    check(buffer[4] == 109,
+          "a GL_BITMAP colour index is 1, shifted and offset likewise");
+    check(buffer[8 + 2] == 255 && buffer[8 + 3] == 255, "B_TO_B and A_TO_A map blue and alpha");
+    check(buffer[(3 * 8 + 4) * 4] == 255 && buffer[(3 * 8 + 3) * 4] == 0,
+          "a fractional raster position is not rounded");
+    GLubyte st[3] = {0, 0, 0};
+    glReadPixels(0, 1, 3, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, st);
+    check(st[0] == 4, "a stencil index is shifted (1 << 2)");
+    check(st[1] == 1, "GL_STENCIL_INDEX with GL_BITMAP draws the bits");
+    check(st[2] == 200, "S_TO_S maps stencil index 1 to its entry");
+    glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    check(glGetError() == GL_NO_ERROR, "glDrawPixels of a NULL image is no error");
+    /* glReadPixels as GL_FLOAT through a scale clamps to [0, 1] (4.3.2). */
+    glPixelTransferf(GL_RED_SCALE, 4.0f);
+    GLfloat red = 0.0f;
+    glReadPixels(0, 0, 1, 1, GL_RED, GL_FLOAT, &red);
+    glPixelTransferf(GL_RED_SCALE, 1.0f);
+    check(glGetError() == GL_NO_ERROR && red == 1.0f, "a scaled GL_FLOAT read clamps to 1");
+    /* glCopyPixels(GL_STENCIL) applies the index offset too. */
+    glPixelTransferi(GL_INDEX_OFFSET, 5);
+    glRasterPos2i(4, 1);
+    glCopyPixels(0, 1, 1, 1, GL_STENCIL);
+    glPixelTransferi(GL_INDEX_OFFSET, 0);
+    GLubyte copied = 0;
+    glReadPixels(4, 1, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &copied);
+    check(glGetError() == GL_NO_ERROR && copied == 9, "glCopyPixels(GL_STENCIL) offsets the index (4 + 5)");
+    OSMesaDestroyContext(ctx);
+}
+
 int main(void)
 {
     static unsigned char buffer[4 * 4 * 4];
@@ -1001,6 +1137,8 @@ int main(void)
     smooth_coverage();
     smooth_line_perspective();
     tess_fan_shortcut();
+    bitmaps();
+    draw_pixels_transfer();
     if (failures)
         return 1;
     printf("differences from Mesa: all checks passed\n");

@@ -240,3 +240,8 @@ pgl_parallel_test(accum_partitioned_3 3 accum_partitioned TIMEOUT 60)
 pgl_parallel_test(accum_partitioned_4_strips 4 accum_partitioned TIMEOUT 60 ENV PGL_ROWS=strips)
 pgl_parallel_test(accum_partitioned_2_messages 2 accum_partitioned TIMEOUT 60
                   ENV PGL_TRANSPORT=messages)
+# Partitioned streams with bitmaps, pixel rectangles and glCopyPixels (issue 16): the
+# one-rank run draws everything; the others split it, and must give the same bytes.
+pgl_parallel_program(pixels_partitioned)
+pgl_parallel_compare(pixels_partitioned pixels_partitioned split
+  1 2 3 4 3,PGL_MESSAGE_SPANS=1 2,PGL_ROWS=strips 3,PGL_TRANSPORT=messages)

@@ -99,3 +99,6 @@ pgl_add_probe(eval_errors RANKS 3)
 pgl_add_probe(accum RANKS 3)
 # Antialiasing state (issue 15): the three caps, their attribute groups, lists, hints.
 pgl_add_probe(smooth_state)
+# The raster position and pixel transfer state (issue 16), also at 3 ranks.
+pgl_add_probe(raster_pixels RANKS 3)
+pgl_add_probe(pixels_errors RANKS 3)

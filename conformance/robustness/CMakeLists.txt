@@ -78,3 +78,10 @@ add_executable(robust_hostile_accum_smooth hostile_accum_smooth.c)
 target_link_libraries(robust_hostile_accum_smooth PRIVATE pgl m)
 add_test(NAME robust.hostile_accum_smooth COMMAND robust_hostile_accum_smooth)
 set_tests_properties(robust.hostile_accum_smooth PROPERTIES LABELS robustness TIMEOUT 300)
+
+# Hostile pixel rectangles and bitmaps (issue 16): a billion-pixel glDrawPixels, hostile
+# zooms, positions and glCopyPixels rectangles.
+add_executable(robust_hostile_pixels hostile_pixels.c)
+target_link_libraries(robust_hostile_pixels PRIVATE pgl m)
+add_test(NAME robust.hostile_pixels COMMAND robust_hostile_pixels)
+set_tests_properties(robust.hostile_pixels PROPERTIES LABELS robustness TIMEOUT 300)

@@ -212,3 +212,28 @@ foreach(variant fill boundary edges list)
 endforeach()
 # One GL_TRIANGLES primitive per polygon, cut into small batches between the ranks.
 pgl_add_scene(batches_tess_edges SOURCE tess.c ARGS edges VARIANTS ${PGL_BATCH_VARIANTS})
+# Bitmaps and the raster position (issue 16): text over a lit scene, every unpack
+# setting, the fragment operations. Flat raster colours: strict; the lit label's colour
+# is computed in floating point (section 2.13, as the lighting scenes), so it may differ
+# by a little. Batches of 1 cut the glyphs between the ranks.
+pgl_add_scene(bitmaps_text SOURCE bitmaps.c ARGS text COMPARE ${SMOOTH_COLOURS}
+              VARIANTS default PGL_BATCH=1)
+pgl_add_scene(bitmaps_unpack SOURCE bitmaps.c ARGS unpack)
+pgl_add_scene(bitmaps_ops SOURCE bitmaps.c ARGS ops)
+# glDrawPixels (issue 16): every format and type, zoom, transfer and maps, depth and
+# stencil images, deferred changes, the fragment operations. Strict, but for the pixel
+# transfer: scale, bias and the map lookups are floating-point arithmetic whose
+# rounding GL 1.1 leaves open (sections 2.1.1, 3.6.3), so those channels may differ by
+# a little (SMOOTH_COLOURS, as for smooth shading).
+foreach(v formats zoom depth ops)
+  pgl_add_scene(draw_pixels_${v} SOURCE draw_pixels.c ARGS ${v})
+endforeach()
+foreach(v transfer changed)
+  pgl_add_scene(draw_pixels_${v} SOURCE draw_pixels.c ARGS ${v} COMPARE ${SMOOTH_COLOURS})
+endforeach()
+# glCopyPixels (issue 16): colour (zoom, overlap, edges, transfer, lists), depth,
+# stencil. The copied triangle has smooth colours and the transfer is floating-point
+# arithmetic (SMOOTH_COLOURS, as shading_smooth and draw_pixels_transfer).
+pgl_add_scene(copy_pixels_color SOURCE copy_pixels.c ARGS color COMPARE ${SMOOTH_COLOURS})
+pgl_add_scene(copy_pixels_depth SOURCE copy_pixels.c ARGS depth COMPARE ${SMOOTH_COLOURS})
+pgl_add_scene(copy_pixels_stencil SOURCE copy_pixels.c ARGS stencil)

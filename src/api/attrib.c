@@ -66,6 +66,9 @@ static const attrib_group groups[] = {
     GROUP(GL_POLYGON_STIPPLE_BIT, polygon_stipple),
     /* Evaluators: the map enables, GL_AUTO_NORMAL and the grids (api/eval_*.c). */
     GROUP(GL_EVAL_BIT, eval),
+    /* The raster position; zoom, transfer and maps (api/raster_pos.c, pixel_transfer.c). */
+    GROUP(GL_CURRENT_BIT, raster),
+    GROUP(GL_PIXEL_MODE_BIT, pixel),
 };
 #undef GROUP
 

@@ -96,6 +96,7 @@ void pgl_state_init(pgl_gl_state *s, int width, int height)
     /* Evaluators (table 6.22): every map disabled, one-segment grids over [0, 1]. */
     s->eval.grid1_n = s->eval.grid2_n[0] = s->eval.grid2_n[1] = 1;
     s->eval.grid1_u[1] = s->eval.grid2_domain[1] = s->eval.grid2_domain[3] = 1.0f;
+    pgl_pixel_state_init(s);
 }
 
 static void stack_init(pgl_matrix_stack *stack, float (*store)[16], int max_depth)

@@ -28,6 +28,7 @@ void pgl_coop_from_state(const pgl_draw_state *s, const pgl_band *band, pgl_coop
     pgl_frag_stencil_setup(&c->frag, s->stencil.test, band->stencil != NULL, s->stencil.func,
                            s->stencil.ref, s->stencil.value_mask, s->stencil.write_mask,
                            s->stencil.fail, s->stencil.zfail, s->stencil.zpass);
+    c->frag.stencil_draw_mask = (uint8_t)(s->stencil.write_mask & 0xFFu);
     c->viewport[0] = s->viewport.x;
     c->viewport[1] = s->viewport.y;
     c->viewport[2] = s->viewport.width;
@@ -157,7 +158,7 @@ int pgl_segments_build(pgl_segment_table *t, const pgl_stream *stream, const pgl
     t->drew = 0;
     for (const pgl_cmd *cmd = stream->head; cmd && !t->drew; cmd = cmd->next)
         t->drew = cmd->kind == PGL_CMD_PRIMITIVE || cmd->kind == PGL_CMD_CLEAR ||
-                  cmd->kind == PGL_CMD_ACCUM;
+                  cmd->kind == PGL_CMD_ACCUM || cmd->kind == PGL_CMD_PIXELS;
     pgl_segment_cursor cur = {0};
     const pgl_draw_state *state = NULL;
     pgl_segment seg;

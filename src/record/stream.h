@@ -70,6 +70,7 @@ typedef enum pgl_cmd_kind {
     PGL_CMD_PRIMITIVE,  /* one glBegin/glEnd (or glRect) */
     PGL_CMD_CLEAR,      /* glClear, with the state current at the call */
     PGL_CMD_ACCUM,      /* glAccum, with the state current at the call */
+    PGL_CMD_PIXELS,     /* glBitmap, glDrawPixels, glCopyPixels (record/pixel_rect.h) */
 } pgl_cmd_kind;
 
 typedef struct pgl_cmd {
