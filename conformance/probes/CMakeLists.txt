@@ -102,3 +102,5 @@ pgl_add_probe(smooth_state)
 # The raster position and pixel transfer state (issue 16), also at 3 ranks.
 pgl_add_probe(raster_pixels RANKS 3)
 pgl_add_probe(pixels_errors RANKS 3)
+# The raster position and pixel rectangles in selection and feedback (issue 16).
+pgl_add_probe(pixels_feedback RANKS 3)

@@ -17,6 +17,7 @@
 #include "context/context.h"
 #include "fragment/accum.h"
 #include "pgl_visibility.h"
+#include "select/select.h"
 #include "record/record.h"
 
 GLenum pgl_check_accum(const pgl_list_arg *a, const char **why)
@@ -35,6 +36,9 @@ void pgl_apply_accum(pgl_context *ctx, const pgl_list_arg *a)
                       "OSMesaCreateContextExt for accumulation bits");
         return;
     }
+    /* GL_SELECT and GL_FEEDBACK leave the framebuffer alone (5.2, 5.3), as glClear. */
+    if (pgl_select_active(&ctx->select))
+        return;
     pgl_record_accum(ctx, a[0].u, a[1].f);
 }
 

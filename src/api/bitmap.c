@@ -23,6 +23,7 @@
 #include "api/state_ops.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
+#include "select/select.h"
 #include "record/pixel_rect.h"
 #include "texture/unpack.h"
 
@@ -102,7 +103,11 @@ void pgl_apply_bitmap(pgl_context *ctx, const pgl_list_arg *a)
     pgl_raster_state *r = &ctx->gl.raster;
     if (!r->valid)
         return;
-    if (a[B_WIDTH].i > 0 && a[B_HEIGHT].i > 0 && a[B_BITS].p) {
+    if (pgl_select_active(&ctx->select)) {
+        /* Nothing drawn: in GL_FEEDBACK a GL_BITMAP_TOKEN at the position before the
+         * move (5.3), in GL_SELECT nothing (Mesa 22 too); the move happens in both. */
+        pgl_select_pixel_token(ctx, GL_BITMAP_TOKEN, r->valid, r->window, r->color, r->tex);
+    } else if (a[B_WIDTH].i > 0 && a[B_HEIGHT].i > 0 && a[B_BITS].p) {
         /* floor(xr - xorig), the raster position taken 1e-4 up first as Mesa does: a
          * position meant to be an integer often comes out of the viewport mapping a few
          * ulps below it (measured: scene.bitmaps_text). */

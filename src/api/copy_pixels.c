@@ -25,6 +25,7 @@
 #include "api/state_ops.h"
 #include "context/context.h"
 #include "pgl_visibility.h"
+#include "select/select.h"
 #include "record/pixel_rect.h"
 
 enum { P_X, P_Y, P_WIDTH, P_HEIGHT, P_TYPE, P_ARGS };
@@ -93,6 +94,14 @@ void pgl_apply_copy_pixels(pgl_context *ctx, const pgl_list_arg *a)
     }
     if (type == GL_COLOR && ctx->gl.read_buffer == GL_NONE) {
         pgl_error_why(ctx, GL_INVALID_OPERATION, "the read buffer is GL_NONE (4.3.2)");
+        return;
+    }
+    if (pgl_select_active(&ctx->select)) {
+        /* Nothing read or drawn, and no frame end: a GL_COPY_PIXEL_TOKEN in GL_FEEDBACK
+         * (5.3). Every rank is in the same render mode (glRenderMode is collective). */
+        const pgl_raster_state *rs = &ctx->gl.raster;
+        pgl_select_pixel_token(ctx, GL_COPY_PIXEL_TOKEN, rs->valid, rs->window, rs->color,
+                               rs->tex);
         return;
     }
     /* Cut to the framebuffer; what is left may be empty, but the frame still ends on

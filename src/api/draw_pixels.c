@@ -35,6 +35,7 @@
 #include "context/context.h"
 #include "fragment/fragment.h"
 #include "pgl_visibility.h"
+#include "select/select.h"
 #include "record/pixel_rect.h"
 #include "texture/unpack.h"
 
@@ -235,6 +236,11 @@ void pgl_apply_draw_pixels(pgl_context *ctx, const pgl_list_arg *a)
     }
     const pgl_raster_state *r = &ctx->gl.raster;
     const int64_t width = a[D_WIDTH].i, height = a[D_HEIGHT].i;
+    if (pgl_select_active(&ctx->select)) {
+        /* Nothing drawn: a GL_DRAW_PIXEL_TOKEN in GL_FEEDBACK (5.3). */
+        pgl_select_pixel_token(ctx, GL_DRAW_PIXEL_TOKEN, r->valid, r->window, r->color, r->tex);
+        return;
+    }
     if (!r->valid || width == 0 || height == 0 || !a[D_PIXELS].p)
         return;
     const float zx = ctx->gl.pixel.zoom_x, zy = ctx->gl.pixel.zoom_y;

@@ -14,6 +14,7 @@
 #include "context/context.h"
 #include "geometry/raster_pos.h"
 #include "pgl_visibility.h"
+#include "select/select.h"
 
 void pgl_apply_raster_pos(pgl_context *ctx, const pgl_list_arg *a)
 {
@@ -25,6 +26,8 @@ void pgl_apply_raster_pos(pgl_context *ctx, const pgl_list_arg *a)
         .fb_height = ctx->height,
     };
     pgl_raster_pos_compute(&ctx->gl, &m, obj, &ctx->gl.raster);
+    /* In GL_SELECT a valid raster position is a hit (5.2); nothing in GL_RENDER. */
+    pgl_select_raster_pos(ctx, ctx->gl.raster.valid, ctx->gl.raster.window);
 }
 
 static void raster_pos(GLfloat x, GLfloat y, GLfloat z, GLfloat w)

@@ -198,13 +198,9 @@ void pgl_select_pixel_token(pgl_context *ctx, GLenum token, int valid, const flo
                             const float color[4], const float texcoord[4])
 {
     pgl_select_state *s = &ctx->select;
-    if (!valid)
-        return;
-    if (s->mode == GL_SELECT) {
-        pgl_select_hit(s, window[2]);
-        return;
-    }
-    if (s->mode != GL_FEEDBACK)
+    /* In GL_SELECT only glRasterPos is a hit, not the pixel commands (GL 1.1 section
+     * 5.2, and Mesa 22: probe.pixels_feedback). */
+    if (!valid || s->mode != GL_FEEDBACK)
         return;
     /* A pixel operation is its own batch for the merge, like a glPassThrough. */
     pgl_select_log_begin(&s->log, s->batches);

@@ -116,8 +116,9 @@ void pgl_select_take_primitive(struct osmesa_context *ctx, const pgl_select_mark
  * glDrawPixels, glCopyPixels: their entry points call these, and draw nothing while
  * pgl_select_active). window: the current raster position's x, y (GL window
  * coordinates), z and clip w; color, texcoord: its colour and texture coordinates;
- * valid: GL_CURRENT_RASTER_POSITION_VALID. In GL_SELECT a valid raster position is a
- * hit at window[2]; in GL_FEEDBACK pgl_select_pixel_token writes token
+ * valid: GL_CURRENT_RASTER_POSITION_VALID. In GL_SELECT a valid glRasterPos is a hit
+ * at window[2] (pgl_select_raster_pos; the pixel commands are none); in GL_FEEDBACK
+ * pgl_select_pixel_token writes token
  * (GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN or GL_COPY_PIXEL_TOKEN) and the vertex in the
  * feedback type's layout (measured, Mesa 22: glBitmap's vertex is the raster position
  * before the bitmap moves it; an invalid raster position writes nothing and is no
