@@ -61,9 +61,9 @@ foreach(n 1 2 4)
   if(NOT step_out MATCHES "renderer=PGL")
     message(FATAL_ERROR "pglrun at ${n} ranks did not run the binary on PGL: ${step_out}")
   endif()
-  # An entry point PGL lacks (glDrawPixels, until pixel rectangles exist) records
-  # GL_INVALID_OPERATION and names itself; Mesa draws it (its one red pixel).
-  if(NOT step_out MATCHES "glDrawPixels=0x502 message=glDrawPixels: ")
+  # An entry point PGL lacks (gluNewNurbsRenderer, until GLU's NURBS exist) records
+  # GL_INVALID_OPERATION and names itself.
+  if(NOT step_out MATCHES "errors_before=0x0 gluNewNurbsRenderer=0x502 message=gluNewNurbsRenderer: ")
     message(FATAL_ERROR "the stub did not answer as it should at ${n} ranks: ${step_out}")
   endif()
   math(EXPR last "${n} - 1")
@@ -82,6 +82,6 @@ foreach(n 1 2 4)
 endforeach()
 # Against Mesa's picture of the same binary: smooth shading, lighting, fog and texture
 # filtering leave the implementation a little freedom in colour (GL 1.1 2.1.1, 2.13.9);
-# the stub's missing pixel is one more.
+# glDrawPixels' pixel is drawn by both.
 step(${IMGCMP} --name dropin --out-dir ${WORK_DIR} --min-identical 0 --tolerance 2
      --min-within 99 ${WORK_DIR}/mesa-0.png ${first})

@@ -4,8 +4,9 @@
  * It draws a lit, textured, fogged scene with a display list and a vertex array (enough
  * of the pipeline that a wrong library would show), writes it as a PNG, and reports on
  * stdout the renderer and what an entry point PGL does not implement yet answers:
- * glDrawPixels, which on Mesa draws and on PGL records GL_INVALID_OPERATION and names
- * itself in pglLastMessage (looked up at run time: a Mesa build has no such function).
+ * gluNewNurbsRenderer, which on Mesa makes a NURBS object and on PGL records
+ * GL_INVALID_OPERATION and names itself in pglLastMessage (looked up at run time: a Mesa
+ * build has no such function). glDrawPixels draws a pixel on both.
  * Under mpirun every rank writes its own file: out-<rank>.png. */
 #define _GNU_SOURCE
 #include <GL/gl.h>
@@ -95,11 +96,15 @@ int main(int argc, char **argv)
     glDrawArrays(GL_TRIANGLE_FAN, 0, 8);
     glDisable(GL_LIGHTING);
 
-    GLenum before = glGetError();
-    /* Not implemented by PGL yet (issue 16): pick another stub here when it is. */
     static const unsigned char one[4] = {255, 0, 0, 255};
+    glRasterPos2f(0.0f, 0.0f);
     glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, one);
+    GLenum before = glGetError();
+    /* Not implemented by PGL yet (GLU's NURBS): pick another stub here when it is. */
+    GLUnurbs *nurbs = gluNewNurbsRenderer();
     GLenum stub = glGetError();
+    if (nurbs)
+        gluDeleteNurbsRenderer(nurbs);
     const char *(*last_message)(void) =
         (const char *(*)(void))(void (*)(void))dlsym(RTLD_DEFAULT, "pglLastMessage");
     glFinish();
@@ -109,7 +114,7 @@ int main(int argc, char **argv)
     if (write_png(path, pixels) != 0)
         return 1;
     if (!rank || rank[0] == '0')
-        printf("renderer=%s errors_before=0x%x glDrawPixels=0x%x message=%s\n",
+        printf("renderer=%s errors_before=0x%x gluNewNurbsRenderer=0x%x message=%s\n",
                (const char *)glGetString(GL_RENDERER), before, stub,
                last_message ? last_message() : "(none)");
     OSMesaDestroyContext(ctx);
