@@ -863,7 +863,6 @@ static void smooth_line_perspective(void)
     check(seen && same, "a smooth line level in window space covers every column alike "
                         "under a perspective projection");
     OSMesaDestroyContext(ctx);
-    OSMesaDestroyContext(ctx);
 }
 
 /* The GLU tessellator on a single contour that crosses itself, (3,2) (0,0) (3,1) (3,3)
