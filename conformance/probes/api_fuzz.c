@@ -310,7 +310,8 @@ RUN(new_list)
 RUN(end_list) { glEndList(); }
 /* A list compiled to call only lists of higher names, twice at most: a list that calls
  * itself, or two lists that call each other, twice each, nests 64 deep both ways and
- * makes 2^64 calls, which hangs Mesa and PGL alike. */
+ * makes 2^64 calls, which hangs Mesa (PGL ends it with GL_OUT_OF_MEMORY at
+ * PGL_STREAM_BYTES: robust.list_runaway). */
 /* Never list 0: GL 1.1 says calling a list that is not defined has no effect, as PGL
  * does, where Mesa 22 gives GL_INVALID_VALUE for 0 (docs/differences.md). */
 RUN(call_list)

@@ -85,3 +85,10 @@ add_executable(robust_hostile_pixels hostile_pixels.c)
 target_link_libraries(robust_hostile_pixels PRIVATE pgl m)
 add_test(NAME robust.hostile_pixels COMMAND robust_hostile_pixels)
 set_tests_properties(robust.hostile_pixels PROPERTIES LABELS robustness TIMEOUT 300)
+# A display list that calls itself twice (issue 20): 2^64 calls; with the frame's
+# recording capped (PGL_STREAM_BYTES) the frame ends with GL_OUT_OF_MEMORY, no hang.
+add_executable(robust_list_runaway list_runaway.c)
+target_link_libraries(robust_list_runaway PRIVATE pgl)
+add_test(NAME robust.list_runaway COMMAND robust_list_runaway)
+set_tests_properties(robust.list_runaway PROPERTIES LABELS robustness TIMEOUT 60
+                     ENVIRONMENT "PGL_STREAM_BYTES=67108864")

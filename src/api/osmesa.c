@@ -15,6 +15,7 @@
 #include "comm/comm.h"
 #include "context/context.h"
 #include "context/process.h"
+#include "frame/config.h"
 #include "frame/frame.h"
 #include "pgl_visibility.h"
 
@@ -55,6 +56,7 @@ PGL_API OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLi
         return NULL;
     pgl_context_init(ctx);
     ctx->process = pgl_process_get(); /* the frame layer hands its parts down from here */
+    ctx->stream.limit = pgl_config_of(ctx->process)->stream_bytes;
     ctx->format = format;
     ctx->depth_bits = pgl_osmesa_depth_bits(depthBits, stencilBits);
     /* Stencil: Mesa's one depth-stencil buffer has 8 stencil bits, whatever was asked

@@ -2,13 +2,16 @@
  *
  * Environment: PGL_STREAMS=replicated|partitioned, PGL_ROWS=interleaved|strips,
  * PGL_MESSAGE_SPANS=n, PGL_EXCHANGE_BYTES=n, PGL_ROUTING=direct|two-step,
- * PGL_TRANSPORT=shared|messages, PGL_BATCH=n, PGL_STATS=1, PGL_TIMEOUT=seconds. A
- * malformed value is reported on stderr and ignored. */
+ * PGL_TRANSPORT=shared|messages, PGL_BATCH=n, PGL_STATS=1, PGL_TIMEOUT=seconds,
+ * PGL_STREAM_BYTES=n. A malformed value is reported on stderr and ignored. */
+#define _DEFAULT_SOURCE /* sysconf's _SC_PHYS_PAGES */
 #include "frame/config.h"
 
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "comm/comm.h"
 #include "context/process.h"
@@ -42,6 +45,18 @@ static GLenum env_choice(const char *name, GLenum fallback, const char *a, GLenu
     return fallback;
 }
 
+/* A quarter of the machine's memory (at least 256 MiB): a frame recording more is a
+ * program that records without end, or one that will not render on this node anyway. */
+static size_t default_stream_bytes(void)
+{
+    const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    const size_t floor_bytes = (size_t)256 << 20;
+    if (pages <= 0 || page <= 0)
+        return floor_bytes;
+    const size_t quarter = (size_t)pages / 4 * (size_t)page;
+    return quarter > floor_bytes ? quarter : floor_bytes;
+}
+
 pgl_config *pgl_config_of(pgl_process *process)
 {
     pgl_config *config = &process->config;
@@ -65,6 +80,8 @@ pgl_config *pgl_config_of(pgl_process *process)
     config->batch_units = (int)env_long("PGL_BATCH", 256, 1, 1 << 24);
     config->stats = (int)env_long("PGL_STATS", 0, 0, 1);
     config->timeout = (int)env_long("PGL_TIMEOUT", 0, 0, 1 << 20);
+    config->stream_bytes = (size_t)env_long("PGL_STREAM_BYTES", (long)default_stream_bytes(),
+                                            1l << 20, LONG_MAX);
     pgl_comm_set_exit_wait(config->timeout);
     return config;
 }

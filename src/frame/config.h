@@ -19,6 +19,7 @@ typedef struct pgl_config {
     int batch_units;            /* primitives per batch (record/share.h, frame/frame.c) */
     int stats;                  /* PGL_STATS: print per frame and at exit */
     int timeout;                /* PGL_TIMEOUT: seconds a rank waits for the others (0: default) */
+    size_t stream_bytes;        /* PGL_STREAM_BYTES: a frame's recording at most */
 } pgl_config;
 
 /* The settings in force in the process (context/process.h): the environment is read

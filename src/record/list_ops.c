@@ -155,7 +155,10 @@ static const replay_fn replay[PGL_LOP_COUNT] = {
 
 void pgl_list_execute(pgl_context *ctx, GLuint name)
 {
-    if (ctx->lists.depth >= PGL_MAX_LIST_NESTING)
+    /* Once the frame could not record (GL_OUT_OF_MEMORY was given, GL 1.1 section 2.5:
+     * what the commands do is undefined), lists are not executed: a nest of lists calling
+     * each other many times over then unwinds at once instead of running for ever. */
+    if (ctx->lists.depth >= PGL_MAX_LIST_NESTING || ctx->stream.out_of_memory)
         return;
     pgl_list *l = pgl_list_lookup(&ctx->lists.table, name);
     if (!l)

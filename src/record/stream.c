@@ -81,6 +81,11 @@ void *pgl_stream_alloc(pgl_stream *stream, size_t bytes)
     if (bytes > SIZE_MAX / 2)
         return NULL;
     bytes = (bytes + align - 1) & ~(align - 1);
+    /* A frame that records without end (display lists that call each other twice each
+     * make 2^64 calls, all of them recorded) fails here, as when malloc fails, instead
+     * of taking the node's memory. */
+    if (stream->limit && (stream->bytes > stream->limit || bytes > stream->limit - stream->bytes))
+        return NULL;
     /* Use the current chunk, or the next kept one that is big enough. */
     for (pgl_stream_chunk *c = stream->current; c; c = c->next) {
         if (c->size - c->used >= bytes) {

@@ -140,6 +140,7 @@ typedef struct pgl_stream {
     pgl_cmd *head, *tail;
     size_t commands;
     size_t bytes;               /* bytes handed out this frame */
+    size_t limit;               /* at most this many a frame (PGL_STREAM_BYTES), 0: none */
     int out_of_memory;          /* an allocation failed this frame: GL_OUT_OF_MEMORY given */
     uint64_t frame;             /* frames reset so far: tells whether an object is in use */
     pgl_stream_deferred *deferred;
